@@ -1,0 +1,68 @@
+#include "core/plan.hpp"
+
+#include "core/scene_reader.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace littoral {
+
+bool Plan::has_subsystem(const std::string& name) const {
+  return std::any_of(subsystems.begin(), subsystems.end(),
+                     [&name](const PlannedSubsystem& s) { return s.name == name; });
+}
+
+std::string frame_file_name(const std::string& sensor, int frame, const std::string& suffix) {
+  char digits[16];
+  std::snprintf(digits, sizeof digits, "%06d", frame);
+  return sensor + "_" + digits + suffix;
+}
+
+namespace {
+
+std::vector<std::string> sensor_files(const Scene& scene, const std::string& sensor) {
+  const OutputConfig& output = scene.output;
+  std::vector<std::string> files;
+  if (output.exr) files.push_back(frame_file_name(sensor, 0, kExrSuffix));
+  if (output.png && output.wants(ImageKind::kRange)) {
+    files.push_back(frame_file_name(sensor, 0, kRangePngSuffix));
+  }
+  if (output.png && output.wants(ImageKind::kVisual)) {
+    files.push_back(frame_file_name(sensor, 0, kVisualPngSuffix));
+  }
+  if (output.sidecar) files.push_back(frame_file_name(sensor, 0, kSidecarSuffix));
+  return files;
+}
+
+}  // namespace
+
+Plan make_plan(const Scene& scene) {
+  Plan plan;
+  const TerrainConfig& terrain = scene.terrain;
+  const OutputConfig& output = scene.output;
+  plan.subsystems.push_back({"geo.scene-frame", "transverse Mercator at the anchor"});
+  plan.subsystems.push_back(
+      {"terrain.dem", std::string("GDAL warp into the scene frame, ") + to_string(terrain.resampling)});
+  plan.data.push_back({"elevation (band " + std::to_string(terrain.band) + ")", terrain.dem});
+  if (terrain.vertical_datum == VerticalDatum::kEgm96) {
+    plan.subsystems.push_back({"terrain.geoid", "DEM heights are above the EGM96 geoid"});
+    plan.data.push_back({"geoid undulation", "egm96_15.gtx from PROJ's data directory"});
+  }
+  plan.subsystems.push_back({"render.reference-mesh", "full-resolution triangle mesh of the DEM"});
+  plan.subsystems.push_back({"gl.headless-egl", "renders off-screen"});
+  plan.subsystems.push_back({"pass.range", "ideal range, camera-relative"});
+  if (output.wants(ImageKind::kVisual)) {
+    plan.subsystems.push_back({"pass.visual", "sun-lit albedo by height and slope"});
+  }
+  if (output.exr) plan.subsystems.push_back({"output.exr", "float32 channels per image"});
+  if (output.png) plan.subsystems.push_back({"output.png", "previews"});
+  if (output.sidecar) plan.subsystems.push_back({"output.sidecar", "JSON per frame"});
+
+  for (const SensorConfig& sensor : scene.sensors) {
+    plan.sensors.push_back({sensor.name, sensor.width_px, sensor.height_px, output.images,
+                            sensor_files(scene, sensor.name)});
+  }
+  return plan;
+}
+
+}  // namespace littoral

@@ -1,0 +1,83 @@
+#pragma once
+// The scene: what a scene file says once it has been read and validated (scene_reader.hpp).
+// Every key, its unit and valid range is documented in docs/scene-file.md.
+
+#include "core/positions.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace littoral {
+
+enum class VerticalDatum { kEllipsoid, kEgm96 };
+enum class Resampling { kNearest, kBilinear, kCubic };
+enum class ImageKind { kRange, kVisual };
+
+// A rectangle in the scene frame (metres, x east, y north).
+struct LocalWindow {
+  double x_min_m = 0.0;
+  double y_min_m = 0.0;
+  double x_max_m = 0.0;
+  double y_max_m = 0.0;
+};
+
+struct TerrainConfig {
+  std::string dem;                      // absolute path, or a GDAL virtual path (/vsi...)
+  int band = 1;                         // 1-based raster band holding elevation
+  std::optional<std::string> src_srs;   // CRS of the DEM when the file has none or a wrong one
+  VerticalDatum vertical_datum = VerticalDatum::kEllipsoid;
+  double height_offset_m = 0.0;         // added to every height after the datum conversion
+  std::optional<double> resolution_m;   // grid spacing in the scene frame; default: native
+  Resampling resampling = Resampling::kBilinear;
+  std::optional<LocalWindow> window;    // default: the DEM's whole footprint
+};
+
+struct SunConfig {
+  double azimuth_deg = 135.0;   // clockwise from true north
+  double elevation_deg = 45.0;  // above the horizon
+};
+
+struct SensorConfig {
+  std::string name;  // unique; used in output file names
+  int width_px = 640;
+  int height_px = 480;
+  double fov_x_deg = 60.0;  // full horizontal field of view of the pinhole camera
+  double near_m = 1.0;      // nothing nearer than this is seen
+  double max_range_m = 100000.0;  // nothing farther than this is seen
+  std::variant<GeodeticPosition, LocalPosition> position;
+  Attitude attitude;
+};
+
+struct OutputConfig {
+  std::vector<ImageKind> images{ImageKind::kRange, ImageKind::kVisual};
+  bool exr = true;
+  bool png = true;
+  bool sidecar = true;
+  std::optional<double> range_png_min_m;  // colour scale of the range preview; default: data
+  std::optional<double> range_png_max_m;
+
+  bool wants(ImageKind kind) const {
+    for (const ImageKind image : images) {
+      if (image == kind) return true;
+    }
+    return false;
+  }
+};
+
+struct Scene {
+  std::filesystem::path source_file;  // absolute path of the scene file
+  std::string name;
+  std::uint64_t seed = 0;
+  double time_s = 0.0;
+  GeodeticPosition anchor;  // origin of the scene frame
+  TerrainConfig terrain;
+  SunConfig sun;
+  std::vector<SensorConfig> sensors;
+  OutputConfig output;
+};
+
+}  // namespace littoral

@@ -1,0 +1,254 @@
+#include "core/scene_reader.hpp"
+
+#include "core/detail/toml_reader.hpp"
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <array>
+#include <system_error>
+
+namespace littoral {
+namespace {
+
+using detail::NumberRange;
+using detail::TomlTableReader;
+
+constexpr NumberRange kLatitude{-90.0, 90.0, "degrees"};
+constexpr NumberRange kLongitude{-180.0, 180.0, "degrees"};
+// From the deepest ocean trench to low earth orbit.
+constexpr NumberRange kHeight{-12000.0, 1.0e6, "metres above the WGS84 ellipsoid"};
+constexpr NumberRange kLocalCoordinate{-1.0e6, 1.0e6, "metres"};
+
+constexpr std::array<std::string_view, 2> kImageNames{"range", "visual"};
+constexpr std::array<std::string_view, 2> kDatumNames{"ellipsoid", "egm96"};
+constexpr std::array<std::string_view, 3> kResamplingNames{"nearest", "bilinear", "cubic"};
+
+bool is_virtual_path(const std::string& path) { return path.rfind("/vsi", 0) == 0; }
+
+// A path relative to the scene file, which must exist (GDAL virtual paths are passed through).
+std::string existing_file(TomlTableReader& table, std::string_view key, std::string_view expected,
+                          const std::filesystem::path& scene_dir) {
+  const std::string text = table.string(key, expected);
+  if (is_virtual_path(text)) return text;
+  const std::filesystem::path resolved = (scene_dir / text).lexically_normal();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(resolved, error)) {
+    table.fail_value(key, std::string(expected) + "; no such file: " + resolved.string());
+  }
+  return resolved.string();
+}
+
+GeodeticPosition read_geodetic(TomlTableReader& table) {
+  GeodeticPosition position;
+  position.lat_deg = table.number("lat_deg", kLatitude);
+  position.lon_deg = table.number("lon_deg", kLongitude);
+  position.height_m = table.number("height_m", kHeight);
+  return position;
+}
+
+LocalPosition read_local(TomlTableReader& table) {
+  LocalPosition position;
+  position.x_m = table.number("x_m", kLocalCoordinate);
+  position.y_m = table.number("y_m", kLocalCoordinate);
+  position.z_m = table.number("z_m", kHeight);
+  return position;
+}
+
+std::variant<GeodeticPosition, LocalPosition> read_position(TomlTableReader& sensor) {
+  TomlTableReader table =
+      sensor.table("position", "a table {lat_deg, lon_deg, height_m} or {x_m, y_m, z_m}");
+  const bool geodetic = table.has("lat_deg") || table.has("lon_deg") || table.has("height_m");
+  const bool local = table.has("x_m") || table.has("y_m") || table.has("z_m");
+  if (geodetic == local) {
+    sensor.fail_value("position",
+                      "either {lat_deg, lon_deg, height_m} or {x_m, y_m, z_m}, not both or none");
+  }
+  std::variant<GeodeticPosition, LocalPosition> position;
+  if (geodetic) {
+    position = read_geodetic(table);
+  } else {
+    position = read_local(table);
+  }
+  table.finish();
+  return position;
+}
+
+Attitude read_attitude(TomlTableReader& sensor) {
+  Attitude attitude;
+  if (auto table = sensor.optional_table("orientation")) {
+    attitude.heading_deg =
+        table->number_or("heading_deg", 0.0, {0.0, 360.0, "degrees", false, true});
+    attitude.pitch_deg = table->number_or("pitch_deg", 0.0, {-90.0, 90.0, "degrees"});
+    attitude.roll_deg = table->number_or("roll_deg", 0.0, {-180.0, 180.0, "degrees"});
+    table->finish();
+  }
+  return attitude;
+}
+
+bool is_valid_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-';
+  });
+}
+
+SensorConfig read_sensor(TomlTableReader& table) {
+  SensorConfig sensor;
+  sensor.name = table.string("name", "a sensor name of letters, digits, '_' and '-'");
+  if (!is_valid_name(sensor.name)) {
+    table.fail_value("name", "a sensor name of letters, digits, '_' and '-' (used in file names)");
+  }
+  sensor.width_px = static_cast<int>(table.integer_or("width_px", 640, 1, 16384));
+  sensor.height_px = static_cast<int>(table.integer_or("height_px", 480, 1, 16384));
+  sensor.fov_x_deg = table.number_or("fov_x_deg", 60.0, {0.0, 170.0, "degrees", true, false});
+  sensor.near_m = table.number_or("near_m", 1.0, {0.0, 1.0e4, "metres", true, false});
+  sensor.max_range_m = table.number_or("max_range_m", 1.0e5, {0.0, 1.0e7, "metres", true, false});
+  if (sensor.max_range_m <= sensor.near_m) {
+    table.fail_value("max_range_m", "a range beyond near_m = " + std::to_string(sensor.near_m));
+  }
+  sensor.position = read_position(table);
+  sensor.attitude = read_attitude(table);
+  table.finish();
+  return sensor;
+}
+
+std::vector<SensorConfig> read_sensors(TomlTableReader& root) {
+  std::vector<SensorConfig> sensors;
+  for (TomlTableReader& table :
+       root.array_of_tables("sensor", "one or more [[sensor]] tables")) {
+    SensorConfig sensor = read_sensor(table);
+    for (const SensorConfig& other : sensors) {
+      if (other.name == sensor.name) {
+        table.fail_value("name", "a name no other sensor has");
+      }
+    }
+    sensors.push_back(std::move(sensor));
+  }
+  return sensors;
+}
+
+LocalWindow read_window(TomlTableReader& table) {
+  LocalWindow window;
+  window.x_min_m = table.number("x_min_m", kLocalCoordinate);
+  window.y_min_m = table.number("y_min_m", kLocalCoordinate);
+  window.x_max_m = table.number("x_max_m", kLocalCoordinate);
+  window.y_max_m = table.number("y_max_m", kLocalCoordinate);
+  if (window.x_max_m <= window.x_min_m) table.fail_value("x_max_m", "a value above x_min_m");
+  if (window.y_max_m <= window.y_min_m) table.fail_value("y_max_m", "a value above y_min_m");
+  table.finish();
+  return window;
+}
+
+TerrainConfig read_terrain(TomlTableReader& root, const std::filesystem::path& scene_dir) {
+  TomlTableReader table = root.table("terrain", "a [terrain] table");
+  TerrainConfig terrain;
+  terrain.dem = existing_file(table, "dem", "a path to an elevation raster that GDAL reads",
+                              scene_dir);
+  terrain.band = static_cast<int>(table.integer_or("band", 1, 1, 65535));
+  terrain.src_srs = table.optional_string("src_srs", "a CRS definition GDAL understands");
+  terrain.vertical_datum =
+      static_cast<VerticalDatum>(table.choice("vertical_datum", kDatumNames, 0));
+  terrain.height_offset_m =
+      table.number_or("height_offset_m", 0.0, {-1.0e4, 1.0e4, "metres"});
+  terrain.resolution_m =
+      table.optional_number("resolution_m", {0.0, 1.0e5, "metres", true, false});
+  terrain.resampling = static_cast<Resampling>(table.choice("resampling", kResamplingNames, 1));
+  if (auto window = table.optional_table("window")) terrain.window = read_window(*window);
+  table.finish();
+  return terrain;
+}
+
+OutputConfig read_output(TomlTableReader& root) {
+  OutputConfig output;
+  auto table = root.optional_table("output");
+  if (!table) return output;
+  if (auto names = table->optional_string_array("images", "a list of image names")) {
+    output.images.clear();
+    for (const std::string& name : *names) {
+      const auto found = std::find(kImageNames.begin(), kImageNames.end(), name);
+      if (found == kImageNames.end()) {
+        table->fail_value("images", "a list drawn from \"range\", \"visual\"");
+      }
+      const auto kind = static_cast<ImageKind>(found - kImageNames.begin());
+      if (output.wants(kind)) table->fail_value("images", "a list without repeats");
+      output.images.push_back(kind);
+    }
+    if (output.images.empty()) table->fail_value("images", "at least one image");
+  }
+  output.exr = table->boolean_or("exr", true);
+  output.png = table->boolean_or("png", true);
+  output.sidecar = table->boolean_or("sidecar", true);
+  output.range_png_min_m = table->optional_number("range_png_min_m", {0.0, 1.0e7, "metres"});
+  output.range_png_max_m = table->optional_number("range_png_max_m", {0.0, 1.0e7, "metres"});
+  if (output.range_png_min_m && output.range_png_max_m &&
+      *output.range_png_max_m <= *output.range_png_min_m) {
+    table->fail_value("range_png_max_m", "a value above range_png_min_m");
+  }
+  if (!output.exr && !output.png) {
+    table->fail_value("png", "true when exr is false (a render must write some image)");
+  }
+  table->finish();
+  return output;
+}
+
+Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::string>* keys_read) {
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(scene_file, error);
+  if (!std::filesystem::is_regular_file(absolute, error)) {
+    throw SceneError(scene_file, 0, "", "no such scene file");
+  }
+  toml::table document;
+  try {
+    document = toml::parse_file(absolute.string());
+  } catch (const toml::parse_error& parse_error) {
+    throw SceneError(scene_file, static_cast<int>(parse_error.source().begin.line), "",
+                     "not a valid TOML file: " + std::string(parse_error.description()));
+  }
+  const detail::TomlSource source{scene_file, keys_read};
+  TomlTableReader root(document, "", source);
+
+  Scene scene;
+  scene.source_file = absolute;
+  TomlTableReader header = root.table("scene", "a [scene] table with name and anchor");
+  scene.name = header.string("name", "a scene name");
+  scene.seed = static_cast<std::uint64_t>(
+      header.integer_or("seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+  scene.time_s = header.number_or("time_s", 0.0, {0.0, 1.0e9, "seconds"});
+  TomlTableReader anchor = header.table("anchor", "a table {lat_deg, lon_deg, height_m}");
+  scene.anchor = read_geodetic(anchor);
+  anchor.finish();
+  header.finish();
+
+  scene.terrain = read_terrain(root, absolute.parent_path());
+  if (auto sun = root.optional_table("sun")) {
+    scene.sun.azimuth_deg =
+        sun->number_or("azimuth_deg", 135.0, {0.0, 360.0, "degrees", false, true});
+    scene.sun.elevation_deg = sun->number_or("elevation_deg", 45.0, {-90.0, 90.0, "degrees"});
+    sun->finish();
+  }
+  scene.sensors = read_sensors(root);
+  scene.output = read_output(root);
+  root.finish();
+  return scene;
+}
+
+}  // namespace
+
+Scene read_scene(const std::filesystem::path& scene_file) {
+  return read_scene_impl(scene_file, nullptr);
+}
+
+Scene read_scene(const std::filesystem::path& scene_file, std::set<std::string>& keys_read) {
+  return read_scene_impl(scene_file, &keys_read);
+}
+
+const char* to_string(ImageKind kind) { return kImageNames[static_cast<std::size_t>(kind)].data(); }
+const char* to_string(VerticalDatum datum) {
+  return kDatumNames[static_cast<std::size_t>(datum)].data();
+}
+const char* to_string(Resampling resampling) {
+  return kResamplingNames[static_cast<std::size_t>(resampling)].data();
+}
+
+}  // namespace littoral

@@ -1,0 +1,3 @@
+littoral_module(geo
+  SOURCES scene_frame.cpp sensor_pose.cpp
+  DEPENDS littoral::core glm::glm littoral_geographiclib)

@@ -1,0 +1,99 @@
+#include "geo/sensor_pose.hpp"
+
+#include "core/check.hpp"
+
+#include <GeographicLib/Math.hpp>
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <type_traits>
+#include <variant>
+
+namespace littoral::geo {
+namespace {
+
+double sind(double degrees) { return GeographicLib::Math::sind(degrees); }
+double cosd(double degrees) { return GeographicLib::Math::cosd(degrees); }
+
+}  // namespace
+
+double PinholeIntrinsics::focal_length_px() const {
+  LITTORAL_CHECK(width_px > 0 && fov_x_deg > 0.0 && fov_x_deg < 180.0, "invalid intrinsics");
+  return 0.5 * width_px / GeographicLib::Math::tand(0.5 * fov_x_deg);
+}
+
+double PinholeIntrinsics::fov_y_deg() const {
+  return 2.0 * GeographicLib::Math::atan2d(0.5 * height_px, focal_length_px());
+}
+
+glm::dmat3 camera_axes_in_level_frame(const Attitude& attitude) {
+  const double sh = sind(attitude.heading_deg), ch = cosd(attitude.heading_deg);
+  const double sp = sind(attitude.pitch_deg), cp = cosd(attitude.pitch_deg);
+  const double sr = sind(attitude.roll_deg), cr = cosd(attitude.roll_deg);
+  const glm::dvec3 forward(sh * cp, ch * cp, sp);
+  const glm::dvec3 right0(ch, -sh, 0.0);
+  const glm::dvec3 up0 = glm::cross(right0, forward);
+  const glm::dvec3 right = cr * right0 - sr * up0;
+  const glm::dvec3 up = sr * right0 + cr * up0;
+  return glm::dmat3(right, up, -forward);
+}
+
+SensorPose make_sensor_pose(const SceneFrame& frame, const GeodeticPosition& position,
+                            const Attitude& attitude) {
+  SensorPose pose;
+  pose.geodetic = position;
+  pose.position_enu = frame.to_enu(position);
+  pose.camera_to_enu = frame.level_frame_in_enu(position) * camera_axes_in_level_frame(attitude);
+  return pose;
+}
+
+SensorPose make_sensor_pose(const SceneFrame& frame, const SensorConfig& sensor) {
+  const GeodeticPosition position = std::visit(
+      [&frame](const auto& given) -> GeodeticPosition {
+        if constexpr (std::is_same_v<std::decay_t<decltype(given)>, LocalPosition>) {
+          return frame.to_geodetic(given);
+        } else {
+          return given;
+        }
+      },
+      sensor.position);
+  return make_sensor_pose(frame, position, sensor.attitude);
+}
+
+PinholeIntrinsics intrinsics_of(const SensorConfig& sensor) {
+  return {sensor.width_px, sensor.height_px, sensor.fov_x_deg};
+}
+
+glm::dvec3 pixel_ray(const PinholeIntrinsics& intrinsics, const SensorPose& pose, glm::dvec2 uv) {
+  const double f = intrinsics.focal_length_px();
+  const glm::dvec3 camera_direction(uv.x - 0.5 * intrinsics.width_px,
+                                    0.5 * intrinsics.height_px - uv.y, -f);
+  return glm::normalize(pose.camera_to_enu * camera_direction);
+}
+
+glm::dvec2 project_direction(const PinholeIntrinsics& intrinsics, const SensorPose& pose,
+                             const glm::dvec3& direction_enu) {
+  const glm::dvec3 c = glm::transpose(pose.camera_to_enu) * direction_enu;
+  const double f = intrinsics.focal_length_px();
+  return {0.5 * intrinsics.width_px + f * c.x / -c.z, 0.5 * intrinsics.height_px - f * c.y / -c.z};
+}
+
+glm::dmat4 camera_relative_view_projection(const PinholeIntrinsics& intrinsics,
+                                           const SensorPose& pose, double near_m) {
+  LITTORAL_CHECK(near_m > 0.0, "near plane must be positive");
+  const glm::dmat3 enu_to_camera = glm::transpose(pose.camera_to_enu);
+  const glm::dmat4 view(glm::dvec4(enu_to_camera[0], 0.0), glm::dvec4(enu_to_camera[1], 0.0),
+                        glm::dvec4(enu_to_camera[2], 0.0), glm::dvec4(0.0, 0.0, 0.0, 1.0));
+  const double f = intrinsics.focal_length_px();
+  const double sx = 2.0 * f / intrinsics.width_px;
+  const double sy = 2.0 * f / intrinsics.height_px;
+  // Column-major: clip = (sx x, sy y, near, -z); depth = near / -z in (0, 1] for -z >= near.
+  glm::dmat4 projection(0.0);
+  projection[0][0] = sx;
+  projection[1][1] = sy;
+  projection[3][2] = near_m;
+  projection[2][3] = -1.0;
+  return projection * view;
+}
+
+}  // namespace littoral::geo
