@@ -1,0 +1,45 @@
+#include "output/atomic_files.hpp"
+
+#include "core/error.hpp"
+
+#include <unistd.h>
+
+#include <string>
+#include <system_error>
+
+namespace littoral::output {
+
+AtomicFileSet::~AtomicFileSet() {
+  if (committed_) return;
+  for (const Entry& entry : entries_) {
+    std::error_code ignored;
+    std::filesystem::remove(entry.temporary, ignored);
+  }
+}
+
+std::filesystem::path AtomicFileSet::stage(const std::filesystem::path& final_path) {
+  const std::string name = ".partial-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(entries_.size()) + "-" + final_path.filename().string();
+  entries_.push_back({final_path.parent_path() / name, final_path});
+  return entries_.back().temporary;
+}
+
+void AtomicFileSet::commit() {
+  for (const Entry& entry : entries_) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(entry.temporary, error)) {
+      throw RuntimeFailure("writing " + entry.final_path.string() + " produced no file");
+    }
+  }
+  for (const Entry& entry : entries_) {
+    std::error_code error;
+    std::filesystem::rename(entry.temporary, entry.final_path, error);
+    if (error) {
+      throw RuntimeFailure("cannot move " + entry.temporary.string() + " to " +
+                           entry.final_path.string() + ": " + error.message());
+    }
+  }
+  committed_ = true;
+}
+
+}  // namespace littoral::output

@@ -1,0 +1,35 @@
+#pragma once
+// All-or-nothing writing of a set of files: each file is written under a temporary name in its
+// final directory and renamed into place only when every file of the set has been written.
+// If anything fails (or the set is destroyed without commit()), the temporaries are removed, so
+// no file is ever left half-written under its final name.
+
+#include <filesystem>
+#include <vector>
+
+namespace littoral::output {
+
+class AtomicFileSet {
+ public:
+  AtomicFileSet() = default;
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+  ~AtomicFileSet();
+
+  // The temporary path to write `final_path` to. It keeps the extension (writers choose the
+  // format by it) and lives in the same directory (so the rename is atomic).
+  std::filesystem::path stage(const std::filesystem::path& final_path);
+
+  // Renames every staged file into place; throws RuntimeFailure naming the file that failed.
+  void commit();
+
+ private:
+  struct Entry {
+    std::filesystem::path temporary;
+    std::filesystem::path final_path;
+  };
+  std::vector<Entry> entries_;
+  bool committed_ = false;
+};
+
+}  // namespace littoral::output

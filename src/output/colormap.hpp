@@ -1,0 +1,12 @@
+#pragma once
+// Colour coding of range images: the "jet" ramp (blue near, red far) that ladar range figures
+// use, black where there is no return.
+
+#include <array>
+
+namespace littoral::output {
+
+// t in [0, 1] (clamped) -> RGB in [0, 1].
+std::array<float, 3> jet(double t);
+
+}  // namespace littoral::output

@@ -1,0 +1,192 @@
+#include "output/frame_writer.hpp"
+
+#include "core/check.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/plan.hpp"
+#include "output/colormap.hpp"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+namespace littoral::output {
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+constexpr const char* kLegendFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+void save(OIIO::ImageBuf& buffer, const std::filesystem::path& path) {
+  if (!buffer.write(path.string(), OIIO::TypeDesc::UINT8)) {
+    throw RuntimeFailure("cannot write " + path.string() + ": " + buffer.geterror());
+  }
+}
+
+float srgb_encode(float linear) {
+  const float x = std::clamp(linear, 0.0f, 1.0f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+std::string metres_label(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, value >= 100.0 ? "%.0f m" : "%.1f m", value);
+  return text;
+}
+
+// Bar from max (top) to min (bottom) with five labels, drawn into the columns right of `width`.
+void draw_legend(OIIO::ImageBuf& canvas, int width, int height, double min_m, double max_m) {
+  const int bar_x0 = width + 8, bar_x1 = width + 24;
+  const int top = std::min(12, height / 8), bottom = height - 1 - top;
+  for (int y = top; y <= bottom; ++y) {
+    const double t = bottom == top ? 0.0 : static_cast<double>(bottom - y) / (bottom - top);
+    const auto colour = jet(t);
+    for (int x = bar_x0; x < bar_x1; ++x) canvas.setpixel(x, y, colour.data());
+  }
+  const int font_px = std::clamp(height / 24, 9, 16);
+  if (height < 4 * font_px) return;  // too small for readable labels
+  const float white[3] = {1.0f, 1.0f, 1.0f};
+  constexpr int kLabels = 5;
+  for (int i = 0; i < kLabels; ++i) {
+    const double t = static_cast<double>(i) / (kLabels - 1);
+    const int y = bottom - static_cast<int>(std::lround(t * (bottom - top)));
+    const std::string label = metres_label(min_m + t * (max_m - min_m));
+    if (!OIIO::ImageBufAlgo::render_text(canvas, bar_x1 + 4, y + font_px / 2, label, font_px,
+                                         kLegendFont, white)) {
+      log::warn("range legend labels left out: {}", canvas.geterror());
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+RangeStatistics range_statistics(const FrameImages& images) {
+  RangeStatistics statistics;
+  double sum = 0.0;
+  statistics.min_m = std::numeric_limits<double>::max();
+  statistics.max_m = 0.0;
+  for (const float range : images.range_m) {
+    if (std::isnan(range)) continue;
+    ++statistics.valid_pixels;
+    sum += range;
+    statistics.min_m = std::min(statistics.min_m, static_cast<double>(range));
+    statistics.max_m = std::max(statistics.max_m, static_cast<double>(range));
+  }
+  if (statistics.valid_pixels == 0) {
+    statistics.min_m = 0.0;
+  } else {
+    statistics.mean_m = sum / static_cast<double>(statistics.valid_pixels);
+  }
+  return statistics;
+}
+
+void write_exr(const std::filesystem::path& path, const FrameImages& images,
+               const std::string& description) {
+  std::vector<std::string> names;
+  if (images.has_visual()) names.insert(names.end(), {"R", "G", "B"});
+  if (images.has_range()) names.emplace_back("range");
+  LITTORAL_CHECK(!names.empty(), "a frame with no image");
+  const std::size_t channels = names.size(), pixels = images.pixel_count();
+  std::vector<float> interleaved(pixels * channels);
+  for (std::size_t p = 0; p < pixels; ++p) {
+    float* out = &interleaved[p * channels];
+    if (images.has_visual()) {
+      for (int c = 0; c < 3; ++c) *out++ = images.visual_rgb[p * 3 + static_cast<std::size_t>(c)];
+    }
+    if (images.has_range()) *out = images.range_m[p];
+  }
+  OIIO::ImageSpec spec(images.width, images.height, static_cast<int>(channels),
+                       OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
+  spec.alpha_channel = -1;
+  spec.attribute("compression", "zip");
+  spec.attribute("ImageDescription", description);
+  spec.attribute("littoral:range_units", "m (NaN: no surface)");
+  spec.attribute("littoral:visual_units", "linear relative radiance");
+  auto writer = OIIO::ImageOutput::create(path.string());
+  if (!writer || !writer->open(path.string(), spec) ||
+      !writer->write_image(OIIO::TypeDesc::FLOAT, interleaved.data()) || !writer->close()) {
+    throw RuntimeFailure("cannot write " + path.string() + ": " +
+                         (writer ? writer->geterror() : OIIO::geterror()));
+  }
+}
+
+void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
+                     double max_m) {
+  LITTORAL_CHECK(images.has_range(), "no range image");
+  constexpr int kLegendWidth = 112;
+  OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width + kLegendWidth, images.height, 3,
+                                        OIIO::TypeDesc::FLOAT));
+  const float background[3] = {0.12f, 0.12f, 0.12f};
+  OIIO::ImageBufAlgo::fill(canvas, background);
+  const double span = std::max(max_m - min_m, 1e-6);
+  for (int y = 0; y < images.height; ++y) {
+    for (int x = 0; x < images.width; ++x) {
+      const float range = images.range_m[static_cast<std::size_t>(y) * images.width + x];
+      const std::array<float, 3> black{0.0f, 0.0f, 0.0f};
+      const auto colour = std::isnan(range) ? black : jet((range - min_m) / span);
+      canvas.setpixel(x, y, colour.data());
+    }
+  }
+  draw_legend(canvas, images.width, images.height, min_m, max_m);
+  save(canvas, path);
+}
+
+void write_visual_png(const std::filesystem::path& path, const FrameImages& images) {
+  LITTORAL_CHECK(images.has_visual(), "no visual image");
+  OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width, images.height, 3, OIIO::TypeDesc::FLOAT));
+  for (int y = 0; y < images.height; ++y) {
+    for (int x = 0; x < images.width; ++x) {
+      const float* linear = &images.visual_rgb[(static_cast<std::size_t>(y) * images.width + x) * 3];
+      const float encoded[3] = {srgb_encode(linear[0]), srgb_encode(linear[1]),
+                                srgb_encode(linear[2])};
+      canvas.setpixel(x, y, encoded);
+    }
+  }
+  save(canvas, path);
+}
+
+void write_json(const std::filesystem::path& path, const nlohmann::json& document) {
+  std::ofstream file(path);
+  file << document.dump(2) << '\n';
+  file.close();
+  if (!file) throw RuntimeFailure("cannot write " + path.string());
+}
+
+std::pair<double, double> range_preview_scale(const OutputConfig& output,
+                                              const RangeStatistics& statistics) {
+  const double min_m = output.range_png_min_m.value_or(statistics.min_m);
+  double max_m = output.range_png_max_m.value_or(statistics.max_m);
+  if (max_m <= min_m) max_m = min_m + 1.0;
+  return {min_m, max_m};
+}
+
+std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
+                                               const std::filesystem::path& directory,
+                                               const std::string& sensor, int frame,
+                                               const FrameImages& images,
+                                               const OutputConfig& output,
+                                               const nlohmann::json& sidecar) {
+  std::vector<std::filesystem::path> written;
+  auto stage = [&](const char* suffix) {
+    written.push_back(directory / frame_file_name(sensor, frame, suffix));
+    return files.stage(written.back());
+  };
+  if (output.exr) write_exr(stage(kExrSuffix), images, sensor + " frame " + std::to_string(frame));
+  if (output.png && images.has_range()) {
+    const auto [min_m, max_m] = range_preview_scale(output, range_statistics(images));
+    write_range_png(stage(kRangePngSuffix), images, min_m, max_m);
+  }
+  if (output.png && images.has_visual()) write_visual_png(stage(kVisualPngSuffix), images);
+  if (output.sidecar) write_json(stage(kSidecarSuffix), sidecar);
+  return written;
+}
+
+}  // namespace littoral::output

@@ -1,0 +1,47 @@
+#pragma once
+// Writes one sensor frame through OpenImageIO: a float32 OpenEXR with every image as channels
+// ("R", "G", "B" linear visual radiance; "range" in metres, NaN where nothing is seen), PNG
+// previews (colour-coded range with a legend bar; sRGB visual) and the JSON sidecar. A frame's
+// files are written all or nothing (atomic_files.hpp).
+
+#include "core/scene.hpp"
+#include "output/atomic_files.hpp"
+#include "output/frame_images.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace littoral::output {
+
+RangeStatistics range_statistics(const FrameImages& images);
+
+void write_exr(const std::filesystem::path& path, const FrameImages& images,
+               const std::string& description);
+
+// Colour-coded range from min_m (blue) to max_m (red), black where there is no return, with a
+// legend bar labelled in metres to the right of the image.
+void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
+                     double max_m);
+
+void write_visual_png(const std::filesystem::path& path, const FrameImages& images);
+
+void write_json(const std::filesystem::path& path, const nlohmann::json& document);
+
+// The colour scale of a range preview: the scene's limits where given, else the frame's range.
+std::pair<double, double> range_preview_scale(const OutputConfig& output,
+                                              const RangeStatistics& statistics);
+
+// Writes the files that `output` asks for into `directory` (which must exist) under temporary
+// names staged in `files`, and returns their final paths; files.commit() puts them in place.
+std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
+                                               const std::filesystem::path& directory,
+                                               const std::string& sensor, int frame,
+                                               const FrameImages& images,
+                                               const OutputConfig& output,
+                                               const nlohmann::json& sidecar);
+
+}  // namespace littoral::output

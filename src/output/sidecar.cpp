@@ -1,0 +1,94 @@
+#include "output/sidecar.hpp"
+
+#include "core/scene_reader.hpp"
+#include "core/version.hpp"
+#include "output/frame_writer.hpp"
+
+namespace littoral::output {
+namespace {
+
+using nlohmann::json;
+
+json geodetic_json(const GeodeticPosition& position) {
+  return {{"lat_deg", position.lat_deg}, {"lon_deg", position.lon_deg},
+          {"height_m", position.height_m}};
+}
+
+json vector_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+json pose_json(const geo::SceneFrame& frame, const geo::SensorPose& pose,
+               const Attitude& attitude) {
+  const LocalPosition local = frame.to_local(pose.geodetic);
+  return {
+      {"geodetic", geodetic_json(pose.geodetic)},
+      {"local_m", {{"x_m", local.x_m}, {"y_m", local.y_m}, {"z_m", local.z_m}}},
+      {"enu_m", vector_json(pose.position_enu)},
+      {"ecef_m", vector_json(frame.to_ecef(pose.geodetic))},
+      {"attitude",
+       {{"heading_deg", attitude.heading_deg},
+        {"pitch_deg", attitude.pitch_deg},
+        {"roll_deg", attitude.roll_deg}}},
+      {"forward_enu", vector_json(pose.forward())},
+      {"up_enu", vector_json(pose.camera_to_enu[1])},
+  };
+}
+
+}  // namespace
+
+json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
+                  const geo::SceneFrame& scene_frame, const geo::SensorPose& pose,
+                  const RenderRecord& render, const FrameImages& images) {
+  const geo::PinholeIntrinsics intrinsics{sensor.width_px, sensor.height_px, sensor.fov_x_deg};
+  json channels = json::array();
+  if (images.has_visual()) {
+    channels.push_back({{"name", "R,G,B"}, {"unit", "linear relative radiance"}});
+  }
+  if (images.has_range()) {
+    channels.push_back({{"name", "range"}, {"unit", "m"}, {"no_return", "NaN"}});
+  }
+  json document = {
+      {"software", {{"name", "littoral"}, {"version", kVersion}, {"git", kGitDescribe}}},
+      {"scene", {{"name", scene.name}, {"file", scene.source_file.string()}}},
+      {"frame", frame},
+      {"time_s", scene.time_s},
+      {"seed", scene.seed},
+      {"anchor", geodetic_json(scene.anchor)},
+      {"frames",
+       {{"local", "transverse Mercator at the anchor (x east, y north), z above the ellipsoid"},
+        {"enu", "Cartesian east-north-up tangent frame at the anchor"},
+        {"image", "row 0 at the top; pixel centres at (i + 0.5, j + 0.5)"}}},
+      {"sensor",
+       {{"name", sensor.name},
+        {"width_px", sensor.width_px},
+        {"height_px", sensor.height_px},
+        {"fov_x_deg", sensor.fov_x_deg},
+        {"fov_y_deg", intrinsics.fov_y_deg()},
+        {"focal_length_px", intrinsics.focal_length_px()},
+        {"near_m", sensor.near_m},
+        {"max_range_m", sensor.max_range_m},
+        {"pose", pose_json(scene_frame, pose, sensor.attitude)}}},
+      {"sun", {{"azimuth_deg", scene.sun.azimuth_deg}, {"elevation_deg", scene.sun.elevation_deg}}},
+      {"terrain",
+       {{"dem", scene.terrain.dem},
+        {"vertical_datum", to_string(scene.terrain.vertical_datum)},
+        {"height_offset_m", scene.terrain.height_offset_m}}},
+      {"render",
+       {{"renderer", render.renderer},
+        {"gl_vendor", render.gl_vendor},
+        {"gl_renderer", render.gl_renderer},
+        {"gl_version", render.gl_version},
+        {"triangles", render.triangles},
+        {"render_time_ms", render.render_time_ms}}},
+      {"channels", channels},
+  };
+  if (images.has_range()) {
+    const RangeStatistics statistics = range_statistics(images);
+    document["range_statistics"] = {{"valid_pixels", statistics.valid_pixels},
+                                    {"min_m", statistics.min_m},
+                                    {"max_m", statistics.max_m},
+                                    {"mean_m", statistics.mean_m}};
+  }
+  return document;
+}
+
+}  // namespace littoral::output
