@@ -1,0 +1,7 @@
+add_subdirectory(core)
+add_subdirectory(geo)
+add_subdirectory(terrain)
+add_subdirectory(output)
+add_subdirectory(gl)
+add_subdirectory(render)
+add_subdirectory(app)

@@ -1,0 +1,23 @@
+#pragma once
+// The subcommands. Each returns normally on success and throws InputError / RuntimeFailure,
+// which cli.cpp turns into a message and an exit code.
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+namespace littoral::app {
+
+enum class Platform { kAuto, kDevice, kSurfaceless, kWindow };
+
+// `littoral info`: the GL context (vendor, renderer, version, limits) and library versions.
+void info_command(Platform platform, std::ostream& out);
+
+// `littoral plan SCENE`: which subsystems the scene builds and which data it reads.
+void plan_command(const std::filesystem::path& scene_file, std::ostream& out);
+
+// `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR.
+void render_command(const std::filesystem::path& scene_file,
+                    const std::filesystem::path& out_dir, Platform platform, std::ostream& out);
+
+}  // namespace littoral::app

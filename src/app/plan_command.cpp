@@ -1,0 +1,67 @@
+#include "app/commands.hpp"
+#include "core/plan.hpp"
+#include "core/scene_reader.hpp"
+#include "geo/scene_frame.hpp"
+#include "terrain/dem_reader.hpp"
+
+#include <cstdio>
+#include <iomanip>
+
+namespace littoral::app {
+namespace {
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+void print_dem(const terrain::DemInfo& dem, std::ostream& out) {
+  out << "    source: " << dem.width_px << " x " << dem.height_px << " px " << dem.data_type
+      << ", " << dem.band_count << " band(s), CRS \"" << dem.crs_name << "\"";
+  if (dem.nodata) out << ", nodata " << *dem.nodata;
+  if (dem.scale != 1.0 || dem.offset != 0.0) {
+    out << ", scale " << dem.scale << " offset " << dem.offset;
+  }
+  if (!dem.unit.empty()) out << ", unit " << dem.unit;
+  out << "\n    native resolution near the anchor: " << fixed(dem.native_resolution_m, 3) << " m\n"
+      << "    grid in the scene frame: " << dem.grid_width << " x " << dem.grid_height
+      << " nodes at " << fixed(dem.spacing_m, 3) << " m over x [" << fixed(dem.window.x_min_m, 1)
+      << ", " << fixed(dem.window.x_max_m, 1) << "] y [" << fixed(dem.window.y_min_m, 1) << ", "
+      << fixed(dem.window.y_max_m, 1) << "] m\n"
+      << "    reference mesh: at most "
+      << 2 * static_cast<long long>(std::max(dem.grid_width - 1, 0)) *
+             std::max(dem.grid_height - 1, 0)
+      << " triangles\n";
+}
+
+}  // namespace
+
+void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
+  const Scene scene = read_scene(scene_file);
+  const Plan plan = make_plan(scene);
+  const geo::SceneFrame frame(scene.anchor);
+  const terrain::DemInfo dem = terrain::probe_dem(scene.terrain, frame);
+
+  out << "plan for scene \"" << scene.name << "\" (" << scene.source_file.string() << ")\n"
+      << "anchor: " << fixed(scene.anchor.lat_deg, 6) << " deg N, "
+      << fixed(scene.anchor.lon_deg, 6) << " deg E, " << fixed(scene.anchor.height_m, 1)
+      << " m\n\nsubsystems:\n";
+  for (const PlannedSubsystem& subsystem : plan.subsystems) {
+    out << "  " << std::left << std::setw(24) << subsystem.name << subsystem.reason << '\n';
+  }
+  out << "\ndata:\n";
+  for (const PlannedData& data : plan.data) out << "  " << data.role << ": " << data.path << '\n';
+  print_dem(dem, out);
+  out << "\nsensors:\n";
+  for (const PlannedSensor& sensor : plan.sensors) {
+    out << "  " << sensor.name << ": " << sensor.width_px << " x " << sensor.height_px
+        << " px, passes:";
+    for (const ImageKind pass : sensor.passes) out << ' ' << to_string(pass);
+    out << "\n    writes:";
+    for (const std::string& file : sensor.files) out << ' ' << file;
+    out << '\n';
+  }
+}
+
+}  // namespace littoral::app

@@ -1,0 +1,3 @@
+littoral_module(render
+  SOURCES frame_targets.cpp reference_renderer.cpp scene_renderer.cpp
+  DEPENDS littoral::core littoral::geo littoral::terrain littoral::output littoral::gl)

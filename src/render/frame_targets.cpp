@@ -1,0 +1,86 @@
+#include "render/frame_targets.hpp"
+
+#include "core/error.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace littoral::render {
+namespace {
+
+gl::Texture make_texture(GLenum format, int width, int height) {
+  gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D);
+  glTextureStorage2D(texture.name(), 1, format, width, height);
+  return texture;
+}
+
+// Rows from OpenGL's bottom-up order to top-down.
+template <typename T>
+void flip_rows(std::vector<T>& pixels, int width, int height, int channels) {
+  const std::size_t row = static_cast<std::size_t>(width) * channels;
+  for (int y = 0; y < height / 2; ++y) {
+    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row));
+  }
+}
+
+}  // namespace
+
+void FrameTargets::ensure_size(int width_px, int height_px) {
+  if (framebuffer_ && width_px == width_ && height_px == height_) return;
+  width_ = width_px;
+  height_ = height_px;
+  framebuffer_ = gl::Framebuffer::create();
+  visual_ = make_texture(GL_RGBA32F, width_, height_);
+  range_ = make_texture(GL_R32F, width_, height_);
+  depth_ = make_texture(GL_DEPTH_COMPONENT32F, width_, height_);
+  glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT0, visual_.name(), 0);
+  glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT1, range_.name(), 0);
+  glNamedFramebufferTexture(framebuffer_.name(), GL_DEPTH_ATTACHMENT, depth_.name(), 0);
+  const GLenum status = glCheckNamedFramebufferStatus(framebuffer_.name(), GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw RuntimeFailure("frame targets of " + std::to_string(width_) + " x " +
+                         std::to_string(height_) + " px are incomplete (status " +
+                         std::to_string(status) + ")");
+  }
+}
+
+void FrameTargets::bind_and_clear() {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.name());
+  glViewport(0, 0, width_, height_);
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glNamedFramebufferDrawBuffers(framebuffer_.name(), 2, buffers);
+  const float no_visual[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  const float no_range[4] = {-1.0f, 0.0f, 0.0f, 0.0f};
+  const float far_depth = 0.0f;  // reversed Z
+  glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 0, no_visual);
+  glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 1, no_range);
+  glClearNamedFramebufferfv(framebuffer_.name(), GL_DEPTH, 0, &far_depth);
+}
+
+output::FrameImages FrameTargets::read_back(bool with_visual) const {
+  output::FrameImages images;
+  images.width = width_;
+  images.height = height_;
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  images.range_m.resize(images.pixel_count());
+  glGetTextureImage(range_.name(), 0, GL_RED, GL_FLOAT,
+                    static_cast<GLsizei>(images.range_m.size() * sizeof(float)),
+                    images.range_m.data());
+  for (float& range : images.range_m) {
+    if (range < 0.0f) range = std::numeric_limits<float>::quiet_NaN();
+  }
+  flip_rows(images.range_m, width_, height_, 1);
+  if (with_visual) {
+    images.visual_rgb.resize(images.pixel_count() * 3);
+    glGetTextureImage(visual_.name(), 0, GL_RGB, GL_FLOAT,
+                      static_cast<GLsizei>(images.visual_rgb.size() * sizeof(float)),
+                      images.visual_rgb.data());
+    flip_rows(images.visual_rgb, width_, height_, 3);
+  }
+  return images;
+}
+
+}  // namespace littoral::render

@@ -1,0 +1,32 @@
+#pragma once
+// The off-screen targets of one sensor frame: a linear RGBA32F visual attachment, an R32F range
+// attachment and a 32-bit float depth buffer (reversed Z), with read-back into FrameImages.
+
+#include "gl/objects.hpp"
+#include "output/frame_images.hpp"
+
+namespace littoral::render {
+
+class FrameTargets {
+ public:
+  FrameTargets() = default;
+  // Reallocates only when the size changes.
+  void ensure_size(int width_px, int height_px);
+  void bind_and_clear();
+  // Reads back the attachments; range values below zero (the clear value) become NaN.
+  output::FrameImages read_back(bool with_visual) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  GLuint framebuffer() const { return framebuffer_.name(); }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  gl::Framebuffer framebuffer_;
+  gl::Texture visual_;
+  gl::Texture range_;
+  gl::Texture depth_;
+};
+
+}  // namespace littoral::render

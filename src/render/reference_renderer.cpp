@@ -1,0 +1,171 @@
+#include "render/reference_renderer.hpp"
+
+#include "core/check.hpp"
+#include "core/parallel.hpp"
+#include "gl/shader_program.hpp"
+
+#include <GeographicLib/Math.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+
+namespace littoral::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct StaticAttributes {
+  glm::vec3 normal_enu;
+  float height_m;
+  float slope_deg;
+};
+
+GLint location(const gl::Program& program, const char* name) {
+  return glGetUniformLocation(program.name(), name);
+}
+
+}  // namespace
+
+glm::dvec3 sun_direction_enu(const SunConfig& sun) {
+  using GeographicLib::Math;
+  return {Math::sind(sun.azimuth_deg) * Math::cosd(sun.elevation_deg),
+          Math::cosd(sun.azimuth_deg) * Math::cosd(sun.elevation_deg),
+          Math::sind(sun.elevation_deg)};
+}
+
+ReferenceRenderer::ReferenceRenderer(const terrain::TerrainMesh& mesh, bool with_visual)
+    : mesh_(&mesh), with_visual_(with_visual), index_count_(mesh.indices.size()) {
+  LITTORAL_CHECK(mesh.vertex_count() > 0, "empty terrain mesh");
+  const std::vector<std::string> defines =
+      with_visual ? std::vector<std::string>{"WITH_VISUAL 1"} : std::vector<std::string>{};
+  const std::array<gl::ShaderStage, 2> terrain_stages{
+      gl::ShaderStage{GL_VERTEX_SHADER, "reference_terrain.vert"},
+      gl::ShaderStage{GL_FRAGMENT_SHADER, "reference_terrain.frag"}};
+  terrain_program_ = gl::build_program(terrain_stages, defines);
+  if (with_visual) {
+    const std::array<gl::ShaderStage, 2> sky_stages{
+        gl::ShaderStage{GL_VERTEX_SHADER, "sky.vert"},
+        gl::ShaderStage{GL_FRAGMENT_SHADER, "sky.frag"}};
+    sky_program_ = gl::build_program(sky_stages);
+  }
+
+  std::vector<StaticAttributes> attributes(mesh.vertex_count());
+  for (std::size_t i = 0; i < attributes.size(); ++i) {
+    attributes[i] = {mesh.normals_enu[i], mesh.heights_m[i], mesh.slopes_deg[i]};
+  }
+  const auto bytes = [](const auto& vector) {
+    return static_cast<GLsizeiptr>(vector.size() * sizeof(vector[0]));
+  };
+  attributes_ = gl::Buffer::create();
+  glNamedBufferStorage(attributes_.name(), bytes(attributes), attributes.data(), 0);
+  indices_ = gl::Buffer::create();
+  glNamedBufferStorage(indices_.name(), bytes(mesh.indices), mesh.indices.data(), 0);
+  positions_ = gl::Buffer::create();
+  glNamedBufferStorage(positions_.name(),
+                       static_cast<GLsizeiptr>(mesh.vertex_count() * sizeof(glm::vec3)), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT);
+  relative_positions_.resize(mesh.vertex_count());
+
+  vertex_array_ = gl::VertexArray::create();
+  const GLuint vao = vertex_array_.name();
+  glVertexArrayVertexBuffer(vao, 0, positions_.name(), 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(vao, 1, attributes_.name(), 0, sizeof(StaticAttributes));
+  glVertexArrayElementBuffer(vao, indices_.name());
+  const std::array<std::array<GLuint, 4>, 4> layout{{
+      // attribute, binding, components, offset
+      {0, 0, 3, 0},
+      {1, 1, 3, offsetof(StaticAttributes, normal_enu)},
+      {2, 1, 1, offsetof(StaticAttributes, height_m)},
+      {3, 1, 1, offsetof(StaticAttributes, slope_deg)},
+  }};
+  for (const auto& [attribute, binding, components, offset] : layout) {
+    glEnableVertexArrayAttrib(vao, attribute);
+    glVertexArrayAttribFormat(vao, attribute, static_cast<GLint>(components), GL_FLOAT, GL_FALSE,
+                              offset);
+    glVertexArrayAttribBinding(vao, attribute, binding);
+  }
+  empty_vertex_array_ = gl::VertexArray::create();
+}
+
+void ReferenceRenderer::upload_relative_vertices(const glm::dvec3& camera_enu) {
+  const std::vector<glm::dvec3>& positions = mesh_->positions_enu;
+  constexpr std::size_t kChunk = 16384;
+  parallel_for((positions.size() + kChunk - 1) / kChunk, [&](std::size_t chunk) {
+    const std::size_t end = std::min(positions.size(), (chunk + 1) * kChunk);
+    for (std::size_t i = chunk * kChunk; i < end; ++i) {
+      const glm::dvec3 relative = positions[i] - camera_enu;
+      // Nodes without data are never indexed; keep their slot finite.
+      relative_positions_[i] = std::isnan(relative.x) ? glm::vec3(0.0f) : glm::vec3(relative);
+    }
+  });
+  glNamedBufferSubData(positions_.name(), 0,
+                       static_cast<GLsizeiptr>(relative_positions_.size() * sizeof(glm::vec3)),
+                       relative_positions_.data());
+}
+
+output::FrameImages ReferenceRenderer::render(const SensorView& view, const Lighting& lighting) {
+  auto start = Clock::now();
+  upload_relative_vertices(view.pose.position_enu);
+  timings_.relative_vertices_ms = milliseconds_since(start);
+
+  start = Clock::now();
+  targets_.ensure_size(view.intrinsics.width_px, view.intrinsics.height_px);
+  targets_.bind_and_clear();
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  glDisable(GL_CULL_FACE);
+  const glm::dmat4 view_projection =
+      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
+
+  if (with_visual_) {
+    const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE};
+    glNamedFramebufferDrawBuffers(targets_.framebuffer(), 2, visual_only);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(sky_program_.name());
+    const glm::mat3 camera_to_enu(view.pose.camera_to_enu);
+    glUniformMatrix3fv(location(sky_program_, "camera_to_enu"), 1, GL_FALSE,
+                       glm::value_ptr(camera_to_enu));
+    glUniform2f(location(sky_program_, "inverse_projection_scale"),
+                static_cast<float>(1.0 / view_projection[0][0]),
+                static_cast<float>(1.0 / view_projection[1][1]));
+    glUniform3fv(location(sky_program_, "horizon_radiance"), 1,
+                 glm::value_ptr(lighting.horizon_radiance));
+    glUniform3fv(location(sky_program_, "zenith_radiance"), 1,
+                 glm::value_ptr(lighting.zenith_radiance));
+    glBindVertexArray(empty_vertex_array_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glNamedFramebufferDrawBuffers(targets_.framebuffer(), 2, both);
+  }
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);  // reversed Z: nearer is larger
+  glUseProgram(terrain_program_.name());
+  const glm::mat4 view_projection_f(view_projection);
+  glUniformMatrix4fv(location(terrain_program_, "view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection_f));
+  glUniform1f(location(terrain_program_, "max_range_m"), static_cast<float>(view.max_range_m));
+  const glm::vec3 sun(lighting.sun_direction_enu);
+  glUniform3fv(location(terrain_program_, "sun_direction_enu"), 1, glm::value_ptr(sun));
+  glUniform3fv(location(terrain_program_, "horizon_radiance"), 1,
+               glm::value_ptr(lighting.horizon_radiance));
+  glUniform1f(location(terrain_program_, "visibility_m"), static_cast<float>(lighting.visibility_m));
+  glBindVertexArray(vertex_array_.name());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  glFinish();
+  timings_.draw_ms = milliseconds_since(start);
+
+  start = Clock::now();
+  output::FrameImages images = targets_.read_back(with_visual_);
+  timings_.read_back_ms = milliseconds_since(start);
+  glBindVertexArray(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return images;
+}
+
+}  // namespace littoral::render
