@@ -1,0 +1,6 @@
+find_package(benchmark CONFIG REQUIRED)
+add_executable(bench_reference_renderer reference_renderer_bench.cpp)
+target_link_libraries(bench_reference_renderer PRIVATE littoral::render benchmark::benchmark)
+target_compile_definitions(bench_reference_renderer PRIVATE
+  LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+littoral_apply_warnings(bench_reference_renderer)

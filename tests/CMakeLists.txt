@@ -1,0 +1,48 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# littoral_test(NAME SOURCES ... DEPENDS ... [GL])
+# Unit tests are FooTest; tests that need an OpenGL context are FooGLTest, labelled "gl".
+function(littoral_test name)
+  cmake_parse_arguments(ARG "GL" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} littoral_test_support GTest::gtest_main GTest::gmock)
+  littoral_apply_warnings(${name})
+  set(labels unit)
+  if(ARG_GL)
+    set(labels gl)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}"
+                       ENVIRONMENT "LITTORAL_SHADER_DIR=${PROJECT_SOURCE_DIR}/shaders")
+endfunction()
+
+add_library(littoral_test_support STATIC support/test_paths.cpp)
+target_include_directories(littoral_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(littoral_test_support PUBLIC littoral::core)
+target_compile_definitions(littoral_test_support PRIVATE
+  LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LITTORAL_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+
+littoral_test(core_test SOURCES core/closest_match_test.cpp core/scene_reader_test.cpp
+              core/plan_test.cpp core/scene_doc_test.cpp DEPENDS littoral::core)
+littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp
+              DEPENDS littoral::geo GDAL::GDAL)
+littoral_test(terrain_test SOURCES terrain/dem_reader_test.cpp terrain/geoid_test.cpp
+              terrain/terrain_mesh_test.cpp DEPENDS littoral::terrain)
+littoral_test(output_test SOURCES output/frame_writer_test.cpp DEPENDS littoral::output
+              OpenImageIO::OpenImageIO)
+littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS littoral::gl)
+littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltest.cpp
+              DEPENDS littoral::gl)
+littoral_test(render_gltest GL SOURCES render/reference_renderer_gltest.cpp
+              render/golden_image_gltest.cpp render/support/golden.cpp
+              DEPENDS littoral::render OpenImageIO::OpenImageIO)
+# The command line renders, so its tests need GL.
+littoral_test(app_test GL SOURCES app/cli_test.cpp DEPENDS littoral::app)
+
+# The installed binary itself: a misspelled key is exit code 2, names key and line, writes nothing.
+add_test(NAME LittoralBinary.MisspelledKeyExitsTwo
+         COMMAND ${CMAKE_COMMAND} -DLITTORAL=$<TARGET_FILE:littoral>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/binary
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/misspelled_key_test.cmake)
+set_tests_properties(LittoralBinary.MisspelledKeyExitsTwo PROPERTIES LABELS unit)

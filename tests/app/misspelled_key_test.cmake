@@ -1,0 +1,26 @@
+# The installed binary on the demo scene with one key misspelled: exit code 2, a message naming
+# the key and its line, and no output directory. Run by CTest (tests/CMakeLists.txt).
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}/demo")
+file(READ "${SOURCE_DIR}/data/demo/lanjaron.toml" scene)
+string(REPLACE "elevation_deg" "elevaton_deg" scene "${scene}")
+string(REPLACE "../lanjaron/" "${SOURCE_DIR}/data/lanjaron/" scene "${scene}")
+file(WRITE "${WORK_DIR}/demo/misspelled.toml" "${scene}")
+# The line of the misspelled key: one more than the newlines before it.
+string(FIND "${scene}" "elevaton_deg" position)
+string(SUBSTRING "${scene}" 0 ${position} before)
+string(REGEX MATCHALL "\n" newlines "${before}")
+list(LENGTH newlines expected_line)
+math(EXPR expected_line "${expected_line} + 1")
+execute_process(COMMAND "${LITTORAL}" render "${WORK_DIR}/demo/misspelled.toml" --out "${WORK_DIR}/out"
+                RESULT_VARIABLE code ERROR_VARIABLE stderr OUTPUT_VARIABLE stdout)
+if(NOT code EQUAL 2)
+  message(FATAL_ERROR "expected exit code 2, got ${code}: ${stderr}")
+endif()
+if(NOT stderr MATCHES "misspelled.toml:${expected_line}: unknown key 'sun.elevaton_deg'; did you mean 'sun.elevation_deg'")
+  message(FATAL_ERROR "message does not name key and line ${expected_line}: ${stderr}")
+endif()
+if(EXISTS "${WORK_DIR}/out")
+  message(FATAL_ERROR "an output directory was created")
+endif()
+message(STATUS "ok: ${stderr}")

@@ -1,0 +1,185 @@
+// Scene validation: one named case per class of bad input. Each must be a SceneError whose
+// message names the file, the line, the dotted key, the value and what was expected.
+
+#include "core/error.hpp"
+#include "core/scene_reader.hpp"
+#include "support/test_paths.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace littoral {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path scenes_dir() { return test::source_dir() / "tests/core/scenes"; }
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// The minimal scene with `from` replaced by `to` (first occurrence), written next to the
+// original so that relative paths still resolve.
+std::filesystem::path edited_scene(const std::string& case_name, const std::string& from,
+                                   const std::string& to) {
+  std::string text = read_file(scenes_dir() / "minimal.toml");
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const std::filesystem::path path = scenes_dir() / (".edited-" + case_name + ".toml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+int line_of(const std::filesystem::path& path, const std::string& needle) {
+  std::istringstream lines(read_file(path));
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.find(needle) != std::string::npos) return number;
+  }
+  return -1;
+}
+
+struct BadCase {
+  const char* name;
+  const char* from;
+  const char* to;
+  const char* key;          // dotted key the error names
+  const char* line_needle;  // text on the line the error must point at
+  std::vector<const char*> message_parts;
+};
+
+class SceneValidationTest : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(SceneValidationTest, NamesFileLineKeyValueAndExpectation) {
+  const BadCase& c = GetParam();
+  const std::filesystem::path path = edited_scene(c.name, c.from, c.to);
+  try {
+    read_scene(path);
+    FAIL() << "no error for " << c.name;
+  } catch (const SceneError& error) {
+    EXPECT_EQ(error.key(), c.key);
+    EXPECT_EQ(error.line(), line_of(path, c.line_needle)) << error.what();
+    const std::string message = error.what();
+    EXPECT_THAT(message, HasSubstr(path.string() + ":" + std::to_string(error.line()) + ":"));
+    for (const char* part : c.message_parts) EXPECT_THAT(message, HasSubstr(part));
+  }
+  std::filesystem::remove(path);
+}
+
+const BadCase kBadCases[] = {
+    {"unknown_key_with_suggestion", "[terrain]\n", "[terrain]\nresolutoin_m = 30.0\n",
+     "terrain.resolutoin_m", "resolutoin_m",
+     {"unknown key 'terrain.resolutoin_m'", "did you mean 'terrain.resolution_m'?"}},
+    {"unknown_table", "[[sensor]]", "[sunn]\nazimuth_deg = 3.0\n\n[[sensor]]", "sunn", "[sunn]",
+     {"unknown key 'sunn'", "did you mean 'sun'?"}},
+    {"wrong_type", "name = \"camera\"", "name = \"camera\"\nwidth_px = \"wide\"",
+     "sensor[0].width_px", "width_px", {"= \"wide\"", "expected an integer in [1, 16384], not a string"}},
+    {"negative_size", "name = \"camera\"", "name = \"camera\"\nheight_px = -480",
+     "sensor[0].height_px", "height_px", {"= -480", "an integer in [1, 16384]"}},
+    {"latitude_beyond_90", "lat_deg = 36.958, lon_deg = -3.459, height_m = 0.0",
+     "lat_deg = 91.5, lon_deg = -3.459, height_m = 0.0", "scene.anchor.lat_deg", "anchor",
+     {"= 91.5", "expected a number in [-90, 90] degrees"}},
+    {"not_a_number", "height_m = 4000.0", "height_m = nan", "sensor[0].position.height_m",
+     "height_m = nan", {"= nan", "expected a finite number"}},
+    {"infinite", "name = \"camera\"", "name = \"camera\"\nmax_range_m = inf",
+     "sensor[0].max_range_m", "max_range_m", {"= inf", "a finite number"}},
+    {"float_for_integer", "name = \"camera\"", "name = \"camera\"\nwidth_px = 64.5",
+     "sensor[0].width_px", "width_px", {"= 64.5", "an integer"}},
+    {"missing_file", "cnig_mdt_lanjaron_25m.tif", "no_such_dem.tif", "terrain.dem", "dem =",
+     {"no_such_dem.tif", "no such file", "an elevation raster"}},
+    {"missing_required_key", "name = \"camera\"\n", "", "sensor[0].name", "[[sensor]]",
+     {"table [sensor[0]] has no key 'name'"}},
+    {"misspelled_choice", "[terrain]\n", "[terrain]\nresampling = \"bilinaer\"\n",
+     "terrain.resampling", "resampling", {"= \"bilinaer\"", "did you mean \"bilinear\"?"}},
+    {"zero_field_of_view", "name = \"camera\"", "name = \"camera\"\nfov_x_deg = 0",
+     "sensor[0].fov_x_deg", "fov_x_deg", {"= 0", "(0, 170] degrees"}},
+    {"max_range_inside_near", "name = \"camera\"",
+     "name = \"camera\"\nnear_m = 50.0\nmax_range_m = 10.0", "sensor[0].max_range_m",
+     "max_range_m", {"= 10.0", "beyond near_m"}},
+    {"both_position_forms", "height_m = 4000.0", "height_m = 4000.0, x_m = 3.0",
+     "sensor[0].position", "position =", {"either {lat_deg, lon_deg, height_m} or {x_m, y_m, z_m}"}},
+    {"bad_sensor_name", "name = \"camera\"", "name = \"my camera\"", "sensor[0].name",
+     "name = \"my camera\"", {"letters, digits"}},
+    {"empty_window", "[terrain]\n",
+     "[terrain]\nwindow = { x_min_m = 5.0, y_min_m = 0.0, x_max_m = 5.0, y_max_m = 10.0 }\n",
+     "terrain.window.x_max_m", "window", {"a value above x_min_m"}},
+};
+
+INSTANTIATE_TEST_SUITE_P(BadInput, SceneValidationTest, ::testing::ValuesIn(kBadCases),
+                         [](const auto& test_info) { return std::string(test_info.param.name); });
+
+TEST(SceneReaderTest, ReadsEveryKey) {
+  const Scene scene = read_scene(scenes_dir() / "every_key.toml");
+  EXPECT_EQ(scene.name, "every-key");
+  EXPECT_EQ(scene.seed, 42u);
+  EXPECT_DOUBLE_EQ(scene.time_s, 12.5);
+  EXPECT_DOUBLE_EQ(scene.anchor.height_m, 10.0);
+  EXPECT_EQ(scene.terrain.src_srs, "EPSG:3042");
+  EXPECT_EQ(scene.terrain.vertical_datum, VerticalDatum::kEgm96);
+  EXPECT_EQ(scene.terrain.resampling, Resampling::kCubic);
+  EXPECT_DOUBLE_EQ(*scene.terrain.resolution_m, 50.0);
+  ASSERT_TRUE(scene.terrain.window.has_value());
+  EXPECT_DOUBLE_EQ(scene.terrain.window->y_max_m, 1500.0);
+  EXPECT_TRUE(std::filesystem::path(scene.terrain.dem).is_absolute());
+  ASSERT_EQ(scene.sensors.size(), 2u);
+  EXPECT_DOUBLE_EQ(scene.sensors[0].attitude.roll_deg, 2.0);
+  EXPECT_TRUE(std::holds_alternative<GeodeticPosition>(scene.sensors[0].position));
+  ASSERT_TRUE(std::holds_alternative<LocalPosition>(scene.sensors[1].position));
+  EXPECT_DOUBLE_EQ(std::get<LocalPosition>(scene.sensors[1].position).y_m, -200.0);
+  EXPECT_EQ(scene.sensors[1].width_px, 640);  // default
+  EXPECT_FALSE(scene.output.wants(ImageKind::kVisual));
+  EXPECT_FALSE(scene.output.png);
+  EXPECT_DOUBLE_EQ(*scene.output.range_png_max_m, 9000.0);
+}
+
+TEST(SceneReaderTest, DefaultsWhereKeysAreAbsent) {
+  const Scene scene = read_scene(scenes_dir() / "minimal.toml");
+  EXPECT_EQ(scene.terrain.vertical_datum, VerticalDatum::kEllipsoid);
+  EXPECT_EQ(scene.terrain.resampling, Resampling::kBilinear);
+  EXPECT_FALSE(scene.terrain.resolution_m.has_value());
+  EXPECT_TRUE(scene.output.wants(ImageKind::kRange));
+  EXPECT_TRUE(scene.output.wants(ImageKind::kVisual));
+  EXPECT_DOUBLE_EQ(scene.sensors[0].attitude.pitch_deg, 0.0);
+}
+
+TEST(SceneReaderTest, DuplicateSensorNamesAreRefused) {
+  std::string text = read_file(scenes_dir() / "minimal.toml");
+  text += "\n[[sensor]]\nname = \"camera\"\nposition = { x_m = 0.0, y_m = 0.0, z_m = 10.0 }\n";
+  const std::filesystem::path path = scenes_dir() / ".edited-duplicate.toml";
+  std::ofstream(path) << text;
+  try {
+    read_scene(path);
+    FAIL();
+  } catch (const SceneError& error) {
+    EXPECT_EQ(error.key(), "sensor[1].name");
+    EXPECT_THAT(error.what(), HasSubstr("a name no other sensor has"));
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(SceneReaderTest, TomlSyntaxErrorNamesLine) {
+  const std::filesystem::path path =
+      test::write_text_file("scene_reader", "broken.toml", "[scene]\nname = \"x\"\nanchor = {\n");
+  try {
+    read_scene(path);
+    FAIL();
+  } catch (const SceneError& error) {
+    EXPECT_GE(error.line(), 3);
+    EXPECT_THAT(error.what(), HasSubstr("not a valid TOML file"));
+  }
+}
+
+TEST(SceneReaderTest, MissingSceneFile) {
+  EXPECT_THROW(read_scene("/nonexistent/scene.toml"), SceneError);
+}
+
+}  // namespace
+}  // namespace littoral

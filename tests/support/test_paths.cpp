@@ -1,0 +1,31 @@
+#include "support/test_paths.hpp"
+
+#include <fstream>
+
+namespace littoral::test {
+
+std::filesystem::path source_dir() { return LITTORAL_SOURCE_DIR; }
+
+std::filesystem::path data_dir() { return source_dir() / "data"; }
+
+std::filesystem::path output_dir(const std::string& name) {
+  const std::filesystem::path directory = std::filesystem::path(LITTORAL_TEST_OUTPUT_DIR) / name;
+  std::filesystem::create_directories(directory);
+  return directory;
+}
+
+std::filesystem::path fresh_output_dir(const std::string& name) {
+  const std::filesystem::path directory = std::filesystem::path(LITTORAL_TEST_OUTPUT_DIR) / name;
+  std::filesystem::remove_all(directory);
+  std::filesystem::create_directories(directory);
+  return directory;
+}
+
+std::filesystem::path write_text_file(const std::string& directory, const std::string& name,
+                                      const std::string& text) {
+  const std::filesystem::path path = fresh_output_dir(directory) / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace littoral::test
