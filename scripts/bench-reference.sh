@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Frame time of the reference renderer on the demo (20 frames per sensor, 640 x 480), written to
+# out/bench/reference_renderer.csv with the machine and GL renderer recorded beside it, and the
+# peak memory of the demo render (quick start (a)) to out/bench/demo_peak_memory.txt.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+cmake --preset release
+cmake --build --preset release --target bench_reference_renderer littoral
+mkdir -p out/bench
+build/release/bench/bench_reference_renderer --benchmark_out=out/bench/reference_renderer.csv \
+  --benchmark_out_format=csv | tee out/bench/reference_renderer.txt
+{
+  echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+  /usr/bin/time -f "demo render: %e s wall, peak resident memory %M KiB" \
+    build/release/src/app/littoral -q render data/demo/lanjaron.toml --out out/bench/demo 2>&1 >/dev/null
+} | tee out/bench/demo_peak_memory.txt
