@@ -16,4 +16,12 @@ fi
 scripts/setup.sh
 cmake --preset "$preset"
 cmake --build --preset "$preset"
-xvfb-run -a -s "-screen 0 640x480x24" ctest --preset "$preset"
+run_ctest() { xvfb-run -a -s "-screen 0 640x480x24" ctest --preset "$preset" "$@"; }
+if [ "$preset" = sanitize ]; then
+  # GL tests leave allocations in llvmpipe's JIT code, which LeakSanitizer can neither
+  # symbolize nor suppress by library; they run with ASan and UBSan but without leak checks.
+  run_ctest -L unit
+  ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" run_ctest -L gl
+else
+  run_ctest
+fi
