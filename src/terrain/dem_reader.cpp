@@ -4,6 +4,7 @@
 #include "core/log.hpp"
 #include "core/scene_reader.hpp"
 #include "terrain/detail/gdal_support.hpp"
+#include "terrain/detail/raster_source.hpp"
 #include "terrain/geoid.hpp"
 
 #include <gdal_utils.h>
@@ -19,113 +20,6 @@ namespace {
 
 using detail::DatasetPtr;
 using detail::GdalErrorCapture;
-
-using TransformPtr = std::unique_ptr<OGRCoordinateTransformation>;
-
-OGRSpatialReference source_srs(GDALDataset& dataset, const TerrainConfig& terrain) {
-  if (terrain.src_srs) return detail::traditional_srs(*terrain.src_srs, terrain.dem, "src_srs");
-  const OGRSpatialReference* srs = dataset.GetSpatialRef();
-  if (!srs || srs->IsEmpty()) {
-    throw DataError(terrain.dem,
-                    "has no coordinate reference system; set terrain.src_srs in the scene file "
-                    "to the CRS of its coordinates (for example \"EPSG:4326\" for longitude and "
-                    "latitude in degrees)");
-  }
-  OGRSpatialReference copy(*srs);
-  copy.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return copy;
-}
-
-TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
-                            const std::string& path) {
-  GdalErrorCapture errors;
-  TransformPtr transform(OGRCreateCoordinateTransformation(&from, &to));
-  if (!transform) {
-    throw DataError(path, "no transformation between its CRS and the scene frame: " +
-                              errors.text());
-  }
-  return transform;
-}
-
-// Metres per unit of a vertical unit name, as GDAL drivers spell them.
-std::optional<double> metres_per_unit(std::string unit) {
-  std::transform(unit.begin(), unit.end(), unit.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (unit.empty() || unit == "m" || unit == "metre" || unit == "metres" || unit == "meter" ||
-      unit == "meters") {
-    return 1.0;
-  }
-  if (unit == "km" || unit == "kilometre" || unit == "kilometres" || unit == "kilometer" ||
-      unit == "kilometers") {
-    return 1000.0;
-  }
-  if (unit == "ft" || unit == "foot" || unit == "feet") return 0.3048;
-  if (unit == "us-ft" || unit == "ftus" || unit == "us survey foot") return 1200.0 / 3937.0;
-  return std::nullopt;
-}
-
-// Map-frame position of source pixel coordinates (column, row; 0,0 = outer corner).
-std::array<double, 2> pixel_to_map(const std::array<double, 6>& geotransform,
-                                   const TransformPtr& to_map, double column, double row,
-                                   const std::string& path) {
-  double x = geotransform[0] + column * geotransform[1] + row * geotransform[2];
-  double y = geotransform[3] + column * geotransform[4] + row * geotransform[5];
-  if (!to_map->Transform(1, &x, &y)) {
-    throw DataError(path, "pixel (" + std::to_string(column) + ", " + std::to_string(row) +
-                              ") cannot be transformed into the scene frame");
-  }
-  return {x, y};
-}
-
-LocalWindow raster_footprint(const std::array<double, 6>& gt, const TransformPtr& to_map,
-                             int width, int height, const std::string& path) {
-  constexpr int kSamplesPerEdge = 32;
-  LocalWindow box{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-                  std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
-  auto include = [&](double column, double row) {
-    const auto [x, y] = pixel_to_map(gt, to_map, column, row, path);
-    box.x_min_m = std::min(box.x_min_m, x);
-    box.y_min_m = std::min(box.y_min_m, y);
-    box.x_max_m = std::max(box.x_max_m, x);
-    box.y_max_m = std::max(box.y_max_m, y);
-  };
-  for (int i = 0; i <= kSamplesPerEdge; ++i) {
-    const double t = static_cast<double>(i) / kSamplesPerEdge;
-    include(t * width, 0.0);
-    include(t * width, height);
-    include(0.0, t * height);
-    include(width, t * height);
-  }
-  return box;
-}
-
-// Pixel size in the map frame at the source pixel nearest the anchor (the raster centre when the
-// anchor lies outside it): the square root of the mapped pixel's area.
-double native_resolution(GDALDataset& dataset, const std::array<double, 6>& gt,
-                         const OGRSpatialReference& src, const OGRSpatialReference& map,
-                         const TransformPtr& to_map, const std::string& path) {
-  const int width = dataset.GetRasterXSize(), height = dataset.GetRasterYSize();
-  const TransformPtr to_source = make_transform(map, src, path);
-  double x = 0.0, y = 0.0;
-  double column = 0.5 * width, row = 0.5 * height;
-  if (to_source->Transform(1, &x, &y)) {
-    std::array<double, 6> inverse{};
-    if (GDALInvGeoTransform(const_cast<double*>(gt.data()), inverse.data())) {
-      const double c = inverse[0] + x * inverse[1] + y * inverse[2];
-      const double r = inverse[3] + x * inverse[4] + y * inverse[5];
-      if (c >= 0 && r >= 0 && c < width && r < height) {
-        column = std::floor(c);
-        row = std::floor(r);
-      }
-    }
-  }
-  const auto origin = pixel_to_map(gt, to_map, column, row, path);
-  const auto right = pixel_to_map(gt, to_map, column + 1, row, path);
-  const auto down = pixel_to_map(gt, to_map, column, row + 1, path);
-  const double area = std::abs((right[0] - origin[0]) * (down[1] - origin[1]) -
-                               (right[1] - origin[1]) * (down[0] - origin[0]));
-  return std::sqrt(area);
-}
 
 void plan_grid(DemInfo& info, const TerrainConfig& terrain) {
   info.spacing_m = terrain.resolution_m.value_or(info.native_resolution_m);
@@ -149,46 +43,28 @@ void plan_grid(DemInfo& info, const TerrainConfig& terrain) {
   info.window.y_min_m = info.window.y_max_m - info.grid_height * info.spacing_m;
 }
 
-DemInfo probe(GDALDataset& dataset, const TerrainConfig& terrain, const geo::SceneFrame& frame) {
+DemInfo probe(detail::RasterSource& source, const TerrainConfig& terrain) {
   DemInfo info;
   info.path = terrain.dem;
-  info.width_px = dataset.GetRasterXSize();
-  info.height_px = dataset.GetRasterYSize();
-  info.band_count = dataset.GetRasterCount();
-  if (terrain.band > info.band_count) {
-    throw DataError(terrain.dem, "has " + std::to_string(info.band_count) +
-                                     " band(s); terrain.band = " + std::to_string(terrain.band) +
-                                     " does not exist");
-  }
-  GDALRasterBand& band = *dataset.GetRasterBand(terrain.band);
-  info.data_type = GDALGetDataTypeName(band.GetRasterDataType());
-  int has_nodata = 0;
-  const double nodata = band.GetNoDataValue(&has_nodata);
-  if (has_nodata) info.nodata = nodata;
-  info.scale = band.GetScale();
-  info.offset = band.GetOffset();
-  info.unit = band.GetUnitType();
-  const auto factor = metres_per_unit(info.unit);
-  if (!factor) {
-    throw DataError(terrain.dem, "band " + std::to_string(terrain.band) + " has unit '" +
-                                     info.unit + "'; expected metres, kilometres or feet");
-  }
-  info.metres_per_unit = *factor;
-
-  std::array<double, 6> gt{};
-  if (dataset.GetGeoTransform(gt.data()) != CE_None) {
-    throw DataError(terrain.dem, "has no geotransform (pixel-to-coordinate mapping)");
-  }
-  const OGRSpatialReference src = source_srs(dataset, terrain);
-  const char* name = src.GetName();
-  info.crs_name = name ? name : "unnamed";
-  const OGRSpatialReference map = detail::traditional_srs(frame.proj_definition(), terrain.dem,
-                                                          "scene frame");
-  const TransformPtr to_map = make_transform(src, map, terrain.dem);
-  info.footprint = raster_footprint(gt, to_map, info.width_px, info.height_px, terrain.dem);
-  info.native_resolution_m = native_resolution(dataset, gt, src, map, to_map, terrain.dem);
+  info.width_px = source.width_px;
+  info.height_px = source.height_px;
+  info.band_count = source.band_count;
+  info.data_type = source.data_type;
+  info.nodata = source.nodata;
+  info.scale = source.scale;
+  info.offset = source.offset;
+  info.unit = source.unit;
+  info.metres_per_unit = source.metres_per_unit;
+  info.crs_name = source.crs_name;
+  info.footprint = source.footprint;
+  info.native_resolution_m = source.native_resolution_m;
   plan_grid(info, terrain);
   return info;
+}
+
+detail::RasterSource open_source(const TerrainConfig& terrain, const geo::SceneFrame& frame) {
+  return detail::open_raster_source(terrain.dem, terrain.band, terrain.src_srs, frame,
+                                    detail::ValueKind::kHeight);
 }
 
 // Warps the chosen band into the grid described by `info`, raw values, NaN for nodata.
@@ -200,13 +76,7 @@ DatasetPtr warp(GDALDataset& dataset, const DemInfo& info, const TerrainConfig& 
   if (terrain.src_srs) {
     translate_args.insert(translate_args.end(), {"-a_srs", *terrain.src_srs});
   }
-  auto to_argv = [](std::vector<std::string>& args) {
-    std::vector<char*> argv;
-    for (std::string& arg : args) argv.push_back(arg.data());
-    argv.push_back(nullptr);
-    return argv;
-  };
-  auto translate_argv = to_argv(translate_args);
+  auto translate_argv = detail::to_argv(translate_args);
   GDALTranslateOptions* translate_options = GDALTranslateOptionsNew(translate_argv.data(), nullptr);
   DatasetPtr selected(GDALDataset::FromHandle(
       GDALTranslate("", GDALDataset::ToHandle(&dataset), translate_options, nullptr)));
@@ -220,7 +90,7 @@ DatasetPtr warp(GDALDataset& dataset, const DemInfo& info, const TerrainConfig& 
       std::to_string(info.window.x_max_m), std::to_string(info.window.y_max_m),
       "-ts", std::to_string(info.grid_width), std::to_string(info.grid_height),
       "-r", resampling, "-et", "0", "-dstnodata", "nan", "-wo", "NUM_THREADS=ALL_CPUS"};
-  auto warp_argv = to_argv(warp_args);
+  auto warp_argv = detail::to_argv(warp_args);
   GDALWarpAppOptions* warp_options = GDALWarpAppOptionsNew(warp_argv.data(), nullptr);
   GDALDatasetH source = GDALDataset::ToHandle(selected.get());
   int usage_error = 0;
@@ -234,14 +104,14 @@ DatasetPtr warp(GDALDataset& dataset, const DemInfo& info, const TerrainConfig& 
 }  // namespace
 
 DemInfo probe_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame) {
-  DatasetPtr dataset = detail::open_raster(terrain.dem);
-  return probe(*dataset, terrain, frame);
+  detail::RasterSource source = open_source(terrain, frame);
+  return probe(source, terrain);
 }
 
 DemGrid read_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame) {
-  DatasetPtr dataset = detail::open_raster(terrain.dem);
-  const DemInfo info = probe(*dataset, terrain, frame);
-  DatasetPtr warped = warp(*dataset, info, terrain, frame);
+  detail::RasterSource source = open_source(terrain, frame);
+  const DemInfo info = probe(source, terrain);
+  DatasetPtr warped = warp(*source.dataset, info, terrain, frame);
 
   DemGrid grid;
   grid.width = info.grid_width;

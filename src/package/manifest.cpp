@@ -1,0 +1,80 @@
+#include "package/manifest.hpp"
+
+#include "core/error.hpp"
+
+namespace littoral::package {
+
+const char* layer_name(Layer layer) {
+  switch (layer) {
+    case Layer::kElevation: return "elevation";
+    case Layer::kClasses: return "classes";
+    case Layer::kWater: return "water";
+  }
+  return "?";
+}
+
+const char* layer_file(Layer layer) {
+  switch (layer) {
+    case Layer::kElevation: return "elevation.tif";
+    case Layer::kClasses: return "classes.tif";
+    case Layer::kWater: return "water.tif";
+  }
+  return "?";
+}
+
+nlohmann::json to_json(const PackageManifest& manifest) {
+  nlohmann::json document = manifest.document;
+  document["format"] = kFormatName;
+  document["format_version"] = kFormatVersion;
+  document["anchor"] = {{"lat_deg", manifest.anchor.lat_deg},
+                        {"lon_deg", manifest.anchor.lon_deg},
+                        {"height_m", manifest.anchor.height_m}};
+  document["vertical_datum"] = manifest.vertical_datum;
+  document["geotransform"] = manifest.geotransform;
+  nlohmann::json levels = nlohmann::json::array();
+  for (std::size_t i = 0; i < manifest.levels.size(); ++i) {
+    const LevelSize& level = manifest.levels[i];
+    levels.push_back({{"level", i},
+                      {"width_px", level.width_px},
+                      {"height_px", level.height_px},
+                      {"resolution_m", level.resolution_m}});
+  }
+  document["levels"] = levels;
+  document["layers"]["classes"]["present"] = manifest.has_classes;
+  if (manifest.has_classes) document["layers"]["classes"]["legend"] = manifest.legend;
+  return document;
+}
+
+PackageManifest manifest_from_json(const nlohmann::json& document, const std::string& source) {
+  try {
+    if (document.at("format").get<std::string>() != kFormatName) {
+      throw DataError(source, "is not a littoral terrain package manifest");
+    }
+    const int version = document.at("format_version").get<int>();
+    if (version != kFormatVersion) {
+      throw DataError(source, "has package format version " + std::to_string(version) +
+                                  "; this littoral reads version " +
+                                  std::to_string(kFormatVersion));
+    }
+    PackageManifest manifest;
+    const auto& anchor = document.at("anchor");
+    manifest.anchor = {anchor.at("lat_deg").get<double>(), anchor.at("lon_deg").get<double>(),
+                       anchor.at("height_m").get<double>()};
+    manifest.vertical_datum = document.at("vertical_datum").get<std::string>();
+    manifest.geotransform = document.at("geotransform").get<std::array<double, 6>>();
+    for (const auto& level : document.at("levels")) {
+      manifest.levels.push_back({level.at("width_px").get<int>(), level.at("height_px").get<int>(),
+                                 level.at("resolution_m").get<double>()});
+    }
+    if (manifest.levels.empty()) throw DataError(source, "lists no levels");
+    const auto& classes = document.at("layers").at("classes");
+    manifest.has_classes = classes.at("present").get<bool>();
+    if (manifest.has_classes) manifest.legend = classes.at("legend").get<std::string>();
+    manifest.document = document;
+    return manifest;
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(source, std::string("is not a valid package manifest: ") + e.what());
+  }
+}
+
+}  // namespace littoral::package

@@ -1,0 +1,55 @@
+#pragma once
+// The terrain package: what `littoral prep` writes and the clipmap streams. A directory (or URL
+// prefix) with three Cloud Optimized GeoTIFFs on one grid of the scene frame, each with internal
+// overviews that halve the resolution level by level down to a single tile, and manifest.json.
+// Layers:
+//   elevation.tif  Float32 metres, NaN = no data (vertical datum recorded in the manifest)
+//   classes.tif    UInt8 material class (package/material_class.hpp), 255 = no class
+//   water.tif      UInt8 water mask: 0 land, 1 water, 255 no data
+// The manifest also records provenance, the nodata policy and how the water mask was decided;
+// the reader needs only the part parsed into PackageManifest.
+
+#include "core/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace littoral::package {
+
+inline constexpr const char* kManifestFile = "manifest.json";
+inline constexpr const char* kFormatName = "littoral-terrain-package";
+inline constexpr int kFormatVersion = 1;
+
+enum class Layer { kElevation, kClasses, kWater };
+inline constexpr std::array kLayers = {Layer::kElevation, Layer::kClasses, Layer::kWater};
+const char* layer_name(Layer layer);   // "elevation", "classes", "water"
+const char* layer_file(Layer layer);   // "elevation.tif", ...
+
+inline constexpr std::uint8_t kWaterLand = 0;
+inline constexpr std::uint8_t kWaterWater = 1;
+inline constexpr std::uint8_t kWaterNoData = 255;
+
+struct LevelSize {
+  int width_px = 0;
+  int height_px = 0;
+  double resolution_m = 0.0;
+};
+
+struct PackageManifest {
+  GeodeticPosition anchor;
+  std::string vertical_datum;                // "egm96" or "ellipsoid": what elevation is above
+  std::array<double, 6> geotransform{};      // level 0, in the scene frame (x east, y north)
+  std::vector<LevelSize> levels;             // level 0 = full resolution
+  bool has_classes = false;
+  std::string legend;                        // legend name; empty without classes
+  nlohmann::json document;                   // the whole manifest as written
+};
+
+nlohmann::json to_json(const PackageManifest& manifest);
+// Throws DataError naming `source` when the document is not a package manifest this reader knows.
+PackageManifest manifest_from_json(const nlohmann::json& document, const std::string& source);
+
+}  // namespace littoral::package
