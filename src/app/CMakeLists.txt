@@ -1,7 +1,11 @@
 littoral_module(app
-  SOURCES cli.cpp gl_platform.cpp info_command.cpp plan_command.cpp render_command.cpp
+  SOURCES cli.cpp gl_platform.cpp info_command.cpp plan_command.cpp prep_command.cpp
+          render_command.cpp
   DEPENDS littoral::core littoral::geo littoral::terrain littoral::output littoral::gl
-          littoral::render CLI11::CLI11 OpenImageIO::OpenImageIO)
+          littoral::render littoral::dataprep CLI11::CLI11 OpenImageIO::OpenImageIO)
 add_executable(littoral main.cpp)
 target_link_libraries(littoral PRIVATE littoral::app)
 littoral_apply_warnings(littoral)
+# GCC 12 reports a false "potential null pointer dereference" inlined from CLI11's own string
+# splitting (CLI/StringTools.hpp); the rest of the code keeps the warning.
+set_source_files_properties(cli.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

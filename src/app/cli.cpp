@@ -25,6 +25,45 @@ void add_platform_option(CLI::App& command, Platform& platform) {
       ->transform(CLI::CheckedTransformer(kPlatforms, CLI::ignore_case));
 }
 
+void add_prep_options(CLI::App& prep, PrepRequest& request) {
+  prep::PrepOptions& o = request.options;
+  prep.add_option("--dem", o.dems, "elevation raster (repeat to mosaic; later ones win)")
+      ->required();
+  prep.add_option("--bathymetry", o.bathymetry, "coarse topo-bathymetry grid under the DEMs");
+  prep.add_option("--lcc", o.lcc, "land-cover class raster");
+  prep.add_option("--legend", o.legend,
+                  "legend of --lcc: corine, worldcover, nlcd, globcover2009, igbp, glc2000, umd, "
+                  "or a CSV file");
+  prep.add_option("--water-mask", o.water_mask, "raster whose non-zero cells are water");
+  prep.add_option("--anchor", request.anchor, "scene anchor LAT,LON in degrees");
+  prep.add_option("--scene", request.scene, "take the anchor from this scene file");
+  prep.add_option("--src-srs", o.src_srs, "CRS of inputs that carry none (e.g. EPSG:4326)");
+  prep.add_option("--licence", o.licence, "licence note recorded for the sources");
+  prep.add_option("--resolution", o.resolution_m,
+                  "cell size in metres (default: the finest DEM's native resolution)")
+      ->check(CLI::Range(0.01, 100000.0));
+  const std::map<std::string, Resampling> elevation{{"bilinear", Resampling::kBilinear},
+                                                    {"cubic", Resampling::kCubic}};
+  prep.add_option("--resampling", o.elevation_resampling, "elevation: bilinear or cubic")
+      ->transform(CLI::CheckedTransformer(elevation, CLI::ignore_case));
+  const std::map<std::string, prep::ClassResampling> classes{
+      {"nearest", prep::ClassResampling::kNearest}, {"mode", prep::ClassResampling::kMode}};
+  prep.add_option("--class-resampling", o.class_resampling, "land cover: nearest or mode")
+      ->transform(CLI::CheckedTransformer(classes, CLI::ignore_case));
+  prep.add_option("--vertical-datum", o.vertical_datum,
+                  "what the DEM heights are above: egm96 (default) or ellipsoid");
+  prep.add_option("--max-cells", o.max_cells, "refuse packages of more cells (default 4e8)")
+      ->check(CLI::PositiveNumber);
+  prep.add_option("--fill-max-px", o.fill_max_px,
+                  "fill no-data holes up to this many pixels (default 64)")
+      ->check(CLI::NonNegativeNumber);
+  prep.add_option("--coast-blend-px", o.coast_blend_px,
+                  "width of the bathymetry blend at the coast, pixels (default 8)")
+      ->check(CLI::PositiveNumber);
+  prep.add_option("--out", o.out, "package directory to create (must not exist)")->required();
+  prep.add_flag("-q,--quiet", request.quiet, "no progress bar");
+}
+
 }  // namespace
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -50,6 +89,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   render->add_option("--out", out_dir, "output directory (created if missing)")->required();
   add_platform_option(*render, platform);
 
+  PrepRequest prep_request;
+  CLI::App* prep = app.add_subcommand("prep", "build a terrain package from DEM and land-cover rasters");
+  add_prep_options(*prep, prep_request);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -62,6 +105,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (info->parsed()) info_command(platform, out);
     if (plan->parsed()) plan_command(scene_file, out);
     if (render->parsed()) render_command(scene_file, out_dir, platform, out);
+    if (prep->parsed()) {
+      prep_request.quiet = prep_request.quiet || quiet;
+      prep_command(prep_request, out);
+    }
     return kExitSuccess;
   } catch (const InputError& error) {
     err << "error: " << error.what() << '\n';

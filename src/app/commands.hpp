@@ -2,6 +2,8 @@
 // The subcommands. Each returns normally on success and throws InputError / RuntimeFailure,
 // which cli.cpp turns into a message and an exit code.
 
+#include "data-prep/prep.hpp"
+
 #include <filesystem>
 #include <ostream>
 #include <string>
@@ -19,5 +21,15 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out);
 // `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR.
 void render_command(const std::filesystem::path& scene_file,
                     const std::filesystem::path& out_dir, Platform platform, std::ostream& out);
+
+struct PrepRequest {
+  prep::PrepOptions options;   // all but the anchor
+  std::string anchor;          // "LAT,LON", or
+  std::filesystem::path scene; // a scene file whose anchor to use
+  bool quiet = false;          // no progress bar
+};
+
+// `littoral prep --dem A ... --out PACKAGE`: builds a terrain package (data-prep/prep.hpp).
+void prep_command(PrepRequest request, std::ostream& out);
 
 }  // namespace littoral::app

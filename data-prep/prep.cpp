@@ -1,0 +1,344 @@
+#include "data-prep/prep.hpp"
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/version.hpp"
+#include "data-prep/prep_passes.hpp"
+#include "package/manifest.hpp"
+
+#include <cpl_vsi.h>
+#include <openssl/evp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <cmath>
+#include <ctime>
+
+namespace littoral::prep {
+namespace {
+
+using namespace detail;
+using terrain::detail::DatasetPtr;
+
+void check_options(const PrepOptions& options) {
+  if (options.dems.empty()) throw InputError("prep needs at least one --dem");
+  if (options.lcc.has_value() != options.legend.has_value()) {
+    throw InputError(options.lcc ? "--lcc needs --legend (a built-in legend name or a CSV file)"
+                                 : "--legend is only used with --lcc");
+  }
+  const GeodeticPosition& a = options.anchor;
+  if (!std::isfinite(a.lat_deg) || std::abs(a.lat_deg) > 90.0 || !std::isfinite(a.lon_deg) ||
+      std::abs(a.lon_deg) > 180.0) {
+    throw InputError("anchor " + std::to_string(a.lat_deg) + "," + std::to_string(a.lon_deg) +
+                     " is not a latitude in [-90, 90] and a longitude in [-180, 180] (degrees)");
+  }
+  if (options.fill_max_px < 0) throw InputError("--fill-max-px must be 0 or more pixels");
+  if (options.coast_blend_px < 1) throw InputError("--coast-blend-px must be 1 or more pixels");
+  if (options.vertical_datum != "egm96" && options.vertical_datum != "ellipsoid") {
+    throw InputError("--vertical-datum '" + options.vertical_datum +
+                     "' is not one of egm96, ellipsoid");
+  }
+  if (std::filesystem::exists(options.out)) {
+    throw InputError(options.out.string() +
+                     " already exists; prep does not overwrite: remove it or pick another --out");
+  }
+}
+
+std::string sha256_of(const std::string& path) {
+  VSILFILE* file = VSIFOpenL(path.c_str(), "rb");
+  if (!file) throw DataError(path, "cannot be read for its checksum");
+  EVP_MD_CTX* context = EVP_MD_CTX_new();
+  EVP_DigestInit_ex(context, EVP_sha256(), nullptr);
+  std::vector<unsigned char> buffer(1 << 20);
+  std::size_t count = 0;
+  while ((count = VSIFReadL(buffer.data(), 1, buffer.size(), file)) > 0) {
+    EVP_DigestUpdate(context, buffer.data(), count);
+  }
+  VSIFCloseL(file);
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_DigestFinal_ex(context, digest, &length);
+  EVP_MD_CTX_free(context);
+  std::string hex;
+  for (unsigned int i = 0; i < length; ++i) {
+    char byte[3];
+    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
+    hex += byte;
+  }
+  return hex;
+}
+
+nlohmann::json source_record(const Input& input, const std::string& licence) {
+  const auto& s = input.source;
+  nlohmann::json record = {
+      {"role", input.role}, {"path", s.path}, {"sha256", sha256_of(s.path)},
+      {"licence", licence}, {"crs", s.crs_name}, {"crs_from_src_srs", input.src_srs_given},
+      {"width_px", s.width_px}, {"height_px", s.height_px}, {"data_type", s.data_type},
+      {"native_resolution_m", s.native_resolution_m}};
+  if (input.role == "dem" || input.role == "bathymetry") {
+    record["unit"] = s.unit.empty() ? "m (not stated)" : s.unit;
+    record["scale"] = s.scale;
+    record["offset"] = s.offset;
+    record["metres_per_unit"] = s.metres_per_unit;
+  }
+  if (s.nodata) record["nodata"] = std::isnan(*s.nodata) ? nlohmann::json("nan")
+                                                          : nlohmann::json(*s.nodata);
+  return record;
+}
+
+nlohmann::json geodetic_extent(const Grid& grid, const geo::SceneFrame& frame) {
+  double west = 1e9, east = -1e9, south = 1e9, north = -1e9;
+  constexpr int kSamples = 16;
+  auto include = [&](double x, double y) {
+    const GeodeticPosition p = frame.to_geodetic({x, y, 0.0});
+    double lon = p.lon_deg;
+    // Keep longitudes continuous with the anchor's across the antimeridian.
+    while (lon - frame.anchor().lon_deg > 180.0) lon -= 360.0;
+    while (lon - frame.anchor().lon_deg < -180.0) lon += 360.0;
+    west = std::min(west, lon);
+    east = std::max(east, lon);
+    south = std::min(south, p.lat_deg);
+    north = std::max(north, p.lat_deg);
+  };
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = static_cast<double>(i) / kSamples;
+    const double x = grid.x_min + t * (grid.x_max() - grid.x_min);
+    const double y = grid.y_min() + t * (grid.y_max - grid.y_min());
+    include(x, grid.y_min());
+    include(x, grid.y_max);
+    include(grid.x_min, y);
+    include(grid.x_max(), y);
+  }
+  return {{"west_deg", west}, {"south_deg", south}, {"east_deg", east}, {"north_deg", north}};
+}
+
+std::vector<package::LevelSize> level_sizes(const std::filesystem::path& cog, const Grid& grid) {
+  DatasetPtr dataset = terrain::detail::open_raster(cog.string());
+  GDALRasterBand* band = dataset->GetRasterBand(1);
+  std::vector<package::LevelSize> levels = {{grid.width, grid.height, grid.spacing}};
+  for (int i = 0; i < band->GetOverviewCount(); ++i) {
+    GDALRasterBand* overview = band->GetOverview(i);
+    levels.push_back({overview->GetXSize(), overview->GetYSize(),
+                      grid.spacing * grid.width / overview->GetXSize()});
+  }
+  return levels;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+// Removes the staging directory unless the package was committed.
+class Staging {
+ public:
+  explicit Staging(const std::filesystem::path& out)
+      : out_(out),
+        path_(out.parent_path() / ("." + out.filename().string() + ".partial-" +
+                                   std::to_string(getpid()))) {
+    std::filesystem::create_directories(path_ / "work");
+  }
+  ~Staging() {
+    std::error_code ignored;
+    if (!committed_) std::filesystem::remove_all(path_, ignored);
+  }
+  Staging(const Staging&) = delete;
+  Staging& operator=(const Staging&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path work(const char* name) const { return path_ / "work" / name; }
+  void commit() {
+    std::filesystem::remove_all(path_ / "work");
+    std::filesystem::rename(path_, out_);
+    committed_ = true;
+  }
+
+ private:
+  std::filesystem::path out_, path_;
+  bool committed_ = false;
+};
+
+std::string nodata_text(const terrain::detail::RasterSource& source) {
+  if (source.nodata) return std::to_string(static_cast<long long>(*source.nodata));
+  // No declared no-data: the largest value of the type stands for "outside the raster".
+  const GDALDataType type = GDALGetDataTypeByName(source.data_type.c_str());
+  return std::to_string(static_cast<long long>(GDALGetDataTypeSizeBits(type) >= 32
+                                                   ? 4294967295LL
+                                                   : (1LL << GDALGetDataTypeSizeBits(type)) - 1));
+}
+
+void check_unknown_codes(const ClassifyCounts& counts, const Input& lcc, const Legend& legend) {
+  if (counts.unknown_px.empty()) return;
+  std::string list;
+  for (const auto& [code, px] : counts.unknown_px) {
+    list += (list.empty() ? "" : ", ") + std::to_string(code) + " (" + std::to_string(px) + " px)";
+  }
+  throw DataError(lcc.source.path, "has codes that legend '" + legend.name + "' lacks: " + list +
+                                       "; give a legend CSV that lists them");
+}
+
+}  // namespace
+
+PrepReport run_prep(const PrepOptions& options, Progress& progress) {
+  check_options(options);
+  const geo::SceneFrame frame(options.anchor);
+  std::vector<Input> dems;
+  for (const auto& path : options.dems) dems.push_back(open_input(path, "dem", options, frame));
+  const Grid grid = plan_grid(dems, options);
+  std::vector<Input> others;
+  auto add_other = [&](const std::optional<std::string>& path, const char* role) -> const Input* {
+    if (!path) return nullptr;
+    others.push_back(open_input(*path, role, options, frame));
+    if (!overlaps(grid, others.back().source.footprint)) {
+      throw DataError(*path, std::string("does not overlap the DEM (") + role + " input)");
+    }
+    return &others.back();
+  };
+  others.reserve(3);
+  const Input* lcc = add_other(options.lcc, "lcc");
+  const Input* bathymetry = add_other(options.bathymetry, "bathymetry");
+  const Input* user_mask = add_other(options.water_mask, "water_mask");
+  std::optional<Legend> legend;
+  if (options.legend) legend = load_legend(*options.legend);
+  log::info("prep: {} x {} cells at {:.3f} m", grid.width, grid.height, grid.spacing);
+
+  Staging staging(options.out);
+  const char* elevation_r = options.elevation_resampling == Resampling::kCubic ? "cubic" : "bilinear";
+  warp_to_grid(dems, grid, frame, {"warping elevation", GDT_Float32, elevation_r, "nan", true},
+               staging.work("dem.tif"), progress);
+  DatasetPtr dem = open_update(staging.work("dem.tif"));
+  const std::string crs = dem->GetProjectionRef();
+  DatasetPtr lcc_codes, bathy, mask;
+  if (lcc) {
+    const char* r = options.class_resampling == ClassResampling::kMode ? "mode" : "near";
+    warp_to_grid({lcc, 1}, grid, frame,
+                 {"warping land cover", GDALGetDataTypeByName(lcc->source.data_type.c_str()), r,
+                  nodata_text(lcc->source), false},
+                 staging.work("lcc.tif"), progress);
+    lcc_codes = open_update(staging.work("lcc.tif"));
+  }
+  if (bathymetry) {
+    warp_to_grid({bathymetry, 1}, grid, frame,
+                 {"warping bathymetry", GDT_Float32, elevation_r, "nan", true},
+                 staging.work("bathymetry.tif"), progress);
+    bathy = open_update(staging.work("bathymetry.tif"));
+  }
+  if (user_mask) {
+    warp_to_grid({user_mask, 1}, grid, frame, {"warping water mask", GDT_Byte, "near", "255", false},
+                 staging.work("mask.tif"), progress);
+    mask = open_update(staging.work("mask.tif"));
+  }
+
+  NodataComponents components = find_components(*dem, dems, grid, progress);
+  DatasetPtr water = create_byte_raster(staging.work("water.tif"), grid, crs, package::kWaterNoData);
+  DatasetPtr classes;
+  if (lcc) classes = create_byte_raster(staging.work("classes.tif"), grid, crs, package::kNoMaterial);
+  const ClassifyCounts counts =
+      classify(*dem, dems, grid, components,
+               {lcc_codes.get(), legend ? &*legend : nullptr, mask.get(), options.fill_max_px},
+               *water, classes.get(), progress);
+  if (lcc) check_unknown_codes(counts, *lcc, *legend);
+  if (counts.small_hole_px > 0) {
+    fill_small_holes(*dem, static_cast<int>(std::ceil(std::sqrt(options.fill_max_px))) + 1,
+                     progress);
+  }
+  DatasetPtr proximity;
+  if (bathy) {
+    water->FlushCache();
+    water_proximity(*water, staging.work("proximity.tif"), options.coast_blend_px, progress);
+    proximity = open_update(staging.work("proximity.tif"));
+  }
+  const FinishCounts finished =
+      finish(*dem, *water, bathy.get(), proximity.get(), options.coast_blend_px, progress);
+
+  write_cog(*dem, staging.path() / package::layer_file(package::Layer::kElevation), "AVERAGE",
+            "YES", progress, "writing elevation COG");
+  write_cog(*water, staging.path() / package::layer_file(package::Layer::kWater), "MODE", "YES",
+            progress, "writing water COG");
+  if (classes) {
+    write_cog(*classes, staging.path() / package::layer_file(package::Layer::kClasses), "MODE",
+              "YES", progress, "writing classes COG");
+  }
+
+  PrepReport report;
+  report.width_px = grid.width;
+  report.height_px = grid.height;
+  report.resolution_m = grid.spacing;
+  report.holes_filled = counts.small_holes;
+  report.hole_px_filled = counts.small_hole_px;
+  report.holes_left = counts.large_holes;
+  report.hole_px_left = counts.large_hole_px;
+  report.open_sea_px = counts.open_sea_px;
+  report.water_px = finished.water_px;
+  report.blended_px = finished.blended_px;
+
+  package::PackageManifest manifest;
+  manifest.anchor = options.anchor;
+  manifest.vertical_datum = options.vertical_datum;
+  manifest.geotransform = grid.geotransform();
+  manifest.levels =
+      level_sizes(staging.path() / package::layer_file(package::Layer::kElevation), grid);
+  manifest.has_classes = lcc != nullptr;
+  if (legend) manifest.legend = legend->name;
+  nlohmann::json& doc = manifest.document;
+  doc["tool"] = {{"name", "littoral prep"}, {"version", kVersion}, {"git", kGitDescribe}};
+  doc["created_utc"] = utc_now();
+  doc["crs"] = {{"proj", frame.proj_definition()}, {"wkt", crs}};
+  doc["grid"] = {{"width_px", grid.width}, {"height_px", grid.height},
+                 {"resolution_m", grid.spacing},
+                 {"extent_local_m", {{"x_min", grid.x_min}, {"y_min", grid.y_min()},
+                                     {"x_max", grid.x_max()}, {"y_max", grid.y_max}}},
+                 {"extent_geodetic", geodetic_extent(grid, frame)}};
+  doc["layers"]["elevation"] = {{"file", package::layer_file(package::Layer::kElevation)},
+                                {"type", "Float32"}, {"unit", "m"}, {"nodata", "nan"},
+                                {"min_m", finished.min_m}, {"max_m", finished.max_m},
+                                {"resampling", elevation_r}, {"overviews", "average"}};
+  doc["layers"]["water"] = {{"file", package::layer_file(package::Layer::kWater)},
+                            {"type", "Byte"}, {"values", {{"0", "land"}, {"1", "water"},
+                                                          {"255", "no data"}}},
+                            {"water_px", finished.water_px}, {"overviews", "mode"}};
+  if (lcc) {
+    nlohmann::json code_px = nlohmann::json::object();
+    for (const auto& [code, px] : counts.code_px) code_px[std::to_string(code)] = px;
+    doc["layers"]["classes"] = {{"file", package::layer_file(package::Layer::kClasses)},
+                                {"type", "Byte"}, {"nodata", package::kNoMaterial},
+                                {"code_px", code_px}, {"overviews", "mode"},
+                                {"resampling", options.class_resampling == ClassResampling::kMode
+                                                   ? "mode" : "nearest"}};
+  }
+  doc["nodata_policy"] = {
+      {"fill_max_px", options.fill_max_px}, {"holes_filled", counts.small_holes},
+      {"hole_px_filled", counts.small_hole_px}, {"holes_left", counts.large_holes},
+      {"hole_px_left", counts.large_hole_px}, {"open_sea_px", counts.open_sea_px}};
+  doc["water_mask"] = {
+      {"from", user_mask ? "user mask" : lcc ? "land-cover water classes and open-sea no-data"
+                                             : "open-sea no-data (no data reaching the data's edge)"}};
+  if (bathymetry) {
+    doc["bathymetry"] = {{"coast_blend_px", options.coast_blend_px},
+                         {"blended_px", finished.blended_px}};
+  }
+  doc["sources"] = nlohmann::json::array();
+  for (const Input& input : dems) doc["sources"].push_back(source_record(input, options.licence));
+  for (const Input& input : others) doc["sources"].push_back(source_record(input, options.licence));
+  report.manifest = package::to_json(manifest);
+
+  const auto manifest_path = staging.path() / package::kManifestFile;
+  {
+    std::ofstream file(manifest_path);
+    file << report.manifest.dump(2) << '\n';
+    if (!file) throw RuntimeFailure(manifest_path.string() + ": cannot be written");
+  }
+  dem.reset();
+  water.reset();
+  classes.reset();
+  lcc_codes.reset();
+  bathy.reset();
+  mask.reset();
+  proximity.reset();
+  staging.commit();
+  return report;
+}
+
+}  // namespace littoral::prep
