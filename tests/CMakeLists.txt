@@ -46,3 +46,7 @@ add_test(NAME LittoralBinary.MisspelledKeyExitsTwo
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/binary
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/misspelled_key_test.cmake)
 set_tests_properties(LittoralBinary.MisspelledKeyExitsTwo PROPERTIES LABELS unit)
+
+littoral_test(dataprep_test SOURCES data-prep/components_test.cpp data-prep/legend_test.cpp
+              data-prep/prep_fixtures.cpp data-prep/prep_test.cpp data-prep/prep_input_test.cpp
+              data-prep/package_reader_test.cpp DEPENDS littoral::dataprep)

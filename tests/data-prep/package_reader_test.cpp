@@ -1,0 +1,203 @@
+// The package reader: windows at every level from disk, and the same bytes over HTTP from a real
+// nginx on loopback (started by the test) through GDAL's /vsicurl/.
+
+#include "core/error.hpp"
+#include "data-prep/prep_fixtures.hpp"
+#include "package/package_reader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <thread>
+
+namespace littoral::prep::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+class PackageReaderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    options_ = new PrepOptions(options_for("reader", {lanjaron_dem()}, lanjaron_anchor()));
+    options_->resolution_m = 50.0;
+    run_quietly(*options_);
+  }
+  static void TearDownTestSuite() { delete options_; }
+  static PrepOptions* options_;
+};
+PrepOptions* PackageReaderTest::options_ = nullptr;
+
+TEST_F(PackageReaderTest, WindowsAtEveryLevelEqualTheCogBands) {
+  const auto package = package::TerrainPackage::open(options_->out.string());
+  ASSERT_GE(package.level_count(), 2);
+  package::WindowReader reader(package);
+  const std::string path = package.layer_path(package::Layer::kElevation);
+  for (int level = 0; level < package.level_count(); ++level) {
+    const auto expected = read_float(path, level - 1);
+    ASSERT_EQ(expected.width, package.manifest().levels[static_cast<std::size_t>(level)].width_px);
+    std::vector<float> window(static_cast<std::size_t>(expected.width) * expected.height);
+    reader.read_elevation(level, {0, 0, expected.width, expected.height}, window);
+    for (std::size_t k = 0; k < window.size(); ++k) {
+      ASSERT_TRUE(window[k] == expected.values[k] ||
+                  (std::isnan(window[k]) && std::isnan(expected.values[k])))
+          << "level " << level << " pixel " << k;
+    }
+  }
+}
+
+TEST_F(PackageReaderTest, WindowsReachingOutsideAreNoData) {
+  const auto package = package::TerrainPackage::open(options_->out.string());
+  package::WindowReader reader(package);
+  const auto full = read_float(package.layer_path(package::Layer::kElevation));
+  // A window hanging over the left edge of the middle rows: the outside columns are NaN, the
+  // inside ones are the file's values (some of which hold data).
+  const int row0 = full.height / 2;
+  std::vector<float> window(16 * 16);
+  reader.read_elevation(0, {-8, row0, 16, 16}, window);
+  int with_data = 0;
+  for (int r = 0; r < 16; ++r) {
+    for (int c = 0; c < 16; ++c) {
+      const float value = window[static_cast<std::size_t>(r) * 16 + c];
+      if (c < 8) {
+        EXPECT_TRUE(std::isnan(value));
+        continue;
+      }
+      const float expected = full.at(c - 8, row0 + r);
+      EXPECT_TRUE(value == expected || (std::isnan(value) && std::isnan(expected)));
+      with_data += !std::isnan(value);
+    }
+  }
+  EXPECT_GT(with_data, 0);
+  std::vector<std::uint8_t> water(16 * 16);
+  reader.read_water(0, {full.width + 100, 0, 16, 16}, water);
+  for (auto value : water) EXPECT_EQ(value, package::kWaterNoData);
+}
+
+TEST_F(PackageReaderTest, BadRequestsAreNamed) {
+  const auto package = package::TerrainPackage::open(options_->out.string());
+  package::WindowReader reader(package);
+  std::vector<std::uint8_t> classes(4);
+  EXPECT_THROW(reader.read_classes(0, {0, 0, 2, 2}, classes), DataError);
+  std::vector<float> heights(4);
+  try {
+    reader.read_elevation(package.level_count(), {0, 0, 2, 2}, heights);
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("requested"));
+  }
+  EXPECT_THROW(package::TerrainPackage::open(options_->out.parent_path().string()), DataError);
+}
+
+// nginx from Debian serving `root` on a loopback port for the life of the object.
+class Nginx {
+ public:
+  explicit Nginx(const std::filesystem::path& root) {
+    const auto dir = littoral::test::fresh_output_dir("prep/nginx");
+    port_ = free_port();
+    const auto conf = dir / "nginx.conf";
+    std::ofstream(conf) << "daemon off;\nmaster_process off;\nworker_processes 1;\n"
+                        << "error_log " << (dir / "error.log").string() << ";\n"
+                        << "pid " << (dir / "nginx.pid").string() << ";\n"
+                        << "events { worker_connections 64; }\nhttp {\n  access_log off;\n"
+                        << "  client_body_temp_path " << dir.string() << "/body;\n"
+                        << "  proxy_temp_path " << dir.string() << "/proxy;\n"
+                        << "  fastcgi_temp_path " << dir.string() << "/fastcgi;\n"
+                        << "  uwsgi_temp_path " << dir.string() << "/uwsgi;\n"
+                        << "  scgi_temp_path " << dir.string() << "/scgi;\n"
+                        << "  server { listen 127.0.0.1:" << port_ << "; root " << root.string()
+                        << "; }\n}\n";
+    pid_ = fork();
+    if (pid_ == 0) {
+      const std::string conf_text = conf.string(), prefix = dir.string() + "/",
+                        log = (dir / "startup.log").string();
+      execl("/usr/sbin/nginx", "nginx", "-p", prefix.c_str(), "-e", log.c_str(), "-c",
+            conf_text.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    for (int i = 0; i < 100 && !accepting(); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (!accepting()) {
+      stop();
+      throw RuntimeFailure("nginx did not start on port " + std::to_string(port_) +
+                           " (is Debian's nginx installed? scripts/setup.sh installs it); see " +
+                           dir.string());
+    }
+  }
+  ~Nginx() { stop(); }
+  Nginx(const Nginx&) = delete;
+  Nginx& operator=(const Nginx&) = delete;
+  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_); }
+
+ private:
+  static int free_port() {
+    const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    bind(socket_fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
+    socklen_t length = sizeof address;
+    getsockname(socket_fd, reinterpret_cast<sockaddr*>(&address), &length);
+    close(socket_fd);
+    return ntohs(address.sin_port);
+  }
+  bool accepting() const {
+    const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port_));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool ok = connect(socket_fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+    close(socket_fd);
+    return ok;
+  }
+  void stop() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+      pid_ = -1;
+    }
+  }
+  int port_ = 0;
+  pid_t pid_ = -1;
+};
+
+TEST_F(PackageReaderTest, ServedOverHttpItReadsTheSameBytesAsFromDisk) {
+  setenv("no_proxy", "127.0.0.1", 1);
+  CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
+  Nginx server(options_->out.parent_path());
+  const auto local = package::TerrainPackage::open(options_->out.string());
+  const auto remote = package::TerrainPackage::open(server.url() + "/" +
+                                                    options_->out.filename().string());
+  EXPECT_EQ(remote.manifest().document, local.manifest().document);
+  package::WindowReader from_disk(local), over_http(remote);
+  for (int level = 0; level < local.level_count(); ++level) {
+    const auto& size = local.manifest().levels[static_cast<std::size_t>(level)];
+    const package::Window window{size.width_px / 4, size.height_px / 4, size.width_px / 2,
+                                 size.height_px / 2};
+    std::vector<float> a(static_cast<std::size_t>(window.width) * window.height), b(a.size());
+    from_disk.read_elevation(level, window, a);
+    over_http.read_elevation(level, window, b);
+    ASSERT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(float))) << "level " << level;
+    std::vector<std::uint8_t> wa(a.size()), wb(a.size());
+    from_disk.read_water(level, window, wa);
+    over_http.read_water(level, window, wb);
+    ASSERT_EQ(wa, wb) << "level " << level;
+  }
+  EXPECT_GT(over_http.bytes_read(), 0u);
+  CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", nullptr);
+}
+
+}  // namespace
+}  // namespace littoral::prep::test
