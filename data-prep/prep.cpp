@@ -21,6 +21,8 @@ namespace {
 using namespace detail;
 using terrain::detail::DatasetPtr;
 
+constexpr GIntBig kCacheMb = 128;
+
 void check_options(const PrepOptions& options) {
   if (options.dems.empty()) throw InputError("prep needs at least one --dem");
   if (options.lcc.has_value() != options.legend.has_value()) {
@@ -183,6 +185,9 @@ void check_unknown_codes(const ClassifyCounts& counts, const Input& lcc, const L
 
 PrepReport run_prep(const PrepOptions& options, Progress& progress) {
   check_options(options);
+  // Memory stays bounded whatever the input size: GDAL's block cache is capped (unless the user
+  // set GDAL_CACHEMAX) and so is the warper's buffer (kWarpMemoryMb in prep_passes.cpp).
+  if (!CPLGetConfigOption("GDAL_CACHEMAX", nullptr)) GDALSetCacheMax64(kCacheMb << 20);
   const geo::SceneFrame frame(options.anchor);
   std::vector<Input> dems;
   for (const auto& path : options.dems) dems.push_back(open_input(path, "dem", options, frame));

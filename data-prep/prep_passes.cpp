@@ -16,6 +16,7 @@ using terrain::detail::DatasetPtr;
 using terrain::detail::GdalErrorCapture;
 
 constexpr int kBandRows = 64;
+constexpr const char* kWarpMemoryMb = "128";
 
 std::string number(double value) {
   char text[64];
@@ -86,7 +87,7 @@ void warp_to_grid(std::span<const Input> inputs, const Grid& grid, const geo::Sc
       "-te", number(grid.x_min), number(grid.y_min()), number(grid.x_max()), number(grid.y_max),
       "-ts", std::to_string(grid.width), std::to_string(grid.height), "-r", request.resampling,
       "-et", "0", "-dstnodata", request.dst_nodata, "-multi", "-wo", "NUM_THREADS=ALL_CPUS",
-      "-wm", "256", "-co", "TILED=YES", "-co", "BIGTIFF=IF_SAFER"};
+      "-wm", kWarpMemoryMb, "-co", "TILED=YES", "-co", "BIGTIFF=IF_SAFER"};
   auto argv = terrain::detail::to_argv(args);
   GdalErrorCapture errors;
   GDALWarpAppOptions* options = GDALWarpAppOptionsNew(argv.data(), nullptr);

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Quick start (a): set up, build, and render the bundled demo scene into out/demo/.
+# Quick start (a): set up, build, render the bundled demo scene into out/demo/ and prepare its
+# DTM and land cover into the terrain package out/demo/lanjaron-package/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -7,3 +8,8 @@ cmake --preset release
 cmake --build --preset release --target littoral
 build/release/src/app/littoral plan data/demo/lanjaron.toml
 build/release/src/app/littoral render data/demo/lanjaron.toml --out out/demo
+rm -rf out/demo/lanjaron-package
+build/release/src/app/littoral prep --dem data/lanjaron/cnig_mdt_lanjaron_25m.tif \
+  --lcc data/lanjaron/clc2018_lanjaron_25m.tif --legend corine --scene data/demo/lanjaron.toml \
+  --licence "DTM: CNIG (via josesamos/clc, MIT); CORINE Land Cover 2018: Copernicus" \
+  --out out/demo/lanjaron-package

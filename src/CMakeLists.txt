@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(geo)
 add_subdirectory(terrain)
+add_subdirectory(package)
 add_subdirectory(output)
 add_subdirectory(gl)
 add_subdirectory(render)

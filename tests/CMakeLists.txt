@@ -48,5 +48,10 @@ add_test(NAME LittoralBinary.MisspelledKeyExitsTwo
 set_tests_properties(LittoralBinary.MisspelledKeyExitsTwo PROPERTIES LABELS unit)
 
 littoral_test(dataprep_test SOURCES data-prep/components_test.cpp data-prep/legend_test.cpp
-              data-prep/prep_fixtures.cpp data-prep/prep_test.cpp data-prep/prep_input_test.cpp
+              data-prep/prep_fixtures.cpp data-prep/prep_test.cpp data-prep/prep_sources_test.cpp data-prep/prep_input_test.cpp
               data-prep/package_reader_test.cpp DEPENDS littoral::dataprep)
+add_test(NAME LittoralBinary.PrepBuildsAPackageAndRefusesBadInput
+         COMMAND ${CMAKE_COMMAND} -DLITTORAL=$<TARGET_FILE:littoral>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/prep-binary
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/prep_binary_test.cmake)
+set_tests_properties(LittoralBinary.PrepBuildsAPackageAndRefusesBadInput PROPERTIES LABELS unit)

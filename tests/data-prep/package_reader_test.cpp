@@ -56,6 +56,28 @@ TEST_F(PackageReaderTest, WindowsAtEveryLevelEqualTheCogBands) {
   }
 }
 
+TEST_F(PackageReaderTest, ThreadsWithTheirOwnReadersReadTheSame) {
+  const auto package = package::TerrainPackage::open(options_->out.string());
+  const auto& size = package.manifest().levels[0];
+  auto read_all = [&](std::vector<float>& out) {
+    package::WindowReader reader(package);
+    out.resize(static_cast<std::size_t>(size.width_px) * size.height_px);
+    for (int row = 0; row < size.height_px; row += 32) {
+      const int rows = std::min(32, size.height_px - row);
+      reader.read_elevation(0, {0, row, size.width_px, rows},
+                            std::span<float>(out).subspan(static_cast<std::size_t>(row) * size.width_px,
+                                                          static_cast<std::size_t>(rows) * size.width_px));
+    }
+  };
+  std::vector<float> a, b, c;
+  read_all(a);
+  std::thread first([&] { read_all(b); }), second([&] { read_all(c); });
+  first.join();
+  second.join();
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.data(), c.data(), a.size() * sizeof(float)));
+}
+
 TEST_F(PackageReaderTest, WindowsReachingOutsideAreNoData) {
   const auto package = package::TerrainPackage::open(options_->out.string());
   package::WindowReader reader(package);
