@@ -91,7 +91,7 @@ for case in ("lanjaron", "stress", "stress20"):
 PY
 
 gnuplot <<'GNUPLOT'
-set terminal pngcairo size 800,480
+set terminal pngcairo size 800,480 noenhanced
 set output "out/bench/prep.png"
 set datafile separator ","
 set title "littoral prep vs gdalwarp + gdal_translate -of COG (each run)"
@@ -100,6 +100,6 @@ set xlabel "run"
 set logscale y
 set key outside right
 plot for [c in "lanjaron stress stress20"] for [t in "prep gdal"] "out/bench/prep.csv" \
-  using (strcol(1) eq c && strcol(2) eq t ? $3 : NaN):4 with linespoints title c." ".t
+  using (strcol(1) eq c && strcol(2) eq t ? $3 : NaN):4 with points pointsize 1.5 title c." ".t
 GNUPLOT
 echo "plot: out/bench/prep.png"

@@ -19,7 +19,7 @@ build/release/bench/bench_reference_renderer --benchmark_out=out/bench/reference
 awk -F, '/manual_time",/ { gsub(/"/, "", $8); n[$8]++; print $8, n[$8], $3 }' \
   out/bench/reference_renderer.csv > out/bench/reference_renderer.dat
 gnuplot <<GNUPLOT
-set terminal pngcairo size 800,480
+set terminal pngcairo size 800,480 noenhanced
 set output "out/bench/reference_renderer.png"
 set title "reference renderer, demo scene, 640 x 480: frame time per repetition"
 set xlabel "repetition"

@@ -1,10 +1,10 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
-# littoral_test(NAME SOURCES ... DEPENDS ... [GL])
+# littoral_test(NAME SOURCES ... DEPENDS ... [GL] [LOCK resource])
 # Unit tests are FooTest; tests that need an OpenGL context are FooGLTest, labelled "gl".
 function(littoral_test name)
-  cmake_parse_arguments(ARG "GL" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "GL" "LOCK" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} littoral_test_support GTest::gtest_main GTest::gmock)
   littoral_apply_warnings(${name})
@@ -12,8 +12,12 @@ function(littoral_test name)
   if(ARG_GL)
     set(labels gl)
   endif()
+  set(lock "")
+  if(ARG_LOCK)
+    set(lock RESOURCE_LOCK ${ARG_LOCK})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}"
-                       ENVIRONMENT "LITTORAL_SHADER_DIR=${PROJECT_SOURCE_DIR}/shaders")
+                       ENVIRONMENT "LITTORAL_SHADER_DIR=${PROJECT_SOURCE_DIR}/shaders" ${lock})
 endfunction()
 
 add_library(littoral_test_support STATIC support/test_paths.cpp)
@@ -47,7 +51,9 @@ add_test(NAME LittoralBinary.MisspelledKeyExitsTwo
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/misspelled_key_test.cmake)
 set_tests_properties(LittoralBinary.MisspelledKeyExitsTwo PROPERTIES LABELS unit)
 
-littoral_test(dataprep_test SOURCES data-prep/components_test.cpp data-prep/legend_test.cpp
+# The prep tests share package directories within a suite (built once in SetUpTestSuite), and
+# CTest runs each test in its own process: they take a lock so that two never run at once.
+littoral_test(dataprep_test LOCK dataprep SOURCES data-prep/components_test.cpp data-prep/legend_test.cpp
               data-prep/prep_fixtures.cpp data-prep/prep_test.cpp data-prep/prep_sources_test.cpp data-prep/prep_input_test.cpp
               data-prep/package_reader_test.cpp DEPENDS littoral::dataprep)
 add_test(NAME LittoralBinary.PrepBuildsAPackageAndRefusesBadInput
@@ -55,3 +61,6 @@ add_test(NAME LittoralBinary.PrepBuildsAPackageAndRefusesBadInput
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/prep-binary
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/prep_binary_test.cmake)
 set_tests_properties(LittoralBinary.PrepBuildsAPackageAndRefusesBadInput PROPERTIES LABELS unit)
+
+littoral_test(clipmap_test SOURCES clipmap/layout_test.cpp clipmap/toroidal_test.cpp
+              DEPENDS littoral::clipmap)

@@ -48,8 +48,8 @@ std::filesystem::path small_scene(const std::string& directory, const std::strin
 TEST(CliTest, HelpListsOnlyWorkingCommands) {
   const Result result = run_cli({"--help"});
   EXPECT_EQ(result.code, kExitSuccess);
-  for (const char* command : {"info", "plan", "render"}) EXPECT_THAT(result.out, HasSubstr(command));
-  for (const char* later : {"prep", "fly", "bench", "not implemented"}) {
+  for (const char* command : {"info", "plan", "render", "prep"}) EXPECT_THAT(result.out, HasSubstr(command));
+  for (const char* later : {"fly", "bench", "not implemented"}) {
     EXPECT_THAT(result.out, Not(HasSubstr(later)));
   }
 }

@@ -39,5 +39,5 @@ expect_refusal(bad_legend "legend 'corrine' is neither a built-in legend.*did yo
 expect_refusal(missing "nope.tif: cannot be read as a raster" --dem "${SOURCE_DIR}/nope.tif"
                --anchor 36.958,-3.459)
 expect_refusal(no_anchor "exactly one of --anchor LAT,LON and --scene" --dem "${dem}")
-expect_refusal(bad_anchor "--anchor '36.9;-3' is not LAT,LON" --dem "${dem}" --anchor "36.9;-3")
+expect_refusal(bad_anchor "--anchor '36.9:-3' is not LAT,LON" --dem "${dem}" --anchor 36.9:-3)
 message(STATUS "ok")
