@@ -62,5 +62,6 @@ add_test(NAME LittoralBinary.PrepBuildsAPackageAndRefusesBadInput
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/prep_binary_test.cmake)
 set_tests_properties(LittoralBinary.PrepBuildsAPackageAndRefusesBadInput PROPERTIES LABELS unit)
 
-littoral_test(clipmap_test SOURCES clipmap/layout_test.cpp clipmap/toroidal_test.cpp
-              DEPENDS littoral::clipmap)
+littoral_test(clipmap_test LOCK dataprep SOURCES clipmap/layout_test.cpp clipmap/toroidal_test.cpp
+              clipmap/level_store_test.cpp data-prep/prep_fixtures.cpp
+              DEPENDS littoral::clipmap littoral::dataprep)

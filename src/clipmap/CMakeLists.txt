@@ -1,4 +1,5 @@
-# Clipmap maths (no GL): level layout and toroidal addressing.
+# Clipmap maths and data (no GL): level layout, toroidal addressing, and the per-level vertex data
+# streamed from a terrain package.
 littoral_module(clipmap
-  SOURCES layout.cpp toroidal.cpp
-  DEPENDS littoral::core)
+  SOURCES layout.cpp toroidal.cpp level_store.cpp
+  DEPENDS littoral::core littoral::geo littoral::package littoral::terrain)

@@ -1,0 +1,79 @@
+#pragma once
+// The CPU side of the clipmap's per-level textures (Losasso & Hoppe 2004, sec. 4): for each
+// level, the n x n vertices around the viewer, kept toroidally (toroidal.hpp) and refreshed
+// strip by strip from a terrain package as the viewer moves. Each texel holds, for a vertex at
+// map-frame node (X s, Y s) of its level (s = cell size):
+//   (dx, dy, dz) = ENU(x, y, h) - (x, y, 0)   the exact east-north-up position of the surface point
+//                                            minus the map-frame grid position, in metres: the
+//                                            earth's curvature and the projection's scale, in a
+//                                            small float (|dz| ~ d^2 / 2R, under 1 km at 100 km)
+//   h                                         the height above the ellipsoid (NaN = no data)
+// so that the GPU rebuilds every vertex camera-relative from integer grid coordinates plus a
+// small delta, and the rendered surface is the ellipsoid-correct one at any range.
+// Node heights are the bilinear value of the package's cell-centred grid at the node: the mean
+// of the four cells around it (NaN cells ignored; NaN when all four are).
+
+#include "clipmap/layout.hpp"
+#include "clipmap/toroidal.hpp"
+#include "geo/scene_frame.hpp"
+#include "package/package_reader.hpp"
+#include "terrain/geoid.hpp"
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+namespace littoral::clipmap {
+
+using Texel = std::array<float, 4>;   // dx, dy, dz, h
+
+// Texels to copy into one level's texture: a rectangle of the wrapped texture, row-major.
+struct TexelUpload {
+  int level = 0;
+  TexelRect rect;
+  std::vector<Texel> texels;
+};
+
+struct StoreCounters {
+  std::uint64_t strips_requested = 0;
+  std::uint64_t strips_served = 0;
+  std::uint64_t texels_uploaded = 0;
+  std::uint64_t bytes_read = 0;       // from the package
+  std::uint64_t full_refreshes = 0;   // levels replaced whole (first fill, jumps)
+};
+
+class LevelStore {
+ public:
+  // Levels beyond the package's coarsest are refused (ContractError): the caller picks
+  // level_count <= package.level_count().
+  LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
+             const ClipmapLayout& layout);
+
+  // Moves every level to the viewer (map-frame metres) and returns what to upload. With
+  // `toroidal` false every level is refreshed whole on every move (the comparison baseline).
+  std::vector<TexelUpload> update(double x_m, double y_m, bool toroidal = true);
+
+  double cell_size_m(int level) const { return spacing_m_ * std::ldexp(1.0, level); }
+  Int2 origin(int level) const { return origins_.at(static_cast<std::size_t>(level)); }
+  const StoreCounters& counters() const { return counters_; }
+
+  // The texel of vertex (X, Y) of a level, computed directly (for tests and for the CPU mirror).
+  Texel texel_at(int level, std::int64_t x, std::int64_t y);
+
+ private:
+  std::vector<Texel> read_samples(int level, const SampleRect& rect);
+
+  const package::TerrainPackage* package_;
+  const geo::SceneFrame* frame_;
+  ClipmapLayout layout_;
+  package::WindowReader reader_;
+  std::optional<terrain::Egm96Geoid> geoid_;
+  double spacing_m_ = 0.0;                 // level 0 cell size
+  std::array<double, 2> grid_corner_m_{};  // package x_min, y_max
+  std::vector<Int2> origins_;
+  bool filled_ = false;
+  StoreCounters counters_;
+};
+
+}  // namespace littoral::clipmap

@@ -1,0 +1,116 @@
+// The clipmap's per-level vertex data from a real terrain package (the Lanjarón DTM): exact ENU
+// positions (curvature included) rebuilt from grid coordinates plus float deltas, toroidal strips
+// that keep a CPU mirror equal to a direct read, and upload volumes against full refreshes.
+
+#include "clipmap/level_store.hpp"
+#include "data-prep/prep_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace littoral::clipmap {
+namespace {
+
+class LevelStoreTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto options = prep::test::options_for("clipmap_store", {prep::test::lanjaron_dem()},
+                                           prep::test::lanjaron_anchor());
+    prep::test::run_quietly(options);
+    package_ = new package::TerrainPackage(package::TerrainPackage::open(options.out.string()));
+  }
+  static void TearDownTestSuite() { delete package_; }
+  static package::TerrainPackage* package_;
+  const geo::SceneFrame frame_{prep::test::lanjaron_anchor()};
+};
+package::TerrainPackage* LevelStoreTest::package_ = nullptr;
+
+TEST_F(LevelStoreTest, TexelsRebuildTheEllipsoidCorrectPosition) {
+  const ClipmapLayout layout(63, 3);
+  LevelStore store(*package_, frame_, layout);
+  const terrain::Egm96Geoid geoid = terrain::Egm96Geoid::load();
+  const auto cells = prep::test::read_float(package_->layer_path(package::Layer::kElevation));
+  const auto& gt = package_->manifest().geotransform;
+  for (const auto& [X, Y] : std::vector<std::pair<int, int>>{{0, 0}, {100, -300}, {-230, 370}}) {
+    const double s = store.cell_size_m(0);
+    const double x = X * s, y = Y * s;
+    const Texel t = store.texel_at(0, X, Y);
+    ASSERT_FALSE(std::isnan(t[3]));
+    // Height: the mean of the four package cells around the node, plus the geoid.
+    const int column = static_cast<int>(std::lround((x - gt[0]) / s));
+    const int row = static_cast<int>(std::lround((gt[3] - y) / s));
+    const double mean = (cells.at(column - 1, row - 1) + cells.at(column, row - 1) +
+                         cells.at(column - 1, row) + cells.at(column, row)) / 4.0;
+    const GeodeticPosition p = frame_.to_geodetic({x, y, 0.0});
+    EXPECT_NEAR(t[3], mean + geoid.undulation_m(p.lat_deg, p.lon_deg), 1e-3);
+    // Position: grid coordinates plus the float delta give the exact ENU point to a millimetre.
+    const glm::dvec3 exact = frame_.local_to_enu({x, y, double{t[3]}});
+    EXPECT_NEAR(x + t[0], exact.x, 1e-3);
+    EXPECT_NEAR(y + t[1], exact.y, 1e-3);
+    EXPECT_NEAR(t[2], exact.z, 1e-3);
+    // And the curvature is there: about d^2 / 2R below the tangent plane (R = 6371 km +- 0.5 %).
+    const double d2 = x * x + y * y;
+    EXPECT_NEAR(t[3] - t[2], d2 / (2 * 6.371e6), 0.005 * d2 / (2 * 6.371e6) + 0.05);
+  }
+}
+
+TEST_F(LevelStoreTest, ToroidalStripsKeepTheMirrorEqualToDirectReads) {
+  const int n = 63;
+  const ClipmapLayout layout(n, 3);
+  LevelStore store(*package_, frame_, layout);
+  std::vector<ToroidalBuffer<Texel>> mirror(3, ToroidalBuffer<Texel>(n));
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  double x = -3000.0, y = -6000.0;
+  for (int frame = 0; frame < 40; ++frame) {
+    for (const TexelUpload& upload : store.update(x, y)) {
+      for (int j = 0; j < upload.rect.height; ++j) {
+        for (int i = 0; i < upload.rect.width; ++i) {
+          mirror[static_cast<std::size_t>(upload.level)].at(upload.rect.sample_x + i,
+                                                            upload.rect.sample_y + j) =
+              upload.texels[static_cast<std::size_t>(j) * upload.rect.width + i];
+        }
+      }
+    }
+    for (int level = 0; level < 3; ++level) {
+      const Int2 o = store.origin(level);
+      for (int k = 0; k < 20; ++k) {
+        const std::int64_t vx = o.x + pick(random), vy = o.y + pick(random);
+        const Texel expected = store.texel_at(level, vx, vy);
+        const Texel got = mirror[static_cast<std::size_t>(level)].at(vx, vy);
+        for (std::size_t c = 0; c < 4; ++c) {
+          ASSERT_TRUE(got[c] == expected[c] || (std::isnan(got[c]) && std::isnan(expected[c])))
+              << "frame " << frame << " level " << level << " vertex " << vx << "," << vy;
+        }
+      }
+    }
+    x += 90.0;   // 3.6 finest cells a frame to the north-east
+    y += 140.0;
+  }
+  EXPECT_EQ(store.counters().strips_requested, store.counters().strips_served);
+}
+
+TEST_F(LevelStoreTest, ToroidalUpdatesUploadOnlyTheExposedStrips) {
+  const int n = 63;
+  const ClipmapLayout layout(n, 3);
+  LevelStore toroidal(*package_, frame_, layout), full(*package_, frame_, layout);
+  double x = 0.0;
+  toroidal.update(x, 0.0);
+  full.update(x, 0.0, false);
+  const auto first = toroidal.counters().texels_uploaded;
+  EXPECT_EQ(first, 3u * n * n);
+  for (int frame = 0; frame < 30; ++frame) {
+    x += 50.0;   // two finest cells a frame
+    toroidal.update(x, 0.0);
+    full.update(x, 0.0, false);
+  }
+  const double toroidal_texels = static_cast<double>(toroidal.counters().texels_uploaded - first);
+  const double full_texels = static_cast<double>(full.counters().texels_uploaded - first);
+  // Level 0 moves 2 columns a frame (2 n texels), level 1 one column every frame or so, ...
+  EXPECT_LE(toroidal_texels, 30 * (2.0 + 1.0 + 1.0) * n + 3 * n);
+  EXPECT_GT(full_texels / toroidal_texels, 10.0);
+}
+
+}  // namespace
+}  // namespace littoral::clipmap
