@@ -181,6 +181,77 @@ void check_unknown_codes(const ClassifyCounts& counts, const Input& lcc, const L
                                        "; give a legend CSV that lists them");
 }
 
+// Everything prep did, as the report and the manifest document.
+PrepReport make_report(const PrepOptions& options, const Grid& grid, const geo::SceneFrame& frame,
+                       const std::string& crs, const std::filesystem::path& elevation_cog,
+                       const char* elevation_r, const ClassifyCounts& counts,
+                       const FinishCounts& finished, const std::vector<Input>& dems,
+                       const std::vector<Input>& others, const Input* lcc,
+                       const Input* bathymetry, const Input* user_mask,
+                       const std::optional<Legend>& legend) {
+  PrepReport report;
+  report.width_px = grid.width;
+  report.height_px = grid.height;
+  report.resolution_m = grid.spacing;
+  report.holes_filled = counts.small_holes;
+  report.hole_px_filled = counts.small_hole_px;
+  report.holes_left = counts.large_holes;
+  report.hole_px_left = counts.large_hole_px;
+  report.open_sea_px = counts.open_sea_px;
+  report.water_px = finished.water_px;
+  report.blended_px = finished.blended_px;
+
+  package::PackageManifest manifest;
+  manifest.anchor = options.anchor;
+  manifest.vertical_datum = options.vertical_datum;
+  manifest.geotransform = grid.geotransform();
+  manifest.levels = level_sizes(elevation_cog, grid);
+  manifest.has_classes = lcc != nullptr;
+  if (legend) manifest.legend = legend->name;
+  nlohmann::json& doc = manifest.document;
+  doc["tool"] = {{"name", "littoral prep"}, {"version", kVersion}, {"git", kGitDescribe}};
+  doc["created_utc"] = utc_now();
+  doc["crs"] = {{"proj", frame.proj_definition()}, {"wkt", crs}};
+  doc["grid"] = {{"width_px", grid.width}, {"height_px", grid.height},
+                 {"resolution_m", grid.spacing},
+                 {"extent_local_m", {{"x_min", grid.x_min}, {"y_min", grid.y_min()},
+                                     {"x_max", grid.x_max()}, {"y_max", grid.y_max}}},
+                 {"extent_geodetic", geodetic_extent(grid, frame)}};
+  doc["layers"]["elevation"] = {{"file", package::layer_file(package::Layer::kElevation)},
+                                {"type", "Float32"}, {"unit", "m"}, {"nodata", "nan"},
+                                {"min_m", finished.min_m}, {"max_m", finished.max_m},
+                                {"resampling", elevation_r}, {"overviews", "average"}};
+  doc["layers"]["water"] = {{"file", package::layer_file(package::Layer::kWater)},
+                            {"type", "Byte"}, {"values", {{"0", "land"}, {"1", "water"},
+                                                          {"255", "no data"}}},
+                            {"water_px", finished.water_px}, {"overviews", "mode"}};
+  if (lcc) {
+    nlohmann::json code_px = nlohmann::json::object();
+    for (const auto& [code, px] : counts.code_px) code_px[std::to_string(code)] = px;
+    doc["layers"]["classes"] = {{"file", package::layer_file(package::Layer::kClasses)},
+                                {"type", "Byte"}, {"nodata", package::kNoMaterial},
+                                {"code_px", code_px}, {"overviews", "mode"},
+                                {"resampling", options.class_resampling == ClassResampling::kMode
+                                                   ? "mode" : "nearest"}};
+  }
+  doc["nodata_policy"] = {
+      {"fill_max_px", options.fill_max_px}, {"holes_filled", counts.small_holes},
+      {"hole_px_filled", counts.small_hole_px}, {"holes_left", counts.large_holes},
+      {"hole_px_left", counts.large_hole_px}, {"open_sea_px", counts.open_sea_px}};
+  doc["water_mask"] = {
+      {"from", user_mask ? "user mask" : lcc ? "land-cover water classes and open-sea no-data"
+                                             : "open-sea no-data (no data reaching the data's edge)"}};
+  if (bathymetry) {
+    doc["bathymetry"] = {{"coast_blend_px", options.coast_blend_px},
+                         {"blended_px", finished.blended_px}};
+  }
+  doc["sources"] = nlohmann::json::array();
+  for (const Input& input : dems) doc["sources"].push_back(source_record(input, options.licence));
+  for (const Input& input : others) doc["sources"].push_back(source_record(input, options.licence));
+  report.manifest = package::to_json(manifest);
+  return report;
+}
+
 }  // namespace
 
 PrepReport run_prep(const PrepOptions& options, Progress& progress) {
@@ -267,67 +338,9 @@ PrepReport run_prep(const PrepOptions& options, Progress& progress) {
               "YES", progress, "writing classes COG");
   }
 
-  PrepReport report;
-  report.width_px = grid.width;
-  report.height_px = grid.height;
-  report.resolution_m = grid.spacing;
-  report.holes_filled = counts.small_holes;
-  report.hole_px_filled = counts.small_hole_px;
-  report.holes_left = counts.large_holes;
-  report.hole_px_left = counts.large_hole_px;
-  report.open_sea_px = counts.open_sea_px;
-  report.water_px = finished.water_px;
-  report.blended_px = finished.blended_px;
-
-  package::PackageManifest manifest;
-  manifest.anchor = options.anchor;
-  manifest.vertical_datum = options.vertical_datum;
-  manifest.geotransform = grid.geotransform();
-  manifest.levels =
-      level_sizes(staging.path() / package::layer_file(package::Layer::kElevation), grid);
-  manifest.has_classes = lcc != nullptr;
-  if (legend) manifest.legend = legend->name;
-  nlohmann::json& doc = manifest.document;
-  doc["tool"] = {{"name", "littoral prep"}, {"version", kVersion}, {"git", kGitDescribe}};
-  doc["created_utc"] = utc_now();
-  doc["crs"] = {{"proj", frame.proj_definition()}, {"wkt", crs}};
-  doc["grid"] = {{"width_px", grid.width}, {"height_px", grid.height},
-                 {"resolution_m", grid.spacing},
-                 {"extent_local_m", {{"x_min", grid.x_min}, {"y_min", grid.y_min()},
-                                     {"x_max", grid.x_max()}, {"y_max", grid.y_max}}},
-                 {"extent_geodetic", geodetic_extent(grid, frame)}};
-  doc["layers"]["elevation"] = {{"file", package::layer_file(package::Layer::kElevation)},
-                                {"type", "Float32"}, {"unit", "m"}, {"nodata", "nan"},
-                                {"min_m", finished.min_m}, {"max_m", finished.max_m},
-                                {"resampling", elevation_r}, {"overviews", "average"}};
-  doc["layers"]["water"] = {{"file", package::layer_file(package::Layer::kWater)},
-                            {"type", "Byte"}, {"values", {{"0", "land"}, {"1", "water"},
-                                                          {"255", "no data"}}},
-                            {"water_px", finished.water_px}, {"overviews", "mode"}};
-  if (lcc) {
-    nlohmann::json code_px = nlohmann::json::object();
-    for (const auto& [code, px] : counts.code_px) code_px[std::to_string(code)] = px;
-    doc["layers"]["classes"] = {{"file", package::layer_file(package::Layer::kClasses)},
-                                {"type", "Byte"}, {"nodata", package::kNoMaterial},
-                                {"code_px", code_px}, {"overviews", "mode"},
-                                {"resampling", options.class_resampling == ClassResampling::kMode
-                                                   ? "mode" : "nearest"}};
-  }
-  doc["nodata_policy"] = {
-      {"fill_max_px", options.fill_max_px}, {"holes_filled", counts.small_holes},
-      {"hole_px_filled", counts.small_hole_px}, {"holes_left", counts.large_holes},
-      {"hole_px_left", counts.large_hole_px}, {"open_sea_px", counts.open_sea_px}};
-  doc["water_mask"] = {
-      {"from", user_mask ? "user mask" : lcc ? "land-cover water classes and open-sea no-data"
-                                             : "open-sea no-data (no data reaching the data's edge)"}};
-  if (bathymetry) {
-    doc["bathymetry"] = {{"coast_blend_px", options.coast_blend_px},
-                         {"blended_px", finished.blended_px}};
-  }
-  doc["sources"] = nlohmann::json::array();
-  for (const Input& input : dems) doc["sources"].push_back(source_record(input, options.licence));
-  for (const Input& input : others) doc["sources"].push_back(source_record(input, options.licence));
-  report.manifest = package::to_json(manifest);
+  const PrepReport report = make_report(
+      options, grid, frame, crs, staging.path() / package::layer_file(package::Layer::kElevation),
+      elevation_r, counts, finished, dems, others, lcc, bathymetry, user_mask, legend);
 
   const auto manifest_path = staging.path() / package::kManifestFile;
   {
