@@ -8,6 +8,9 @@ in vec3 v_position_rel_m;
 in vec3 v_normal_enu;
 in float v_height_m;
 in float v_slope_deg;
+#ifdef CLIPMAP
+in float v_valid;  // 0 where a corner of the triangle has no data
+#endif
 
 uniform float max_range_m;
 uniform vec3 sun_direction_enu;  // unit vector towards the sun
@@ -32,6 +35,9 @@ vec3 albedo(float height, float slope) {
 #endif
 
 void main() {
+#ifdef CLIPMAP
+  if (v_valid < 0.999) discard;
+#endif
   float range_m = length(v_position_rel_m);
   if (range_m > max_range_m) discard;
   out_range_m = range_m;

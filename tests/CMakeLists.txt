@@ -38,6 +38,9 @@ littoral_test(output_test SOURCES output/frame_writer_test.cpp DEPENDS littoral:
 littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS littoral::gl)
 littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltest.cpp
               DEPENDS littoral::gl)
+littoral_test(clipmap_gltest GL LOCK dataprep SOURCES render/clipmap_renderer_gltest.cpp
+              data-prep/prep_fixtures.cpp DEPENDS littoral::render littoral::dataprep
+              littoral::output)
 littoral_test(render_gltest GL SOURCES render/reference_renderer_gltest.cpp
               render/golden_image_gltest.cpp render/support/golden.cpp
               DEPENDS littoral::render OpenImageIO::OpenImageIO)

@@ -10,8 +10,6 @@ namespace littoral::clipmap {
 LevelStore::LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
                        const ClipmapLayout& layout)
     : package_(&package), frame_(&frame), layout_(layout), reader_(package) {
-  LITTORAL_CHECK(layout.level_count() <= package.level_count(),
-                 "the clipmap has no more levels than the package");
   const auto& manifest = package.manifest();
   spacing_m_ = manifest.geotransform[1];
   grid_corner_m_ = {manifest.geotransform[0], manifest.geotransform[3]};
@@ -19,47 +17,64 @@ LevelStore::LevelStore(const package::TerrainPackage& package, const geo::SceneF
 }
 
 std::vector<Texel> LevelStore::read_samples(int level, const SampleRect& rect) {
-  const double s = cell_size_m(level);
-  // Package cell columns and rows around the nodes (see the header): one more than nodes.
-  const auto x0 = static_cast<std::int64_t>(std::llround(grid_corner_m_[0] / s));
-  const auto y0 = static_cast<std::int64_t>(std::llround(grid_corner_m_[1] / s));
-  const package::Window window{static_cast<int>(rect.x - x0 - 1),
-                               static_cast<int>(y0 - (rect.y + rect.height)), rect.width + 1,
-                               rect.height + 1};
+  const double s = cell_size_m(level), half_cell = 0.5 * spacing_m_;
+  // Levels coarser than the package's coarsest read that one (at a stride of 2^excess nodes).
+  const int source_level = std::min(level, package_->level_count() - 1);
+  const double source_s = cell_size_m(source_level);
+  // Continuous cell coordinates of a vertex in the source level (cell centres are integers).
+  auto u_of = [&](std::int64_t x) {
+    return (static_cast<double>(x) * s + half_cell - grid_corner_m_[0]) / source_s - 0.5;
+  };
+  auto v_of = [&](std::int64_t y) {
+    return (grid_corner_m_[1] - (static_cast<double>(y) * s + half_cell)) / source_s - 0.5;
+  };
+  const auto u_first = static_cast<int>(std::floor(u_of(rect.x)));
+  const auto v_first = static_cast<int>(std::floor(v_of(rect.y + rect.height - 1)));
+  const auto u_last = static_cast<int>(std::floor(u_of(rect.x + rect.width - 1))) + 1;
+  const auto v_last = static_cast<int>(std::floor(v_of(rect.y))) + 1;
+  const package::Window window{u_first, v_first, u_last - u_first + 1, v_last - v_first + 1};
   std::vector<float> cells(static_cast<std::size_t>(window.width) * window.height);
   const std::uint64_t before = reader_.bytes_read();
-  reader_.read_elevation(level, window, cells);
+  reader_.read_elevation(source_level, window, cells);
   counters_.bytes_read += reader_.bytes_read() - before;
 
   std::vector<Texel> texels(static_cast<std::size_t>(rect.width) * rect.height);
   for (int j = 0; j < rect.height; ++j) {
+    const double v = v_of(rect.y + j);
+    const double v_floor = std::floor(v);
+    const int row = static_cast<int>(v_floor) - window.y;
+    const double fy = v - v_floor;
     for (int i = 0; i < rect.width; ++i) {
-      // Node (rect.x + i, rect.y + j) lies between window rows h-1-j, h-j and columns i, i+1.
-      const int top = rect.height - 1 - j;
-      double sum = 0.0;
-      int count = 0;
+      const double u = u_of(rect.x + i);
+      const double u_floor = std::floor(u);
+      const int column = static_cast<int>(u_floor) - window.x;
+      const double fx = u - u_floor;
+      // Bilinear over the valid cells of the four around the vertex.
+      double sum = 0.0, weight = 0.0;
       for (int dr = 0; dr < 2; ++dr) {
         for (int dc = 0; dc < 2; ++dc) {
-          const float v = cells[static_cast<std::size_t>(top + dr) * window.width + i + dc];
-          if (!std::isnan(v)) {
-            sum += v;
-            ++count;
-          }
+          const double w = (dc ? fx : 1.0 - fx) * (dr ? fy : 1.0 - fy);
+          if (w == 0.0) continue;
+          const float value =
+              cells[static_cast<std::size_t>(row + dr) * window.width + column + dc];
+          if (std::isnan(value)) continue;
+          sum += w * value;
+          weight += w;
         }
       }
-      const double x = static_cast<double>(rect.x + i) * s;
-      const double y = static_cast<double>(rect.y + j) * s;
+      const double x = static_cast<double>(rect.x + i) * s, y = static_cast<double>(rect.y + j) * s;
       Texel& texel = texels[static_cast<std::size_t>(j) * rect.width + i];
-      if (count == 0) {
+      if (weight <= 0.0) {
         texel = {0.0f, 0.0f, 0.0f, std::numeric_limits<float>::quiet_NaN()};
         continue;
       }
-      double h = sum / count;
+      double h = sum / weight;
+      const LocalPosition at{x + half_cell, y + half_cell, 0.0};
       if (geoid_) {
-        const GeodeticPosition p = frame_->to_geodetic({x, y, 0.0});
+        const GeodeticPosition p = frame_->to_geodetic(at);
         h += geoid_->undulation_m(p.lat_deg, p.lon_deg);
       }
-      const glm::dvec3 enu = frame_->local_to_enu({x, y, h});
+      const glm::dvec3 enu = frame_->local_to_enu({at.x_m, at.y_m, h});
       texel = {static_cast<float>(enu.x - x), static_cast<float>(enu.y - y),
                static_cast<float>(enu.z), static_cast<float>(h)};
     }
@@ -72,7 +87,7 @@ Texel LevelStore::texel_at(int level, std::int64_t x, std::int64_t y) {
 }
 
 std::vector<TexelUpload> LevelStore::update(double x_m, double y_m, bool toroidal) {
-  const std::vector<Int2> next = layout_.origins_around(x_m / spacing_m_, y_m / spacing_m_);
+  const std::vector<Int2> next = layout_.origins_around(viewer_cells(x_m), viewer_cells(y_m));
   std::vector<TexelUpload> uploads;
   const int n = layout_.n();
   for (int level = 0; level < layout_.level_count(); ++level) {

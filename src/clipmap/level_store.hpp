@@ -2,16 +2,20 @@
 // The CPU side of the clipmap's per-level textures (Losasso & Hoppe 2004, sec. 4): for each
 // level, the n x n vertices around the viewer, kept toroidally (toroidal.hpp) and refreshed
 // strip by strip from a terrain package as the viewer moves. Each texel holds, for a vertex at
-// map-frame node (X s, Y s) of its level (s = cell size):
+// lattice point (X s, Y s) of its level (s = cell size; the point itself is offset, below):
 //   (dx, dy, dz) = ENU(x, y, h) - (x, y, 0)   the exact east-north-up position of the surface point
 //                                            minus the map-frame grid position, in metres: the
 //                                            earth's curvature and the projection's scale, in a
 //                                            small float (|dz| ~ d^2 / 2R, under 1 km at 100 km)
 //   h                                         the height above the ellipsoid (NaN = no data)
 // so that the GPU rebuilds every vertex camera-relative from integer grid coordinates plus a
-// small delta, and the rendered surface is the ellipsoid-correct one at any range.
-// Node heights are the bilinear value of the package's cell-centred grid at the node: the mean
-// of the four cells around it (NaN cells ignored; NaN when all four are).
+// small delta (which also holds the lattice's half-cell offset), and the rendered surface is
+// the ellipsoid-correct one at any range.
+// The clipmap lattice is offset by half a finest cell from the anchor, so that level-0 vertices
+// sit on the package's cell centres and take their values exactly: vertex (X, Y) of level l is at
+// map position (X s_l + s_0 / 2, Y s_l + s_0 / 2). Coarser vertices take the bilinear value of
+// the package's level l (its 2^l-averaged overview) there, or of the coarsest level for levels
+// beyond the package's; no-data cells are left out of the bilinear weights.
 
 #include "clipmap/layout.hpp"
 #include "clipmap/toroidal.hpp"
@@ -45,8 +49,7 @@ struct StoreCounters {
 
 class LevelStore {
  public:
-  // Levels beyond the package's coarsest are refused (ContractError): the caller picks
-  // level_count <= package.level_count().
+  // Levels beyond the package's coarsest read that level at a stride (every 2nd, 4th ... node).
   LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
              const ClipmapLayout& layout);
 
@@ -55,6 +58,8 @@ class LevelStore {
   std::vector<TexelUpload> update(double x_m, double y_m, bool toroidal = true);
 
   double cell_size_m(int level) const { return spacing_m_ * std::ldexp(1.0, level); }
+  // A map-frame coordinate in finest cells of the (half-cell offset) clipmap lattice.
+  double viewer_cells(double map_m) const { return (map_m - 0.5 * spacing_m_) / spacing_m_; }
   Int2 origin(int level) const { return origins_.at(static_cast<std::size_t>(level)); }
   const StoreCounters& counters() const { return counters_; }
 

@@ -48,12 +48,7 @@ ReferenceRenderer::ReferenceRenderer(const terrain::TerrainMesh& mesh, bool with
       gl::ShaderStage{GL_VERTEX_SHADER, "reference_terrain.vert"},
       gl::ShaderStage{GL_FRAGMENT_SHADER, "reference_terrain.frag"}};
   terrain_program_ = gl::build_program(terrain_stages, defines);
-  if (with_visual) {
-    const std::array<gl::ShaderStage, 2> sky_stages{
-        gl::ShaderStage{GL_VERTEX_SHADER, "sky.vert"},
-        gl::ShaderStage{GL_FRAGMENT_SHADER, "sky.frag"}};
-    sky_program_ = gl::build_program(sky_stages);
-  }
+  if (with_visual) sky_ = std::make_unique<SkyPass>();
 
   std::vector<StaticAttributes> attributes(mesh.vertex_count());
   for (std::size_t i = 0; i < attributes.size(); ++i) {
@@ -90,7 +85,6 @@ ReferenceRenderer::ReferenceRenderer(const terrain::TerrainMesh& mesh, bool with
                               offset);
     glVertexArrayAttribBinding(vao, attribute, binding);
   }
-  empty_vertex_array_ = gl::VertexArray::create();
 }
 
 void ReferenceRenderer::upload_relative_vertices(const glm::dvec3& camera_enu) {
@@ -122,26 +116,7 @@ output::FrameImages ReferenceRenderer::render(const SensorView& view, const Ligh
   const glm::dmat4 view_projection =
       geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
 
-  if (with_visual_) {
-    const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE};
-    glNamedFramebufferDrawBuffers(targets_.framebuffer(), 2, visual_only);
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(sky_program_.name());
-    const glm::mat3 camera_to_enu(view.pose.camera_to_enu);
-    glUniformMatrix3fv(location(sky_program_, "camera_to_enu"), 1, GL_FALSE,
-                       glm::value_ptr(camera_to_enu));
-    glUniform2f(location(sky_program_, "inverse_projection_scale"),
-                static_cast<float>(1.0 / view_projection[0][0]),
-                static_cast<float>(1.0 / view_projection[1][1]));
-    glUniform3fv(location(sky_program_, "horizon_radiance"), 1,
-                 glm::value_ptr(lighting.horizon_radiance));
-    glUniform3fv(location(sky_program_, "zenith_radiance"), 1,
-                 glm::value_ptr(lighting.zenith_radiance));
-    glBindVertexArray(empty_vertex_array_.name());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glNamedFramebufferDrawBuffers(targets_.framebuffer(), 2, both);
-  }
+  if (sky_) sky_->draw(targets_.framebuffer(), view_projection, view.pose, lighting);
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);  // reversed Z: nearer is larger

@@ -10,10 +10,12 @@
 #include "gl/objects.hpp"
 #include "output/frame_images.hpp"
 #include "render/frame_targets.hpp"
+#include "render/sky_pass.hpp"
 #include "terrain/terrain_mesh.hpp"
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace littoral::render {
@@ -62,9 +64,8 @@ class ReferenceRenderer {
   gl::Buffer attributes_;  // normal, height, slope; static
   gl::Buffer indices_;
   gl::VertexArray vertex_array_;
-  gl::VertexArray empty_vertex_array_;  // for the full-screen sky triangle
   gl::Program terrain_program_;
-  gl::Program sky_program_;
+  std::unique_ptr<SkyPass> sky_;  // with the visual image only
   FrameTargets targets_;
   FrameTimings timings_;
 };

@@ -34,25 +34,35 @@ TEST_F(LevelStoreTest, TexelsRebuildTheEllipsoidCorrectPosition) {
   const auto& gt = package_->manifest().geotransform;
   for (const auto& [X, Y] : std::vector<std::pair<int, int>>{{0, 0}, {100, -300}, {-230, 370}}) {
     const double s = store.cell_size_m(0);
-    const double x = X * s, y = Y * s;
+    const double x = X * s, y = Y * s;          // lattice point; the vertex is half a cell on
     const Texel t = store.texel_at(0, X, Y);
     ASSERT_FALSE(std::isnan(t[3]));
-    // Height: the mean of the four package cells around the node, plus the geoid.
+    // Level 0 vertices sit on package cell centres and take the cell's value, plus the geoid.
     const int column = static_cast<int>(std::lround((x - gt[0]) / s));
-    const int row = static_cast<int>(std::lround((gt[3] - y) / s));
-    const double mean = (cells.at(column - 1, row - 1) + cells.at(column, row - 1) +
-                         cells.at(column - 1, row) + cells.at(column, row)) / 4.0;
-    const GeodeticPosition p = frame_.to_geodetic({x, y, 0.0});
-    EXPECT_NEAR(t[3], mean + geoid.undulation_m(p.lat_deg, p.lon_deg), 1e-3);
-    // Position: grid coordinates plus the float delta give the exact ENU point to a millimetre.
-    const glm::dvec3 exact = frame_.local_to_enu({x, y, double{t[3]}});
+    const int row = static_cast<int>(std::lround((gt[3] - y) / s)) - 1;
+    const LocalPosition at{x + s / 2, y + s / 2, 0.0};
+    const GeodeticPosition p = frame_.to_geodetic(at);
+    EXPECT_NEAR(t[3], cells.at(column, row) + geoid.undulation_m(p.lat_deg, p.lon_deg), 1e-3);
+    // Position: lattice point plus the float delta is the exact ENU point, to a millimetre.
+    const glm::dvec3 exact = frame_.local_to_enu({at.x_m, at.y_m, double{t[3]}});
     EXPECT_NEAR(x + t[0], exact.x, 1e-3);
     EXPECT_NEAR(y + t[1], exact.y, 1e-3);
     EXPECT_NEAR(t[2], exact.z, 1e-3);
     // And the curvature is there: about d^2 / 2R below the tangent plane (R = 6371 km +- 0.5 %).
-    const double d2 = x * x + y * y;
+    const double d2 = at.x_m * at.x_m + at.y_m * at.y_m;
     EXPECT_NEAR(t[3] - t[2], d2 / (2 * 6.371e6), 0.005 * d2 / (2 * 6.371e6) + 0.05);
   }
+  // A level-1 vertex is the bilinear value of the package's first overview at its position.
+  const auto half = prep::test::read_float(package_->layer_path(package::Layer::kElevation), 0);
+  const double s1 = store.cell_size_m(1), s0 = store.cell_size_m(0);
+  const Texel t1 = store.texel_at(1, 40, -60);
+  const double u = (40 * s1 + s0 / 2 - gt[0]) / s1 - 0.5, v = (gt[3] - (-60 * s1 + s0 / 2)) / s1 - 0.5;
+  const int c = static_cast<int>(std::floor(u)), r = static_cast<int>(std::floor(v));
+  const double fx = u - c, fy = v - r;
+  const double bilinear = (1 - fy) * ((1 - fx) * half.at(c, r) + fx * half.at(c + 1, r)) +
+                          fy * ((1 - fx) * half.at(c, r + 1) + fx * half.at(c + 1, r + 1));
+  const GeodeticPosition p1 = frame_.to_geodetic({40 * s1 + s0 / 2, -60 * s1 + s0 / 2, 0.0});
+  EXPECT_NEAR(t1[3], bilinear + geoid.undulation_m(p1.lat_deg, p1.lon_deg), 1e-3);
 }
 
 TEST_F(LevelStoreTest, ToroidalStripsKeepTheMirrorEqualToDirectReads) {

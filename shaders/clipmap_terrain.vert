@@ -1,0 +1,99 @@
+#version 450 core
+// Clipmap terrain (Asirvatham & Hoppe 2005): one draw per region of a level, no vertex buffers;
+// gl_VertexID picks the vertex of the region's grid. Each level's n x n vertex data lives in a
+// layer of `levels`, addressed toroidally: texel (X mod n, Y mod n) of vertex (X, Y). A texel
+// holds the exact ENU position minus the map-frame grid position (dx, dy, dz) and the height h
+// (NaN = no data), so positions are rebuilt camera-relative from small numbers only. Near the
+// level's outer edge the vertex blends towards the coarser level's surface (transition width
+// blend_width cells) so that levels meet without cracks or pops.
+
+layout(binding = 0) uniform sampler2DArray levels;
+
+uniform int level;
+uniform int n;
+uniform bool coarsest;        // no coarser level to blend towards
+uniform ivec2 origin_mod_2n;  // this level's origin (south-west vertex), modulo 2n
+uniform ivec2 region;         // the region's first vertex, relative to the origin
+uniform int region_width;     // cells; region_width + 1 vertices a row
+uniform int boundary;         // 1: vertices of the level's outer ring (degenerate triangles)
+uniform vec2 origin_rel_m;    // origin grid position minus the camera's ENU east/north
+uniform float camera_up_m;    // the camera's ENU up
+uniform float cell_m;         // this level's cell size
+uniform vec2 viewer_cells;    // the viewer in this level's cells from its origin
+uniform float blend_width;    // cells
+uniform mat4 view_projection; // camera-relative ENU -> clip
+
+out vec3 v_position_rel_m;
+out vec3 v_normal_enu;
+out float v_height_m;
+out float v_slope_deg;
+out float v_valid;
+
+vec4 fetch(ivec2 mod_2n, int layer) {
+  return texelFetch(levels, ivec3(mod_2n % n, layer), 0);
+}
+
+// Vertex position relative to the level origin (map-grid part plus delta), and height.
+vec4 local_point(ivec2 local) {
+  vec4 t = fetch(origin_mod_2n + local, level);
+  return vec4(vec2(local) * cell_m + t.xy, t.z, t.w);
+}
+
+// The coarser level's surface under this vertex: its node, or the mean of the two or four
+// coarse nodes around it; as a delta to add to the same grid position.
+vec4 coarse_delta(ivec2 mod_2n) {
+  ivec2 lo = mod_2n >> 1, hi = (mod_2n + 1) >> 1;
+  vec4 sum = vec4(0.0);
+  float count = 0.0;
+  ivec2 corners[4] = ivec2[4](ivec2(lo.x, lo.y), ivec2(hi.x, lo.y), ivec2(lo.x, hi.y), ivec2(hi.x, hi.y));
+  for (int i = 0; i < 4; ++i) {
+    vec4 t = texelFetch(levels, ivec3(corners[i] % n, level + 1), 0);
+    if (!isnan(t.w)) {
+      sum += t;
+      count += 1.0;
+    }
+  }
+  return count > 0.0 ? sum / count : vec4(0.0, 0.0, 0.0, uintBitsToFloat(0x7fc00000u));
+}
+
+ivec2 vertex_local() {
+  if (boundary == 1) {
+    int side = gl_VertexID / n, k = gl_VertexID % n;
+    return side == 0 ? ivec2(k, 0) : side == 1 ? ivec2(k, n - 1) : side == 2 ? ivec2(0, k)
+                                                                             : ivec2(n - 1, k);
+  }
+  return region + ivec2(gl_VertexID % (region_width + 1), gl_VertexID / (region_width + 1));
+}
+
+void main() {
+  ivec2 local = vertex_local();
+  vec4 fine = fetch(origin_mod_2n + local, level);
+  vec3 delta = fine.xyz;
+  float height = fine.w;
+  if (!coarsest) {
+    vec2 distance = abs(vec2(local) - viewer_cells);
+    vec2 a = clamp((distance - (0.5 * float(n - 1) - blend_width - 1.0)) / blend_width, 0.0, 1.0);
+    float alpha = max(a.x, a.y);
+    if (alpha > 0.0) {
+      vec4 coarse = coarse_delta(origin_mod_2n + local);
+      if (!isnan(coarse.w) && !isnan(height)) {
+        delta = mix(delta, coarse.xyz, alpha);
+        height = mix(height, coarse.w, alpha);
+      }
+    }
+  }
+  // Normal from the fine neighbours (one-sided at the window's edge).
+  ivec2 west = max(local - ivec2(1, 0), ivec2(0)), east = min(local + ivec2(1, 0), ivec2(n - 1));
+  ivec2 south = max(local - ivec2(0, 1), ivec2(0)), north = min(local + ivec2(0, 1), ivec2(n - 1));
+  vec3 dx = local_point(east).xyz - local_point(west).xyz;
+  vec3 dy = local_point(north).xyz - local_point(south).xyz;
+  vec3 normal = normalize(cross(dx, dy));
+  v_normal_enu = normal;
+  v_slope_deg = degrees(acos(clamp(normal.z, -1.0, 1.0)));
+  v_height_m = height;
+  v_valid = isnan(height) ? 0.0 : 1.0;
+  vec3 rel = vec3(origin_rel_m + vec2(local) * cell_m + delta.xy, delta.z - camera_up_m);
+  if (isnan(height)) rel = vec3(0.0, 0.0, -1.0e7);
+  v_position_rel_m = rel;
+  gl_Position = view_projection * vec4(rel, 1.0);
+}

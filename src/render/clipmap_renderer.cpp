@@ -1,0 +1,181 @@
+#include "render/clipmap_renderer.hpp"
+
+#include "core/check.hpp"
+#include "gl/shader_program.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+
+namespace littoral::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+int positive_mod(std::int64_t value, int modulus) {
+  const auto r = static_cast<int>(value % modulus);
+  return r < 0 ? r + modulus : r;
+}
+
+}  // namespace
+
+ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
+                                 const geo::SceneFrame& frame, int n, int levels, bool with_visual,
+                                 bool toroidal)
+    : frame_(&frame), layout_(n, levels), store_(package, frame, layout_),
+      with_visual_(with_visual), toroidal_(toroidal) {
+  std::vector<std::string> defines = {"CLIPMAP 1"};
+  if (with_visual) defines.emplace_back("WITH_VISUAL 1");
+  const std::array<gl::ShaderStage, 2> stages{
+      gl::ShaderStage{GL_VERTEX_SHADER, "clipmap_terrain.vert"},
+      gl::ShaderStage{GL_FRAGMENT_SHADER, "reference_terrain.frag"}};
+  program_ = gl::build_program(stages, defines);
+  if (with_visual) sky_ = std::make_unique<SkyPass>();
+  levels_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
+  glTextureStorage3D(levels_.name(), 1, GL_RGBA32F, n, n, levels);
+  glTextureParameteri(levels_.name(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(levels_.name(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  vertex_array_ = gl::VertexArray::create();
+  // Degenerate triangles on the outer ring: vertex side * n + k (see the shader).
+  std::vector<GLuint> ring;
+  for (GLuint k = 0; k + 2 < static_cast<GLuint>(n); k += 2) {
+    for (GLuint side = 0; side < 4; ++side) {
+      const GLuint base = side * static_cast<GLuint>(n);
+      ring.insert(ring.end(), {base + k, base + k + 1, base + k + 2});
+    }
+  }
+  boundary_count_ = static_cast<GLsizei>(ring.size());
+  boundary_indices_ = gl::Buffer::create();
+  glNamedBufferStorage(boundary_indices_.name(),
+                       static_cast<GLsizeiptr>(ring.size() * sizeof(GLuint)), ring.data(), 0);
+}
+
+std::size_t ClipmapRenderer::texture_bytes() const {
+  return static_cast<std::size_t>(layout_.n()) * layout_.n() * layout_.level_count() * 16;
+}
+
+GLuint ClipmapRenderer::grid_indices(int width, int height) {
+  auto& entry = grids_[{width, height}];
+  if (!entry.first) {
+    std::vector<GLuint> indices;
+    indices.reserve(static_cast<std::size_t>(width) * height * 6);
+    const auto row = static_cast<GLuint>(width + 1);
+    for (GLuint j = 0; j < static_cast<GLuint>(height); ++j) {
+      for (GLuint i = 0; i < static_cast<GLuint>(width); ++i) {
+        const GLuint v = j * row + i;
+        indices.insert(indices.end(), {v, v + 1, v + row + 1, v, v + row + 1, v + row});
+      }
+    }
+    entry.first = gl::Buffer::create();
+    glNamedBufferStorage(entry.first.name(),
+                         static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
+                         0);
+    entry.second = static_cast<GLsizei>(indices.size());
+  }
+  return entry.first.name();
+}
+
+void ClipmapRenderer::update_levels(const glm::dvec3& camera_enu) {
+  const LocalPosition map = frame_->to_local(frame_->enu_to_geodetic(camera_enu));
+  viewer_map_ = {map.x_m, map.y_m};
+  const std::uint64_t before = store_.counters().texels_uploaded;
+  for (const clipmap::TexelUpload& upload : store_.update(map.x_m, map.y_m, toroidal_)) {
+    glTextureSubImage3D(levels_.name(), 0, upload.rect.x, upload.rect.y, upload.level,
+                        upload.rect.width, upload.rect.height, 1, GL_RGBA, GL_FLOAT,
+                        upload.texels.data());
+  }
+  timings_.texels_uploaded = store_.counters().texels_uploaded - before;
+}
+
+void ClipmapRenderer::draw_levels(const glm::dvec3& camera_enu) {
+  const GLuint program = program_.name();
+  const auto location = [&](const char* name) { return glGetUniformLocation(program, name); };
+  const int n = layout_.n();
+  glUniform1i(location("n"), n);
+  glUniform1f(location("camera_up_m"), static_cast<float>(camera_enu.z));
+  glUniform1f(location("blend_width"), static_cast<float>(std::max(1, n / 10)));
+  glBindTextureUnit(0, levels_.name());
+  glBindVertexArray(vertex_array_.name());
+  timings_.triangles = 0;
+  const auto levels = layout_.levels_around(store_.viewer_cells(viewer_map_.x),
+                                            store_.viewer_cells(viewer_map_.y));
+  const double half_cell = 0.5 * store_.cell_size_m(0);
+  for (const clipmap::LevelLayout& level : levels) {
+    const double s = store_.cell_size_m(level.level);
+    glUniform1i(location("level"), level.level);
+    glUniform1i(location("coarsest"), level.level + 1 == layout_.level_count());
+    glUniform2i(location("origin_mod_2n"), positive_mod(level.origin.x, 2 * n),
+                positive_mod(level.origin.y, 2 * n));
+    glUniform2f(location("origin_rel_m"),
+                static_cast<float>(static_cast<double>(level.origin.x) * s - camera_enu.x),
+                static_cast<float>(static_cast<double>(level.origin.y) * s - camera_enu.y));
+    glUniform1f(location("cell_m"), static_cast<float>(s));
+    glUniform2f(location("viewer_cells"),
+                static_cast<float>((viewer_map_.x - half_cell) / s -
+                                   static_cast<double>(level.origin.x)),
+                static_cast<float>((viewer_map_.y - half_cell) / s -
+                                   static_cast<double>(level.origin.y)));
+    glUniform1i(location("boundary"), 0);
+    for (const clipmap::Region& region : level.regions) {
+      const GLuint indices = grid_indices(region.width, region.height);
+      glVertexArrayElementBuffer(vertex_array_.name(), indices);
+      glUniform2i(location("region"), region.x, region.y);
+      glUniform1i(location("region_width"), region.width);
+      const GLsizei count = grids_[{region.width, region.height}].second;
+      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+      timings_.triangles += static_cast<std::size_t>(count / 3);
+    }
+    if (level.level + 1 < layout_.level_count()) {
+      glUniform1i(location("boundary"), 1);
+      glVertexArrayElementBuffer(vertex_array_.name(), boundary_indices_.name());
+      glDrawElements(GL_TRIANGLES, boundary_count_, GL_UNSIGNED_INT, nullptr);
+      timings_.triangles += static_cast<std::size_t>(boundary_count_ / 3);
+    }
+  }
+}
+
+output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighting& lighting) {
+  auto start = Clock::now();
+  update_levels(view.pose.position_enu);
+  timings_.update_ms = milliseconds_since(start);
+
+  start = Clock::now();
+  targets_.ensure_size(view.intrinsics.width_px, view.intrinsics.height_px);
+  targets_.bind_and_clear();
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  glDisable(GL_CULL_FACE);
+  const glm::dmat4 view_projection =
+      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
+  if (sky_) sky_->draw(targets_.framebuffer(), view_projection, view.pose, lighting);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  glUseProgram(program_.name());
+  const auto location = [&](const char* name) {
+    return glGetUniformLocation(program_.name(), name);
+  };
+  const glm::mat4 view_projection_f(view_projection);
+  glUniformMatrix4fv(location("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_f));
+  glUniform1f(location("max_range_m"), static_cast<float>(view.max_range_m));
+  const glm::vec3 sun(lighting.sun_direction_enu);
+  glUniform3fv(location("sun_direction_enu"), 1, glm::value_ptr(sun));
+  glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
+  glUniform1f(location("visibility_m"), static_cast<float>(lighting.visibility_m));
+  draw_levels(view.pose.position_enu);
+  glFinish();
+  timings_.draw_ms = milliseconds_since(start);
+
+  start = Clock::now();
+  output::FrameImages images = targets_.read_back(with_visual_);
+  timings_.read_back_ms = milliseconds_since(start);
+  glBindVertexArray(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return images;
+}
+
+}  // namespace littoral::render

@@ -1,0 +1,180 @@
+// The clipmap renderer against the reference renderer on the demo scene over the real Lanjarón
+// DTM: range images pixel by pixel (RMS and worst difference, share over 1 m), no holes where
+// the reference sees terrain, and a grazing view with no background through the terrain.
+
+#include "core/scene_reader.hpp"
+#include "data-prep/prep_fixtures.hpp"
+#include "gl/context.hpp"
+#include "output/frame_writer.hpp"
+#include "render/clipmap_renderer.hpp"
+#include "render/scene_renderer.hpp"
+#include "support/test_paths.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace littoral::render {
+namespace {
+
+struct Comparison {
+  double rms_m = 0.0;
+  double max_m = 0.0;
+  double over_1m_share = 0.0;
+  std::size_t both = 0;
+  std::size_t holes = 0;   // the reference sees terrain, the clipmap does not
+};
+
+Comparison compare(const output::FrameImages& reference, const output::FrameImages& clipmap) {
+  Comparison c;
+  double sum = 0.0;
+  std::size_t over = 0;
+  for (std::size_t k = 0; k < reference.range_m.size(); ++k) {
+    const float r = reference.range_m[k], m = clipmap.range_m[k];
+    if (std::isnan(r)) continue;
+    if (std::isnan(m)) {
+      ++c.holes;
+      continue;
+    }
+    const double d = std::abs(double{m} - double{r});
+    sum += d * d;
+    c.max_m = std::max(c.max_m, d);
+    over += d > 1.0;
+    ++c.both;
+  }
+  c.rms_m = c.both ? std::sqrt(sum / static_cast<double>(c.both)) : 0.0;
+  c.over_1m_share = c.both ? static_cast<double>(over) / static_cast<double>(c.both) : 0.0;
+  return c;
+}
+
+class ClipmapRendererGLTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto options = prep::test::options_for("clipmap_render", {prep::test::lanjaron_dem()},
+                                           prep::test::lanjaron_anchor());
+    prep::test::run_quietly(options);
+    package_ = new package::TerrainPackage(package::TerrainPackage::open(options.out.string()));
+  }
+  static void TearDownTestSuite() { delete package_; }
+  void SetUp() override {
+    context_ = gl::create_headless_context();
+    scene_ = read_scene(test::data_dir() / "demo/lanjaron.toml");
+    for (SensorConfig& sensor : scene_.sensors) {
+      sensor.width_px = 160;
+      sensor.height_px = 120;
+    }
+    // The reference meshes exactly the package's full-resolution grid, so that the comparison
+    // measures the clipmap's level of detail and nothing else.
+    const auto& extent = package_->manifest().document.at("grid").at("extent_local_m");
+    scene_.terrain.window = LocalWindow{extent.at("x_min").get<double>(), extent.at("y_min").get<double>(),
+                                        extent.at("x_max").get<double>(), extent.at("y_max").get<double>()};
+    scene_.terrain.resolution_m = package_->manifest().geotransform[1];
+    frame_ = std::make_unique<geo::SceneFrame>(scene_.anchor);
+    terrain_ = load_terrain(scene_, *frame_);
+  }
+
+  Comparison render_both(const SensorConfig& sensor, int n, int levels) {
+    SceneRenderer reference(scene_, *frame_, terrain_);
+    const SensorFrame truth = reference.render(sensor);
+    ClipmapRenderer clipmap(*package_, *frame_, n, levels, true);
+    const SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m,
+                          sensor.max_range_m};
+    const output::FrameImages images = clipmap.render(view, Lighting{});
+    const Comparison c = compare(truth.images, images);
+    const auto dir = test::output_dir("clipmap_render");
+    output::write_visual_png(dir / (sensor.name + "_clipmap_visual.png"), images);
+    output::write_visual_png(dir / (sensor.name + "_reference_visual.png"), truth.images);
+    output::write_range_png(dir / (sensor.name + "_clipmap_range.png"), images, 0.0, 25000.0);
+    output::write_range_png(dir / (sensor.name + "_reference_range.png"), truth.images, 0.0, 25000.0);
+    RecordProperty(sensor.name + "_n" + std::to_string(n) + "_rms_m", std::to_string(c.rms_m));
+    RecordProperty(sensor.name + "_n" + std::to_string(n) + "_max_m", std::to_string(c.max_m));
+    std::printf("%s n=%d levels=%d: range RMS %.3f m, max %.3f m, >1 m %.4f, holes %zu of %zu, "
+                "clipmap %zu triangles\n", sensor.name.c_str(), n, levels, c.rms_m, c.max_m,
+                c.over_1m_share, c.holes, c.both + c.holes, clipmap.last_timings().triangles);
+    return c;
+  }
+
+  static package::TerrainPackage* package_;
+  std::unique_ptr<gl::Context> context_;
+  Scene scene_;
+  std::unique_ptr<geo::SceneFrame> frame_;
+  TerrainScene terrain_;
+};
+package::TerrainPackage* ClipmapRendererGLTest::package_ = nullptr;
+
+// Level 0 is the package's full-resolution grid, which the reference meshes too: seen from
+// above, the two surfaces agree to float precision.
+TEST_F(ClipmapRendererGLTest, NadirRangesMatchTheReference) {
+  const Comparison c = render_both(scene_.sensors.at(1), 255, 3);
+  EXPECT_GT(c.both, 15000u);
+  EXPECT_EQ(c.holes, 0u);
+  EXPECT_LT(c.rms_m, 0.01);
+  EXPECT_LT(c.max_m, 0.05);
+}
+
+// Looking across the whole DTM, the coarser level's detail shows at the far ridges only.
+TEST_F(ClipmapRendererGLTest, ObliqueRangesMatchTheReferenceButForFarDetail) {
+  const Comparison c = render_both(scene_.sensors.at(0), 1023, 2);
+  EXPECT_GT(c.both, 14000u);
+  EXPECT_LE(c.holes, c.both / 1000);
+  EXPECT_LT(c.over_1m_share, 0.06);
+}
+
+// Background seen through the terrain: a pixel without range that has terrain above and below
+// it in its column.
+std::size_t see_through_pixels(const output::FrameImages& images) {
+  std::size_t count = 0;
+  for (int column = 0; column < images.width; ++column) {
+    int first = -1, last = -1;
+    for (int row = 0; row < images.height; ++row) {
+      if (!std::isnan(images.range_m[static_cast<std::size_t>(row) * images.width + column])) {
+        if (first < 0) first = row;
+        last = row;
+      }
+    }
+    for (int row = first + 1; first >= 0 && row < last; ++row) {
+      count += std::isnan(images.range_m[static_cast<std::size_t>(row) * images.width + column]);
+    }
+  }
+  return count;
+}
+
+TEST_F(ClipmapRendererGLTest, GrazingViewAcrossSteepTerrainShowsNoBackgroundThroughIt) {
+  SensorConfig sensor = scene_.sensors.at(0);
+  sensor.attitude.pitch_deg = -1.5;   // nearly level, 2300 m up, across the Sierra Nevada flank
+  SceneRenderer reference(scene_, *frame_, terrain_);
+  const SensorFrame truth = reference.render(sensor);
+  ClipmapRenderer clipmap(*package_, *frame_, 127, 5, false);
+  const SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m, sensor.max_range_m};
+  const output::FrameImages images = clipmap.render(view, Lighting{});
+  EXPECT_EQ(see_through_pixels(truth.images), 0u);
+  EXPECT_EQ(see_through_pixels(images), 0u);
+  EXPECT_LE(compare(truth.images, images).holes, images.range_m.size() / 500);
+}
+
+// Toroidal updates after a move give the same image as filling every level afresh there.
+TEST_F(ClipmapRendererGLTest, ToroidalUpdatesDrawTheSameAsAFreshFill) {
+  SensorConfig sensor = scene_.sensors.at(1);
+  SceneRenderer reference(scene_, *frame_, terrain_);
+  const SensorFrame before = reference.render(sensor);
+  auto& position = std::get<GeodeticPosition>(sensor.position);
+  position.lat_deg += 0.004;   // about 440 m north and 270 m east
+  position.lon_deg += 0.003;
+  const SensorFrame after = reference.render(sensor);
+  const auto view_of = [&](const SensorFrame& f) {
+    return SensorView{geo::intrinsics_of(sensor), f.pose, sensor.near_m, sensor.max_range_m};
+  };
+  ClipmapRenderer moving(*package_, *frame_, 63, 4, false);
+  moving.render(view_of(before), Lighting{});
+  const output::FrameImages moved = moving.render(view_of(after), Lighting{});
+  EXPECT_LT(moving.last_timings().texels_uploaded, 4u * 63 * 63);
+  ClipmapRenderer fresh(*package_, *frame_, 63, 4, false);
+  const output::FrameImages filled = fresh.render(view_of(after), Lighting{});
+  ASSERT_EQ(moved.range_m.size(), filled.range_m.size());
+  EXPECT_EQ(0, std::memcmp(moved.range_m.data(), filled.range_m.data(),
+                           moved.range_m.size() * sizeof(float)));
+}
+
+}  // namespace
+}  // namespace littoral::render
