@@ -35,7 +35,7 @@ struct PrepOptions {
   std::optional<std::string> bathymetry;       // a coarse topo-bathy grid under the DEMs
   std::optional<std::string> lcc;              // land-cover classes
   std::optional<std::string> legend;           // required with lcc: built-in name or CSV file
-  std::optional<std::string> water_mask;       // user mask raster: non-zero = water
+  std::optional<std::string> water_mask;       // user mask: 0 land, 255 not covered, else water
   std::optional<std::string> src_srs;          // CRS for inputs that carry none
   std::string licence;                         // licence note recorded for every source
   GeodeticPosition anchor;

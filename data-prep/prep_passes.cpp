@@ -183,7 +183,8 @@ ClassifyCounts classify(GDALDataset& dem, std::span<const Input> dems, const Gri
             }
           }
         }
-        if (in.user_mask) class_water = mask[k] != 0 && mask[k] != 255;
+        // The user's mask decides wherever it covers the cell (255: outside the mask raster).
+        if (in.user_mask && mask[k] != 255) class_water = mask[k] != 0;
         const bool has_data = states[i] == PixelState::kData;
         if (states[i] == PixelState::kOutside) {
           water_out[k] = class_water.value_or(false) ? kWaterNoData : kOutside;

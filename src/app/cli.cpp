@@ -34,7 +34,8 @@ void add_prep_options(CLI::App& prep, PrepRequest& request) {
   prep.add_option("--legend", o.legend,
                   "legend of --lcc: corine, worldcover, nlcd, globcover2009, igbp, glc2000, umd, "
                   "or a CSV file");
-  prep.add_option("--water-mask", o.water_mask, "raster whose non-zero cells are water");
+  prep.add_option("--water-mask", o.water_mask,
+                  "raster: 0 land, other values water, 255 not covered (other sources decide)");
   prep.add_option("--anchor", request.anchor, "scene anchor LAT,LON in degrees");
   prep.add_option("--scene", request.scene, "take the anchor from this scene file");
   prep.add_option("--src-srs", o.src_srs, "CRS of inputs that carry none (e.g. EPSG:4326)");
