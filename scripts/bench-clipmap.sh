@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Clipmap error against run time on the demo scene (bench/clipmap_bench.cpp): CSV to
-# out/bench/clipmap.csv and a plot of range error against frame time to out/bench/clipmap.png.
+# out/bench/clipmap.csv, a plot of range error against frame time to out/bench/clipmap.png, and
+# a 100 m/s flight with toroidal and full-refresh updates to out/bench/clipmap_flight.csv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -9,7 +10,10 @@ cmake --build --preset release --target bench_clipmap
 mkdir -p out/bench
 rm -rf out/bench/clipmap-package
 LITTORAL_SHADER_DIR="$PWD/shaders" build/release/bench/bench_clipmap out/bench/clipmap-package \
-  | tee out/bench/clipmap.csv
+  | tee out/bench/clipmap_all.csv
+# The error table (first block) and the flight table (after the blank line).
+sed '/^$/,$d' out/bench/clipmap_all.csv > out/bench/clipmap.csv
+sed '1,/^$/d' out/bench/clipmap_all.csv > out/bench/clipmap_flight.csv
 gnuplot <<'GNUPLOT'
 set terminal pngcairo size 800,480 noenhanced
 set output "out/bench/clipmap.png"
