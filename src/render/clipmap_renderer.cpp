@@ -2,8 +2,8 @@
 
 #include "core/check.hpp"
 #include "gl/shader_program.hpp"
+#include "render/terrain_pass.hpp"
 
-#include <glm/gtc/type_ptr.hpp>
 
 #include <array>
 #include <chrono>
@@ -60,7 +60,7 @@ std::size_t ClipmapRenderer::texture_bytes() const {
   return static_cast<std::size_t>(layout_.n()) * layout_.n() * layout_.level_count() * 16;
 }
 
-GLuint ClipmapRenderer::grid_indices(int width, int height) {
+std::pair<GLuint, GLsizei> ClipmapRenderer::grid_indices(int width, int height) {
   auto& entry = grids_[{width, height}];
   if (!entry.first) {
     std::vector<GLuint> indices;
@@ -78,7 +78,7 @@ GLuint ClipmapRenderer::grid_indices(int width, int height) {
                          0);
     entry.second = static_cast<GLsizei>(indices.size());
   }
-  return entry.first.name();
+  return {entry.first.name(), entry.second};
 }
 
 void ClipmapRenderer::update_levels(const glm::dvec3& camera_enu) {
@@ -123,11 +123,10 @@ void ClipmapRenderer::draw_levels(const glm::dvec3& camera_enu) {
                                    static_cast<double>(level.origin.y)));
     glUniform1i(location("boundary"), 0);
     for (const clipmap::Region& region : level.regions) {
-      const GLuint indices = grid_indices(region.width, region.height);
+      const auto [indices, count] = grid_indices(region.width, region.height);
       glVertexArrayElementBuffer(vertex_array_.name(), indices);
       glUniform2i(location("region"), region.x, region.y);
       glUniform1i(location("region_width"), region.width);
-      const GLsizei count = grids_[{region.width, region.height}].second;
       glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
       timings_.triangles += static_cast<std::size_t>(count / 3);
     }
@@ -146,26 +145,7 @@ output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighti
   timings_.update_ms = milliseconds_since(start);
 
   start = Clock::now();
-  targets_.ensure_size(view.intrinsics.width_px, view.intrinsics.height_px);
-  targets_.bind_and_clear();
-  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-  glDisable(GL_CULL_FACE);
-  const glm::dmat4 view_projection =
-      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
-  if (sky_) sky_->draw(targets_.framebuffer(), view_projection, view.pose, lighting);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_GREATER);
-  glUseProgram(program_.name());
-  const auto location = [&](const char* name) {
-    return glGetUniformLocation(program_.name(), name);
-  };
-  const glm::mat4 view_projection_f(view_projection);
-  glUniformMatrix4fv(location("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_f));
-  glUniform1f(location("max_range_m"), static_cast<float>(view.max_range_m));
-  const glm::vec3 sun(lighting.sun_direction_enu);
-  glUniform3fv(location("sun_direction_enu"), 1, glm::value_ptr(sun));
-  glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
-  glUniform1f(location("visibility_m"), static_cast<float>(lighting.visibility_m));
+  begin_terrain_pass(targets_, sky_.get(), program_, view, lighting);
   draw_levels(view.pose.position_enu);
   glFinish();
   timings_.draw_ms = milliseconds_since(start);

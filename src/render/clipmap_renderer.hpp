@@ -39,7 +39,8 @@ class ClipmapRenderer {
  private:
   void update_levels(const glm::dvec3& camera_enu);
   void draw_levels(const glm::dvec3& camera_enu);
-  GLuint grid_indices(int width, int height);   // cached index buffer of a region shape
+  // Cached index buffer of a region shape, and its index count.
+  std::pair<GLuint, GLsizei> grid_indices(int width, int height);
 
   const geo::SceneFrame* frame_;
   clipmap::ClipmapLayout layout_;

@@ -3,9 +3,9 @@
 #include "core/check.hpp"
 #include "core/parallel.hpp"
 #include "gl/shader_program.hpp"
+#include "render/terrain_pass.hpp"
 
 #include <GeographicLib/Math.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include <array>
 #include <chrono>
@@ -25,10 +25,6 @@ struct StaticAttributes {
   float height_m;
   float slope_deg;
 };
-
-GLint location(const gl::Program& program, const char* name) {
-  return glGetUniformLocation(program.name(), name);
-}
 
 }  // namespace
 
@@ -109,27 +105,7 @@ output::FrameImages ReferenceRenderer::render(const SensorView& view, const Ligh
   timings_.relative_vertices_ms = milliseconds_since(start);
 
   start = Clock::now();
-  targets_.ensure_size(view.intrinsics.width_px, view.intrinsics.height_px);
-  targets_.bind_and_clear();
-  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-  glDisable(GL_CULL_FACE);
-  const glm::dmat4 view_projection =
-      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
-
-  if (sky_) sky_->draw(targets_.framebuffer(), view_projection, view.pose, lighting);
-
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_GREATER);  // reversed Z: nearer is larger
-  glUseProgram(terrain_program_.name());
-  const glm::mat4 view_projection_f(view_projection);
-  glUniformMatrix4fv(location(terrain_program_, "view_projection"), 1, GL_FALSE,
-                     glm::value_ptr(view_projection_f));
-  glUniform1f(location(terrain_program_, "max_range_m"), static_cast<float>(view.max_range_m));
-  const glm::vec3 sun(lighting.sun_direction_enu);
-  glUniform3fv(location(terrain_program_, "sun_direction_enu"), 1, glm::value_ptr(sun));
-  glUniform3fv(location(terrain_program_, "horizon_radiance"), 1,
-               glm::value_ptr(lighting.horizon_radiance));
-  glUniform1f(location(terrain_program_, "visibility_m"), static_cast<float>(lighting.visibility_m));
+  begin_terrain_pass(targets_, sky_.get(), terrain_program_, view, lighting);
   glBindVertexArray(vertex_array_.name());
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
   glFinish();
