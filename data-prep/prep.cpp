@@ -164,11 +164,11 @@ class Staging {
 
 std::string nodata_text(const terrain::detail::RasterSource& source) {
   if (source.nodata) return std::to_string(static_cast<long long>(*source.nodata));
-  // No declared no-data: the largest value of the type stands for "outside the raster".
+  // No declared no-data: the largest value of the (integer) type stands for "outside the raster".
   const GDALDataType type = GDALGetDataTypeByName(source.data_type.c_str());
-  return std::to_string(static_cast<long long>(GDALGetDataTypeSizeBits(type) >= 32
-                                                   ? 4294967295LL
-                                                   : (1LL << GDALGetDataTypeSizeBits(type)) - 1));
+  const int bits = std::min(GDALGetDataTypeSizeBits(type), 32);
+  const int value_bits = GDALDataTypeIsSigned(type) ? bits - 1 : bits;
+  return std::to_string((1LL << value_bits) - 1);
 }
 
 void check_unknown_codes(const ClassifyCounts& counts, const Input& lcc, const Legend& legend) {

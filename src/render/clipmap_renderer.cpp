@@ -56,10 +56,6 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
                        static_cast<GLsizeiptr>(ring.size() * sizeof(GLuint)), ring.data(), 0);
 }
 
-std::size_t ClipmapRenderer::texture_bytes() const {
-  return static_cast<std::size_t>(layout_.n()) * layout_.n() * layout_.level_count() * 16;
-}
-
 std::pair<GLuint, GLsizei> ClipmapRenderer::grid_indices(int width, int height) {
   auto& entry = grids_[{width, height}];
   if (!entry.first) {

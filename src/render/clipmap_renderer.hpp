@@ -33,8 +33,6 @@ class ClipmapRenderer {
 
   const ClipmapTimings& last_timings() const { return timings_; }
   const clipmap::StoreCounters& counters() const { return store_.counters(); }
-  // GPU memory of the level textures (bytes): n^2 x levels x 16, whatever the package size.
-  std::size_t texture_bytes() const;
 
  private:
   void update_levels(const glm::dvec3& camera_enu);
