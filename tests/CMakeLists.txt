@@ -69,4 +69,5 @@ littoral_test(clipmap_test LOCK dataprep SOURCES clipmap/layout_test.cpp clipmap
               clipmap/level_store_test.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::clipmap littoral::dataprep)
 
-littoral_test(ocean_test SOURCES ocean/spectrum_test.cpp DEPENDS littoral::ocean)
+littoral_test(ocean_test SOURCES ocean/spectrum_test.cpp ocean/sea_state_test.cpp
+  ocean/cascade_test.cpp ocean/ocean_surface_test.cpp DEPENDS littoral::ocean)

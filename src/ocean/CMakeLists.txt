@@ -1,5 +1,8 @@
-# Ocean maths (no GL): dispersion and wave spectra. The FFT fields, cascades, foam and the
-# physics query come with the ocean issue.
+# Ocean maths (no GL): dispersion, wave spectra, the sea state as a wavenumber spectrum, FFT
+# cascades (FFTW, single precision), foam and the physics query of the sea surface.
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 littoral_module(ocean
-  SOURCES dispersion.cpp spectrum.cpp
-  DEPENDS littoral::core)
+  SOURCES dispersion.cpp spectrum.cpp sea_state.cpp cascade.cpp foam.cpp ocean_surface.cpp
+          detail/fft.cpp
+  DEPENDS littoral::core
+  PRIVATE_DEPENDS PkgConfig::FFTW3F Threads::Threads)

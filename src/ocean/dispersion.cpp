@@ -14,6 +14,7 @@ constexpr double kDeepKh = 20.0;
 
 double angular_frequency(double k, double depth_m) {
   LITTORAL_CHECK(k >= 0.0 && depth_m > 0.0, "k >= 0 and depth > 0");
+  if (k == 0.0) return 0.0;  // (and k h would be 0 * inf in deep water)
   const double kh = k * depth_m;
   return std::sqrt(kGravity * k * (kh > kDeepKh ? 1.0 : std::tanh(kh)));
 }

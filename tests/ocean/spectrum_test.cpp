@@ -34,6 +34,8 @@ TEST(DispersionTest, WavenumberInvertsTheRelationAtEveryDepth) {
     }
   }
   EXPECT_EQ(wavenumber(0.0, 10.0), 0.0);
+  EXPECT_EQ(angular_frequency(0.0, kDeep), 0.0);
+  EXPECT_EQ(angular_frequency(0.0, 3.0), 0.0);
 }
 
 TEST(PiersonMoskowitzTest, SignificantHeightAndPeakMatchTheClosedForms) {

@@ -1,0 +1,199 @@
+#include "ocean/cascade.hpp"
+
+#include "core/check.hpp"
+#include "core/counter_rng.hpp"
+#include "ocean/dispersion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace littoral::ocean {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kPatchRatio = 7.31;
+constexpr double kPeakWavelengthsPerPatch = 10.0;
+constexpr std::uint64_t kAmplitudeStream = 0x6f6365616e2d6830ULL;  // "ocean-h0"
+
+int signed_mode(int index, int n) { return index < n / 2 ? index : index - n; }
+
+}  // namespace
+
+std::vector<CascadeSpec> plan_cascades(const SeaState& sea, int n, int count, double first_patch_m) {
+  LITTORAL_CHECK(n >= 4 && (n & (n - 1)) == 0, "cascade size a power of two >= 4");
+  LITTORAL_CHECK(count >= 1, "at least one cascade");
+  double patch = first_patch_m;
+  if (patch <= 0.0) {
+    const double lp = peak_wavelength(sea);
+    patch = lp > 0.0 ? std::clamp(kPeakWavelengthsPerPatch * lp, 16.0, 20'000.0) : 100.0;
+  }
+  std::vector<CascadeSpec> specs;
+  for (int i = 0; i < count; ++i) {
+    CascadeSpec spec;
+    spec.n = n;
+    spec.patch_m = patch / std::pow(kPatchRatio, i);
+    spec.k_lo = i == 0 ? 0.0 : specs.back().k_hi;
+    const double nyquist = kPi * n / spec.patch_m;
+    const double next_fundamental = 2.0 * kPi * kPatchRatio / spec.patch_m;
+    spec.k_hi = i + 1 < count ? std::sqrt(nyquist * next_fundamental) : nyquist;
+    specs.push_back(spec);
+  }
+  return specs;
+}
+
+WaveCascade::WaveCascade(const SeaState& sea, const CascadeSpec& spec, double depth_m,
+                         std::uint64_t seed, int index, const CascadeOptions& options)
+    : spec_(spec), depth_m_(depth_m), options_(options) {
+  const int n = spec.n;
+  LITTORAL_CHECK(n >= 4 && n % 2 == 0 && spec.patch_m > 0.0, "even cascade size and a patch > 0");
+  LITTORAL_CHECK(depth_m > 0.0, "water depth > 0");
+  const double dk = 2.0 * kPi / spec.patch_m;
+  h0_.assign(static_cast<std::size_t>(n) * n, {0.0f, 0.0f});
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int mx = signed_mode(i, n), my = signed_mode(j, n);
+      const double kx = mx * dk, ky = my * dk, k = std::hypot(kx, ky);
+      if (k == 0.0 || k < spec.k_lo || k >= spec.k_hi) continue;
+      const double f = directional_spectrum(sea, kx, ky, depth_m);
+      if (!(f > 0.0)) continue;
+      const RandomKey key{seed, kAmplitudeStream, static_cast<std::uint64_t>(index),
+                          static_cast<std::uint64_t>(static_cast<std::int64_t>(mx)),
+                          static_cast<std::uint64_t>(static_cast<std::int64_t>(my))};
+      const auto [xi1, xi2] = random_normal_pair(key);
+      const double a = 0.5 * std::sqrt(f) * dk * options.amplitude_scale;
+      h0_[static_cast<std::size_t>(j) * n + i] = {static_cast<float>(xi1 * a),
+                                                  static_cast<float>(xi2 * a)};
+    }
+  }
+  // One angular frequency per distinct |k|^2 = (mx^2 + my^2) dk^2 of the half spectrum.
+  const int half = n / 2 + 1;
+  std::vector<std::int32_t> slot(static_cast<std::size_t>(2 * (n / 2) * (n / 2) + 1), -1);
+  radius_index_.resize(static_cast<std::size_t>(n) * half);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < half; ++i) {
+      const int my = signed_mode(j, n);
+      const std::size_t r2 = static_cast<std::size_t>(i * i + my * my);
+      if (slot[r2] < 0) {
+        slot[r2] = static_cast<std::int32_t>(omega_.size());
+        omega_.push_back(r2 == 0 ? 0.0 : angular_frequency(std::sqrt(static_cast<double>(r2)) * dk, depth_m));
+      }
+      radius_index_[static_cast<std::size_t>(j) * half + i] = static_cast<std::uint32_t>(slot[r2]);
+    }
+  }
+  rotation_.resize(omega_.size());
+  fields_ = std::make_unique<detail::InverseFftBatch>(n, field_count());
+}
+
+double WaveCascade::synthesized_variance() const {
+  double sum = 0.0;
+  for (const std::complex<float>& h : h0_) sum += 2.0 * std::norm(std::complex<double>(h));
+  return sum;
+}
+
+std::vector<std::pair<double, double>> WaveCascade::mode_variances() const {
+  const int n = spec_.n;
+  const double dk = 2.0 * kPi / spec_.patch_m;
+  std::vector<std::pair<double, double>> modes;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const std::complex<double> h = h0_[static_cast<std::size_t>(j) * n + i];
+      if (h == 0.0) continue;
+      modes.emplace_back(std::hypot(signed_mode(i, n), signed_mode(j, n)) * dk, 2.0 * std::norm(h));
+    }
+  }
+  return modes;
+}
+
+void WaveCascade::scale_amplitudes(double factor) {
+  for (std::complex<float>& h : h0_) h *= static_cast<float>(factor);
+  evaluated_ = false;
+}
+
+void WaveCascade::phases(double t) {
+  for (std::size_t d = 0; d < omega_.size(); ++d) {
+    const double phase = std::remainder(omega_[d] * t, 2.0 * kPi);
+    rotation_[d] = {static_cast<float>(std::cos(phase)), static_cast<float>(-std::sin(phase))};
+  }
+}
+
+// The spectra of every field (kFull) or of the three displacement derivatives only.
+template <bool kFull>
+void WaveCascade::fill_spectra(detail::InverseFftBatch& batch) {
+  const int n = spec_.n, half = n / 2 + 1;
+  const float dk = static_cast<float>(2.0 * kPi / spec_.patch_m);
+  const float lambda = static_cast<float>(options_.choppiness);
+  const bool velocities = kFull && options_.velocities;
+  std::complex<float>* out[kFieldCount] = {};
+  for (int p = 0; p < batch.count(); ++p) out[p] = batch.spectrum(p);
+  const std::complex<float> i_unit(0.0f, 1.0f);
+  for (int j = 0; j < n; ++j) {
+    const int jn = (n - j) % n;
+    const float ky = static_cast<float>(signed_mode(j, n)) * dk;
+    for (int i = 0; i < half; ++i) {
+      const std::size_t e = static_cast<std::size_t>(j) * half + i;
+      const float kx = static_cast<float>(i) * dk;
+      const float k = std::sqrt(kx * kx + ky * ky);
+      const std::complex<float> rot = rotation_[radius_index_[e]];
+      const std::complex<float> a = h0_[static_cast<std::size_t>(j) * n + i] * rot;
+      const std::complex<float> b =
+          std::conj(h0_[static_cast<std::size_t>(jn) * n + (n - i) % n] * rot);
+      const std::complex<float> h = a + b;
+      const float ux = k > 0.0f ? kx / k : 0.0f, uy = k > 0.0f ? ky / k : 0.0f;
+      const std::size_t o = e;
+      if constexpr (kFull) {
+        out[0][o] = h;
+        out[1][o] = -i_unit * (lambda * ux) * h;
+        out[2][o] = -i_unit * (lambda * uy) * h;
+        out[3][o] = i_unit * kx * h;
+        out[4][o] = i_unit * ky * h;
+        out[5][o] = (lambda * kx * ux) * h;
+        out[6][o] = (lambda * ky * uy) * h;
+        out[7][o] = (lambda * kx * uy) * h;
+        if (velocities) {
+          const float omega = static_cast<float>(omega_[radius_index_[e]]);
+          const std::complex<float> dh = -i_unit * omega * (a - b);
+          out[8][o] = -i_unit * ux * dh;
+          out[9][o] = -i_unit * uy * dh;
+          out[10][o] = dh;
+        }
+      } else {
+        out[0][o] = (lambda * kx * ux) * h;
+        out[1][o] = (lambda * ky * uy) * h;
+        out[2][o] = (lambda * kx * uy) * h;
+      }
+    }
+  }
+}
+
+void WaveCascade::evaluate(double t) {
+  if (evaluated_ && t == time_) return;
+  phases(t);
+  fill_spectra<true>(*fields_);
+  fields_->execute();
+  time_ = t;
+  evaluated_ = true;
+}
+
+const float* WaveCascade::field(Field f) const {
+  const int p = static_cast<int>(f);
+  LITTORAL_CHECK(evaluated_, "evaluate() before field()");
+  LITTORAL_CHECK(p < field_count(), "a field this cascade computes (velocities off?)");
+  return fields_->field(p);
+}
+
+void WaveCascade::jacobian(double t, std::vector<float>& out) {
+  if (!jacobian_) jacobian_ = std::make_unique<detail::InverseFftBatch>(spec_.n, 3);
+  phases(t);
+  fill_spectra<false>(*jacobian_);
+  jacobian_->execute();
+  const float* dxx = jacobian_->field(0);
+  const float* dyy = jacobian_->field(1);
+  const float* dxy = jacobian_->field(2);
+  out.resize(jacobian_->spatial_size());
+  for (std::size_t s = 0; s < out.size(); ++s) {
+    out[s] = (1.0f + dxx[s]) * (1.0f + dyy[s]) - dxy[s] * dxy[s];
+  }
+}
+
+}  // namespace littoral::ocean
