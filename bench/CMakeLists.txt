@@ -9,3 +9,7 @@ add_executable(bench_clipmap clipmap_bench.cpp)
 target_link_libraries(bench_clipmap PRIVATE littoral::render littoral::dataprep)
 target_compile_definitions(bench_clipmap PRIVATE LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 littoral_apply_warnings(bench_clipmap)
+
+add_executable(bench_ocean ocean_bench.cpp)
+target_link_libraries(bench_ocean PRIVATE littoral::ocean)
+littoral_apply_warnings(bench_ocean)

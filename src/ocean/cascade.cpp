@@ -112,55 +112,65 @@ void WaveCascade::scale_amplitudes(double factor) {
 
 void WaveCascade::phases(double t) {
   for (std::size_t d = 0; d < omega_.size(); ++d) {
-    const double phase = std::remainder(omega_[d] * t, 2.0 * kPi);
-    rotation_[d] = {static_cast<float>(std::cos(phase)), static_cast<float>(-std::sin(phase))};
+    // w t in double, wrapped to [-pi, pi] (error ~ 1e-16 w t: 1e-8 rad at t = 1e7 s), then the
+    // sine in float.
+    const double phase = omega_[d] * t;
+    const float wrapped = static_cast<float>(phase - 2.0 * kPi * std::nearbyint(phase / (2.0 * kPi)));
+    rotation_[d] = {std::cos(wrapped), -std::sin(wrapped)};
   }
 }
 
-// The spectra of every field (kFull) or of the three displacement derivatives only.
+// The spectra of every field (kFull) or of the three displacement derivatives only. Complex
+// arithmetic written out: std::complex multiplication checks for infinities on every product.
 template <bool kFull>
 void WaveCascade::fill_spectra(detail::InverseFftBatch& batch) {
   const int n = spec_.n, half = n / 2 + 1;
   const float dk = static_cast<float>(2.0 * kPi / spec_.patch_m);
   const float lambda = static_cast<float>(options_.choppiness);
   const bool velocities = kFull && options_.velocities;
-  std::complex<float>* out[kFieldCount] = {};
-  for (int p = 0; p < batch.count(); ++p) out[p] = batch.spectrum(p);
-  const std::complex<float> i_unit(0.0f, 1.0f);
+  float* out[kFieldCount] = {};
+  for (int p = 0; p < batch.count(); ++p) out[p] = reinterpret_cast<float*>(batch.spectrum(p));
+  const float* h0 = reinterpret_cast<const float*>(h0_.data());
+  const float* rotation = reinterpret_cast<const float*>(rotation_.data());
+  auto put = [](float* plane, std::size_t e, float re, float im) {
+    plane[2 * e] = re;
+    plane[2 * e + 1] = im;
+  };
   for (int j = 0; j < n; ++j) {
     const int jn = (n - j) % n;
     const float ky = static_cast<float>(signed_mode(j, n)) * dk;
     for (int i = 0; i < half; ++i) {
       const std::size_t e = static_cast<std::size_t>(j) * half + i;
+      const std::size_t p = 2 * (static_cast<std::size_t>(j) * n + i);
+      const std::size_t q = 2 * (static_cast<std::size_t>(jn) * n + (n - i) % n);
       const float kx = static_cast<float>(i) * dk;
       const float k = std::sqrt(kx * kx + ky * ky);
-      const std::complex<float> rot = rotation_[radius_index_[e]];
-      const std::complex<float> a = h0_[static_cast<std::size_t>(j) * n + i] * rot;
-      const std::complex<float> b =
-          std::conj(h0_[static_cast<std::size_t>(jn) * n + (n - i) % n] * rot);
-      const std::complex<float> h = a + b;
+      const float c = rotation[2 * radius_index_[e]], s = rotation[2 * radius_index_[e] + 1];
+      // a = h0(k) e^{-iwt}, b = conj(h0(-k) e^{-iwt}), h = a + b.
+      const float ar = h0[p] * c - h0[p + 1] * s, ai = h0[p] * s + h0[p + 1] * c;
+      const float br = h0[q] * c - h0[q + 1] * s, bi = -(h0[q] * s + h0[q + 1] * c);
+      const float hr = ar + br, hi = ai + bi;
       const float ux = k > 0.0f ? kx / k : 0.0f, uy = k > 0.0f ? ky / k : 0.0f;
-      const std::size_t o = e;
       if constexpr (kFull) {
-        out[0][o] = h;
-        out[1][o] = -i_unit * (lambda * ux) * h;
-        out[2][o] = -i_unit * (lambda * uy) * h;
-        out[3][o] = i_unit * kx * h;
-        out[4][o] = i_unit * ky * h;
-        out[5][o] = (lambda * kx * ux) * h;
-        out[6][o] = (lambda * ky * uy) * h;
-        out[7][o] = (lambda * kx * uy) * h;
+        put(out[0], e, hr, hi);
+        put(out[1], e, lambda * ux * hi, -lambda * ux * hr);  // -i lambda ux h
+        put(out[2], e, lambda * uy * hi, -lambda * uy * hr);
+        put(out[3], e, -kx * hi, kx * hr);                    // i kx h
+        put(out[4], e, -ky * hi, ky * hr);
+        put(out[5], e, lambda * kx * ux * hr, lambda * kx * ux * hi);
+        put(out[6], e, lambda * ky * uy * hr, lambda * ky * uy * hi);
+        put(out[7], e, lambda * kx * uy * hr, lambda * kx * uy * hi);
         if (velocities) {
           const float omega = static_cast<float>(omega_[radius_index_[e]]);
-          const std::complex<float> dh = -i_unit * omega * (a - b);
-          out[8][o] = -i_unit * ux * dh;
-          out[9][o] = -i_unit * uy * dh;
-          out[10][o] = dh;
+          const float dr = omega * (ai - bi), di = -omega * (ar - br);  // -i w (a - b)
+          put(out[8], e, ux * di, -ux * dr);                            // -i ux dh
+          put(out[9], e, uy * di, -uy * dr);
+          put(out[10], e, dr, di);
         }
       } else {
-        out[0][o] = (lambda * kx * ux) * h;
-        out[1][o] = (lambda * ky * uy) * h;
-        out[2][o] = (lambda * kx * uy) * h;
+        put(out[0], e, lambda * kx * ux * hr, lambda * kx * ux * hi);
+        put(out[1], e, lambda * ky * uy * hr, lambda * ky * uy * hi);
+        put(out[2], e, lambda * kx * uy * hr, lambda * kx * uy * hi);
       }
     }
   }

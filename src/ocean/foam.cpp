@@ -40,22 +40,33 @@ const std::vector<float>& FoamHistory::accumulated(WaveCascade& cascade, std::in
   return accumulated_.emplace(j, std::move(sum)).first->second;
 }
 
-void FoamHistory::coverage(WaveCascade& cascade, double t, const std::vector<float>& jacobian_now,
-                           std::vector<float>& out) {
+FoamHistory::Lattice FoamHistory::advance(WaveCascade& cascade, double t) {
   const double lattice = t / config_.lattice_s;
   const std::int64_t j = static_cast<std::int64_t>(std::floor(lattice));
-  const float f = static_cast<float>(lattice - static_cast<double>(j));
   // Forget what no later time needs (times are mostly increasing; a jump back recomputes).
   std::erase_if(production_, [&](const auto& e) { return e.first < j - terms_ || e.first > j + 1; });
   std::erase_if(accumulated_, [&](const auto& e) { return e.first < j || e.first > j + 1; });
-  const std::vector<float>& before = accumulated(cascade, j);
-  const std::vector<float>& after = accumulated(cascade, j + 1);
+  Lattice out;
+  out.before = &accumulated(cascade, j);
+  out.after = &accumulated(cascade, j + 1);
+  out.blend = static_cast<float>(lattice - static_cast<double>(j));
+  return out;
+}
+
+void FoamHistory::coverage(WaveCascade& cascade, double t, std::vector<float>& out) {
+  const Lattice lattice = advance(cascade, t);
+  cascade.evaluate(t);
+  const float* dxx = cascade.field(Field::kDxx);
+  const float* dyy = cascade.field(Field::kDyy);
+  const float* dxy = cascade.field(Field::kDxy);
   const float threshold = static_cast<float>(config_.jacobian_threshold);
   const float gain = static_cast<float>(config_.production_per_s * config_.lattice_s);
-  out.resize(before.size());
+  const float f = lattice.blend;
+  out.resize(lattice.before->size());
   for (std::size_t s = 0; s < out.size(); ++s) {
-    const float now = gain * std::max(0.0f, threshold - jacobian_now[s]);
-    out[s] = 1.0f - std::exp(-((1.0f - f) * before[s] + f * after[s] + now));
+    const float jacobian = (1.0f + dxx[s]) * (1.0f + dyy[s]) - dxy[s] * dxy[s];
+    const float now = gain * std::max(0.0f, threshold - jacobian);
+    out[s] = 1.0f - std::exp(-((1.0f - f) * (*lattice.before)[s] + f * (*lattice.after)[s] + now));
   }
 }
 

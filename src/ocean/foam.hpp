@@ -27,10 +27,19 @@ class FoamHistory {
  public:
   explicit FoamHistory(const FoamConfig& config);
 
-  // Foam coverage in [0, 1] at time t on the cascade's N x N grid; `jacobian_now` is J at t
-  // (from the cascade's evaluated fields).
-  void coverage(WaveCascade& cascade, double t, const std::vector<float>& jacobian_now,
-                std::vector<float>& out);
+  // The accumulated foam F at the lattice points around t and the blend between them:
+  // F(t) = (1 - blend) before + blend after. Computes (and caches) what it has not yet.
+  struct Lattice {
+    const std::vector<float>* before = nullptr;
+    const std::vector<float>* after = nullptr;
+    float blend = 0.0f;
+  };
+  Lattice advance(WaveCascade& cascade, double t);
+
+  // Foam coverage in [0, 1] at time t on the cascade's N x N grid, from advance(t) and the
+  // cascade's fields evaluated at t (for the current whitecaps). A renderer does the same per
+  // texel on the GPU from the two lattice planes.
+  void coverage(WaveCascade& cascade, double t, std::vector<float>& out);
 
   std::size_t cached_planes() const { return production_.size() + accumulated_.size(); }
 

@@ -82,7 +82,7 @@ OceanSurface::OceanSurface(const OceanConfig& config) : config_(config) {
     for (std::size_t c = 0; c < specs_.size(); ++c) {
       foam_history_.push_back(std::make_unique<FoamHistory>(config.foam_config));
     }
-    foam_.resize(specs_.size());
+    foam_lattice_.resize(specs_.size());
   }
 }
 
@@ -123,26 +123,26 @@ BandWeights OceanSurface::band_weights(double depth_m) const {
 }
 
 void OceanSurface::update(double t) {
-  parallel_for(cascades_.size(), [&](std::size_t c) { cascades_[c]->evaluate(t); });
-  if (config_.foam) {
-    parallel_for(specs_.size(), [&](std::size_t c) {
-      WaveCascade& deep = *cascades_[c];
-      const float* dxx = deep.field(Field::kDxx);
-      const float* dyy = deep.field(Field::kDyy);
-      const float* dxy = deep.field(Field::kDxy);
-      std::vector<float> jacobian(static_cast<std::size_t>(deep.spec().n) * deep.spec().n);
-      for (std::size_t s = 0; s < jacobian.size(); ++s) {
-        jacobian[s] = (1.0f + dxx[s]) * (1.0f + dyy[s]) - dxy[s] * dxy[s];
-      }
-      foam_history_[c]->coverage(deep, t, jacobian, foam_[c]);
-    });
-  }
+  // One round of threads: each deep-water cascade brings its foam lattice along.
+  parallel_for(cascades_.size(), [&](std::size_t c) {
+    cascades_[c]->evaluate(t);
+    if (config_.foam && c < specs_.size()) {
+      foam_lattice_[c] = foam_history_[c]->advance(*cascades_[c], t);
+    }
+  });
   time_ = t;
 }
 
-const std::vector<float>& OceanSurface::foam(int index) const {
+FoamHistory::Lattice OceanSurface::foam_lattice(int index) const {
   LITTORAL_CHECK(config_.foam, "foam enabled");
-  return foam_.at(index);
+  return foam_lattice_.at(index);
+}
+
+std::vector<float> OceanSurface::foam(int index) {
+  LITTORAL_CHECK(config_.foam, "foam enabled");
+  std::vector<float> coverage;
+  foam_history_.at(index)->coverage(*cascades_[index], time_, coverage);
+  return coverage;
 }
 
 std::size_t OceanSurface::field_bytes() const {

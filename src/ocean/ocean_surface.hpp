@@ -75,11 +75,14 @@ class OceanSurface {
   // Expected significant height 4 sqrt(m0) of each band's cascades after the breaking cap.
   double band_significant_height(int band) const;
 
-  // Evaluates every cascade (and deep-water foam) at time t, cascades in parallel.
+  // Evaluates every cascade at time t, cascades in parallel, and brings the deep-water foam
+  // lattice up to t (the per-texel foam is left to the consumer: foam() or the GPU).
   void update(double t);
   double time() const { return time_; }
-  // Foam coverage of deep-water cascade `index` at time(), N x N in [0, 1].
-  const std::vector<float>& foam(int index) const;
+  // The foam lattice of deep-water cascade `index` around time().
+  FoamHistory::Lattice foam_lattice(int index) const;
+  // Foam coverage of deep-water cascade `index` at time(), N x N in [0, 1] (computed on call).
+  std::vector<float> foam(int index);
 
   SurfaceSample sample(const WaterPoint& point) const;
   void sample(std::span<const WaterPoint> points, std::span<SurfaceSample> out) const;
@@ -95,7 +98,7 @@ class OceanSurface {
   std::vector<double> band_hs_;
   std::vector<std::unique_ptr<WaveCascade>> cascades_;  // band-major
   std::vector<std::unique_ptr<FoamHistory>> foam_history_;
-  std::vector<std::vector<float>> foam_;
+  std::vector<FoamHistory::Lattice> foam_lattice_;
   double time_ = 0.0;
 };
 
