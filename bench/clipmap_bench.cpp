@@ -107,6 +107,7 @@ int run(const std::filesystem::path& package_dir) {
   }
   const auto package = package::TerrainPackage::open(package_dir.string());
   Scene scene = read_scene(std::filesystem::path(LITTORAL_SOURCE_DIR) / "data/demo/lanjaron.toml");
+  scene.render.terrain = TerrainRenderer::kReference;
   const auto& extent = package.manifest().document.at("grid").at("extent_local_m");
   scene.terrain.window = LocalWindow{extent.at("x_min").get<double>(), extent.at("y_min").get<double>(),
                                      extent.at("x_max").get<double>(), extent.at("y_max").get<double>()};
@@ -130,7 +131,7 @@ int run(const std::filesystem::path& package_dir) {
       draws.push_back(truth.timings.draw_ms);
     }
     std::printf("%s,reference,,,%zu,%.2f,%.2f,%.2f,0,0,0,0\n", sensor.name.c_str(),
-                reference.reference().triangle_count(), median(times), median(draws),
+                terrain.mesh.triangle_count(), median(times), median(draws),
                 0.0);
     const render::SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m,
                                   sensor.max_range_m};

@@ -27,6 +27,7 @@ struct Fixture {
     static Fixture fixture = [] {
       Fixture f;
       f.scene = read_scene(std::filesystem::path(LITTORAL_SOURCE_DIR) / "data/demo/lanjaron.toml");
+      f.scene.render.terrain = TerrainRenderer::kReference;
       f.frame = std::make_unique<geo::SceneFrame>(f.scene.anchor);
       f.terrain = render::load_terrain(f.scene, *f.frame);
       f.context = gl::create_headless_context();
@@ -50,8 +51,8 @@ void reference_frame(benchmark::State& state) {
     timings = frame.timings;
     state.SetIterationTime(timings.total_ms() / 1000.0);
   }
-  state.counters["triangles"] = static_cast<double>(fixture.renderer->reference().triangle_count());
-  state.counters["relative_vertices_ms"] = timings.relative_vertices_ms;
+  state.counters["triangles"] = static_cast<double>(fixture.terrain.mesh.triangle_count());
+  state.counters["cpu_ms"] = timings.cpu_ms;
   state.counters["draw_ms"] = timings.draw_ms;
   state.counters["read_back_ms"] = timings.read_back_ms;
   state.counters["pixels"] = sensor.width_px * sensor.height_px;

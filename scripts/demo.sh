@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Quick start (a): set up, build, render the bundled demo scene into out/demo/ and prepare its
-# DTM and land cover into the terrain package out/demo/lanjaron-package/.
+# Quick start (a): set up, build, render the bundled demo scene into out/demo/ (through the
+# clipmap, its terrain package prepared from the DTM into the cache out/cache/ on the first run)
+# and prepare its DTM and land cover into the terrain package out/demo/lanjaron-package/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export LITTORAL_CACHE_DIR="${LITTORAL_CACHE_DIR:-$PWD/out/cache}"
 scripts/setup.sh
 cmake --preset release
 cmake --build --preset release --target littoral

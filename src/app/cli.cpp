@@ -105,7 +105,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     log::set_level(quiet ? "warn" : log_level);
     if (info->parsed()) info_command(platform, out);
     if (plan->parsed()) plan_command(scene_file, out);
-    if (render->parsed()) render_command(scene_file, out_dir, platform, out);
+    if (render->parsed()) render_command(scene_file, out_dir, platform, quiet, out);
     if (prep->parsed()) {
       prep_request.quiet = prep_request.quiet || quiet;
       prep_command(prep_request, out);

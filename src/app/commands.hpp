@@ -18,9 +18,11 @@ void info_command(Platform platform, std::ostream& out);
 // `littoral plan SCENE`: which subsystems the scene builds and which data it reads.
 void plan_command(const std::filesystem::path& scene_file, std::ostream& out);
 
-// `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR.
+// `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR (preparing the
+// terrain package first when the scene names a DEM and renders through the clipmap).
 void render_command(const std::filesystem::path& scene_file,
-                    const std::filesystem::path& out_dir, Platform platform, std::ostream& out);
+                    const std::filesystem::path& out_dir, Platform platform, bool quiet,
+                    std::ostream& out);
 
 struct PrepRequest {
   prep::PrepOptions options;   // all but the anchor

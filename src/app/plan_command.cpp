@@ -2,6 +2,7 @@
 #include "core/plan.hpp"
 #include "core/scene_reader.hpp"
 #include "geo/scene_frame.hpp"
+#include "package/package_reader.hpp"
 #include "terrain/dem_reader.hpp"
 
 #include <cstdio>
@@ -35,13 +36,21 @@ void print_dem(const terrain::DemInfo& dem, std::ostream& out) {
       << " triangles\n";
 }
 
+void print_package(const package::TerrainPackage& package, std::ostream& out) {
+  const package::PackageManifest& m = package.manifest();
+  const package::LevelSize& full = m.levels.front();
+  out << "    package: " << full.width_px << " x " << full.height_px << " cells at "
+      << fixed(full.resolution_m, 3) << " m, " << m.levels.size() << " levels, heights above "
+      << m.vertical_datum << (m.has_classes ? ", land-cover classes (" + m.legend + ")" : "")
+      << '\n';
+}
+
 }  // namespace
 
 void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
   const Scene scene = read_scene(scene_file);
   const Plan plan = make_plan(scene);
   const geo::SceneFrame frame(scene.anchor);
-  const terrain::DemInfo dem = terrain::probe_dem(scene.terrain, frame);
 
   out << "plan for scene \"" << scene.name << "\" (" << scene.source_file.string() << ")\n"
       << "anchor: " << fixed(scene.anchor.lat_deg, 6) << " deg N, "
@@ -52,7 +61,11 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
   }
   out << "\ndata:\n";
   for (const PlannedData& data : plan.data) out << "  " << data.role << ": " << data.path << '\n';
-  print_dem(dem, out);
+  if (scene.terrain.package) {
+    print_package(package::TerrainPackage::open(*scene.terrain.package), out);
+  } else {
+    print_dem(terrain::probe_dem(scene.terrain, frame), out);
+  }
   out << "\nsensors:\n";
   for (const PlannedSensor& sensor : plan.sensors) {
     out << "  " << sensor.name << ": " << sensor.width_px << " x " << sensor.height_px

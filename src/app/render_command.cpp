@@ -1,5 +1,6 @@
 #include "app/commands.hpp"
 #include "app/gl_platform.hpp"
+#include "app/terrain_package.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/scene_reader.hpp"
@@ -15,8 +16,9 @@ namespace littoral::app {
 // Everything that can fail on bad input (scene, DEM, shaders, GL) happens before the output
 // directory is touched; all files are then written together or not at all.
 void render_command(const std::filesystem::path& scene_file,
-                    const std::filesystem::path& out_dir, Platform platform, std::ostream& out) {
-  const Scene scene = read_scene(scene_file);
+                    const std::filesystem::path& out_dir, Platform platform, bool quiet,
+                    std::ostream& out) {
+  const Scene scene = with_terrain_package(read_scene(scene_file), quiet);
   const geo::SceneFrame frame(scene.anchor);
   const render::TerrainScene terrain = render::load_terrain(scene, frame);
   const auto context = make_context(platform);

@@ -1,6 +1,7 @@
 #include "core/plan.hpp"
 
 #include "core/scene_reader.hpp"
+#include "core/terrain_cache.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -41,14 +42,34 @@ Plan make_plan(const Scene& scene) {
   const TerrainConfig& terrain = scene.terrain;
   const OutputConfig& output = scene.output;
   plan.subsystems.push_back({"geo.scene-frame", "transverse Mercator at the anchor"});
-  plan.subsystems.push_back(
-      {"terrain.dem", std::string("GDAL warp into the scene frame, ") + to_string(terrain.resampling)});
-  plan.data.push_back({"elevation (band " + std::to_string(terrain.band) + ")", terrain.dem});
-  if (terrain.vertical_datum == VerticalDatum::kEgm96) {
-    plan.subsystems.push_back({"terrain.geoid", "DEM heights are above the EGM96 geoid"});
-    plan.data.push_back({"geoid undulation", "egm96_15.gtx from PROJ's data directory"});
+  const bool clipmap = scene.render.terrain == TerrainRenderer::kClipmap;
+  if (terrain.package) {
+    plan.subsystems.push_back({"terrain.package", clipmap ? "streamed level by level"
+                                                          : "its elevation layer, meshed"});
+    plan.data.push_back({"terrain package", *terrain.package});
+  } else {
+    plan.subsystems.push_back({"terrain.dem", std::string("GDAL warp into the scene frame, ") +
+                                                  to_string(terrain.resampling)});
+    plan.data.push_back({"elevation (band " + std::to_string(terrain.band) + ")", terrain.dem});
+    if (terrain.vertical_datum == VerticalDatum::kEgm96) {
+      plan.subsystems.push_back({"terrain.geoid", "DEM heights are above the EGM96 geoid"});
+      plan.data.push_back({"geoid undulation", "egm96_15.gtx from PROJ's data directory"});
+    }
+    if (clipmap) {
+      plan.subsystems.push_back(
+          {"terrain.package-cache", "littoral prep of the DEM on first render, then reused"});
+      plan.data.push_back({"terrain package (cache)", prepared_package_dir(scene).string()});
+    }
   }
-  plan.subsystems.push_back({"render.reference-mesh", "full-resolution triangle mesh of the DEM"});
+  if (clipmap) {
+    std::string levels = scene.render.clipmap_levels
+                             ? std::to_string(*scene.render.clipmap_levels) + " levels"
+                             : "levels to cover the terrain from each sensor";
+    plan.subsystems.push_back(
+        {"render.clipmap", "n = " + std::to_string(scene.render.clipmap_n) + ", " + levels});
+  } else {
+    plan.subsystems.push_back({"render.reference-mesh", "full-resolution triangle mesh"});
+  }
   plan.subsystems.push_back({"gl.headless-egl", "renders off-screen"});
   plan.subsystems.push_back({"pass.range", "ideal range, camera-relative"});
   if (output.wants(ImageKind::kVisual)) {

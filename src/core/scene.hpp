@@ -26,7 +26,10 @@ struct LocalWindow {
 };
 
 struct TerrainConfig {
+  // Exactly one of dem and package. A DEM is read through GDAL; a package is what `littoral
+  // prep` wrote (package/manifest.hpp), whose grid, datum and anchor are fixed.
   std::string dem;                      // absolute path, or a GDAL virtual path (/vsi...)
+  std::optional<std::string> package;   // directory, http(s) URL or GDAL virtual path
   int band = 1;                         // 1-based raster band holding elevation
   std::optional<std::string> src_srs;   // CRS of the DEM when the file has none or a wrong one
   VerticalDatum vertical_datum = VerticalDatum::kEllipsoid;
@@ -34,6 +37,14 @@ struct TerrainConfig {
   std::optional<double> resolution_m;   // grid spacing in the scene frame; default: native
   Resampling resampling = Resampling::kBilinear;
   std::optional<LocalWindow> window;    // default: the DEM's whole footprint
+};
+
+enum class TerrainRenderer { kClipmap, kReference };
+
+struct RenderConfig {
+  TerrainRenderer terrain = TerrainRenderer::kClipmap;
+  int clipmap_n = 255;                  // samples a level side, 2^k - 1 in [63, 1023]
+  std::optional<int> clipmap_levels;    // default: enough to cover the terrain from each sensor
 };
 
 struct SunConfig {
@@ -75,6 +86,7 @@ struct Scene {
   double time_s = 0.0;
   GeodeticPosition anchor;  // origin of the scene frame
   TerrainConfig terrain;
+  RenderConfig render;
   SunConfig sun;
   std::vector<SensorConfig> sensors;
   OutputConfig output;

@@ -23,6 +23,14 @@ constexpr NumberRange kLocalCoordinate{-1.0e6, 1.0e6, "metres"};
 constexpr std::array<std::string_view, 2> kImageNames{"range", "visual"};
 constexpr std::array<std::string_view, 2> kDatumNames{"ellipsoid", "egm96"};
 constexpr std::array<std::string_view, 3> kResamplingNames{"nearest", "bilinear", "cubic"};
+constexpr std::array<std::string_view, 2> kTerrainRendererNames{"clipmap", "reference"};
+// Keys that describe how to read a DEM; a package has fixed all of them.
+constexpr std::array<std::string_view, 7> kDemOnlyKeys{
+    "band", "src_srs", "vertical_datum", "height_offset_m", "resolution_m", "resampling", "window"};
+
+bool is_url(const std::string& path) {
+  return path.rfind("http://", 0) == 0 || path.rfind("https://", 0) == 0;
+}
 
 bool is_virtual_path(const std::string& path) { return path.rfind("/vsi", 0) == 0; }
 
@@ -140,9 +148,36 @@ LocalWindow read_window(TomlTableReader& table) {
   return window;
 }
 
-TerrainConfig read_terrain(TomlTableReader& root, const std::filesystem::path& scene_dir) {
-  TomlTableReader table = root.table("terrain", "a [terrain] table");
+// A package: a local directory holding manifest.json, or a URL / GDAL virtual path (checked
+// when it is opened).
+std::string package_location(TomlTableReader& table, const std::filesystem::path& scene_dir) {
+  const std::string expected = "a terrain package written by `littoral prep` (directory or URL)";
+  const std::string text = table.string("package", expected);
+  if (is_virtual_path(text) || is_url(text)) return text;
+  const std::filesystem::path resolved = (scene_dir / text).lexically_normal();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(resolved / "manifest.json", error)) {
+    table.fail_value("package", expected + "; no manifest.json in " + resolved.string());
+  }
+  return resolved.string();
+}
+
+TerrainConfig read_terrain(TomlTableReader& root, const std::filesystem::path& scene_dir,
+                           const RenderConfig& render) {
+  TomlTableReader table = root.table("terrain", "a [terrain] table with dem or package");
   TerrainConfig terrain;
+  if (table.has("package")) {
+    if (table.has("dem")) table.fail_value("dem", "either terrain.dem or terrain.package, not both");
+    for (std::string_view key : kDemOnlyKeys) {
+      if (table.has(key)) {
+        table.fail_value(key, "no such key with terrain.package (it applies to terrain.dem; a "
+                              "package's grid, datum and extent were fixed by `littoral prep`)");
+      }
+    }
+    terrain.package = package_location(table, scene_dir);
+    table.finish();
+    return terrain;
+  }
   terrain.dem = existing_file(table, "dem", "a path to an elevation raster that GDAL reads",
                               scene_dir);
   terrain.band = static_cast<int>(table.integer_or("band", 1, 1, 65535));
@@ -155,8 +190,37 @@ TerrainConfig read_terrain(TomlTableReader& root, const std::filesystem::path& s
       table.optional_number("resolution_m", {0.0, 1.0e5, "metres", true, false});
   terrain.resampling = static_cast<Resampling>(table.choice("resampling", kResamplingNames, 1));
   if (auto window = table.optional_table("window")) terrain.window = read_window(*window);
+  // The clipmap streams a package prepared from the whole DEM (band 1, heights as they are).
+  if (render.terrain == TerrainRenderer::kClipmap) {
+    const std::string why = " with render.terrain = \"clipmap\" (it streams a package prepared "
+                            "from the whole DEM); set render.terrain = \"reference\" for this";
+    if (terrain.band != 1) table.fail_value("band", "1" + why);
+    if (terrain.height_offset_m != 0.0) table.fail_value("height_offset_m", "0" + why);
+    if (terrain.window) table.fail_value("window", "no window" + why);
+  }
   table.finish();
   return terrain;
+}
+
+bool is_clipmap_size(std::int64_t n) {
+  return n >= 63 && n <= 1023 && ((n + 1) & n) == 0;
+}
+
+RenderConfig read_render(TomlTableReader& root) {
+  RenderConfig render;
+  auto table = root.optional_table("render");
+  if (!table) return render;
+  render.terrain =
+      static_cast<TerrainRenderer>(table->choice("terrain", kTerrainRendererNames, 0));
+  render.clipmap_n = static_cast<int>(table->integer_or("clipmap_n", 255, 63, 1023));
+  if (!is_clipmap_size(render.clipmap_n)) {
+    table->fail_value("clipmap_n", "2^k - 1: 63, 127, 255, 511 or 1023");
+  }
+  if (table->has("clipmap_levels")) {
+    render.clipmap_levels = static_cast<int>(table->integer_or("clipmap_levels", 1, 1, 20));
+  }
+  table->finish();
+  return render;
 }
 
 OutputConfig read_output(TomlTableReader& root) {
@@ -220,7 +284,8 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
   anchor.finish();
   header.finish();
 
-  scene.terrain = read_terrain(root, absolute.parent_path());
+  scene.render = read_render(root);
+  scene.terrain = read_terrain(root, absolute.parent_path(), scene.render);
   if (auto sun = root.optional_table("sun")) {
     scene.sun.azimuth_deg =
         sun->number_or("azimuth_deg", 135.0, {0.0, 360.0, "degrees", false, true});
@@ -246,6 +311,9 @@ Scene read_scene(const std::filesystem::path& scene_file, std::set<std::string>&
 const char* to_string(ImageKind kind) { return kImageNames[static_cast<std::size_t>(kind)].data(); }
 const char* to_string(VerticalDatum datum) {
   return kDatumNames[static_cast<std::size_t>(datum)].data();
+}
+const char* to_string(TerrainRenderer renderer) {
+  return kTerrainRendererNames[static_cast<std::size_t>(renderer)].data();
 }
 const char* to_string(Resampling resampling) {
   return kResamplingNames[static_cast<std::size_t>(resampling)].data();

@@ -22,5 +22,6 @@ Scene read_scene(const std::filesystem::path& scene_file, std::set<std::string>&
 const char* to_string(ImageKind kind);
 const char* to_string(VerticalDatum datum);
 const char* to_string(Resampling resampling);
+const char* to_string(TerrainRenderer renderer);
 
 }  // namespace littoral

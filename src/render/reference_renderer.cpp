@@ -102,7 +102,7 @@ void ReferenceRenderer::upload_relative_vertices(const glm::dvec3& camera_enu) {
 output::FrameImages ReferenceRenderer::render(const SensorView& view, const Lighting& lighting) {
   auto start = Clock::now();
   upload_relative_vertices(view.pose.position_enu);
-  timings_.relative_vertices_ms = milliseconds_since(start);
+  timings_.cpu_ms = milliseconds_since(start);
 
   start = Clock::now();
   begin_terrain_pass(targets_, sky_.get(), terrain_program_, view, lighting);

@@ -38,10 +38,11 @@ struct Lighting {
 glm::dvec3 sun_direction_enu(const SunConfig& sun);
 
 struct FrameTimings {
-  double relative_vertices_ms = 0.0;  // CPU: double-precision camera-relative vertices + upload
+  double cpu_ms = 0.0;        // CPU: camera-relative vertices (reference) or level updates
+                              // (clipmap), with their upload
   double draw_ms = 0.0;               // sky and terrain draw, finished (glFinish)
   double read_back_ms = 0.0;          // attachments to host memory
-  double total_ms() const { return relative_vertices_ms + draw_ms + read_back_ms; }
+  double total_ms() const { return cpu_ms + draw_ms + read_back_ms; }
 };
 
 class ReferenceRenderer {

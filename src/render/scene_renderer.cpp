@@ -1,14 +1,87 @@
 #include "render/scene_renderer.hpp"
 
+#include "core/check.hpp"
+#include "core/error.hpp"
 #include "core/log.hpp"
+#include "geo/sensor_pose.hpp"
 #include "gl/gl_info.hpp"
+#include "render/clipmap_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace littoral::render {
+namespace {
+
+// The package's elevation layer as a DEM for the reference renderer: already on the scene
+// frame's grid, heights above the datum the manifest records.
+TerrainConfig package_as_dem(const package::TerrainPackage& package) {
+  TerrainConfig dem;
+  dem.dem = package.location() + "/" + package::layer_file(package::Layer::kElevation);
+  dem.vertical_datum = package.manifest().vertical_datum == "egm96" ? VerticalDatum::kEgm96
+                                                                    : VerticalDatum::kEllipsoid;
+  dem.resolution_m = package.manifest().geotransform[1];
+  dem.resampling = Resampling::kNearest;  // the grids coincide: no resampling at all
+  return dem;
+}
+
+void check_anchor(const Scene& scene, const package::TerrainPackage& package) {
+  const GeodeticPosition& a = package.manifest().anchor;
+  if (std::abs(a.lat_deg - scene.anchor.lat_deg) > 1e-9 ||
+      std::abs(a.lon_deg - scene.anchor.lon_deg) > 1e-9) {
+    throw DataError(package.location() + "/" + package::kManifestFile,
+                    "the package was prepared for the anchor (" + std::to_string(a.lat_deg) + ", " +
+                        std::to_string(a.lon_deg) + ") but scene.anchor is (" +
+                        std::to_string(scene.anchor.lat_deg) + ", " +
+                        std::to_string(scene.anchor.lon_deg) +
+                        "); a package lies on the grid of one scene frame: prepare it again "
+                        "with the scene's anchor");
+  }
+}
+
+}  // namespace
+
+int default_clipmap_levels(const Scene& scene, const geo::SceneFrame& frame,
+                           const package::PackageManifest& manifest, int n) {
+  const std::array<double, 6>& gt = manifest.geotransform;
+  const package::LevelSize& full = manifest.levels.front();
+  const double x0 = gt[0], x1 = gt[0] + gt[1] * full.width_px;
+  const double y1 = gt[3], y0 = gt[3] + gt[5] * full.height_px;
+  const double half_width = 0.5 * (n - 1) * gt[1];
+  double reach = half_width;
+  for (const SensorConfig& sensor : scene.sensors) {
+    const LocalPosition local = frame.to_local(geo::make_sensor_pose(frame, sensor).geodetic);
+    const double sx = local.x_m, sy = local.y_m;
+    const double dx = std::max(std::abs(x0 - sx), std::abs(x1 - sx));
+    const double dy = std::max(std::abs(y0 - sy), std::abs(y1 - sy));
+    reach = std::max(reach, std::min(std::max(dx, dy), sensor.max_range_m));
+  }
+  const int levels = 1 + static_cast<int>(std::ceil(std::log2(reach / half_width) - 1e-9));
+  return std::clamp(levels, 1, 16);
+}
 
 TerrainScene load_terrain(const Scene& scene, const geo::SceneFrame& frame) {
   TerrainScene terrain;
-  terrain.dem = terrain::probe_dem(scene.terrain, frame);
-  const terrain::DemGrid grid = terrain::read_dem(scene.terrain, frame);
+  terrain.renderer = scene.render.terrain;
+  std::optional<package::TerrainPackage> package;
+  if (scene.terrain.package) {
+    package = package::TerrainPackage::open(*scene.terrain.package);
+    check_anchor(scene, *package);
+  }
+  if (terrain.renderer == TerrainRenderer::kClipmap) {
+    LITTORAL_CHECK(package.has_value(), "a terrain package for the clipmap");
+    terrain.clipmap_n = scene.render.clipmap_n;
+    terrain.clipmap_levels = scene.render.clipmap_levels.value_or(
+        default_clipmap_levels(scene, frame, package->manifest(), terrain.clipmap_n));
+    log::info("clipmap: n = {}, {} levels over {}", terrain.clipmap_n, terrain.clipmap_levels,
+              package->location());
+    terrain.package = std::move(package);
+    return terrain;
+  }
+  const TerrainConfig dem = package ? package_as_dem(*package) : scene.terrain;
+  terrain.dem = terrain::probe_dem(dem, frame);
+  const terrain::DemGrid grid = terrain::read_dem(dem, frame);
   terrain.mesh = terrain::build_terrain_mesh(grid, frame);
   log::info("reference mesh: {} vertices, {} triangles", terrain.mesh.vertex_count(),
             terrain.mesh.triangle_count());
@@ -17,27 +90,43 @@ TerrainScene load_terrain(const Scene& scene, const geo::SceneFrame& frame) {
 
 SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
                              const TerrainScene& terrain)
-    : scene_(&scene),
-      frame_(&frame),
-      renderer_(terrain.mesh, scene.output.wants(ImageKind::kVisual)) {
+    : scene_(&scene), frame_(&frame) {
+  const bool visual = scene.output.wants(ImageKind::kVisual);
+  if (terrain.renderer == TerrainRenderer::kClipmap) {
+    clipmap_ = std::make_unique<ClipmapRenderer>(*terrain.package, frame, terrain.clipmap_n,
+                                                 terrain.clipmap_levels, visual);
+    record_template_.renderer = "clipmap n=" + std::to_string(terrain.clipmap_n) +
+                                " levels=" + std::to_string(terrain.clipmap_levels);
+  } else {
+    reference_ = std::make_unique<ReferenceRenderer>(terrain.mesh, visual);
+    record_template_.renderer = "reference mesh";
+    record_template_.triangles = reference_->triangle_count();
+  }
   lighting_.sun_direction_enu = sun_direction_enu(scene.sun);
   const gl::GlInfo info = gl::query_gl_info();
-  record_template_.renderer = "reference mesh";
   record_template_.gl_vendor = info.vendor;
   record_template_.gl_renderer = info.renderer;
   record_template_.gl_version = info.version;
-  record_template_.triangles = renderer_.triangle_count();
 }
+
+SceneRenderer::~SceneRenderer() = default;
 
 SensorFrame SceneRenderer::render(const SensorConfig& sensor) {
   SensorFrame frame;
   frame.sensor = &sensor;
   frame.pose = geo::make_sensor_pose(*frame_, sensor);
   const SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
-  frame.images = renderer_.render(view, lighting_);
-  if (!scene_->output.wants(ImageKind::kRange)) frame.images.range_m.clear();
-  frame.timings = renderer_.last_timings();
   frame.record = record_template_;
+  if (clipmap_) {
+    frame.images = clipmap_->render(view, lighting_);
+    const ClipmapTimings& t = clipmap_->last_timings();
+    frame.timings = {t.update_ms, t.draw_ms, t.read_back_ms};
+    frame.record.triangles = t.triangles;
+  } else {
+    frame.images = reference_->render(view, lighting_);
+    frame.timings = reference_->last_timings();
+  }
+  if (!scene_->output.wants(ImageKind::kRange)) frame.images.range_m.clear();
   frame.record.render_time_ms = frame.timings.total_ms();
   log::info("sensor {}: {} x {} px in {:.1f} ms", sensor.name, sensor.width_px, sensor.height_px,
             frame.record.render_time_ms);

@@ -1,28 +1,47 @@
 #pragma once
-// The frame: what a scene needs, built in order. load_terrain() does the GL-free part (read and
-// warp the DEM, build the reference mesh); SceneRenderer then draws every sensor of the scene
-// with the passes the plan asks for (range always, visual when the scene wants it).
+// The frame: what a scene needs, built in order. load_terrain() does the GL-free part: for the
+// clipmap (the default) it opens the scene's terrain package and picks the level count; for the
+// reference renderer it reads and warps the DEM (or the package's elevation layer) and builds
+// the full-resolution mesh. SceneRenderer then draws every sensor of the scene with the passes
+// the plan asks for (range always, visual when the scene wants it).
 
 #include "core/scene.hpp"
 #include "geo/scene_frame.hpp"
 #include "geo/sensor_pose.hpp"
 #include "output/frame_images.hpp"
 #include "output/sidecar.hpp"
+#include "package/package_reader.hpp"
 #include "render/reference_renderer.hpp"
 #include "terrain/dem_reader.hpp"
 #include "terrain/terrain_mesh.hpp"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace littoral::render {
 
+class ClipmapRenderer;
+
 struct TerrainScene {
+  TerrainRenderer renderer = TerrainRenderer::kClipmap;
+  // Reference renderer.
   terrain::DemInfo dem;
   terrain::TerrainMesh mesh;
+  // Clipmap.
+  std::optional<package::TerrainPackage> package;
+  int clipmap_n = 0;
+  int clipmap_levels = 0;
 };
 
+// Needs scene.terrain.package for the clipmap (the app prepares one from a DEM beforehand).
+// Throws InputError when the package was prepared for another anchor.
 TerrainScene load_terrain(const Scene& scene, const geo::SceneFrame& frame);
+
+// Levels whose coarsest one reaches, from every sensor, the farthest corner of the package's
+// extent (within the sensor's max range): 1 + ceil(log2(distance / level-0 half-width)).
+int default_clipmap_levels(const Scene& scene, const geo::SceneFrame& frame,
+                           const package::PackageManifest& manifest, int n);
 
 struct SensorFrame {
   const SensorConfig* sensor = nullptr;
@@ -36,16 +55,16 @@ class SceneRenderer {
  public:
   // Needs a current OpenGL 4.5 context; `scene`, `frame` and `terrain` must outlive it.
   SceneRenderer(const Scene& scene, const geo::SceneFrame& frame, const TerrainScene& terrain);
+  ~SceneRenderer();
 
   SensorFrame render(const SensorConfig& sensor);
   std::vector<SensorFrame> render_all();
 
-  ReferenceRenderer& reference() { return renderer_; }
-
  private:
   const Scene* scene_;
   const geo::SceneFrame* frame_;
-  ReferenceRenderer renderer_;
+  std::unique_ptr<ReferenceRenderer> reference_;
+  std::unique_ptr<ClipmapRenderer> clipmap_;
   Lighting lighting_;
   output::RenderRecord record_template_;
 };

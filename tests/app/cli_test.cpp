@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -45,6 +46,18 @@ std::filesystem::path small_scene(const std::string& directory, const std::strin
   return test::write_text_file(directory, "scene.toml", text);
 }
 
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  return nlohmann::json::parse(file);
+}
+
+// Each test that renders through the clipmap gets a cache of its own.
+std::filesystem::path use_fresh_cache(const std::string& name) {
+  const std::filesystem::path cache = test::fresh_output_dir(name);
+  setenv("LITTORAL_CACHE_DIR", cache.c_str(), 1);
+  return cache;
+}
+
 TEST(CliTest, HelpListsOnlyWorkingCommands) {
   const Result result = run_cli({"--help"});
   EXPECT_EQ(result.code, kExitSuccess);
@@ -76,6 +89,7 @@ TEST(CliTest, InfoPrintsRendererAndLimits) {
 }
 
 TEST(CliTest, RenderWritesExrPngAndSidecar) {
+  use_fresh_cache("cli_render_cache");
   const std::filesystem::path scene = small_scene("cli_render");
   const std::filesystem::path out = test::fresh_output_dir("cli_render_out") / "frames";
   const Result result = run_cli({"-q", "render", scene.string(), "--out", out.string()});
@@ -92,6 +106,83 @@ TEST(CliTest, RenderWritesExrPngAndSidecar) {
   EXPECT_FALSE(sidecar["software"]["version"].get<std::string>().empty());
   EXPECT_GT(sidecar["range_statistics"]["valid_pixels"].get<int>(), 700);
   EXPECT_GT(sidecar["render"]["triangles"].get<int>(), 10000);
+}
+
+TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
+  const std::filesystem::path cache = use_fresh_cache("cli_cache");
+  const std::filesystem::path scene = small_scene("cli_cache_scene");
+  const std::filesystem::path out = test::fresh_output_dir("cli_cache_out");
+  const Result first = run_cli({"-q", "render", scene.string(), "--out", (out / "a").string()});
+  ASSERT_EQ(first.code, kExitSuccess) << first.err;
+  const Result plan = run_cli({"plan", scene.string()});
+  ASSERT_EQ(plan.code, kExitSuccess) << plan.err;
+  // The plan names the cached package, and it is there with its stamp.
+  const std::string marker = "terrain package (cache): ";
+  const auto at = plan.out.find(marker);
+  ASSERT_NE(at, std::string::npos) << plan.out;
+  const std::filesystem::path package =
+      plan.out.substr(at + marker.size(), plan.out.find('\n', at) - at - marker.size());
+  EXPECT_EQ(package.parent_path().parent_path(), cache);
+  ASSERT_TRUE(std::filesystem::is_regular_file(package / "manifest.json"));
+  EXPECT_EQ(read_json(package / "littoral-cache.json")["dem"],
+            (test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").string());
+  const auto prepared_at = std::filesystem::last_write_time(package / "manifest.json");
+  const Result second = run_cli({"-q", "render", scene.string(), "--out", (out / "b").string()});
+  ASSERT_EQ(second.code, kExitSuccess) << second.err;
+  EXPECT_EQ(std::filesystem::last_write_time(package / "manifest.json"), prepared_at) << "reused";
+  const nlohmann::json sidecar = read_json(out / "a/nadir_000000.json");
+  EXPECT_THAT(sidecar["render"]["renderer"].get<std::string>(), HasSubstr("clipmap n=255"));
+  EXPECT_EQ(read_json(out / "b/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
+
+  // The same package named by a scene directly; and refused under another anchor.
+  const std::filesystem::path package_scene = small_scene(
+      "cli_cache_package_scene",
+      "dem = \"" + (test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").string() +
+          "\"\nresolution_m = 100.0",
+      "package = \"" + package.string() + "\"");
+  const Result direct = run_cli({"-q", "render", package_scene.string(), "--out", (out / "c").string()});
+  ASSERT_EQ(direct.code, kExitSuccess) << direct.err;
+  EXPECT_EQ(read_json(out / "c/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
+  std::string moved = "lat_deg = 36.968, lon_deg = -3.459, height_m = 0.0 }";
+  std::stringstream contents;
+  contents << std::ifstream(package_scene).rdbuf();
+  std::string text = contents.str();
+  text.replace(text.find("lat_deg = 36.958, lon_deg = -3.459, height_m = 0.0 }"), moved.size(), moved);
+  const std::filesystem::path other_anchor = test::write_text_file("cli_cache_other", "scene.toml", text);
+  const Result refused = run_cli({"render", other_anchor.string(), "--out", (out / "d").string()});
+  EXPECT_EQ(refused.code, kExitBadInput);
+  EXPECT_THAT(refused.err, HasSubstr("prepared for the anchor"));
+  EXPECT_FALSE(std::filesystem::exists(out / "d"));
+}
+
+// One package, drawn by both renderers: the reference meshes the package's elevation layer on
+// the very grid the clipmap streams, so at nadir the two agree to millimetres.
+TEST(CliTest, ReferenceRendererAgreesWithTheClipmapOnOnePackage) {
+  const std::filesystem::path out = test::fresh_output_dir("cli_reference_out");
+  const std::filesystem::path package = out / "package";
+  const Result prep = run_cli({"-q", "prep", "--dem",
+                               (test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").string(),
+                               "--anchor", "36.958,-3.459", "--resolution", "100",
+                               "--out", package.string()});
+  ASSERT_EQ(prep.code, kExitSuccess) << prep.err;
+  const std::string dem_lines = "dem = \"" +
+                                (test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").string() +
+                                "\"\nresolution_m = 100.0";
+  const std::string package_line = "package = \"" + package.string() + "\"";
+  const std::filesystem::path clipmap = small_scene("cli_reference_clipmap", dem_lines, package_line);
+  const std::filesystem::path reference = small_scene(
+      "cli_reference", dem_lines, package_line + "\n[render]\nterrain = \"reference\"");
+  ASSERT_EQ(run_cli({"-q", "render", clipmap.string(), "--out", (out / "clipmap").string()}).code, 0);
+  const Result ref = run_cli({"-q", "render", reference.string(), "--out", (out / "reference").string()});
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  const nlohmann::json a = read_json(out / "clipmap/nadir_000000.json");
+  const nlohmann::json b = read_json(out / "reference/nadir_000000.json");
+  EXPECT_EQ(b["render"]["renderer"], "reference mesh");
+  EXPECT_EQ(a["range_statistics"]["valid_pixels"], b["range_statistics"]["valid_pixels"]);
+  for (const char* key : {"min_m", "max_m", "mean_m"}) {
+    EXPECT_NEAR(a["range_statistics"][key].get<double>(), b["range_statistics"][key].get<double>(), 0.01)
+        << key;
+  }
 }
 
 TEST(CliTest, MisspelledKeyExitsTwoNamingKeyAndLineAndWritesNothing) {

@@ -2,6 +2,7 @@
 
 #include "core/plan.hpp"
 #include "core/scene_reader.hpp"
+#include "core/terrain_cache.hpp"
 #include "support/test_paths.hpp"
 
 #include <gmock/gmock.h>
@@ -14,20 +15,57 @@ using ::testing::ElementsAre;
 
 Scene demo_scene() { return read_scene(test::data_dir() / "demo/lanjaron.toml"); }
 
-TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoid) {
+TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoidThroughTheClipmap) {
   const Plan plan = make_plan(demo_scene());
   for (const char* name : {"geo.scene-frame", "terrain.dem", "terrain.geoid",
-                           "render.reference-mesh", "gl.headless-egl", "pass.range",
-                           "pass.visual", "output.exr", "output.png", "output.sidecar"}) {
+                           "terrain.package-cache", "render.clipmap", "gl.headless-egl",
+                           "pass.range", "pass.visual", "output.exr", "output.png",
+                           "output.sidecar"}) {
     EXPECT_TRUE(plan.has_subsystem(name)) << name;
   }
+  EXPECT_FALSE(plan.has_subsystem("render.reference-mesh"));
   ASSERT_EQ(plan.sensors.size(), 2u);
   EXPECT_EQ(plan.sensors[0].name, "oblique");
   EXPECT_THAT(plan.sensors[1].files,
               ElementsAre("nadir_000000.exr", "nadir_000000_range.png",
                           "nadir_000000_visual.png", "nadir_000000.json"));
-  ASSERT_EQ(plan.data.size(), 2u);
+  ASSERT_EQ(plan.data.size(), 3u);
   EXPECT_EQ(plan.data[0].path, demo_scene().terrain.dem);
+  EXPECT_EQ(plan.data[2].path, prepared_package_dir(demo_scene()).string());
+}
+
+TEST(PlanTest, ReferenceRendererMeshesAndPreparesNoPackage) {
+  Scene scene = demo_scene();
+  scene.render.terrain = TerrainRenderer::kReference;
+  const Plan plan = make_plan(scene);
+  EXPECT_TRUE(plan.has_subsystem("render.reference-mesh"));
+  EXPECT_FALSE(plan.has_subsystem("render.clipmap"));
+  EXPECT_FALSE(plan.has_subsystem("terrain.package-cache"));
+  EXPECT_EQ(plan.data.size(), 2u);
+}
+
+TEST(PlanTest, PackageSceneReadsOnlyThePackage) {
+  const Scene scene = read_scene(test::source_dir() / "tests/core/scenes/package_terrain.toml");
+  const Plan plan = make_plan(scene);
+  EXPECT_TRUE(plan.has_subsystem("terrain.package"));
+  EXPECT_TRUE(plan.has_subsystem("render.clipmap"));
+  EXPECT_FALSE(plan.has_subsystem("terrain.dem"));
+  EXPECT_FALSE(plan.has_subsystem("terrain.geoid"));
+  ASSERT_EQ(plan.data.size(), 1u);
+  EXPECT_EQ(plan.data[0].path, *scene.terrain.package);
+}
+
+TEST(PlanTest, CacheKeyFollowsThePrepOptions) {
+  Scene a = demo_scene(), b = demo_scene();
+  EXPECT_EQ(prepared_package_key(a), prepared_package_key(b));
+  b.terrain.resolution_m = 50.0;
+  EXPECT_NE(prepared_package_key(a), prepared_package_key(b));
+  b = demo_scene();
+  b.anchor.lat_deg += 1e-6;
+  EXPECT_NE(prepared_package_key(a), prepared_package_key(b));
+  b = demo_scene();
+  b.sun.azimuth_deg = 10.0;  // not a prep option
+  EXPECT_EQ(prepared_package_key(a), prepared_package_key(b));
 }
 
 TEST(PlanTest, RangeOnlySceneBuildsNoVisualPass) {
@@ -40,7 +78,7 @@ TEST(PlanTest, RangeOnlySceneBuildsNoVisualPass) {
   EXPECT_FALSE(plan.has_subsystem("terrain.geoid"));
   EXPECT_FALSE(plan.has_subsystem("output.sidecar"));
   EXPECT_TRUE(plan.has_subsystem("pass.range"));
-  EXPECT_EQ(plan.data.size(), 1u);
+  EXPECT_EQ(plan.data.size(), 2u);  // the DEM and the cached package
   EXPECT_THAT(plan.sensors[0].files, ElementsAre("oblique_000000.exr", "oblique_000000_range.png"));
 }
 

@@ -27,6 +27,7 @@ std::string without_indices(const std::string& key) {
 TEST(SceneDocTest, EveryKeyIsDocumented) {
   std::set<std::string> keys;
   read_scene(test::source_dir() / "tests/core/scenes/every_key.toml", keys);
+  read_scene(test::source_dir() / "tests/core/scenes/package_terrain.toml", keys);
   std::ifstream file(test::source_dir() / "docs/scene-file.md");
   ASSERT_TRUE(file) << "docs/scene-file.md is missing";
   std::stringstream text;

@@ -111,6 +111,21 @@ const BadCase kBadCases[] = {
     {"empty_window", "[terrain]\n",
      "[terrain]\nwindow = { x_min_m = 5.0, y_min_m = 0.0, x_max_m = 5.0, y_max_m = 10.0 }\n",
      "terrain.window.x_max_m", "window", {"a value above x_min_m"}},
+    {"dem_and_package", "[terrain]\n", "[terrain]\npackage = \"package-dir\"\n", "terrain.dem",
+     "dem =", {"either terrain.dem or terrain.package"}},
+    {"package_without_manifest", "dem = \"../../../data/lanjaron/cnig_mdt_lanjaron_25m.tif\"",
+     "package = \"no-such-package\"", "terrain.package", "package =",
+     {"no manifest.json in", "no-such-package"}},
+    {"dem_key_with_package", "dem = \"../../../data/lanjaron/cnig_mdt_lanjaron_25m.tif\"",
+     "package = \"package-dir\"\nresampling = \"cubic\"", "terrain.resampling", "resampling",
+     {"applies to terrain.dem"}},
+    {"window_with_clipmap", "[terrain]\n",
+     "[terrain]\nwindow = { x_min_m = 0.0, y_min_m = 0.0, x_max_m = 5.0, y_max_m = 10.0 }\n",
+     "terrain.window", "window", {"render.terrain = \"reference\""}},
+    {"clipmap_size", "[[sensor]]", "[render]\nclipmap_n = 100\n\n[[sensor]]", "render.clipmap_n",
+     "clipmap_n", {"= 100", "2^k - 1"}},
+    {"unknown_renderer", "[[sensor]]", "[render]\nterrain = \"clipmpa\"\n\n[[sensor]]",
+     "render.terrain", "terrain = ", {"did you mean \"clipmap\"?"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(BadInput, SceneValidationTest, ::testing::ValuesIn(kBadCases),
@@ -138,6 +153,18 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_FALSE(scene.output.wants(ImageKind::kVisual));
   EXPECT_FALSE(scene.output.png);
   EXPECT_DOUBLE_EQ(*scene.output.range_png_max_m, 9000.0);
+  EXPECT_EQ(scene.render.terrain, TerrainRenderer::kReference);
+  EXPECT_EQ(scene.render.clipmap_n, 511);
+  EXPECT_EQ(scene.render.clipmap_levels, 7);
+}
+
+TEST(SceneReaderTest, ReadsAPackageTerrain) {
+  const Scene scene = read_scene(scenes_dir() / "package_terrain.toml");
+  ASSERT_TRUE(scene.terrain.package.has_value());
+  EXPECT_TRUE(std::filesystem::path(*scene.terrain.package).is_absolute());
+  EXPECT_TRUE(scene.terrain.dem.empty());
+  EXPECT_EQ(scene.render.terrain, TerrainRenderer::kClipmap);
+  EXPECT_EQ(scene.render.clipmap_n, 255);
 }
 
 TEST(SceneReaderTest, DefaultsWhereKeysAreAbsent) {

@@ -60,6 +60,7 @@ class ClipmapRendererGLTest : public ::testing::Test {
   void SetUp() override {
     context_ = gl::create_headless_context();
     scene_ = read_scene(test::data_dir() / "demo/lanjaron.toml");
+    scene_.render.terrain = TerrainRenderer::kReference;
     for (SensorConfig& sensor : scene_.sensors) {
       sensor.width_px = 160;
       sensor.height_px = 120;

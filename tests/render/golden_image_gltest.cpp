@@ -22,6 +22,7 @@ constexpr test::ChannelTolerance kVisual{0.02 /* linear radiance */, 0.005, 0.00
 
 Scene golden_scene() {
   Scene scene = read_scene(test::data_dir() / "demo/lanjaron.toml");
+  scene.render.terrain = TerrainRenderer::kReference;
   scene.terrain.resolution_m = 75.0;  // a coarser mesh keeps the test fast; same code path
   SensorConfig& oblique = scene.sensors.at(0);
   oblique.width_px = 96;

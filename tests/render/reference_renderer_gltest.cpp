@@ -58,6 +58,7 @@ float centre_range(const output::FrameImages& images) {
 // The "done" check: nadir range at the image centre equals the distance to the DEM.
 TEST_F(ReferenceRendererGLTest, NadirCentreRangeIsTheDistanceToTheDem) {
   Scene scene = read_scene(test::data_dir() / "demo/lanjaron.toml");
+  scene.render.terrain = TerrainRenderer::kReference;
   const test::SourceSampler sampler(scene.terrain.dem);
   const terrain::Egm96Geoid geoid = terrain::Egm96Geoid::load();
   scene.sensors = {nadir_sensor({36.958, -3.459, 4500.0}, 33),
@@ -105,6 +106,7 @@ TEST_F(ReferenceRendererGLTest, GrazingRangesOverCurvedEarthMatchRayIntersection
                               GDT_Float32, {}, 1.0, 0.0, "m"};
   test::write_geotiff(dir / "flat.tif", spec, std::vector<double>(240 * 300, kGround_m));
   Scene scene = read_scene(test::data_dir() / "demo/lanjaron.toml");
+  scene.render.terrain = TerrainRenderer::kReference;
   scene.terrain = TerrainConfig{};
   scene.terrain.dem = (dir / "flat.tif").string();
   scene.terrain.resolution_m = 40.0;
@@ -138,6 +140,7 @@ TEST_F(ReferenceRendererGLTest, GrazingRangesOverCurvedEarthMatchRayIntersection
 
 TEST_F(ReferenceRendererGLTest, SkyAndBeyondMaximumRangeHaveNoRange) {
   Scene scene = read_scene(test::data_dir() / "demo/lanjaron.toml");
+  scene.render.terrain = TerrainRenderer::kReference;
   scene.terrain.resolution_m = 100.0;
   SensorConfig sky = nadir_sensor({36.9, -3.46, 2000.0}, 16);
   sky.attitude = {0.0, 60.0, 0.0};
@@ -168,6 +171,7 @@ TEST_F(ReferenceRendererGLTest, SkyAndBeyondMaximumRangeHaveNoRange) {
 
 TEST_F(ReferenceRendererGLTest, RangeOnlySceneRendersNoVisual) {
   Scene scene = read_scene(test::data_dir() / "demo/lanjaron.toml");
+  scene.render.terrain = TerrainRenderer::kReference;
   scene.terrain.resolution_m = 200.0;
   scene.output.images = {ImageKind::kRange};
   scene.sensors = {nadir_sensor({36.958, -3.459, 4500.0}, 8)};

@@ -1,0 +1,83 @@
+#include "app/terrain_package.hpp"
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/scene_reader.hpp"
+#include "core/terrain_cache.hpp"
+#include "data-prep/prep.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <system_error>
+
+namespace littoral::app {
+namespace {
+
+// What the cache stamp records of the DEM: its path, size and modification time. A GDAL
+// virtual path has no local file to stamp: it is prepared once and kept.
+nlohmann::json dem_stamp(const std::string& dem) {
+  nlohmann::json stamp = {{"dem", dem}};
+  std::error_code error;
+  const auto size = std::filesystem::file_size(dem, error);
+  if (error) return stamp;
+  const auto time = std::filesystem::last_write_time(dem, error);
+  stamp["size"] = size;
+  stamp["mtime_ns"] = error ? 0 : std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                      time.time_since_epoch()).count();
+  return stamp;
+}
+
+bool stamp_matches(const std::filesystem::path& dir, const nlohmann::json& stamp) {
+  std::ifstream file(dir / kCacheStampFile);
+  if (!file || !std::filesystem::is_regular_file(dir / "manifest.json")) return false;
+  const nlohmann::json recorded = nlohmann::json::parse(file, nullptr, false);
+  return !recorded.is_discarded() && recorded == stamp;
+}
+
+prep::PrepOptions prep_options(const Scene& scene, const std::filesystem::path& out) {
+  prep::PrepOptions options;
+  options.dems = {scene.terrain.dem};
+  options.src_srs = scene.terrain.src_srs;
+  options.anchor = scene.anchor;
+  options.resolution_m = scene.terrain.resolution_m;
+  options.elevation_resampling = scene.terrain.resampling;
+  options.vertical_datum = to_string(scene.terrain.vertical_datum);
+  options.licence = "as the DEM's (prepared by littoral render for " +
+                    scene.source_file.filename().string() + ")";
+  options.out = out;
+  return options;
+}
+
+}  // namespace
+
+Scene with_terrain_package(Scene scene, bool quiet) {
+  if (scene.render.terrain != TerrainRenderer::kClipmap || scene.terrain.package) return scene;
+  const std::filesystem::path dir = prepared_package_dir(scene);
+  const nlohmann::json stamp = dem_stamp(scene.terrain.dem);
+  if (!stamp_matches(dir, stamp)) {
+    log::info("preparing the terrain package of {} into {}", scene.terrain.dem, dir.string());
+    std::error_code error;
+    std::filesystem::remove_all(dir, error);
+    std::filesystem::create_directories(dir.parent_path(), error);
+    // Prepared under a name of its own, then moved into place: a render running beside this one
+    // never sees half a package, and whichever finishes first wins.
+    const std::filesystem::path mine =
+        dir.string() + ".prep-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+    prep::Progress progress(!quiet);
+    prep::run_prep(prep_options(scene, mine), progress);
+    std::ofstream(mine / kCacheStampFile) << stamp.dump(2) << '\n';
+    std::filesystem::rename(mine, dir, error);
+    if (error) {
+      std::filesystem::remove_all(mine, error);
+      if (!stamp_matches(dir, stamp)) {
+        throw RuntimeFailure("cannot place the prepared terrain package at " + dir.string());
+      }
+    }
+  }
+  scene.terrain.package = dir.string();
+  return scene;
+}
+
+}  // namespace littoral::app
