@@ -117,7 +117,7 @@ int run(const std::filesystem::path& package_dir) {
   const auto context = gl::create_headless_context();
   const gl::GlInfo info = gl::query_gl_info();
   std::printf("# renderer: %s; %s\n", info.renderer.c_str(), info.version.c_str());
-  std::printf("sensor,renderer,n,levels,triangles,frame_ms,draw_ms,update_ms,range_rms_m,"
+  std::printf("sensor,renderer,n,levels,culling,triangles,frame_ms,draw_ms,update_ms,range_rms_m,"
               "range_max_m,over_1m_share,holes\n");
   render::SceneRenderer reference(scene, frame, terrain);
   const std::vector<std::pair<int, int>> configs = {{127, 6}, {255, 5}, {511, 4}, {1023, 3}};
@@ -130,27 +130,31 @@ int run(const std::filesystem::path& package_dir) {
       times.push_back(truth.timings.total_ms());
       draws.push_back(truth.timings.draw_ms);
     }
-    std::printf("%s,reference,,,%zu,%.2f,%.2f,%.2f,0,0,0,0\n", sensor.name.c_str(),
+    std::printf("%s,reference,,,,%zu,%.2f,%.2f,%.2f,0,0,0,0\n", sensor.name.c_str(),
                 terrain.mesh.triangle_count(), median(times), median(draws),
                 0.0);
     const render::SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m,
                                   sensor.max_range_m};
     for (const auto& [n, levels] : configs) {
-      render::ClipmapRenderer clipmap(package, frame, n, levels, true);
-      std::vector<double> frame_ms, draw_ms, update_ms;
-      output::FrameImages images;
-      for (int i = 0; i < 6; ++i) {
-        images = clipmap.render(view, render::Lighting{});
-        if (i == 0) continue;
-        frame_ms.push_back(clipmap.last_timings().total_ms());
-        draw_ms.push_back(clipmap.last_timings().draw_ms);
-        update_ms.push_back(clipmap.last_timings().update_ms);
+      for (const bool culling : {true, false}) {
+        render::ClipmapRenderer clipmap(package, frame, n, levels, true);
+        clipmap.set_culling(culling);
+        std::vector<double> frame_ms, draw_ms, update_ms;
+        output::FrameImages images;
+        for (int i = 0; i < 6; ++i) {
+          images = clipmap.render(view, render::Lighting{});
+          if (i == 0) continue;
+          frame_ms.push_back(clipmap.last_timings().total_ms());
+          draw_ms.push_back(clipmap.last_timings().draw_ms);
+          update_ms.push_back(clipmap.last_timings().update_ms);
+        }
+        const Error e = range_error(truth.images, images);
+        std::printf("%s,clipmap,%d,%d,%d,%zu,%.2f,%.2f,%.3f,%.4f,%.3f,%.5f,%zu\n",
+                    sensor.name.c_str(), n, levels, culling ? 1 : 0,
+                    clipmap.last_timings().triangles, median(frame_ms), median(draw_ms),
+                    median(update_ms), e.rms, e.max, e.over_1m, e.holes);
+        std::fflush(stdout);
       }
-      const Error e = range_error(truth.images, images);
-      std::printf("%s,clipmap,%d,%d,%zu,%.2f,%.2f,%.3f,%.4f,%.3f,%.5f,%zu\n", sensor.name.c_str(),
-                  n, levels, clipmap.last_timings().triangles, median(frame_ms), median(draw_ms),
-                  median(update_ms), e.rms, e.max, e.over_1m, e.holes);
-      std::fflush(stdout);
     }
   }
   flight(package, frame, scene);

@@ -24,10 +24,13 @@ set ylabel "share of pixels with |range error| > 1 m"
 set logscale x
 set key outside right
 plot for [s in "oblique nadir"] "out/bench/clipmap.csv" \
-  using (strcol(1) eq s && strcol(2) eq "clipmap" ? $6 : NaN):11:(sprintf("n=%s", strcol(3))) \
-  with labels point pt 7 offset char 1,0.5 title s." clipmap", \
+  using (strcol(1) eq s && strcol(2) eq "clipmap" && $5 == 1 ? $7 : NaN):12:(sprintf("n=%s", strcol(3))) \
+  with labels point pt 7 offset char 1,0.5 title s." clipmap (culled)", \
   for [s in "oblique nadir"] "out/bench/clipmap.csv" \
-  using (strcol(1) eq s && strcol(2) eq "reference" ? $6 : NaN):11 with points pt 5 ps 2 \
+  using (strcol(1) eq s && strcol(2) eq "clipmap" && $5 == 0 ? $7 : NaN):12 with points pt 6 ps 1.5 \
+  title s." clipmap (no culling)", \
+  for [s in "oblique nadir"] "out/bench/clipmap.csv" \
+  using (strcol(1) eq s && strcol(2) eq "reference" ? $7 : NaN):12 with points pt 5 ps 2 \
   title s." reference"
 GNUPLOT
 echo "plot: out/bench/clipmap.png"

@@ -66,6 +66,7 @@ add_test(NAME LittoralBinary.PrepBuildsAPackageAndRefusesBadInput
 set_tests_properties(LittoralBinary.PrepBuildsAPackageAndRefusesBadInput PROPERTIES LABELS unit)
 
 littoral_test(clipmap_test LOCK dataprep SOURCES clipmap/layout_test.cpp clipmap/toroidal_test.cpp
+              clipmap/culling_test.cpp
               clipmap/level_store_test.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::clipmap littoral::dataprep)
 

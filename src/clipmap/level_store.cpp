@@ -2,6 +2,7 @@
 
 #include "core/check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,7 +10,8 @@ namespace littoral::clipmap {
 
 LevelStore::LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
                        const ClipmapLayout& layout)
-    : package_(&package), frame_(&frame), layout_(layout), reader_(package) {
+    : package_(&package), frame_(&frame), layout_(layout), reader_(package),
+      bounds_(static_cast<std::size_t>(layout.level_count())) {
   const auto& manifest = package.manifest();
   spacing_m_ = manifest.geotransform[1];
   grid_corner_m_ = {manifest.geotransform[0], manifest.geotransform[3]};
@@ -82,6 +84,15 @@ std::vector<Texel> LevelStore::read_samples(int level, const SampleRect& rect) {
   return texels;
 }
 
+void DeltaBounds::add(const Texel& t) {
+  if (std::isnan(t[3])) return;
+  for (std::size_t k = 0; k < 3; ++k) {
+    lo[k] = any ? std::min(lo[k], t[k]) : t[k];
+    hi[k] = any ? std::max(hi[k], t[k]) : t[k];
+  }
+  any = true;
+}
+
 Texel LevelStore::texel_at(int level, std::int64_t x, std::int64_t y) {
   return read_samples(level, {x, y, 1, 1}).front();
 }
@@ -104,6 +115,7 @@ std::vector<TexelUpload> LevelStore::update(double x_m, double y_m, bool toroida
       ++counters_.strips_requested;
       const std::vector<Texel> samples = read_samples(level, strip);
       ++counters_.strips_served;
+      for (const Texel& t : samples) bounds_[static_cast<std::size_t>(level)].add(t);
       for (const TexelRect& rect : wrapped_texels(strip, n)) {
         TexelUpload upload{level, rect, {}};
         upload.texels.reserve(static_cast<std::size_t>(rect.width) * rect.height);

@@ -39,6 +39,15 @@ struct TexelUpload {
   std::vector<Texel> texels;
 };
 
+// Running bounds of the deltas (dx, dy, dz) of every valid texel a level has held: a box that
+// holds the level's surface around its lattice, for culling (only ever grows, so conservative).
+struct DeltaBounds {
+  std::array<float, 3> lo{0.0f, 0.0f, 0.0f};
+  std::array<float, 3> hi{0.0f, 0.0f, 0.0f};
+  bool any = false;
+  void add(const Texel& t);
+};
+
 struct StoreCounters {
   std::uint64_t strips_requested = 0;
   std::uint64_t strips_served = 0;
@@ -62,6 +71,9 @@ class LevelStore {
   double viewer_cells(double map_m) const { return (map_m - 0.5 * spacing_m_) / spacing_m_; }
   Int2 origin(int level) const { return origins_.at(static_cast<std::size_t>(level)); }
   const StoreCounters& counters() const { return counters_; }
+  const DeltaBounds& delta_bounds(int level) const {
+    return bounds_.at(static_cast<std::size_t>(level));
+  }
 
   // The texel of vertex (X, Y) of a level, computed directly (for tests and for the CPU mirror).
   Texel texel_at(int level, std::int64_t x, std::int64_t y);
@@ -77,6 +89,7 @@ class LevelStore {
   double spacing_m_ = 0.0;                 // level 0 cell size
   std::array<double, 2> grid_corner_m_{};  // package x_min, y_max
   std::vector<Int2> origins_;
+  std::vector<DeltaBounds> bounds_;
   bool filled_ = false;
   StoreCounters counters_;
 };

@@ -1,5 +1,6 @@
 #include "render/clipmap_renderer.hpp"
 
+#include "clipmap/culling.hpp"
 #include "core/check.hpp"
 #include "gl/shader_program.hpp"
 #include "render/terrain_pass.hpp"
@@ -89,7 +90,10 @@ void ClipmapRenderer::update_levels(const glm::dvec3& camera_enu) {
   timings_.texels_uploaded = store_.counters().texels_uploaded - before;
 }
 
-void ClipmapRenderer::draw_levels(const glm::dvec3& camera_enu) {
+void ClipmapRenderer::draw_levels(const SensorView& view) {
+  const glm::dvec3& camera_enu = view.pose.position_enu;
+  const glm::dmat4 view_projection =
+      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
   const GLuint program = program_.name();
   const auto location = [&](const char* name) { return glGetUniformLocation(program, name); };
   const int n = layout_.n();
@@ -99,6 +103,7 @@ void ClipmapRenderer::draw_levels(const glm::dvec3& camera_enu) {
   glBindTextureUnit(0, levels_.name());
   glBindVertexArray(vertex_array_.name());
   timings_.triangles = 0;
+  timings_.regions_drawn = timings_.regions_culled = 0;
   const auto levels = layout_.levels_around(store_.viewer_cells(viewer_map_.x),
                                             store_.viewer_cells(viewer_map_.y));
   const double half_cell = 0.5 * store_.cell_size_m(0);
@@ -118,7 +123,18 @@ void ClipmapRenderer::draw_levels(const glm::dvec3& camera_enu) {
                 static_cast<float>((viewer_map_.y - half_cell) / s -
                                    static_cast<double>(level.origin.y)));
     glUniform1i(location("boundary"), 0);
+    const bool blends = level.level + 1 < layout_.level_count();
+    const clipmap::DeltaBounds bounds =
+        blends ? clipmap::merged(store_.delta_bounds(level.level), store_.delta_bounds(level.level + 1))
+               : store_.delta_bounds(level.level);
     for (const clipmap::Region& region : level.regions) {
+      if (culling_ && (!bounds.any || clipmap::outside_frustum(
+                                          view_projection, clipmap::region_box(
+                                                               level, region, s, camera_enu, bounds)))) {
+        ++timings_.regions_culled;
+        continue;
+      }
+      ++timings_.regions_drawn;
       const auto [indices, count] = grid_indices(region.width, region.height);
       glVertexArrayElementBuffer(vertex_array_.name(), indices);
       glUniform2i(location("region"), region.x, region.y);
@@ -142,7 +158,7 @@ output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighti
 
   start = Clock::now();
   begin_terrain_pass(targets_, sky_.get(), program_, view, lighting);
-  draw_levels(view.pose.position_enu);
+  draw_levels(view);
   glFinish();
   timings_.draw_ms = milliseconds_since(start);
 

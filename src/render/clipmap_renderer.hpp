@@ -21,6 +21,8 @@ struct ClipmapTimings {
   double read_back_ms = 0.0;
   std::uint64_t texels_uploaded = 0;
   std::size_t triangles = 0;  // drawn, degenerate ones included
+  std::size_t regions_drawn = 0;
+  std::size_t regions_culled = 0;  // outside the view frustum
   double total_ms() const { return update_ms + draw_ms + read_back_ms; }
 };
 
@@ -29,6 +31,9 @@ class ClipmapRenderer {
   ClipmapRenderer(const package::TerrainPackage& package, const geo::SceneFrame& frame, int n,
                   int levels, bool with_visual, bool toroidal = true);
 
+  // Per-region frustum culling (clipmap/culling.hpp); on by default.
+  void set_culling(bool on) { culling_ = on; }
+
   output::FrameImages render(const SensorView& view, const Lighting& lighting);
 
   const ClipmapTimings& last_timings() const { return timings_; }
@@ -36,7 +41,7 @@ class ClipmapRenderer {
 
  private:
   void update_levels(const glm::dvec3& camera_enu);
-  void draw_levels(const glm::dvec3& camera_enu);
+  void draw_levels(const SensorView& view);
   // Cached index buffer of a region shape, and its index count.
   std::pair<GLuint, GLsizei> grid_indices(int width, int height);
 
@@ -45,6 +50,7 @@ class ClipmapRenderer {
   clipmap::LevelStore store_;
   bool with_visual_;
   bool toroidal_;
+  bool culling_ = true;
   glm::dvec2 viewer_map_{0.0};
   gl::Texture levels_;
   gl::Program program_;

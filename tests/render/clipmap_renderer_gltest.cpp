@@ -177,5 +177,24 @@ TEST_F(ClipmapRendererGLTest, ToroidalUpdatesDrawTheSameAsAFreshFill) {
                            moved.range_m.size() * sizeof(float)));
 }
 
+// Culling skips regions outside the view and changes no pixel.
+TEST_F(ClipmapRendererGLTest, CullingDropsRegionsButNoPixel) {
+  const SensorConfig& sensor = scene_.sensors.at(0);  // oblique: much of the ring is behind
+  SceneRenderer reference(scene_, *frame_, terrain_);
+  const SensorFrame truth = reference.render(sensor);
+  const SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m, sensor.max_range_m};
+  ClipmapRenderer culled(*package_, *frame_, 255, 4, true);
+  const output::FrameImages a = culled.render(view, Lighting{});
+  ClipmapRenderer all(*package_, *frame_, 255, 4, true);
+  all.set_culling(false);
+  const output::FrameImages b = all.render(view, Lighting{});
+  EXPECT_GT(culled.last_timings().regions_culled, culled.last_timings().regions_drawn / 2);
+  EXPECT_LT(culled.last_timings().triangles, all.last_timings().triangles * 2 / 3);
+  EXPECT_EQ(all.last_timings().regions_culled, 0u);
+  ASSERT_EQ(a.range_m.size(), b.range_m.size());
+  EXPECT_EQ(0, std::memcmp(a.range_m.data(), b.range_m.data(), a.range_m.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.visual_rgb.data(), b.visual_rgb.data(), a.visual_rgb.size() * sizeof(float)));
+}
+
 }  // namespace
 }  // namespace littoral::render

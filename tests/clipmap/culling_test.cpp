@@ -1,0 +1,59 @@
+// Frustum culling of clipmap regions: boxes in front, behind and beside a camera.
+
+#include "clipmap/culling.hpp"
+#include "geo/sensor_pose.hpp"
+
+#include <gtest/gtest.h>
+
+namespace littoral::clipmap {
+namespace {
+
+// A camera at the ENU origin looking north, level, 60 degrees across, 4:3.
+glm::dmat4 north_looking_camera() {
+  geo::SensorPose pose;
+  pose.camera_to_enu = glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1), glm::dvec3(0, -1, 0));
+  return geo::camera_relative_view_projection({640, 480, 60.0}, pose, 1.0);
+}
+
+Box box(glm::dvec3 lo, glm::dvec3 hi) { return {lo, hi}; }
+
+TEST(CullingTest, BoxesAheadAreKeptAndOthersCulled) {
+  const glm::dmat4 vp = north_looking_camera();
+  EXPECT_FALSE(outside_frustum(vp, box({-10, 100, -10}, {10, 200, 10})));      // ahead
+  EXPECT_TRUE(outside_frustum(vp, box({-10, -200, -10}, {10, -100, 10})));     // behind
+  EXPECT_TRUE(outside_frustum(vp, box({-1000, 100, -10}, {-900, 200, 10})));   // far left
+  EXPECT_TRUE(outside_frustum(vp, box({900, 100, -10}, {1000, 200, 10})));     // far right
+  EXPECT_TRUE(outside_frustum(vp, box({-10, 100, 500}, {10, 200, 600})));      // above
+  EXPECT_TRUE(outside_frustum(vp, box({-10, 100, -600}, {10, 200, -500})));    // below
+  // Straddling the camera (some corners behind, some in front) is kept.
+  EXPECT_FALSE(outside_frustum(vp, box({-10, -100, -10}, {10, 100, 10})));
+  // Just inside the right edge: tan(30 deg) * 1000 = 577 m at 1 km.
+  EXPECT_FALSE(outside_frustum(vp, box({570, 1000, -1}, {600, 1001, 1})));
+  EXPECT_TRUE(outside_frustum(vp, box({585, 1000, -1}, {600, 1001, 1})));
+}
+
+TEST(CullingTest, RegionBoxIsTheLatticeRectangleWidenedByTheDeltas) {
+  LevelLayout level;
+  level.level = 2;
+  level.origin = {-10, 4};
+  const Region region{RegionKind::kBlock, 3, 5, 16, 8};
+  DeltaBounds bounds;
+  bounds.add({-1.0f, 2.0f, -30.0f, 100.0f});
+  bounds.add({0.5f, 3.0f, 2500.0f, 2600.0f});
+  bounds.add({9.0f, 9.0f, 9e9f, std::nanf("")});  // no data: not part of the bounds
+  const Box b = region_box(level, region, 100.0, {50.0, -20.0, 1000.0}, bounds);
+  EXPECT_DOUBLE_EQ(b.lo.x, -7 * 100.0 - 50.0 - 1.0);
+  EXPECT_DOUBLE_EQ(b.hi.x, 9 * 100.0 - 50.0 + 0.5);
+  EXPECT_DOUBLE_EQ(b.lo.y, 9 * 100.0 + 20.0 + 2.0);
+  EXPECT_DOUBLE_EQ(b.hi.y, 17 * 100.0 + 20.0 + 3.0);
+  EXPECT_DOUBLE_EQ(b.lo.z, -30.0 - 1000.0);
+  EXPECT_DOUBLE_EQ(b.hi.z, 2500.0 - 1000.0);
+  DeltaBounds other;
+  other.add({-5.0f, 0.0f, 0.0f, 0.0f});
+  EXPECT_FLOAT_EQ(merged(bounds, other).lo[0], -5.0f);
+  EXPECT_FLOAT_EQ(merged(bounds, other).hi[2], 2500.0f);
+  EXPECT_FLOAT_EQ(merged(DeltaBounds{}, other).lo[0], -5.0f);
+}
+
+}  // namespace
+}  // namespace littoral::clipmap
