@@ -77,13 +77,18 @@ std::vector<Region> ClipmapLayout::ring_regions(Int2 finer_offset) const {
 }
 
 std::vector<LevelLayout> ClipmapLayout::levels_around(double x, double y) const {
+  return levels_around(x, y, 0);
+}
+
+std::vector<LevelLayout> ClipmapLayout::levels_around(double x, double y, int first) const {
+  LITTORAL_CHECK(first >= 0 && first < levels_, "first level within the layout");
   const std::vector<Int2> origins = origins_around(x, y);
   std::vector<LevelLayout> levels;
-  for (int l = 0; l < levels_; ++l) {
+  for (int l = first; l < levels_; ++l) {
     LevelLayout level;
     level.level = l;
     level.origin = origins[static_cast<std::size_t>(l)];
-    if (l == 0) {
+    if (l == first) {
       level.regions = finest_regions();
     } else {
       const Int2 finer = origins[static_cast<std::size_t>(l - 1)];

@@ -55,6 +55,10 @@ class ClipmapLayout {
   // origin is even in its own units, and each finer level sits m - 1 or m cells in from the
   // coarser one's origin, which leaves room for the trim on the other side.
   std::vector<LevelLayout> levels_around(double x, double y) const;
+  // The same from level `first` on: finer levels are not drawn (the viewer is too high above
+  // the terrain for them, Losasso & Hoppe 2004 sec. 4.1) and level `first` fills its whole
+  // square, as the finest level does.
+  std::vector<LevelLayout> levels_around(double x, double y, int first) const;
 
   // Origin of level `level` for a viewer at (x, y): the same as levels_around()[level].origin.
   std::vector<Int2> origins_around(double x, double y) const;

@@ -11,7 +11,9 @@ namespace littoral::clipmap {
 LevelStore::LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
                        const ClipmapLayout& layout)
     : package_(&package), frame_(&frame), layout_(layout), reader_(package),
-      bounds_(static_cast<std::size_t>(layout.level_count())) {
+      origins_(static_cast<std::size_t>(layout.level_count())),
+      bounds_(static_cast<std::size_t>(layout.level_count())),
+      current_(static_cast<std::size_t>(layout.level_count()), false) {
   const auto& manifest = package.manifest();
   spacing_m_ = manifest.geotransform[1];
   grid_corner_m_ = {manifest.geotransform[0], manifest.geotransform[3]};
@@ -97,14 +99,19 @@ Texel LevelStore::texel_at(int level, std::int64_t x, std::int64_t y) {
   return read_samples(level, {x, y, 1, 1}).front();
 }
 
-std::vector<TexelUpload> LevelStore::update(double x_m, double y_m, bool toroidal) {
+std::vector<TexelUpload> LevelStore::update(double x_m, double y_m, bool toroidal, int first) {
   const std::vector<Int2> next = layout_.origins_around(viewer_cells(x_m), viewer_cells(y_m));
   std::vector<TexelUpload> uploads;
   const int n = layout_.n();
   for (int level = 0; level < layout_.level_count(); ++level) {
-    const Int2 to = next[static_cast<std::size_t>(level)];
+    const auto index = static_cast<std::size_t>(level);
+    const Int2 to = next[index];
+    if (level < first) {
+      current_[index] = false;
+      continue;
+    }
     std::vector<SampleRect> strips;
-    if (!filled_ || (!toroidal && !(to == origins_[static_cast<std::size_t>(level)]))) {
+    if (!current_[index] || (!toroidal && !(to == origins_[index]))) {
       strips = {{to.x, to.y, n, n}};
       ++counters_.full_refreshes;
     } else {
@@ -132,8 +139,10 @@ std::vector<TexelUpload> LevelStore::update(double x_m, double y_m, bool toroida
       }
     }
   }
-  origins_ = next;
-  filled_ = true;
+  for (int level = first; level < layout_.level_count(); ++level) {
+    origins_[static_cast<std::size_t>(level)] = next[static_cast<std::size_t>(level)];
+    current_[static_cast<std::size_t>(level)] = true;
+  }
   return uploads;
 }
 

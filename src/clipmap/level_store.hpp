@@ -62,9 +62,11 @@ class LevelStore {
   LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
              const ClipmapLayout& layout);
 
-  // Moves every level to the viewer (map-frame metres) and returns what to upload. With
-  // `toroidal` false every level is refreshed whole on every move (the comparison baseline).
-  std::vector<TexelUpload> update(double x_m, double y_m, bool toroidal = true);
+  // Moves every level from `first` on to the viewer (map-frame metres) and returns what to
+  // upload. With `toroidal` false every level is refreshed whole on every move (the comparison
+  // baseline). Levels finer than `first` are not kept up to date; when they are needed again
+  // they are refilled whole.
+  std::vector<TexelUpload> update(double x_m, double y_m, bool toroidal = true, int first = 0);
 
   double cell_size_m(int level) const { return spacing_m_ * std::ldexp(1.0, level); }
   // A map-frame coordinate in finest cells of the (half-cell offset) clipmap lattice.
@@ -90,7 +92,7 @@ class LevelStore {
   std::array<double, 2> grid_corner_m_{};  // package x_min, y_max
   std::vector<Int2> origins_;
   std::vector<DeltaBounds> bounds_;
-  bool filled_ = false;
+  std::vector<bool> current_;  // the level's texture holds its origins_ entry
   StoreCounters counters_;
 };
 

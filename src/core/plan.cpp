@@ -65,8 +65,9 @@ Plan make_plan(const Scene& scene) {
     std::string levels = scene.render.clipmap_levels
                              ? std::to_string(*scene.render.clipmap_levels) + " levels"
                              : "levels to cover the terrain from each sensor";
-    plan.subsystems.push_back(
-        {"render.clipmap", "n = " + std::to_string(scene.render.clipmap_n) + ", " + levels});
+    plan.subsystems.push_back({"render.clipmap", "n = " + std::to_string(scene.render.clipmap_n) +
+                                                     ", " + levels + ", level drop rule " +
+                                                     to_string(scene.render.clipmap_level_drop)});
   } else {
     plan.subsystems.push_back({"render.reference-mesh", "full-resolution triangle mesh"});
   }

@@ -40,11 +40,14 @@ struct TerrainConfig {
 };
 
 enum class TerrainRenderer { kClipmap, kReference };
+// Which finer clipmap levels a high viewer skips (render/clipmap_renderer.hpp).
+enum class LevelDrop { kNone, kPixel, kExtent };
 
 struct RenderConfig {
   TerrainRenderer terrain = TerrainRenderer::kClipmap;
   int clipmap_n = 255;                  // samples a level side, 2^k - 1 in [63, 1023]
   std::optional<int> clipmap_levels;    // default: enough to cover the terrain from each sensor
+  LevelDrop clipmap_level_drop = LevelDrop::kPixel;
 };
 
 struct SunConfig {

@@ -24,6 +24,7 @@ constexpr std::array<std::string_view, 2> kImageNames{"range", "visual"};
 constexpr std::array<std::string_view, 2> kDatumNames{"ellipsoid", "egm96"};
 constexpr std::array<std::string_view, 3> kResamplingNames{"nearest", "bilinear", "cubic"};
 constexpr std::array<std::string_view, 2> kTerrainRendererNames{"clipmap", "reference"};
+constexpr std::array<std::string_view, 3> kLevelDropNames{"none", "pixel", "extent"};
 // Keys that describe how to read a DEM; a package has fixed all of them.
 constexpr std::array<std::string_view, 7> kDemOnlyKeys{
     "band", "src_srs", "vertical_datum", "height_offset_m", "resolution_m", "resampling", "window"};
@@ -216,6 +217,8 @@ RenderConfig read_render(TomlTableReader& root) {
   if (!is_clipmap_size(render.clipmap_n)) {
     table->fail_value("clipmap_n", "2^k - 1: 63, 127, 255, 511 or 1023");
   }
+  render.clipmap_level_drop =
+      static_cast<LevelDrop>(table->choice("clipmap_level_drop", kLevelDropNames, 1));
   if (table->has("clipmap_levels")) {
     render.clipmap_levels = static_cast<int>(table->integer_or("clipmap_levels", 1, 1, 20));
   }
@@ -311,6 +314,9 @@ Scene read_scene(const std::filesystem::path& scene_file, std::set<std::string>&
 const char* to_string(ImageKind kind) { return kImageNames[static_cast<std::size_t>(kind)].data(); }
 const char* to_string(VerticalDatum datum) {
   return kDatumNames[static_cast<std::size_t>(datum)].data();
+}
+const char* to_string(LevelDrop drop) {
+  return kLevelDropNames[static_cast<std::size_t>(drop)].data();
 }
 const char* to_string(TerrainRenderer renderer) {
   return kTerrainRendererNames[static_cast<std::size_t>(renderer)].data();

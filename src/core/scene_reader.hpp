@@ -23,5 +23,6 @@ const char* to_string(ImageKind kind);
 const char* to_string(VerticalDatum datum);
 const char* to_string(Resampling resampling);
 const char* to_string(TerrainRenderer renderer);
+const char* to_string(LevelDrop drop);
 
 }  // namespace littoral

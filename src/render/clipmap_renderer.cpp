@@ -9,6 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 namespace littoral::render {
 namespace {
@@ -78,11 +79,36 @@ std::pair<GLuint, GLsizei> ClipmapRenderer::grid_indices(int width, int height) 
   return {entry.first.name(), entry.second};
 }
 
-void ClipmapRenderer::update_levels(const glm::dvec3& camera_enu) {
-  const LocalPosition map = frame_->to_local(frame_->enu_to_geodetic(camera_enu));
+// The finest level to draw by the drop_ rule, for the sensor's height above the terrain under it
+// (read from the coarsest level).
+int ClipmapRenderer::first_level(const SensorView& view) {
+  if (drop_ == LevelDrop::kNone) return 0;
+  const int coarsest = layout_.level_count() - 1;
+  const double s = store_.cell_size_m(coarsest);
+  const auto node = [&](double map_m) {
+    return static_cast<std::int64_t>(std::llround(store_.viewer_cells(map_m) * store_.cell_size_m(0) / s));
+  };
+  const clipmap::Texel ground = store_.texel_at(coarsest, node(viewer_map_.x), node(viewer_map_.y));
+  const double height = view.pose.geodetic.height_m - (std::isnan(ground[3]) ? 0.0 : ground[3]);
+  const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
+                           static_cast<double>(view.intrinsics.width_px);
+  auto dropped = [&](int level) {
+    const double cell = store_.cell_size_m(level);
+    return drop_ == LevelDrop::kPixel ? cell < 0.5 * height * pixel_rad
+                                      : (layout_.n() - 1) * cell < 2.5 * height;
+  };
+  int first = 0;
+  while (first < coarsest && dropped(first)) ++first;
+  return first;
+}
+
+void ClipmapRenderer::update_levels(const SensorView& view) {
+  const LocalPosition map = frame_->to_local(frame_->enu_to_geodetic(view.pose.position_enu));
   viewer_map_ = {map.x_m, map.y_m};
+  timings_.first_level = first_level(view);
   const std::uint64_t before = store_.counters().texels_uploaded;
-  for (const clipmap::TexelUpload& upload : store_.update(map.x_m, map.y_m, toroidal_)) {
+  for (const clipmap::TexelUpload& upload :
+       store_.update(map.x_m, map.y_m, toroidal_, timings_.first_level)) {
     glTextureSubImage3D(levels_.name(), 0, upload.rect.x, upload.rect.y, upload.level,
                         upload.rect.width, upload.rect.height, 1, GL_RGBA, GL_FLOAT,
                         upload.texels.data());
@@ -105,7 +131,7 @@ void ClipmapRenderer::draw_levels(const SensorView& view) {
   timings_.triangles = 0;
   timings_.regions_drawn = timings_.regions_culled = 0;
   const auto levels = layout_.levels_around(store_.viewer_cells(viewer_map_.x),
-                                            store_.viewer_cells(viewer_map_.y));
+                                            store_.viewer_cells(viewer_map_.y), timings_.first_level);
   const double half_cell = 0.5 * store_.cell_size_m(0);
   for (const clipmap::LevelLayout& level : levels) {
     const double s = store_.cell_size_m(level.level);
@@ -153,7 +179,7 @@ void ClipmapRenderer::draw_levels(const SensorView& view) {
 
 output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighting& lighting) {
   auto start = Clock::now();
-  update_levels(view.pose.position_enu);
+  update_levels(view);
   timings_.update_ms = milliseconds_since(start);
 
   start = Clock::now();

@@ -15,6 +15,15 @@
 
 namespace littoral::render {
 
+// Dropping finer levels when the viewer is high (Losasso & Hoppe 2004 sec. 4.1):
+//  kNone    every level is drawn;
+//  kPixel   a level whose cells are under half a pixel at h (cell < h x pixel angle / 2) is
+//           dropped: sub-pixel detail only, so the image loses nothing a sensor resolves;
+//  kExtent  Losasso & Hoppe's rule, a level whose extent (n - 1) cell is under 2.5 h is dropped
+//           (independent of the sensor's resolution: at nadir 3 km above the demo DTM it drops
+//           the 25 m level that a 640-pixel, 40 degree sensor resolves with 7 pixels a cell).
+using LevelDrop = littoral::LevelDrop;  // core/scene.hpp, the scene key render.clipmap_level_drop
+
 struct ClipmapTimings {
   double update_ms = 0.0;     // CPU: level data for the new position, and its upload
   double draw_ms = 0.0;       // sky and terrain, finished (glFinish)
@@ -23,6 +32,7 @@ struct ClipmapTimings {
   std::size_t triangles = 0;  // drawn, degenerate ones included
   std::size_t regions_drawn = 0;
   std::size_t regions_culled = 0;  // outside the view frustum
+  int first_level = 0;             // finer levels dropped for the viewer's height
   double total_ms() const { return update_ms + draw_ms + read_back_ms; }
 };
 
@@ -33,6 +43,9 @@ class ClipmapRenderer {
 
   // Per-region frustum culling (clipmap/culling.hpp); on by default.
   void set_culling(bool on) { culling_ = on; }
+  // Which finer levels are neither drawn nor updated for the sensor's height h above the
+  // terrain under it (LevelDrop); kPixel by default.
+  void set_level_drop(LevelDrop rule) { drop_ = rule; }
 
   output::FrameImages render(const SensorView& view, const Lighting& lighting);
 
@@ -40,7 +53,8 @@ class ClipmapRenderer {
   const clipmap::StoreCounters& counters() const { return store_.counters(); }
 
  private:
-  void update_levels(const glm::dvec3& camera_enu);
+  void update_levels(const SensorView& view);
+  int first_level(const SensorView& view);
   void draw_levels(const SensorView& view);
   // Cached index buffer of a region shape, and its index count.
   std::pair<GLuint, GLsizei> grid_indices(int width, int height);
@@ -51,6 +65,7 @@ class ClipmapRenderer {
   bool with_visual_;
   bool toroidal_;
   bool culling_ = true;
+  LevelDrop drop_ = LevelDrop::kPixel;
   glm::dvec2 viewer_map_{0.0};
   gl::Texture levels_;
   gl::Program program_;

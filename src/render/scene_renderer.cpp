@@ -95,6 +95,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
   if (terrain.renderer == TerrainRenderer::kClipmap) {
     clipmap_ = std::make_unique<ClipmapRenderer>(*terrain.package, frame, terrain.clipmap_n,
                                                  terrain.clipmap_levels, visual);
+    clipmap_->set_level_drop(scene.render.clipmap_level_drop);
     record_template_.renderer = "clipmap n=" + std::to_string(terrain.clipmap_n) +
                                 " levels=" + std::to_string(terrain.clipmap_levels);
   } else {

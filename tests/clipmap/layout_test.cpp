@@ -31,29 +31,32 @@ class LayoutTest : public ::testing::TestWithParam<Case> {
 TEST_P(LayoutTest, LevelsCoverTheOutermostSquareExactlyOnce) {
   const auto [n, level_count] = GetParam();
   const ClipmapLayout layout(n, level_count);
-  for (const auto& [x, y] : viewers()) {
-    const auto levels = layout.levels_around(x, y);
-    const LevelLayout& outer = levels.back();
-    const std::int64_t side = std::int64_t{n - 1} * outer.cell_size();
-    const Int2 o = outer.origin_finest();
-    std::vector<std::uint8_t> count(static_cast<std::size_t>(side * side), 0);
-    for (const LevelLayout& level : levels) {
-      const std::int64_t s = level.cell_size();
-      const Int2 lo = level.origin_finest();
-      for (const Region& r : level.regions) {
-        for (std::int64_t j = std::int64_t{r.y} * s; j < std::int64_t{r.y + r.height} * s; ++j) {
-          for (std::int64_t i = std::int64_t{r.x} * s; i < std::int64_t{r.x + r.width} * s; ++i) {
-            const std::int64_t cx = lo.x + i - o.x, cy = lo.y + j - o.y;
-            ASSERT_TRUE(cx >= 0 && cy >= 0 && cx < side && cy < side)
-                << "level " << level.level << " leaves the outermost square";
-            ++count[static_cast<std::size_t>(cy * side + cx)];
+  for (int first = 0; first < level_count; ++first) {
+    for (const auto& [x, y] : viewers()) {
+      const auto levels = layout.levels_around(x, y, first);
+      ASSERT_EQ(levels.front().level, first);
+      const LevelLayout& outer = levels.back();
+      const std::int64_t side = std::int64_t{n - 1} * outer.cell_size();
+      const Int2 o = outer.origin_finest();
+      std::vector<std::uint8_t> count(static_cast<std::size_t>(side * side), 0);
+      for (const LevelLayout& level : levels) {
+        const std::int64_t s = level.cell_size();
+        const Int2 lo = level.origin_finest();
+        for (const Region& r : level.regions) {
+          for (std::int64_t j = std::int64_t{r.y} * s; j < std::int64_t{r.y + r.height} * s; ++j) {
+            for (std::int64_t i = std::int64_t{r.x} * s; i < std::int64_t{r.x + r.width} * s; ++i) {
+              const std::int64_t cx = lo.x + i - o.x, cy = lo.y + j - o.y;
+              ASSERT_TRUE(cx >= 0 && cy >= 0 && cx < side && cy < side)
+                  << "level " << level.level << " leaves the outermost square";
+              ++count[static_cast<std::size_t>(cy * side + cx)];
+            }
           }
         }
       }
-    }
-    for (std::size_t k = 0; k < count.size(); ++k) {
-      ASSERT_EQ(count[k], 1) << "finest cell " << k % side << "," << k / side << " (viewer " << x
-                             << "," << y << ")";
+      for (std::size_t k = 0; k < count.size(); ++k) {
+        ASSERT_EQ(count[k], 1) << "finest cell " << k % side << "," << k / side << " (viewer " << x
+                               << "," << y << ", first level " << first << ")";
+      }
     }
   }
 }
@@ -61,32 +64,35 @@ TEST_P(LayoutTest, LevelsCoverTheOutermostSquareExactlyOnce) {
 TEST_P(LayoutTest, MeshIsWatertightAndConsistentlyOriented) {
   const auto [n, level_count] = GetParam();
   const ClipmapLayout layout(n, level_count);
-  for (const auto& [x, y] : viewers()) {
-    const auto levels = layout.levels_around(x, y);
-    std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t, std::int64_t>, int> directed;
-    for (const Triangle& t : layout_triangles(levels, n)) {
-      for (int e = 0; e < 3; ++e) {
-        const Int2 a = t.corners[static_cast<std::size_t>(e)];
-        const Int2 b = t.corners[static_cast<std::size_t>((e + 1) % 3)];
-        const auto key = std::make_tuple(a.x, a.y, b.x, b.y);
-        ASSERT_EQ(++directed[key], 1) << "directed edge used twice";
+  for (int first = 0; first < level_count; ++first) {
+    for (const auto& [x, y] : viewers()) {
+      const auto levels = layout.levels_around(x, y, first);
+      std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t, std::int64_t>, int> directed;
+      for (const Triangle& t : layout_triangles(levels, n)) {
+        for (int e = 0; e < 3; ++e) {
+          const Int2 a = t.corners[static_cast<std::size_t>(e)];
+          const Int2 b = t.corners[static_cast<std::size_t>((e + 1) % 3)];
+          const auto key = std::make_tuple(a.x, a.y, b.x, b.y);
+          ASSERT_EQ(++directed[key], 1) << "directed edge used twice";
+        }
       }
-    }
-    const LevelLayout& outer = levels.back();
-    const Int2 o = outer.origin_finest();
-    const std::int64_t side = std::int64_t{n - 1} * outer.cell_size();
-    auto on_outer_boundary = [&](std::int64_t ax, std::int64_t ay, std::int64_t bx,
-                                 std::int64_t by) {
-      auto edge = [&](std::int64_t v, std::int64_t lo) { return v == lo || v == lo + side; };
-      return (ax == bx && edge(ax, o.x)) || (ay == by && edge(ay, o.y));
-    };
-    for (const auto& [edge, uses] : directed) {
-      const auto [ax, ay, bx, by] = edge;
-      const bool has_twin = directed.count(std::make_tuple(bx, by, ax, ay)) == 1;
-      if (on_outer_boundary(ax, ay, bx, by)) {
-        EXPECT_FALSE(has_twin);
-      } else {
-        ASSERT_TRUE(has_twin) << "crack at edge " << ax << "," << ay << " - " << bx << "," << by;
+      const LevelLayout& outer = levels.back();
+      const Int2 o = outer.origin_finest();
+      const std::int64_t side = std::int64_t{n - 1} * outer.cell_size();
+      auto on_outer_boundary = [&](std::int64_t ax, std::int64_t ay, std::int64_t bx,
+                                   std::int64_t by) {
+        auto edge = [&](std::int64_t v, std::int64_t lo) { return v == lo || v == lo + side; };
+        return (ax == bx && edge(ax, o.x)) || (ay == by && edge(ay, o.y));
+      };
+      for (const auto& [edge, uses] : directed) {
+        const auto [ax, ay, bx, by] = edge;
+        const bool has_twin = directed.count(std::make_tuple(bx, by, ax, ay)) == 1;
+        if (on_outer_boundary(ax, ay, bx, by)) {
+          EXPECT_FALSE(has_twin);
+        } else {
+          ASSERT_TRUE(has_twin) << "crack at edge " << ax << "," << ay << " - " << bx << "," << by
+                                << " (first level " << first << ")";
+        }
       }
     }
   }

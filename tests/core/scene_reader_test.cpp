@@ -156,6 +156,7 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.render.terrain, TerrainRenderer::kReference);
   EXPECT_EQ(scene.render.clipmap_n, 511);
   EXPECT_EQ(scene.render.clipmap_levels, 7);
+  EXPECT_EQ(scene.render.clipmap_level_drop, LevelDrop::kExtent);
 }
 
 TEST(SceneReaderTest, ReadsAPackageTerrain) {

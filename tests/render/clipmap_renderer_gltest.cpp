@@ -24,6 +24,8 @@ struct Comparison {
   double over_1m_share = 0.0;
   std::size_t both = 0;
   std::size_t holes = 0;   // the reference sees terrain, the clipmap does not
+  int first_level = 0;
+  std::size_t triangles = 0;
 };
 
 Comparison compare(const output::FrameImages& reference, const output::FrameImages& clipmap) {
@@ -75,14 +77,17 @@ class ClipmapRendererGLTest : public ::testing::Test {
     terrain_ = load_terrain(scene_, *frame_);
   }
 
-  Comparison render_both(const SensorConfig& sensor, int n, int levels) {
+  // Every level drawn unless told otherwise (ClipmapRenderer::set_level_drop).
+  Comparison render_both(const SensorConfig& sensor, int n, int levels,
+                         LevelDrop drop = LevelDrop::kNone) {
     SceneRenderer reference(scene_, *frame_, terrain_);
     const SensorFrame truth = reference.render(sensor);
     ClipmapRenderer clipmap(*package_, *frame_, n, levels, true);
+    clipmap.set_level_drop(drop);
     const SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m,
                           sensor.max_range_m};
     const output::FrameImages images = clipmap.render(view, Lighting{});
-    const Comparison c = compare(truth.images, images);
+    Comparison c = compare(truth.images, images);
     const auto dir = test::output_dir("clipmap_render");
     output::write_visual_png(dir / (sensor.name + "_clipmap_visual.png"), images);
     output::write_visual_png(dir / (sensor.name + "_reference_visual.png"), truth.images);
@@ -90,9 +95,12 @@ class ClipmapRendererGLTest : public ::testing::Test {
     output::write_range_png(dir / (sensor.name + "_reference_range.png"), truth.images, 0.0, 25000.0);
     RecordProperty(sensor.name + "_n" + std::to_string(n) + "_rms_m", std::to_string(c.rms_m));
     RecordProperty(sensor.name + "_n" + std::to_string(n) + "_max_m", std::to_string(c.max_m));
-    std::printf("%s n=%d levels=%d: range RMS %.3f m, max %.3f m, >1 m %.4f, holes %zu of %zu, "
-                "clipmap %zu triangles\n", sensor.name.c_str(), n, levels, c.rms_m, c.max_m,
-                c.over_1m_share, c.holes, c.both + c.holes, clipmap.last_timings().triangles);
+    std::printf("%s n=%d levels=%d drop rule %d: range RMS %.3f m, max %.3f m, >1 m %.4f, holes %zu "
+                "of %zu, clipmap %zu triangles from level %d\n", sensor.name.c_str(), n, levels,
+                static_cast<int>(drop), c.rms_m, c.max_m, c.over_1m_share, c.holes, c.both + c.holes,
+                clipmap.last_timings().triangles, clipmap.last_timings().first_level);
+    c.first_level = clipmap.last_timings().first_level;
+    c.triangles = clipmap.last_timings().triangles;
     return c;
   }
 
@@ -175,6 +183,53 @@ TEST_F(ClipmapRendererGLTest, ToroidalUpdatesDrawTheSameAsAFreshFill) {
   ASSERT_EQ(moved.range_m.size(), filled.range_m.size());
   EXPECT_EQ(0, std::memcmp(moved.range_m.data(), filled.range_m.data(),
                            moved.range_m.size() * sizeof(float)));
+}
+
+// High above the terrain finer levels are dropped. Losasso & Hoppe's extent rule drops the
+// 25 m level at nadir ~3 km above the DTM (2.5 h ~ 7.5 km > its 6.35 km): a coarser, hole-free
+// surface. The pixel rule keeps it (a pixel of these 160-pixel test images is 13 m there) and
+// the image stays exact; from 60 km up (a pixel ~ 260 m) it draws from the 200 m level on.
+TEST_F(ClipmapRendererGLTest, HighViewerDropsFinerLevelsWithoutHoles) {
+  const SensorConfig& nadir = scene_.sensors.at(1);
+  const Comparison all = render_both(nadir, 255, 5);
+  const Comparison extent = render_both(nadir, 255, 5, LevelDrop::kExtent);
+  const Comparison pixel = render_both(nadir, 255, 5, LevelDrop::kPixel);
+  EXPECT_EQ(all.first_level, 0);
+  EXPECT_EQ(extent.first_level, 1);
+  EXPECT_LE(extent.triangles, all.triangles);
+  EXPECT_EQ(extent.holes, 0u);
+  EXPECT_LT(extent.rms_m, 5.0);  // 50 m cells on Sierra Nevada slopes
+  EXPECT_EQ(pixel.first_level, 0);
+  EXPECT_LT(pixel.max_m, 0.05);
+  SensorConfig high = nadir;
+  std::get<GeodeticPosition>(high.position).height_m = 60000.0;
+  const Comparison far = render_both(high, 255, 6, LevelDrop::kPixel);
+  EXPECT_EQ(far.first_level, 3);
+  // Only along the DTM's edge, where a 200 m cell reaches past the data, is there no range.
+  EXPECT_LT(far.holes, far.both / 50);
+}
+
+// Coming down again, the dropped level is refilled whole: the same image as a fresh renderer.
+TEST_F(ClipmapRendererGLTest, DescendingRefillsDroppedLevels) {
+  SensorConfig high = scene_.sensors.at(1), low = high;
+  std::get<GeodeticPosition>(low.position).height_m = 2400.0;
+  SceneRenderer reference(scene_, *frame_, terrain_);
+  const auto view_of = [&](const SensorConfig& sensor) {
+    return SensorView{geo::intrinsics_of(sensor), reference.render(sensor).pose, sensor.near_m,
+                      sensor.max_range_m};
+  };
+  ClipmapRenderer moving(*package_, *frame_, 63, 6, false);
+  moving.set_level_drop(LevelDrop::kExtent);
+  moving.render(view_of(high), Lighting{});
+  const int high_first = moving.last_timings().first_level;
+  const output::FrameImages descended = moving.render(view_of(low), Lighting{});
+  EXPECT_LT(moving.last_timings().first_level, high_first);
+  ClipmapRenderer fresh(*package_, *frame_, 63, 6, false);
+  fresh.set_level_drop(LevelDrop::kExtent);
+  const output::FrameImages filled = fresh.render(view_of(low), Lighting{});
+  ASSERT_EQ(descended.range_m.size(), filled.range_m.size());
+  EXPECT_EQ(0, std::memcmp(descended.range_m.data(), filled.range_m.data(),
+                           filled.range_m.size() * sizeof(float)));
 }
 
 // Culling skips regions outside the view and changes no pixel.
