@@ -5,6 +5,7 @@
 #include "core/scene_reader.hpp"
 #include "gl/context.hpp"
 #include "render/scene_renderer.hpp"
+#include "support/ray_surface.hpp"
 #include "support/test_paths.hpp"
 #include "terrain/geoid.hpp"
 #include "terrain/raster_fixtures.hpp"
@@ -80,25 +81,6 @@ TEST_F(ReferenceRendererGLTest, NadirCentreRangeIsTheDistanceToTheDem) {
   }
 }
 
-// First crossing of the ray with the surface h = height_m (ellipsoidal height from
-// GeographicLib's local Cartesian inverse), by stepping and bisection.
-double ray_surface_distance(const geo::SceneFrame& frame, const geo::SensorPose& pose,
-                            const glm::dvec3& direction_enu, double height_m) {
-  auto above = [&](double t) {
-    return frame.enu_to_geodetic(pose.position_enu + t * direction_enu).height_m - height_m;
-  };
-  double lo = 0.0, hi = 10.0;
-  while (above(hi) > 0.0) {
-    lo = hi;
-    hi += 10.0;
-  }
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (above(mid) > 0.0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 TEST_F(ReferenceRendererGLTest, GrazingRangesOverCurvedEarthMatchRayIntersection) {
   const std::filesystem::path dir = test::fresh_output_dir("reference_flat_dem");
   constexpr double kGround_m = 100.0;
@@ -122,7 +104,7 @@ TEST_F(ReferenceRendererGLTest, GrazingRangesOverCurvedEarthMatchRayIntersection
   for (const glm::ivec2 pixel : {glm::ivec2(20, 20), glm::ivec2(3, 24), glm::ivec2(37, 30),
                                  glm::ivec2(10, 38), glm::ivec2(30, 22)}) {
     const glm::dvec3 ray = geo::pixel_ray(camera, rendered.pose, glm::dvec2(pixel) + 0.5);
-    const double expected = ray_surface_distance(*frame_, rendered.pose, ray, kGround_m);
+    const double expected = test::ray_surface_distance(*frame_, rendered.pose, ray, kGround_m);
     const float actual =
         rendered.images.range_m[static_cast<std::size_t>(pixel.y) * camera.width_px + pixel.x];
     EXPECT_GT(expected, 7000.0);
