@@ -1,0 +1,64 @@
+#pragma once
+// Material properties per sensor mode (issue: land cover, item 1): for every material class of
+// package/material_class.hpp its visual albedo and roughness, an apparent-temperature model,
+// emissivity per IR band, reflectance at the laser line and Blinn-Phong parameters, read from a
+// CSV table (data/materials/materials.csv is built in; its README documents every column and
+// where the values come from), and the in-band radiance each class emits, converted with the
+// Planck integral once per band switch (band_attributes()), never per frame. Plain C++.
+
+#include "package/material_class.hpp"
+#include "radiometry/band.hpp"
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace littoral::lcc {
+
+struct MaterialProperties {
+  package::Material material{};
+  std::array<double, 3> albedo{};   // visual, linear
+  double roughness = 0.0;
+  double temperature_k = 0.0;       // sun at or below the horizon
+  double sun_heating_k = 0.0;       // times sin(sun elevation) when the sun is up
+  double emissivity_mwir = 0.0;
+  double emissivity_lwir = 0.0;
+  double reflectance_1064 = 0.0;
+  double reflectance_1550 = 0.0;
+  double specular = 0.0;
+  double shininess = 1.0;
+
+  double temperature(double sun_elevation_deg) const;
+  double emissivity(const radiometry::SpectralBand& band) const;  // MWIR or LWIR band
+  double laser_reflectance(double wavelength_m) const;
+};
+
+class MaterialTable {
+ public:
+  static MaterialTable builtin();
+  // Throws DataError naming `source`, the line, the column, the value and the admissible range.
+  static MaterialTable parse(std::string_view csv, const std::string& source);
+  static MaterialTable read_csv(const std::filesystem::path& path);
+
+  const MaterialProperties& operator[](package::Material material) const;
+  const std::vector<MaterialProperties>& all() const { return rows_; }
+
+ private:
+  std::vector<MaterialProperties> rows_;  // in Material order
+};
+
+// What a band needs per class, computed once when the band is switched to: emitted in-band
+// radiance e B_band(T) (W m^-2 sr^-1) for IR bands, the laser reflectance for the laser band,
+// the albedo's mean for the visual band (relative units).
+struct BandAttributes {
+  radiometry::SpectralBand band;
+  std::vector<double> emitted_radiance;   // per class, in Material order
+  std::vector<double> reflectance;        // per class: 1 - emissivity (IR), laser or visual
+};
+
+BandAttributes band_attributes(const MaterialTable& table, const radiometry::SpectralBand& band,
+                               double sun_elevation_deg);
+
+}  // namespace littoral::lcc

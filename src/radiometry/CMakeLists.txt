@@ -1,0 +1,5 @@
+# Radiometry shared by every pass (no GL): Planck band radiance, spectral bands, Fresnel
+# reflectance of water, atmospheric transmission and path radiance.
+littoral_module(radiometry
+  SOURCES planck.cpp band.cpp fresnel.cpp atmosphere.cpp
+  DEPENDS littoral::core)

@@ -1,0 +1,151 @@
+#include "radiometry/atmosphere.hpp"
+
+#include "core/check.hpp"
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace littoral::radiometry {
+namespace {
+
+constexpr std::array<const char*, 5> kColumns = {"sensor_altitude_m", "target_altitude_m",
+                                                 "slant_range_m", "transmission", "path_radiance"};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream stream(line);
+  std::string cell;
+  while (std::getline(stream, cell, ',')) {
+    const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
+    cells.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
+  }
+  return cells;
+}
+
+// Index of v on a sorted axis and the weight of the next point (clamped at the edges).
+std::pair<std::size_t, double> locate(const std::vector<double>& axis, double v) {
+  if (v <= axis.front()) return {0, 0.0};
+  if (v >= axis.back()) return {axis.size() - 2, 1.0};
+  const auto upper = std::upper_bound(axis.begin(), axis.end(), v);
+  const auto i = static_cast<std::size_t>(upper - axis.begin()) - 1;
+  return {i, (v - axis[i]) / (axis[i + 1] - axis[i])};
+}
+
+}  // namespace
+
+double koschmieder_extinction(double visibility_m) {
+  LITTORAL_CHECK(visibility_m > 0.0, "visibility > 0");
+  return 3.912 / visibility_m;
+}
+
+PathOptics beer_lambert(const BeerLambert& model, double sensor_altitude_m,
+                        double target_altitude_m, double slant_range_m) {
+  LITTORAL_CHECK(slant_range_m >= 0.0 && model.extinction_per_m >= 0.0, "range and extinction >= 0");
+  const double h = model.scale_height_m;
+  const double z1 = sensor_altitude_m, z2 = target_altitude_m;
+  double depth;
+  if (!std::isfinite(h)) {
+    depth = model.extinction_per_m * slant_range_m;
+  } else if (std::abs(z2 - z1) < 1e-6 * h) {
+    depth = model.extinction_per_m * slant_range_m * std::exp(-0.5 * (z1 + z2) / h);
+  } else {
+    // Mean of e^{-z/H} along the path, (e^{-z1/H} - e^{-z2/H}) H / (z2 - z1), written with
+    // expm1 so that nearly equal altitudes keep their precision.
+    const double lo = std::min(z1, z2), dz = std::abs(z2 - z1);
+    depth = model.extinction_per_m * slant_range_m * std::exp(-lo / h) * (-std::expm1(-dz / h)) *
+            h / dz;
+  }
+  const double tau = std::exp(-depth);
+  return {tau, (1.0 - tau) * model.air_radiance};
+}
+
+AtmosphereTable AtmosphereTable::read_csv(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  if (!file) throw DataError(path, "cannot open the atmosphere table");
+  std::string line;
+  int line_number = 1;
+  if (!std::getline(file, line)) throw DataError(path, "empty file; expected a CSV header");
+  const std::vector<std::string> header = split(line);
+  std::array<std::size_t, 5> column{};
+  for (std::size_t c = 0; c < kColumns.size(); ++c) {
+    const auto found = std::find(header.begin(), header.end(), kColumns[c]);
+    if (found == header.end()) {
+      throw DataError(path, "line 1: no column '" + std::string(kColumns[c]) +
+                                "'; expected sensor_altitude_m, target_altitude_m, slant_range_m, "
+                                "transmission, path_radiance");
+    }
+    column[c] = static_cast<std::size_t>(found - header.begin());
+  }
+  std::map<std::array<double, 3>, PathOptics> rows;
+  while (std::getline(file, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::vector<std::string> cells = split(line);
+    std::array<double, 5> v{};
+    for (std::size_t c = 0; c < kColumns.size(); ++c) {
+      const std::string cell = column[c] < cells.size() ? cells[column[c]] : std::string();
+      const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), v[c]);
+      if (error != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v[c])) {
+        throw DataError(path, "line " + std::to_string(line_number) + ", column " + kColumns[c] +
+                                  ": '" + cell + "' is not a finite number");
+      }
+    }
+    if (v[3] < 0.0 || v[3] > 1.0) {
+      throw DataError(path, "line " + std::to_string(line_number) +
+                                ", column transmission: " + std::to_string(v[3]) +
+                                " is outside [0, 1]");
+    }
+    if (v[4] < 0.0) {
+      throw DataError(path, "line " + std::to_string(line_number) +
+                                ", column path_radiance: negative value " + std::to_string(v[4]));
+    }
+    if (!rows.emplace(std::array<double, 3>{v[0], v[1], v[2]}, PathOptics{v[3], v[4]}).second) {
+      throw DataError(path, "line " + std::to_string(line_number) +
+                                ": this (sensor altitude, target altitude, slant range) is repeated");
+    }
+  }
+  AtmosphereTable table;
+  for (const auto& [key, value] : rows) {
+    for (std::size_t a = 0; a < 3; ++a) table.axes_[a].push_back(key[a]);
+  }
+  for (auto& axis : table.axes_) {
+    std::sort(axis.begin(), axis.end());
+    axis.erase(std::unique(axis.begin(), axis.end()), axis.end());
+    if (axis.size() < 2) throw DataError(path, "an axis has fewer than two values; a grid needs two");
+  }
+  if (rows.size() != table.axes_[0].size() * table.axes_[1].size() * table.axes_[2].size()) {
+    throw DataError(path, std::to_string(rows.size()) + " rows do not fill the " +
+                              std::to_string(table.axes_[0].size()) + " x " +
+                              std::to_string(table.axes_[1].size()) + " x " +
+                              std::to_string(table.axes_[2].size()) +
+                              " grid of the axes' values: every combination must be present");
+  }
+  for (const auto& [key, value] : rows) table.values_.push_back(value);  // std::map: sorted order
+  return table;
+}
+
+PathOptics AtmosphereTable::at(double sensor_altitude_m, double target_altitude_m,
+                               double slant_range_m) const {
+  const auto [i, fi] = locate(axes_[0], sensor_altitude_m);
+  const auto [j, fj] = locate(axes_[1], target_altitude_m);
+  const auto [k, fk] = locate(axes_[2], slant_range_m);
+  const std::size_t nj = axes_[1].size(), nk = axes_[2].size();
+  PathOptics out{0.0, 0.0};
+  for (int c = 0; c < 8; ++c) {
+    const std::size_t a = i + (c & 1), b = j + ((c >> 1) & 1), r = k + ((c >> 2) & 1);
+    const double w = ((c & 1) ? fi : 1.0 - fi) * (((c >> 1) & 1) ? fj : 1.0 - fj) *
+                     (((c >> 2) & 1) ? fk : 1.0 - fk);
+    const PathOptics& v = values_[(a * nj + b) * nk + r];
+    out.transmission += w * v.transmission;
+    out.path_radiance += w * v.path_radiance;
+  }
+  return out;
+}
+
+}  // namespace littoral::radiometry

@@ -1,0 +1,57 @@
+#pragma once
+// In-band atmospheric transmission and path radiance along a slant path (DESIGN.md, "Flash
+// ladar and passive radiance: propagation"): from a table over sensor altitude, target altitude
+// and slant range, as a MODTRAN run produces it, interpolated trilinearly; or, by default,
+// Beer-Lambert with an extinction coefficient that falls off exponentially with altitude,
+//   beta(z) = beta0 exp(-z / H),  tau = exp(-integral of beta ds)
+//           = exp(-beta0 H R / (z2 - z1) (e^{-z1/H} - e^{-z2/H}))   (beta0 R e^{-z/H} if z1 = z2),
+// and the path radiance of an isothermal path (1 - tau) L_air (L_air: the band radiance of the
+// air, or the horizon sky in the visual band). The table is read and checked once; a query is a
+// few multiplications, so passes evaluate it per frame or per pixel. Plain C++.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace littoral::radiometry {
+
+struct PathOptics {
+  double transmission = 1.0;     // in [0, 1]
+  double path_radiance = 0.0;    // W m^-2 sr^-1 in band (relative units in the visual band)
+};
+
+struct BeerLambert {
+  double extinction_per_m = 0.0;   // beta0 at altitude 0
+  double scale_height_m = 8000.0;  // H; infinity for a homogeneous atmosphere
+  double air_radiance = 0.0;       // L_air
+};
+
+// Extinction of the visual band for a meteorological range (Koschmieder: 3.912 / V).
+double koschmieder_extinction(double visibility_m);
+
+PathOptics beer_lambert(const BeerLambert& model, double sensor_altitude_m,
+                        double target_altitude_m, double slant_range_m);
+
+// A regular grid over (sensor altitude, target altitude, slant range): every combination of the
+// axes' values present once. CSV with a header naming the columns sensor_altitude_m,
+// target_altitude_m, slant_range_m, transmission, path_radiance (any order, more allowed).
+// Queries outside the axes are clamped to the nearest table edge.
+class AtmosphereTable {
+ public:
+  // Throws DataError naming the file, line and column on anything malformed: a missing column,
+  // a value that is not a finite number, transmission outside [0, 1], negative path radiance,
+  // fewer than two values on an axis, or a grid point missing or repeated.
+  static AtmosphereTable read_csv(const std::filesystem::path& path);
+
+  PathOptics at(double sensor_altitude_m, double target_altitude_m, double slant_range_m) const;
+
+  const std::vector<double>& sensor_altitudes() const { return axes_[0]; }
+  const std::vector<double>& target_altitudes() const { return axes_[1]; }
+  const std::vector<double>& slant_ranges() const { return axes_[2]; }
+
+ private:
+  std::vector<double> axes_[3];
+  std::vector<PathOptics> values_;  // sensor-major, then target, then range
+};
+
+}  // namespace littoral::radiometry
