@@ -9,6 +9,8 @@
 //   hs_bias         (Hs of the realised height fields, variance averaged over 16 seeds) / 4 sqrt(m0)
 //                   - 1: what the discretisation (patch, N, band edges) loses or adds;
 //   hs_scatter      the standard deviation over seeds of one realisation's Hs / 4 sqrt(m0);
+// The last rows vary the first patch size (5, 20, 40 peak wavelengths against the default 10) at
+// N = 256 with 2 cascades. Columns:
 //   spectrum_error  sum over log-k bins (10 a decade, 0.25 kp .. 100 kp) of |E - E_continuous| /
 //                   sum of E_continuous, E the expected discrete spectrum sum F dk^2 (no seed
 //                   scatter), and spectrum_error_16 the same for the realised spectrum averaged
@@ -112,12 +114,13 @@ Errors errors(const OceanConfig& base) {
   return e;
 }
 
-void run(int n, int cascades, bool velocities) {
+void run(int n, int cascades, bool velocities, double patch_over_peak = 0.0) {
   OceanConfig config;
   config.n = n;
   config.cascades = cascades;
   config.seed = 1;
   config.velocities = velocities;
+  config.first_patch_m = patch_over_peak * peak_wavelength(config.sea);
   OceanSurface surface(config);
   const int frames = n >= 1024 ? 12 : 40;
   const double dt = 1.0 / 30.0;
@@ -165,5 +168,10 @@ int main(int argc, char** argv) {
       if (only_n != 0 && n != only_n) continue;
       for (int cascades = 1; cascades <= 3; ++cascades) littoral::ocean::run(n, cascades, velocities);
     }
+  }
+  // The first patch against the peak wavelength (default 10): coarser wavenumber sampling of
+  // the peak against more of the spectrum's high end, at N = 256 with 2 cascades.
+  if (only_n == 0 || only_n == 256) {
+    for (double patch : {5.0, 20.0, 40.0}) littoral::ocean::run(256, 2, false, patch);
   }
 }

@@ -8,6 +8,11 @@
 // blend_width cells) so that levels meet without cracks or pops.
 
 layout(binding = 0) uniform sampler2DArray levels;
+#ifdef WITH_CLASSES
+// Material class of each vertex (nearest package cell; 255 = none), for the land-cover passes.
+layout(binding = 1) uniform usampler2DArray classes;
+flat out uint v_class;
+#endif
 
 uniform int level;
 uniform int n;
@@ -92,6 +97,9 @@ void main() {
   v_slope_deg = degrees(acos(clamp(normal.z, -1.0, 1.0)));
   v_height_m = height;
   v_valid = isnan(height) ? 0.0 : 1.0;
+#ifdef WITH_CLASSES
+  v_class = texelFetch(classes, ivec3((origin_mod_2n + local) % n, level), 0).r;
+#endif
   vec3 rel = vec3(origin_rel_m + vec2(local) * cell_m + delta.xy, delta.z - camera_up_m);
   if (isnan(height)) rel = vec3(0.0, 0.0, -1.0e7);
   v_position_rel_m = rel;

@@ -2,7 +2,9 @@
 // Range: the length of the interpolated camera-relative position, i.e. the exact distance to
 // the point of the triangle seen through the pixel centre. Visual (when WITH_VISUAL is
 // defined): Lambertian albedo by height and slope, lit by the sun and a uniform sky, fading to
-// the horizon colour with distance (Koschmieder haze).
+// the horizon colour with distance (Koschmieder haze). With WITH_CLASSES (a clipmap over a
+// package with land cover) the albedo is the material table's for the triangle's class (its
+// provoking vertex's: hard class edges until the land-cover splatting replaces them).
 
 in vec3 v_position_rel_m;
 in vec3 v_normal_enu;
@@ -10,6 +12,10 @@ in float v_height_m;
 in float v_slope_deg;
 #ifdef CLIPMAP
 in float v_valid;  // 0 where a corner of the triangle has no data
+#endif
+#ifdef WITH_CLASSES
+flat in uint v_class;
+uniform vec3 class_albedo[32];  // negative: no class
 #endif
 
 uniform float max_range_m;
@@ -45,7 +51,11 @@ void main() {
   vec3 normal = normalize(v_normal_enu);
   float direct = max(dot(normal, sun_direction_enu), 0.0) * step(0.0, sun_direction_enu.z);
   float sky = 0.25 * (0.5 + 0.5 * normal.z);
-  vec3 surface = albedo(v_height_m, v_slope_deg) * (direct + sky);
+  vec3 base = albedo(v_height_m, v_slope_deg);
+#ifdef WITH_CLASSES
+  if (v_class < 32u && class_albedo[v_class].x >= 0.0) base = class_albedo[v_class];
+#endif
+  vec3 surface = base * (direct + sky);
   float transmittance = exp(-3.912 * range_m / visibility_m);
   out_visual = vec4(mix(horizon_radiance, surface, transmittance), 1.0);
 #else

@@ -20,7 +20,7 @@ LevelStore::LevelStore(const package::TerrainPackage& package, const geo::SceneF
   if (manifest.vertical_datum == "egm96") geoid_ = terrain::Egm96Geoid::load();
 }
 
-std::vector<Texel> LevelStore::read_samples(int level, const SampleRect& rect) {
+LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) {
   const double s = cell_size_m(level), half_cell = 0.5 * spacing_m_;
   // Levels coarser than the package's coarsest read that one (at a stride of 2^excess nodes).
   const int source_level = std::min(level, package_->level_count() - 1);
@@ -42,7 +42,17 @@ std::vector<Texel> LevelStore::read_samples(int level, const SampleRect& rect) {
   reader_.read_elevation(source_level, window, cells);
   counters_.bytes_read += reader_.bytes_read() - before;
 
-  std::vector<Texel> texels(static_cast<std::size_t>(rect.width) * rect.height);
+  Samples samples;
+  std::vector<std::uint8_t> class_cells;
+  if (has_classes()) {
+    class_cells.resize(cells.size());
+    const std::uint64_t at = reader_.bytes_read();
+    reader_.read_classes(source_level, window, class_cells);
+    counters_.bytes_read += reader_.bytes_read() - at;
+    samples.classes.resize(static_cast<std::size_t>(rect.width) * rect.height);
+  }
+  std::vector<Texel>& texels = samples.texels;
+  texels.resize(static_cast<std::size_t>(rect.width) * rect.height);
   for (int j = 0; j < rect.height; ++j) {
     const double v = v_of(rect.y + j);
     const double v_floor = std::floor(v);
@@ -67,7 +77,15 @@ std::vector<Texel> LevelStore::read_samples(int level, const SampleRect& rect) {
         }
       }
       const double x = static_cast<double>(rect.x + i) * s, y = static_cast<double>(rect.y + j) * s;
-      Texel& texel = texels[static_cast<std::size_t>(j) * rect.width + i];
+      const std::size_t out = static_cast<std::size_t>(j) * rect.width + i;
+      if (!class_cells.empty()) {
+        // Nearest cell: the one whose centre (an integer coordinate) is closest.
+        const int nearest_row = static_cast<int>(std::floor(v + 0.5)) - window.y;
+        const int nearest_column = static_cast<int>(std::floor(u + 0.5)) - window.x;
+        samples.classes[out] =
+            class_cells[static_cast<std::size_t>(nearest_row) * window.width + nearest_column];
+      }
+      Texel& texel = texels[out];
       if (weight <= 0.0) {
         texel = {0.0f, 0.0f, 0.0f, std::numeric_limits<float>::quiet_NaN()};
         continue;
@@ -83,7 +101,7 @@ std::vector<Texel> LevelStore::read_samples(int level, const SampleRect& rect) {
                static_cast<float>(enu.z), static_cast<float>(h)};
     }
   }
-  return texels;
+  return samples;
 }
 
 void DeltaBounds::add(const Texel& t) {
@@ -96,7 +114,12 @@ void DeltaBounds::add(const Texel& t) {
 }
 
 Texel LevelStore::texel_at(int level, std::int64_t x, std::int64_t y) {
-  return read_samples(level, {x, y, 1, 1}).front();
+  return read_samples(level, {x, y, 1, 1}).texels.front();
+}
+
+std::uint8_t LevelStore::class_at(int level, std::int64_t x, std::int64_t y) {
+  if (!has_classes()) return package::kNoMaterial;
+  return read_samples(level, {x, y, 1, 1}).classes.front();
 }
 
 std::vector<TexelUpload> LevelStore::update(double x_m, double y_m, bool toroidal, int first) {
@@ -120,18 +143,23 @@ std::vector<TexelUpload> LevelStore::update(double x_m, double y_m, bool toroida
     }
     for (const SampleRect& strip : strips) {
       ++counters_.strips_requested;
-      const std::vector<Texel> samples = read_samples(level, strip);
+      const Samples samples = read_samples(level, strip);
       ++counters_.strips_served;
-      for (const Texel& t : samples) bounds_[static_cast<std::size_t>(level)].add(t);
+      for (const Texel& t : samples.texels) bounds_[static_cast<std::size_t>(level)].add(t);
       for (const TexelRect& rect : wrapped_texels(strip, n)) {
-        TexelUpload upload{level, rect, {}};
-        upload.texels.reserve(static_cast<std::size_t>(rect.width) * rect.height);
+        TexelUpload upload{level, rect, {}, {}};
+        const std::size_t count = static_cast<std::size_t>(rect.width) * rect.height;
+        upload.texels.reserve(count);
+        if (!samples.classes.empty()) upload.classes.reserve(count);
         for (int j = 0; j < rect.height; ++j) {
           const auto row = static_cast<std::size_t>(rect.sample_y - strip.y + j);
           const auto column = static_cast<std::size_t>(rect.sample_x - strip.x);
+          const std::size_t start = row * static_cast<std::size_t>(strip.width) + column;
           for (int i = 0; i < rect.width; ++i) {
-            upload.texels.push_back(samples[row * static_cast<std::size_t>(strip.width) + column +
-                                            static_cast<std::size_t>(i)]);
+            upload.texels.push_back(samples.texels[start + static_cast<std::size_t>(i)]);
+            if (!samples.classes.empty()) {
+              upload.classes.push_back(samples.classes[start + static_cast<std::size_t>(i)]);
+            }
           }
         }
         counters_.texels_uploaded += upload.texels.size();

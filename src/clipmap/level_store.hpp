@@ -20,6 +20,7 @@
 #include "clipmap/layout.hpp"
 #include "clipmap/toroidal.hpp"
 #include "geo/scene_frame.hpp"
+#include "package/material_class.hpp"
 #include "package/package_reader.hpp"
 #include "terrain/geoid.hpp"
 
@@ -32,11 +33,14 @@ namespace littoral::clipmap {
 
 using Texel = std::array<float, 4>;   // dx, dy, dz, h
 
-// Texels to copy into one level's texture: a rectangle of the wrapped texture, row-major.
+// Texels to copy into one level's textures: a rectangle of the wrapped texture, row-major; and,
+// when the package has a class layer, the material class of each vertex (nearest cell) for the
+// land-cover passes.
 struct TexelUpload {
   int level = 0;
   TexelRect rect;
   std::vector<Texel> texels;
+  std::vector<std::uint8_t> classes;  // empty without a class layer
 };
 
 // Running bounds of the deltas (dx, dy, dz) of every valid texel a level has held: a box that
@@ -79,9 +83,17 @@ class LevelStore {
 
   // The texel of vertex (X, Y) of a level, computed directly (for tests and for the CPU mirror).
   Texel texel_at(int level, std::int64_t x, std::int64_t y);
+  // The material class of vertex (X, Y): the package's class cell nearest to it at the level's
+  // source resolution (its MODE overview); package::kNoMaterial without a class layer.
+  std::uint8_t class_at(int level, std::int64_t x, std::int64_t y);
+  bool has_classes() const { return package_->manifest().has_classes; }
 
  private:
-  std::vector<Texel> read_samples(int level, const SampleRect& rect);
+  struct Samples {
+    std::vector<Texel> texels;
+    std::vector<std::uint8_t> classes;
+  };
+  Samples read_samples(int level, const SampleRect& rect);
 
   const package::TerrainPackage* package_;
   const geo::SceneFrame* frame_;

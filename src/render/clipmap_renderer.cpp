@@ -3,6 +3,7 @@
 #include "clipmap/culling.hpp"
 #include "core/check.hpp"
 #include "gl/shader_program.hpp"
+#include "lcc/material_table.hpp"
 #include "render/terrain_pass.hpp"
 
 
@@ -34,6 +35,7 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
       with_visual_(with_visual), toroidal_(toroidal) {
   std::vector<std::string> defines = {"CLIPMAP 1"};
   if (with_visual) defines.emplace_back("WITH_VISUAL 1");
+  if (store_.has_classes()) defines.emplace_back("WITH_CLASSES 1");
   const std::array<gl::ShaderStage, 2> stages{
       gl::ShaderStage{GL_VERTEX_SHADER, "clipmap_terrain.vert"},
       gl::ShaderStage{GL_FRAGMENT_SHADER, "reference_terrain.frag"}};
@@ -43,6 +45,13 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
   glTextureStorage3D(levels_.name(), 1, GL_RGBA32F, n, n, levels);
   glTextureParameteri(levels_.name(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(levels_.name(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  if (store_.has_classes()) {
+    classes_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
+    glTextureStorage3D(classes_.name(), 1, GL_R8UI, n, n, levels);
+    glTextureParameteri(classes_.name(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(classes_.name(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    if (with_visual) set_class_albedos();
+  }
   vertex_array_ = gl::VertexArray::create();
   // Degenerate triangles on the outer ring: vertex side * n + k (see the shader).
   std::vector<GLuint> ring;
@@ -56,6 +65,20 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
   boundary_indices_ = gl::Buffer::create();
   glNamedBufferStorage(boundary_indices_.name(),
                        static_cast<GLsizeiptr>(ring.size() * sizeof(GLuint)), ring.data(), 0);
+}
+
+// Visual albedo per material class from the built-in material table (data/materials): a
+// negative entry means "no class", and the shader falls back to its height-and-slope albedo.
+void ClipmapRenderer::set_class_albedos() {
+  std::array<float, 3 * kClassSlots> albedo;
+  albedo.fill(-1.0f);
+  const lcc::MaterialTable table = lcc::MaterialTable::builtin();
+  for (const lcc::MaterialProperties& m : table.all()) {
+    const auto slot = static_cast<std::size_t>(m.material);
+    for (std::size_t k = 0; k < 3; ++k) albedo[3 * slot + k] = static_cast<float>(m.albedo[k]);
+  }
+  glProgramUniform3fv(program_.name(), glGetUniformLocation(program_.name(), "class_albedo"),
+                      kClassSlots, albedo.data());
 }
 
 std::pair<GLuint, GLsizei> ClipmapRenderer::grid_indices(int width, int height) {
@@ -112,6 +135,13 @@ void ClipmapRenderer::update_levels(const SensorView& view) {
     glTextureSubImage3D(levels_.name(), 0, upload.rect.x, upload.rect.y, upload.level,
                         upload.rect.width, upload.rect.height, 1, GL_RGBA, GL_FLOAT,
                         upload.texels.data());
+    if (!upload.classes.empty()) {
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of bytes
+      glTextureSubImage3D(classes_.name(), 0, upload.rect.x, upload.rect.y, upload.level,
+                          upload.rect.width, upload.rect.height, 1, GL_RED_INTEGER,
+                          GL_UNSIGNED_BYTE, upload.classes.data());
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    }
   }
   timings_.texels_uploaded = store_.counters().texels_uploaded - before;
 }
@@ -127,6 +157,7 @@ void ClipmapRenderer::draw_levels(const SensorView& view) {
   glUniform1f(location("camera_up_m"), static_cast<float>(camera_enu.z));
   glUniform1f(location("blend_width"), static_cast<float>(std::max(1, n / 10)));
   glBindTextureUnit(0, levels_.name());
+  if (classes_) glBindTextureUnit(1, classes_.name());
   glBindVertexArray(vertex_array_.name());
   timings_.triangles = 0;
   timings_.regions_drawn = timings_.regions_culled = 0;

@@ -51,8 +51,12 @@ class ClipmapRenderer {
 
   const ClipmapTimings& last_timings() const { return timings_; }
   const clipmap::StoreCounters& counters() const { return store_.counters(); }
+  // The class layer's texture array (R8UI, one layer per level; 0 without a class layer).
+  GLuint class_texture() const { return classes_ ? classes_.name() : 0; }
 
  private:
+  static constexpr int kClassSlots = 32;  // shaders/reference_terrain.frag class_albedo[]
+  void set_class_albedos();
   void update_levels(const SensorView& view);
   int first_level(const SensorView& view);
   void draw_levels(const SensorView& view);
@@ -68,6 +72,7 @@ class ClipmapRenderer {
   LevelDrop drop_ = LevelDrop::kPixel;
   glm::dvec2 viewer_map_{0.0};
   gl::Texture levels_;
+  gl::Texture classes_;
   gl::Program program_;
   gl::VertexArray vertex_array_;
   std::map<std::pair<int, int>, std::pair<gl::Buffer, GLsizei>> grids_;

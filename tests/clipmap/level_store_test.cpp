@@ -17,6 +17,8 @@ class LevelStoreTest : public ::testing::Test {
   static void SetUpTestSuite() {
     auto options = prep::test::options_for("clipmap_store", {prep::test::lanjaron_dem()},
                                            prep::test::lanjaron_anchor());
+    options.lcc = prep::test::lanjaron_clc();
+    options.legend = "corine";
     prep::test::run_quietly(options);
     package_ = new package::TerrainPackage(package::TerrainPackage::open(options.out.string()));
   }
@@ -65,11 +67,38 @@ TEST_F(LevelStoreTest, TexelsRebuildTheEllipsoidCorrectPosition) {
   EXPECT_NEAR(t1[3], bilinear + geoid.undulation_m(p1.lat_deg, p1.lon_deg), 1e-3);
 }
 
+// Level-0 vertices sit on package cell centres: their class is that cell's; a coarser vertex
+// takes the nearest cell of the package's MODE overview.
+TEST_F(LevelStoreTest, ClassLayerIsTheNearestPackageCell) {
+  const ClipmapLayout layout(63, 3);
+  LevelStore store(*package_, frame_, layout);
+  ASSERT_TRUE(store.has_classes());
+  const auto cells = prep::test::read_float(package_->layer_path(package::Layer::kClasses));
+  const auto& gt = package_->manifest().geotransform;
+  const double s = store.cell_size_m(0);
+  int with_class = 0;
+  for (const auto& [X, Y] : std::vector<std::pair<int, int>>{{0, 0}, {100, -300}, {-230, 370}, {37, 12}}) {
+    const int column = static_cast<int>(std::lround((X * s - gt[0]) / s));
+    const int row = static_cast<int>(std::lround((gt[3] - Y * s) / s)) - 1;
+    const auto expected = static_cast<std::uint8_t>(cells.at(column, row));
+    EXPECT_EQ(store.class_at(0, X, Y), expected) << X << "," << Y;
+    with_class += expected != package::kNoMaterial;
+  }
+  EXPECT_GE(with_class, 3);
+  const auto half = prep::test::read_float(package_->layer_path(package::Layer::kClasses), 0);
+  const double s1 = store.cell_size_m(1);
+  const double u = (40 * s1 + s / 2 - gt[0]) / s1 - 0.5, v = (gt[3] - (-60 * s1 + s / 2)) / s1 - 0.5;
+  EXPECT_EQ(store.class_at(1, 40, -60),
+            static_cast<std::uint8_t>(half.at(static_cast<int>(std::floor(u + 0.5)),
+                                              static_cast<int>(std::floor(v + 0.5)))));
+}
+
 TEST_F(LevelStoreTest, ToroidalStripsKeepTheMirrorEqualToDirectReads) {
   const int n = 63;
   const ClipmapLayout layout(n, 3);
   LevelStore store(*package_, frame_, layout);
   std::vector<ToroidalBuffer<Texel>> mirror(3, ToroidalBuffer<Texel>(n));
+  std::vector<ToroidalBuffer<std::uint8_t>> classes(3, ToroidalBuffer<std::uint8_t>(n));
   std::mt19937 random(3);
   std::uniform_int_distribution<int> pick(0, n - 1);
   double x = -3000.0, y = -6000.0;
@@ -77,9 +106,11 @@ TEST_F(LevelStoreTest, ToroidalStripsKeepTheMirrorEqualToDirectReads) {
     for (const TexelUpload& upload : store.update(x, y)) {
       for (int j = 0; j < upload.rect.height; ++j) {
         for (int i = 0; i < upload.rect.width; ++i) {
-          mirror[static_cast<std::size_t>(upload.level)].at(upload.rect.sample_x + i,
-                                                            upload.rect.sample_y + j) =
-              upload.texels[static_cast<std::size_t>(j) * upload.rect.width + i];
+          const auto k = static_cast<std::size_t>(j) * upload.rect.width + i;
+          const auto level = static_cast<std::size_t>(upload.level);
+          mirror[level].at(upload.rect.sample_x + i, upload.rect.sample_y + j) = upload.texels[k];
+          ASSERT_EQ(upload.classes.size(), upload.texels.size());
+          classes[level].at(upload.rect.sample_x + i, upload.rect.sample_y + j) = upload.classes[k];
         }
       }
     }
@@ -93,6 +124,7 @@ TEST_F(LevelStoreTest, ToroidalStripsKeepTheMirrorEqualToDirectReads) {
           ASSERT_TRUE(got[c] == expected[c] || (std::isnan(got[c]) && std::isnan(expected[c])))
               << "frame " << frame << " level " << level << " vertex " << vx << "," << vy;
         }
+        ASSERT_EQ(classes[static_cast<std::size_t>(level)].at(vx, vy), store.class_at(level, vx, vy));
       }
     }
     x += 90.0;   // 3.6 finest cells a frame to the north-east

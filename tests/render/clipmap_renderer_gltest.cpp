@@ -232,6 +232,58 @@ TEST_F(ClipmapRendererGLTest, DescendingRefillsDroppedLevels) {
                            filled.range_m.size() * sizeof(float)));
 }
 
+// With a land-cover package the clipmap streams the class layer into its own texture array (the
+// nearest package cell at each vertex, as clipmap::LevelStore gives it) and the visual image
+// takes the material table's albedo per class.
+TEST_F(ClipmapRendererGLTest, ClassLayerReachesTheGpuAndColoursTheVisualImage) {
+  auto options = prep::test::options_for("clipmap_classes", {prep::test::lanjaron_dem()},
+                                         prep::test::lanjaron_anchor());
+  options.lcc = prep::test::lanjaron_clc();
+  options.legend = "corine";
+  prep::test::run_quietly(options);
+  const auto with_lcc = package::TerrainPackage::open(options.out.string());
+  const SensorConfig& sensor = scene_.sensors.at(1);
+  SceneRenderer reference(scene_, *frame_, terrain_);
+  const SensorView view{geo::intrinsics_of(sensor), reference.render(sensor).pose, sensor.near_m,
+                        sensor.max_range_m};
+  const int n = 63;
+  ClipmapRenderer coloured(with_lcc, *frame_, n, 3, true);
+  coloured.set_level_drop(LevelDrop::kNone);
+  const output::FrameImages a = coloured.render(view, Lighting{});
+  ASSERT_NE(coloured.class_texture(), 0u);
+  std::vector<std::uint8_t> gpu(static_cast<std::size_t>(n) * n);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTextureSubImage(coloured.class_texture(), 0, 0, 0, 0, n, n, 1, GL_RED_INTEGER,
+                       GL_UNSIGNED_BYTE, static_cast<GLsizei>(gpu.size()), gpu.data());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  // The same level 0 on the CPU: texel (i, j) holds the vertex congruent to it modulo n.
+  clipmap::ClipmapLayout layout(n, 3);
+  clipmap::LevelStore store(with_lcc, *frame_, layout);
+  const LocalPosition map = frame_->to_local(frame_->enu_to_geodetic(view.pose.position_enu));
+  store.update(map.x_m, map.y_m);
+  const clipmap::Int2 o = store.origin(0);
+  const auto wrap = [n](std::int64_t v) { return static_cast<int>(((v % n) + n) % n); };
+  int mismatches = 0, classed = 0;
+  for (std::int64_t y = o.y; y < o.y + n; ++y) {
+    for (std::int64_t x = o.x; x < o.x + n; ++x) {
+      const std::uint8_t expected = store.class_at(0, x, y);
+      mismatches += gpu[static_cast<std::size_t>(wrap(y)) * n + wrap(x)] != expected;
+      classed += expected != package::kNoMaterial;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(classed, n * n / 2);
+  ClipmapRenderer plain(*package_, *frame_, n, 3, true);
+  EXPECT_EQ(plain.class_texture(), 0u);
+  plain.set_level_drop(LevelDrop::kNone);
+  const output::FrameImages b = plain.render(view, Lighting{});
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < a.visual_rgb.size(); k += 3) differ += a.visual_rgb[k] != b.visual_rgb[k];
+  EXPECT_GT(differ, a.visual_rgb.size() / 3 / 2) << "the class albedo colours most pixels";
+  EXPECT_EQ(0, std::memcmp(a.range_m.data(), b.range_m.data(), a.range_m.size() * sizeof(float)));
+  output::write_visual_png(test::output_dir("clipmap_render") / "nadir_classes_visual.png", a);
+}
+
 // Culling skips regions outside the view and changes no pixel.
 TEST_F(ClipmapRendererGLTest, CullingDropsRegionsButNoPixel) {
   const SensorConfig& sensor = scene_.sensors.at(0);  // oblique: much of the ring is behind
