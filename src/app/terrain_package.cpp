@@ -15,17 +15,25 @@
 namespace littoral::app {
 namespace {
 
-// What the cache stamp records of the DEM: its path, size and modification time. A GDAL
+// What the cache stamp records of an input: its path, size and modification time. A GDAL
 // virtual path has no local file to stamp: it is prepared once and kept.
-nlohmann::json dem_stamp(const std::string& dem) {
-  nlohmann::json stamp = {{"dem", dem}};
+nlohmann::json file_stamp(const std::string& path) {
+  nlohmann::json stamp = {{"path", path}};
   std::error_code error;
-  const auto size = std::filesystem::file_size(dem, error);
+  const auto size = std::filesystem::file_size(path, error);
   if (error) return stamp;
-  const auto time = std::filesystem::last_write_time(dem, error);
+  const auto time = std::filesystem::last_write_time(path, error);
   stamp["size"] = size;
   stamp["mtime_ns"] = error ? 0 : std::chrono::duration_cast<std::chrono::nanoseconds>(
                                       time.time_since_epoch()).count();
+  return stamp;
+}
+
+// The DEM, and the land cover and legend file where the scene names them.
+nlohmann::json inputs_stamp(const TerrainConfig& terrain) {
+  nlohmann::json stamp = {{"dem", terrain.dem}, {"dem_file", file_stamp(terrain.dem)}};
+  if (terrain.lcc) stamp["lcc_file"] = file_stamp(*terrain.lcc);
+  if (terrain.legend) stamp["legend"] = file_stamp(*terrain.legend);
   return stamp;
 }
 
@@ -39,6 +47,8 @@ bool stamp_matches(const std::filesystem::path& dir, const nlohmann::json& stamp
 prep::PrepOptions prep_options(const Scene& scene, const std::filesystem::path& out) {
   prep::PrepOptions options;
   options.dems = {scene.terrain.dem};
+  options.lcc = scene.terrain.lcc;
+  options.legend = scene.terrain.legend;
   options.src_srs = scene.terrain.src_srs;
   options.anchor = scene.anchor;
   options.resolution_m = scene.terrain.resolution_m;
@@ -55,9 +65,10 @@ prep::PrepOptions prep_options(const Scene& scene, const std::filesystem::path& 
 Scene with_terrain_package(Scene scene, bool quiet) {
   if (scene.render.terrain != TerrainRenderer::kClipmap || scene.terrain.package) return scene;
   const std::filesystem::path dir = prepared_package_dir(scene);
-  const nlohmann::json stamp = dem_stamp(scene.terrain.dem);
+  const nlohmann::json stamp = inputs_stamp(scene.terrain);
   if (!stamp_matches(dir, stamp)) {
-    log::info("preparing the terrain package of {} into {}", scene.terrain.dem, dir.string());
+    log::info("preparing the terrain package of {}{} into {}", scene.terrain.dem,
+              scene.terrain.lcc ? " and " + *scene.terrain.lcc : std::string(), dir.string());
     std::error_code error;
     std::filesystem::remove_all(dir, error);
     std::filesystem::create_directories(dir.parent_path(), error);

@@ -55,6 +55,11 @@ Plan make_plan(const Scene& scene) {
       plan.subsystems.push_back({"terrain.geoid", "DEM heights are above the EGM96 geoid"});
       plan.data.push_back({"geoid undulation", "egm96_15.gtx from PROJ's data directory"});
     }
+    if (clipmap && terrain.lcc) {
+      plan.data.push_back({"land cover (legend " + terrain.legend.value_or("?") + ")", *terrain.lcc});
+      plan.subsystems.push_back({"lcc.classes", "material class per vertex, visual albedo from the "
+                                                "material table"});
+    }
     if (clipmap) {
       plan.subsystems.push_back(
           {"terrain.package-cache", "littoral prep of the DEM on first render, then reused"});

@@ -37,6 +37,10 @@ struct TerrainConfig {
   std::optional<double> resolution_m;   // grid spacing in the scene frame; default: native
   Resampling resampling = Resampling::kBilinear;
   std::optional<LocalWindow> window;    // default: the DEM's whole footprint
+  // Land cover for the clipmap's prepared package (with a DEM): a class raster and the legend
+  // (built-in name or CSV path) mapping its codes onto material classes.
+  std::optional<std::string> lcc;
+  std::optional<std::string> legend;
 };
 
 enum class TerrainRenderer { kClipmap, kReference };

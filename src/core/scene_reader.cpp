@@ -26,8 +26,9 @@ constexpr std::array<std::string_view, 3> kResamplingNames{"nearest", "bilinear"
 constexpr std::array<std::string_view, 2> kTerrainRendererNames{"clipmap", "reference"};
 constexpr std::array<std::string_view, 3> kLevelDropNames{"none", "pixel", "extent"};
 // Keys that describe how to read a DEM; a package has fixed all of them.
-constexpr std::array<std::string_view, 7> kDemOnlyKeys{
-    "band", "src_srs", "vertical_datum", "height_offset_m", "resolution_m", "resampling", "window"};
+constexpr std::array<std::string_view, 9> kDemOnlyKeys{
+    "band",        "src_srs", "vertical_datum", "height_offset_m", "resolution_m",
+    "resampling",  "window",  "lcc",            "legend"};
 
 bool is_url(const std::string& path) {
   return path.rfind("http://", 0) == 0 || path.rfind("https://", 0) == 0;
@@ -191,6 +192,20 @@ TerrainConfig read_terrain(TomlTableReader& root, const std::filesystem::path& s
       table.optional_number("resolution_m", {0.0, 1.0e5, "metres", true, false});
   terrain.resampling = static_cast<Resampling>(table.choice("resampling", kResamplingNames, 1));
   if (auto window = table.optional_table("window")) terrain.window = read_window(*window);
+  if (table.has("lcc")) {
+    terrain.lcc = existing_file(table, "lcc", "a path to a land-cover class raster GDAL reads",
+                                scene_dir);
+    if (!table.has("legend")) {
+      table.fail_value("lcc", "a land-cover raster together with terrain.legend (a built-in "
+                              "legend name such as \"corine\", or a legend CSV file)");
+    }
+    const std::string legend = table.string("legend", "a built-in legend name or a CSV path");
+    const std::filesystem::path as_file = (scene_dir / legend).lexically_normal();
+    std::error_code error;
+    terrain.legend = std::filesystem::is_regular_file(as_file, error) ? as_file.string() : legend;
+  } else if (table.has("legend")) {
+    table.fail_value("legend", "terrain.lcc as well (a legend maps a land-cover raster's codes)");
+  }
   // The clipmap streams a package prepared from the whole DEM (band 1, heights as they are).
   if (render.terrain == TerrainRenderer::kClipmap) {
     const std::string why = " with render.terrain = \"clipmap\" (it streams a package prepared "

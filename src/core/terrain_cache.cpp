@@ -42,7 +42,8 @@ std::string prepared_package_key(const Scene& scene) {
   std::snprintf(anchor, sizeof anchor, "%.12f,%.12f", scene.anchor.lat_deg, scene.anchor.lon_deg);
   std::string text = "littoral-package-v1|dem=" + t.dem + "|srs=" + t.src_srs.value_or("") +
                      "|datum=" + to_string(t.vertical_datum) + "|resampling=" +
-                     to_string(t.resampling) + "|anchor=" + anchor + "|resolution=";
+                     to_string(t.resampling) + "|anchor=" + anchor + "|lcc=" + t.lcc.value_or("") +
+                     "|legend=" + t.legend.value_or("") + "|resolution=";
   if (t.resolution_m) {
     char resolution[32];
     std::snprintf(resolution, sizeof resolution, "%.9g", *t.resolution_m);

@@ -29,9 +29,11 @@ TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoidThroughTheClipmap) {
   EXPECT_THAT(plan.sensors[1].files,
               ElementsAre("nadir_000000.exr", "nadir_000000_range.png",
                           "nadir_000000_visual.png", "nadir_000000.json"));
-  ASSERT_EQ(plan.data.size(), 3u);
+  ASSERT_EQ(plan.data.size(), 4u);  // DEM, geoid, land cover, the package prepared from them
   EXPECT_EQ(plan.data[0].path, demo_scene().terrain.dem);
-  EXPECT_EQ(plan.data[2].path, prepared_package_dir(demo_scene()).string());
+  EXPECT_EQ(plan.data[2].path, *demo_scene().terrain.lcc);
+  EXPECT_EQ(plan.data[3].path, prepared_package_dir(demo_scene()).string());
+  EXPECT_TRUE(plan.has_subsystem("lcc.classes"));
 }
 
 TEST(PlanTest, ReferenceRendererMeshesAndPreparesNoPackage) {
@@ -41,6 +43,7 @@ TEST(PlanTest, ReferenceRendererMeshesAndPreparesNoPackage) {
   EXPECT_TRUE(plan.has_subsystem("render.reference-mesh"));
   EXPECT_FALSE(plan.has_subsystem("render.clipmap"));
   EXPECT_FALSE(plan.has_subsystem("terrain.package-cache"));
+  EXPECT_FALSE(plan.has_subsystem("lcc.classes"));  // the reference mesh has no class layer
   EXPECT_EQ(plan.data.size(), 2u);
 }
 
@@ -64,6 +67,9 @@ TEST(PlanTest, CacheKeyFollowsThePrepOptions) {
   b.anchor.lat_deg += 1e-6;
   EXPECT_NE(prepared_package_key(a), prepared_package_key(b));
   b = demo_scene();
+  b.terrain.lcc.reset();
+  EXPECT_NE(prepared_package_key(a), prepared_package_key(b));
+  b = demo_scene();
   b.sun.azimuth_deg = 10.0;  // not a prep option
   EXPECT_EQ(prepared_package_key(a), prepared_package_key(b));
 }
@@ -78,7 +84,7 @@ TEST(PlanTest, RangeOnlySceneBuildsNoVisualPass) {
   EXPECT_FALSE(plan.has_subsystem("terrain.geoid"));
   EXPECT_FALSE(plan.has_subsystem("output.sidecar"));
   EXPECT_TRUE(plan.has_subsystem("pass.range"));
-  EXPECT_EQ(plan.data.size(), 2u);  // the DEM and the cached package
+  EXPECT_EQ(plan.data.size(), 3u);  // the DEM, its land cover and the cached package
   EXPECT_THAT(plan.sensors[0].files, ElementsAre("oblique_000000.exr", "oblique_000000_range.png"));
 }
 

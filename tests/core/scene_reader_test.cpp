@@ -124,6 +124,10 @@ const BadCase kBadCases[] = {
      "terrain.window", "window", {"render.terrain = \"reference\""}},
     {"clipmap_size", "[[sensor]]", "[render]\nclipmap_n = 100\n\n[[sensor]]", "render.clipmap_n",
      "clipmap_n", {"= 100", "2^k - 1"}},
+    {"lcc_without_legend", "[terrain]\n", "[terrain]\nlcc = \"../../../data/lanjaron/clc2018_lanjaron_25m.tif\"\n",
+     "terrain.lcc", "lcc =", {"together with terrain.legend"}},
+    {"legend_without_lcc", "[terrain]\n", "[terrain]\nlegend = \"corine\"\n", "terrain.legend",
+     "legend =", {"terrain.lcc as well"}},
     {"unknown_renderer", "[[sensor]]", "[render]\nterrain = \"clipmpa\"\n\n[[sensor]]",
      "render.terrain", "terrain = ", {"did you mean \"clipmap\"?"}},
 };
@@ -157,6 +161,8 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.render.clipmap_n, 511);
   EXPECT_EQ(scene.render.clipmap_levels, 7);
   EXPECT_EQ(scene.render.clipmap_level_drop, LevelDrop::kExtent);
+  EXPECT_EQ(scene.terrain.legend, "corine");
+  EXPECT_TRUE(std::filesystem::path(*scene.terrain.lcc).is_absolute());
 }
 
 TEST(SceneReaderTest, ReadsAPackageTerrain) {
