@@ -1,6 +1,7 @@
 #include "lcc/material_table.hpp"
 
 #include "core/check.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "radiometry/planck.hpp"
 
@@ -41,17 +42,6 @@ const char* const kAlbedo[] = {"albedo_r", "albedo_g", "albedo_b"};
   throw DataError(source, "line " + std::to_string(line) + ": " + message);
 }
 
-std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) {
-    const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
-    cells.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
-  }
-  return cells;
-}
-
 }  // namespace
 
 double MaterialProperties::temperature(double sun_elevation_deg) const {
@@ -75,7 +65,7 @@ MaterialTable MaterialTable::parse(std::string_view csv, const std::string& sour
   std::string line;
   auto fail = [&](int number, const std::string& message) { fail_at(source, number, message); };
   if (!std::getline(text, line)) fail(1, "empty; expected a header");
-  const std::vector<std::string> header = cells_of(line);
+  const std::vector<std::string> header = csv_cells(line);
   auto index_of = [&](const std::string& name) {
     const auto found = std::find(header.begin(), header.end(), name);
     if (found == header.end()) fail(1, "no column '" + name + "'");
@@ -86,7 +76,7 @@ MaterialTable MaterialTable::parse(std::string_view csv, const std::string& sour
   std::vector<MaterialProperties> rows(package::materials().size());
   for (int number = 2; std::getline(text, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> cells = cells_of(line);
+    const std::vector<std::string> cells = csv_cells(line);
     const std::string name = name_column < cells.size() ? cells[name_column] : "";
     const auto material = package::material_from_name(name);
     if (!material) fail(number, "'" + name + "' is not a material class");

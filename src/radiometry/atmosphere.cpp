@@ -1,6 +1,7 @@
 #include "radiometry/atmosphere.hpp"
 
 #include "core/check.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
@@ -16,17 +17,6 @@ namespace {
 
 constexpr std::array<const char*, 5> kColumns = {"sensor_altitude_m", "target_altitude_m",
                                                  "slant_range_m", "transmission", "path_radiance"};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) {
-    const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
-    cells.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
-  }
-  return cells;
-}
 
 // Index of v on a sorted axis and the weight of the next point (clamped at the edges).
 std::pair<std::size_t, double> locate(const std::vector<double>& axis, double v) {
@@ -71,7 +61,7 @@ AtmosphereTable AtmosphereTable::read_csv(const std::filesystem::path& path) {
   std::string line;
   int line_number = 1;
   if (!std::getline(file, line)) throw DataError(path, "empty file; expected a CSV header");
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = csv_cells(line);
   std::array<std::size_t, 5> column{};
   for (std::size_t c = 0; c < kColumns.size(); ++c) {
     const auto found = std::find(header.begin(), header.end(), kColumns[c]);
@@ -86,7 +76,7 @@ AtmosphereTable AtmosphereTable::read_csv(const std::filesystem::path& path) {
   while (std::getline(file, line)) {
     ++line_number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = csv_cells(line);
     std::array<double, 5> v{};
     for (std::size_t c = 0; c < kColumns.size(); ++c) {
       const std::string cell = column[c] < cells.size() ? cells[column[c]] : std::string();
