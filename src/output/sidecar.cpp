@@ -33,6 +33,16 @@ json pose_json(const geo::SceneFrame& frame, const geo::SensorPose& pose,
   };
 }
 
+// What the terrain was: the package, or the DEM with its datum and offset (and land cover).
+nlohmann::json terrain_record(const TerrainConfig& terrain) {
+  if (terrain.package) return {{"package", *terrain.package}};
+  nlohmann::json record = {{"dem", terrain.dem},
+                           {"vertical_datum", to_string(terrain.vertical_datum)},
+                           {"height_offset_m", terrain.height_offset_m}};
+  if (terrain.lcc) record["lcc"] = *terrain.lcc;
+  return record;
+}
+
 }  // namespace
 
 json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
@@ -68,16 +78,14 @@ json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
         {"max_range_m", sensor.max_range_m},
         {"pose", pose_json(scene_frame, pose, sensor.attitude)}}},
       {"sun", {{"azimuth_deg", scene.sun.azimuth_deg}, {"elevation_deg", scene.sun.elevation_deg}}},
-      {"terrain",
-       {{"dem", scene.terrain.dem},
-        {"vertical_datum", to_string(scene.terrain.vertical_datum)},
-        {"height_offset_m", scene.terrain.height_offset_m}}},
+      {"terrain", terrain_record(scene.terrain)},
       {"render",
        {{"renderer", render.renderer},
         {"gl_vendor", render.gl_vendor},
         {"gl_renderer", render.gl_renderer},
         {"gl_version", render.gl_version},
         {"triangles", render.triangles},
+        {"gpu_bytes", render.gpu_bytes},
         {"render_time_ms", render.render_time_ms}}},
       {"channels", channels},
   };

@@ -21,6 +21,7 @@ struct RenderRecord {
   std::string gl_version;
   std::size_t triangles = 0;
   double render_time_ms = 0.0;  // draw and read back, GPU work finished
+  std::size_t gpu_bytes = 0;    // GPU memory of the terrain renderer's buffers and textures
 };
 
 nlohmann::json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,

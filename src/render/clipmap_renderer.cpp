@@ -67,6 +67,18 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
                        static_cast<GLsizeiptr>(ring.size() * sizeof(GLuint)), ring.data(), 0);
 }
 
+ClipmapRenderer::GpuMemory ClipmapRenderer::gpu_memory() const {
+  const auto texels = static_cast<std::size_t>(layout_.n()) * layout_.n() *
+                      static_cast<std::size_t>(layout_.level_count());
+  GpuMemory memory;
+  memory.texture_bytes = texels * 4 * sizeof(float) + (classes_ ? texels : 0);
+  memory.index_bytes = static_cast<std::size_t>(boundary_count_) * sizeof(GLuint);
+  for (const auto& [shape, entry] : grids_) {
+    memory.index_bytes += static_cast<std::size_t>(entry.second) * sizeof(GLuint);
+  }
+  return memory;
+}
+
 // Visual albedo per material class from the built-in material table (data/materials): a
 // negative entry means "no class", and the shader falls back to its height-and-slope albedo.
 void ClipmapRenderer::set_class_albedos() {

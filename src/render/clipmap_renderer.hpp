@@ -51,6 +51,14 @@ class ClipmapRenderer {
 
   const ClipmapTimings& last_timings() const { return timings_; }
   const clipmap::StoreCounters& counters() const { return store_.counters(); }
+  // GPU memory the clipmap holds: its level textures (fixed by n and the level count, whatever the
+  // package's size) and the index buffers of the region shapes drawn so far.
+  struct GpuMemory {
+    std::size_t texture_bytes = 0;
+    std::size_t index_bytes = 0;
+    std::size_t total() const { return texture_bytes + index_bytes; }
+  };
+  GpuMemory gpu_memory() const;
   // The class layer's texture array (R8UI, one layer per level; 0 without a class layer).
   GLuint class_texture() const { return classes_ ? classes_.name() : 0; }
 

@@ -74,8 +74,10 @@ TerrainScene load_terrain(const Scene& scene, const geo::SceneFrame& frame) {
     terrain.clipmap_n = scene.render.clipmap_n;
     terrain.clipmap_levels = scene.render.clipmap_levels.value_or(
         default_clipmap_levels(scene, frame, package->manifest(), terrain.clipmap_n));
-    log::info("clipmap: n = {}, {} levels over {}", terrain.clipmap_n, terrain.clipmap_levels,
-              package->location());
+    log::info("clipmap: n = {}, {} levels over {}; level textures {:.1f} MiB", terrain.clipmap_n,
+              terrain.clipmap_levels, package->location(),
+              static_cast<double>(terrain.clipmap_n) * terrain.clipmap_n * terrain.clipmap_levels *
+                  (16.0 + (package->manifest().has_classes ? 1.0 : 0.0)) / (1024.0 * 1024.0));
     terrain.package = std::move(package);
     return terrain;
   }
@@ -123,6 +125,7 @@ SensorFrame SceneRenderer::render(const SensorConfig& sensor) {
     const ClipmapTimings& t = clipmap_->last_timings();
     frame.timings = {t.update_ms, t.draw_ms, t.read_back_ms};
     frame.record.triangles = t.triangles;
+    frame.record.gpu_bytes = clipmap_->gpu_memory().total();
   } else {
     frame.images = reference_->render(view, lighting_);
     frame.timings = reference_->last_timings();

@@ -132,6 +132,7 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   EXPECT_EQ(std::filesystem::last_write_time(package / "manifest.json"), prepared_at) << "reused";
   const nlohmann::json sidecar = read_json(out / "a/nadir_000000.json");
   EXPECT_THAT(sidecar["render"]["renderer"].get<std::string>(), HasSubstr("clipmap n=255"));
+  EXPECT_GT(sidecar["render"]["gpu_bytes"].get<std::size_t>(), 255u * 255u * 16u);
   EXPECT_EQ(read_json(out / "b/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
 
   // The same package named by a scene directly; and refused under another anchor.
@@ -143,6 +144,7 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   const Result direct = run_cli({"-q", "render", package_scene.string(), "--out", (out / "c").string()});
   ASSERT_EQ(direct.code, kExitSuccess) << direct.err;
   EXPECT_EQ(read_json(out / "c/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
+  EXPECT_EQ(read_json(out / "c/nadir_000000.json")["terrain"]["package"], package.string());
   std::string moved = "lat_deg = 36.968, lon_deg = -3.459, height_m = 0.0 }";
   std::stringstream contents;
   contents << std::ifstream(package_scene).rdbuf();

@@ -152,6 +152,23 @@ TEST_F(ClipmapExtremesGLTest, PackageOfAFewCellsRenders) {
   }
 }
 
+// The clipmap's GPU memory is fixed by n and the level count, not by the package's size.
+TEST_F(ClipmapExtremesGLTest, GpuMemoryIsBoundedByTheLevelsNotThePackage) {
+  const package::TerrainPackage tiny =
+      flat_package("clipmap_memory_tiny", 3, 3, std::vector<double>(9, 250.0), -3.4605, 36.9595);
+  const package::TerrainPackage large =
+      flat_package("clipmap_memory_large", 300, 400, std::vector<double>(300 * 400, 250.0));
+  const SensorConfig sensor = camera({36.958, -3.459, 1250.0}, -90.0, 33, 10.0);
+  ClipmapRenderer a(tiny, frame_, 127, 5, false), b(large, frame_, 127, 5, false);
+  render(a, sensor);
+  render(b, sensor);
+  EXPECT_EQ(a.gpu_memory().texture_bytes, 127u * 127u * 5u * 16u);
+  EXPECT_EQ(a.gpu_memory().texture_bytes, b.gpu_memory().texture_bytes);
+  // Index buffers: one per region shape drawn, a handful of shapes whatever the package.
+  EXPECT_GT(b.gpu_memory().index_bytes, 0u);
+  EXPECT_LT(b.gpu_memory().index_bytes, 127u * 127u * 6u * 4u * 2u);
+}
+
 TEST_F(ClipmapExtremesGLTest, NoDataHoleStaysAHoleAndNothingElseIsMissing) {
   // A 60 x 60 cell hole (about 5 x 7 km) of no data in the middle of a flat DEM.
   std::vector<double> values(300 * 400, 300.0);
