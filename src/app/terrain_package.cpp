@@ -12,6 +12,8 @@
 #include <fstream>
 #include <system_error>
 
+#include <unistd.h>
+
 namespace littoral::app {
 namespace {
 
@@ -74,8 +76,8 @@ Scene with_terrain_package(Scene scene, bool quiet) {
     std::filesystem::create_directories(dir.parent_path(), error);
     // Prepared under a name of its own, then moved into place: a render running beside this one
     // never sees half a package, and whichever finishes first wins.
-    const std::filesystem::path mine =
-        dir.string() + ".prep-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+    const std::filesystem::path mine = dir.string() + ".prep-" + std::to_string(getpid()) + "-" +
+                                       std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
     prep::Progress progress(!quiet);
     prep::run_prep(prep_options(scene, mine), progress);
     std::ofstream(mine / kCacheStampFile) << stamp.dump(2) << '\n';

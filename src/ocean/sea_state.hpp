@@ -21,7 +21,7 @@ struct SeaState {
   double fetch_m = 100'000.0;     // JONSWAP, TMA
   double gamma = 3.3;             // JONSWAP, TMA peak enhancement
   double spreading_s = 8.0;       // cos^(2s)(theta / 2) spreading (frequency spectra)
-  double phillips_amplitude = 1e-3;      // Phillips A, m^4 sr... (dimensionless in Tessendorf)
+  double phillips_amplitude = 1e-3;      // Phillips A (dimensionless: F = A e^(-1/(kL)^2) / k^4 ...)
   double phillips_suppression_m = 0.05;  // Phillips small-wave suppression length l
 };
 
