@@ -8,6 +8,7 @@
 #include "gl/context.hpp"
 #include "render/clipmap_renderer.hpp"
 #include "render/scene_renderer.hpp"
+#include "support/image_checks.hpp"
 #include "support/ray_surface.hpp"
 #include "support/test_paths.hpp"
 #include "terrain/raster_fixtures.hpp"
@@ -149,6 +150,29 @@ TEST_F(ClipmapExtremesGLTest, PackageOfAFewCellsRenders) {
     if (!std::isnan(r)) {
       EXPECT_TRUE(r > 999.99f && r < 1008.0f) << r;  // out to 7 deg off nadir in the corners
     }
+  }
+}
+
+// A vertical cliff: a 500 m wall between two 40 m cells, seen nearly level from its foot. The
+// wall's face is drawn (the triangles spanning the step), no background shows through it, and
+// the plateau above is seen where the ray clears the wall's edge.
+TEST_F(ClipmapExtremesGLTest, VerticalCliffShowsNoBackgroundThroughIt) {
+  std::vector<double> values(300 * 400, 100.0);
+  for (int j = 0; j < 400; ++j) {
+    for (int i = 150; i < 300; ++i) values[static_cast<std::size_t>(j) * 300 + i] = 600.0;
+  }
+  const package::TerrainPackage package = flat_package("clipmap_cliff", 300, 400, values);
+  // The wall stands at lon -3.45; the camera 2 km west of it, 150 m up, looking east.
+  SensorConfig sensor = camera({37.0, -3.4725, 250.0}, 5.0, 48, 40.0);
+  sensor.attitude.heading_deg = 90.0;
+  for (const int n : {63, 255}) {
+    ClipmapRenderer clipmap(package, frame_, n, 6, false);
+    const output::FrameImages images = render(clipmap, sensor);
+    EXPECT_EQ(test::see_through_pixels(images), 0u) << "n " << n;
+    // The image's centre looks at the face, about 2 km away (the wall spans +-14 deg vertically
+    // there, beyond the 40 x 40 degree view's half height).
+    const float centre = images.range_m[24 * 48 + 24];
+    EXPECT_NEAR(centre, 2000.0, 60.0) << "n " << n;
   }
 }
 

@@ -8,6 +8,7 @@
 #include "output/frame_writer.hpp"
 #include "render/clipmap_renderer.hpp"
 #include "render/scene_renderer.hpp"
+#include "support/image_checks.hpp"
 #include "support/test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -130,25 +131,6 @@ TEST_F(ClipmapRendererGLTest, ObliqueRangesMatchTheReferenceButForFarDetail) {
   EXPECT_LT(c.over_1m_share, 0.06);
 }
 
-// Background seen through the terrain: a pixel without range that has terrain above and below
-// it in its column.
-std::size_t see_through_pixels(const output::FrameImages& images) {
-  std::size_t count = 0;
-  for (int column = 0; column < images.width; ++column) {
-    int first = -1, last = -1;
-    for (int row = 0; row < images.height; ++row) {
-      if (!std::isnan(images.range_m[static_cast<std::size_t>(row) * images.width + column])) {
-        if (first < 0) first = row;
-        last = row;
-      }
-    }
-    for (int row = first + 1; first >= 0 && row < last; ++row) {
-      count += std::isnan(images.range_m[static_cast<std::size_t>(row) * images.width + column]);
-    }
-  }
-  return count;
-}
-
 TEST_F(ClipmapRendererGLTest, GrazingViewAcrossSteepTerrainShowsNoBackgroundThroughIt) {
   SensorConfig sensor = scene_.sensors.at(0);
   sensor.attitude.pitch_deg = -1.5;   // nearly level, 2300 m up, across the Sierra Nevada flank
@@ -157,8 +139,8 @@ TEST_F(ClipmapRendererGLTest, GrazingViewAcrossSteepTerrainShowsNoBackgroundThro
   ClipmapRenderer clipmap(*package_, *frame_, 127, 5, false);
   const SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m, sensor.max_range_m};
   const output::FrameImages images = clipmap.render(view, Lighting{});
-  EXPECT_EQ(see_through_pixels(truth.images), 0u);
-  EXPECT_EQ(see_through_pixels(images), 0u);
+  EXPECT_EQ(test::see_through_pixels(truth.images), 0u);
+  EXPECT_EQ(test::see_through_pixels(images), 0u);
   EXPECT_LE(compare(truth.images, images).holes, images.range_m.size() / 500);
 }
 
