@@ -17,10 +17,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double milliseconds_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 int positive_mod(std::int64_t value, int modulus) {
   const auto r = static_cast<int>(value % modulus);
   return r < 0 ? r + modulus : r;
@@ -123,8 +119,14 @@ int ClipmapRenderer::first_level(const SensorView& view) {
   const auto node = [&](double map_m) {
     return static_cast<std::int64_t>(std::llround(store_.viewer_cells(map_m) * store_.cell_size_m(0) / s));
   };
-  const clipmap::Texel ground = store_.texel_at(coarsest, node(viewer_map_.x), node(viewer_map_.y));
-  const double height = view.pose.geodetic.height_m - (std::isnan(ground[3]) ? 0.0 : ground[3]);
+  // The ground under the viewer is read once per coarsest node the viewer is over, not per frame.
+  const std::pair<std::int64_t, std::int64_t> at{node(viewer_map_.x), node(viewer_map_.y)};
+  if (!ground_node_ || *ground_node_ != at) {
+    const clipmap::Texel ground = store_.texel_at(coarsest, at.first, at.second);
+    ground_m_ = std::isnan(ground[3]) ? 0.0 : ground[3];
+    ground_node_ = at;
+  }
+  const double height = view.pose.geodetic.height_m - ground_m_;
   const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
                            static_cast<double>(view.intrinsics.width_px);
   auto dropped = [&](int level) {
@@ -228,14 +230,10 @@ output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighti
   start = Clock::now();
   begin_terrain_pass(targets_, sky_.get(), program_, view, lighting);
   draw_levels(view);
-  glFinish();
-  timings_.draw_ms = milliseconds_since(start);
-
-  start = Clock::now();
-  output::FrameImages images = targets_.read_back(with_visual_);
-  timings_.read_back_ms = milliseconds_since(start);
-  glBindVertexArray(0);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  FrameTimings frame;
+  output::FrameImages images = end_terrain_pass(targets_, with_visual_, start, frame);
+  timings_.draw_ms = frame.draw_ms;
+  timings_.read_back_ms = frame.read_back_ms;
   return images;
 }
 

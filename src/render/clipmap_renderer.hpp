@@ -12,6 +12,8 @@
 
 #include <map>
 #include <memory>
+#include <optional>
+#include <utility>
 
 namespace littoral::render {
 
@@ -78,6 +80,8 @@ class ClipmapRenderer {
   bool toroidal_;
   bool culling_ = true;
   LevelDrop drop_ = LevelDrop::kPixel;
+  std::optional<std::pair<std::int64_t, std::int64_t>> ground_node_;  // first_level()'s memo
+  double ground_m_ = 0.0;
   glm::dvec2 viewer_map_{0.0};
   gl::Texture levels_;
   gl::Texture classes_;

@@ -16,10 +16,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double milliseconds_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 struct StaticAttributes {
   glm::vec3 normal_enu;
   float height_m;
@@ -108,15 +104,7 @@ output::FrameImages ReferenceRenderer::render(const SensorView& view, const Ligh
   begin_terrain_pass(targets_, sky_.get(), terrain_program_, view, lighting);
   glBindVertexArray(vertex_array_.name());
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
-  glFinish();
-  timings_.draw_ms = milliseconds_since(start);
-
-  start = Clock::now();
-  output::FrameImages images = targets_.read_back(with_visual_);
-  timings_.read_back_ms = milliseconds_since(start);
-  glBindVertexArray(0);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return images;
+  return end_terrain_pass(targets_, with_visual_, start, timings_);
 }
 
 }  // namespace littoral::render

@@ -8,9 +8,21 @@
 #include "render/reference_renderer.hpp"
 #include "render/sky_pass.hpp"
 
+#include <chrono>
+
 namespace littoral::render {
 
 void begin_terrain_pass(FrameTargets& targets, const SkyPass* sky, const gl::Program& program,
                         const SensorView& view, const Lighting& lighting);
+
+inline double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The end of both renderers' frames: waits for the draws (their time, from `draw_start`, goes
+// into timings.draw_ms), reads the attachments back (timings.read_back_ms) and unbinds.
+output::FrameImages end_terrain_pass(FrameTargets& targets, bool with_visual,
+                                     std::chrono::steady_clock::time_point draw_start,
+                                     FrameTimings& timings);
 
 }  // namespace littoral::render
