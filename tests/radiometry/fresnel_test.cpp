@@ -65,8 +65,9 @@ TEST(FresnelTest, TableInterpolatesTheEquations) {
     const double c = i / 1000.0;
     worst = std::max(worst, std::abs(table.reflectance(c) - fresnel_reflectance(c, m).unpolarised()));
   }
-  // Linear interpolation over 1024 steps in cos: worst near grazing, where R bends fastest.
-  EXPECT_LT(worst, 2e-3);
+  // Linear interpolation over 1024 steps in cos: worst near grazing, where R bends fastest
+  // (5e-6 measured).
+  EXPECT_LT(worst, 1e-5);
   EXPECT_LT(std::abs(table.reflectance(0.5) - fresnel_reflectance(0.5, m).unpolarised()), 1e-6);
 }
 
