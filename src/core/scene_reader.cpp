@@ -1,5 +1,6 @@
 #include "core/scene_reader.hpp"
 
+#include "core/detail/ladar_reader.hpp"
 #include "core/detail/toml_reader.hpp"
 #include "core/error.hpp"
 
@@ -12,6 +13,8 @@ namespace littoral {
 namespace {
 
 using detail::NumberRange;
+using detail::existing_file;
+using detail::is_virtual_path;
 using detail::TomlTableReader;
 
 constexpr NumberRange kLatitude{-90.0, 90.0, "degrees"};
@@ -32,21 +35,6 @@ constexpr std::array<std::string_view, 9> kDemOnlyKeys{
 
 bool is_url(const std::string& path) {
   return path.rfind("http://", 0) == 0 || path.rfind("https://", 0) == 0;
-}
-
-bool is_virtual_path(const std::string& path) { return path.rfind("/vsi", 0) == 0; }
-
-// A path relative to the scene file, which must exist (GDAL virtual paths are passed through).
-std::string existing_file(TomlTableReader& table, std::string_view key, std::string_view expected,
-                          const std::filesystem::path& scene_dir) {
-  const std::string text = table.string(key, expected);
-  if (is_virtual_path(text)) return text;
-  const std::filesystem::path resolved = (scene_dir / text).lexically_normal();
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(resolved, error)) {
-    table.fail_value(key, std::string(expected) + "; no such file: " + resolved.string());
-  }
-  return resolved.string();
 }
 
 GeodeticPosition read_geodetic(TomlTableReader& table) {
@@ -103,7 +91,7 @@ bool is_valid_name(const std::string& name) {
   });
 }
 
-SensorConfig read_sensor(TomlTableReader& table) {
+SensorConfig read_sensor(TomlTableReader& table, const std::filesystem::path& scene_dir) {
   SensorConfig sensor;
   sensor.name = table.string("name", "a sensor name of letters, digits, '_' and '-'");
   if (!is_valid_name(sensor.name)) {
@@ -119,15 +107,19 @@ SensorConfig read_sensor(TomlTableReader& table) {
   }
   sensor.position = read_position(table);
   sensor.attitude = read_attitude(table);
+  if (auto ladar = table.optional_table("ladar")) {
+    sensor.ladar = detail::read_ladar(*ladar, scene_dir, sensor.fov_x_deg);
+  }
   table.finish();
   return sensor;
 }
 
-std::vector<SensorConfig> read_sensors(TomlTableReader& root) {
+std::vector<SensorConfig> read_sensors(TomlTableReader& root,
+                                       const std::filesystem::path& scene_dir) {
   std::vector<SensorConfig> sensors;
   for (TomlTableReader& table :
        root.array_of_tables("sensor", "one or more [[sensor]] tables")) {
-    SensorConfig sensor = read_sensor(table);
+    SensorConfig sensor = read_sensor(table, scene_dir);
     for (const SensorConfig& other : sensors) {
       if (other.name == sensor.name) {
         table.fail_value("name", "a name no other sensor has");
@@ -310,7 +302,7 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     scene.sun.elevation_deg = sun->number_or("elevation_deg", 45.0, {-90.0, 90.0, "degrees"});
     sun->finish();
   }
-  scene.sensors = read_sensors(root);
+  scene.sensors = read_sensors(root, absolute.parent_path());
   scene.output = read_output(root);
   root.finish();
   return scene;

@@ -6,16 +6,35 @@
 
 namespace littoral::output {
 
+// The flash ladar's images (ladar/ladar_frame.hpp), at the detector resolution.
+struct LadarImages {
+  int subsamples = 1;
+  std::vector<float> range_m;       // measured range of the chosen return; NaN: no detection
+  std::vector<float> intensity;     // measured irradiance at the aperture, W/m^2
+  std::vector<float> passive;       // noise-free passive background in the laser band, W/m^2
+  std::vector<float> valid;         // 1 where a range was detected, else 0
+  std::vector<float> first_m;       // with subsamples > 1: first, strongest, last returns
+  std::vector<float> strongest_m;
+  std::vector<float> last_m;
+
+  bool empty() const { return range_m.empty(); }
+  bool has_returns() const { return !first_m.empty(); }
+};
+
 struct FrameImages {
   int width = 0;
   int height = 0;
   std::vector<float> range_m;     // sensor-to-surface distance, metres; NaN where nothing is seen
   std::vector<float> visual_rgb;  // linear RGB, relative radiance (1 = white Lambertian under a
                                   // zenith sun); empty when the scene asks for no visual image
+  std::vector<float> surface;     // G-buffer: 4 per pixel, unit normal (ENU) and class code;
+                                  // only when a pass asks for it
+  LadarImages ladar;              // empty for a passive sensor
 
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * height; }
   bool has_range() const { return !range_m.empty(); }
   bool has_visual() const { return !visual_rgb.empty(); }
+  bool has_ladar() const { return !ladar.empty(); }
 };
 
 struct RangeStatistics {

@@ -266,4 +266,18 @@ void TomlTableReader::finish() const {
                    dotted(name), message);
 }
 
+bool is_virtual_path(const std::string& path) { return path.rfind("/vsi", 0) == 0; }
+
+std::string existing_file(TomlTableReader& table, std::string_view key, std::string_view expected,
+                          const std::filesystem::path& scene_dir) {
+  const std::string text = table.string(key, expected);
+  if (is_virtual_path(text)) return text;
+  const std::filesystem::path resolved = (scene_dir / text).lexically_normal();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(resolved, error)) {
+    table.fail_value(key, std::string(expected) + "; no such file: " + resolved.string());
+  }
+  return resolved.string();
+}
+
 }  // namespace littoral::detail

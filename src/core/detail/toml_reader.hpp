@@ -81,4 +81,10 @@ class TomlTableReader {
   std::set<std::string, std::less<>> consumed_;
 };
 
+bool is_virtual_path(const std::string& path);  // a GDAL /vsi... path
+
+// A path relative to the scene file, which must exist (GDAL virtual paths are passed through).
+std::string existing_file(TomlTableReader& table, std::string_view key, std::string_view expected,
+                          const std::filesystem::path& scene_dir);
+
 }  // namespace littoral::detail

@@ -1,0 +1,102 @@
+#include "ladar/ladar_frame.hpp"
+
+#include "core/check.hpp"
+#include "core/parallel.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace littoral::ladar {
+
+FrameGeometry frame_geometry(const SignalModel& model, const geo::SensorPose& pose,
+                             const glm::dvec3& sun_direction_enu) {
+  constexpr double kDegree = std::numbers::pi / 180.0;
+  const LadarConfig& config = model.config();
+  const glm::dvec3 axis_camera(std::tan(config.beam_right_deg * kDegree),
+                               std::tan(config.beam_up_deg * kDegree), -1.0);
+  FrameGeometry frame;
+  frame.beam_axis_enu = glm::normalize(pose.camera_to_enu * axis_camera);
+  frame.sensor_altitude_m = pose.geodetic.height_m;
+  frame.sun_direction_enu = sun_direction_enu;
+  return frame;
+}
+
+RandomKey frame_key(std::uint64_t seed, std::string_view sensor_name, std::uint64_t frame) {
+  std::uint64_t stream = kLadarNoiseStream;  // FNV-1a of the name, on top of the ladar stream
+  for (const char c : sensor_name) stream = (stream ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return RandomKey{seed, stream, frame, 0, 0};
+}
+
+output::LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
+                                         const geo::PinholeIntrinsics& detector,
+                                         const geo::SensorPose& pose, const FrameGeometry& frame,
+                                         const RandomKey& key) {
+  LITTORAL_CHECK(gbuffer.width % detector.width_px == 0 && gbuffer.width > 0,
+                 "a G-buffer a whole number of detectors wide");
+  const int n = gbuffer.width / detector.width_px;
+  LITTORAL_CHECK(gbuffer.height == n * detector.height_px, "square subsamples");
+  LITTORAL_CHECK(n >= 1 && n <= 8, "1 to 8 subsamples a side");
+  const std::size_t samples = static_cast<std::size_t>(gbuffer.width) * gbuffer.height;
+  LITTORAL_CHECK(gbuffer.range_m.size() == samples && gbuffer.surface.size() == 4 * samples,
+                 "range and surface for every sample");
+
+  const geo::PinholeIntrinsics grid{gbuffer.width, gbuffer.height, detector.fov_x_deg};
+  const double focal = grid.focal_length_px();
+  const glm::dvec3 forward = pose.forward();
+  const GaussianBeam beam = model.beam(frame.beam_axis_enu);
+
+  output::LadarImages images;
+  images.subsamples = n;
+  const std::size_t detectors = static_cast<std::size_t>(detector.width_px) * detector.height_px;
+  for (auto* image : {&images.range_m, &images.intensity, &images.passive, &images.valid}) {
+    image->assign(detectors, 0.0f);
+  }
+  if (n > 1) {
+    for (auto* image : {&images.first_m, &images.strongest_m, &images.last_m}) {
+      image->assign(detectors, 0.0f);
+    }
+  }
+  parallel_for(static_cast<std::size_t>(detector.height_px), [&](std::size_t row) {
+    std::array<SampleSignal, 64> signals;
+    for (int column = 0; column < detector.width_px; ++column) {
+      std::size_t count = 0;
+      for (int sy = 0; sy < n; ++sy) {
+        for (int sx = 0; sx < n; ++sx) {
+          const int x = column * n + sx, y = static_cast<int>(row) * n + sy;
+          const std::size_t index = static_cast<std::size_t>(y) * gbuffer.width + x;
+          SurfaceSample s;
+          s.range_m = gbuffer.range_m[index];
+          s.direction = geo::pixel_ray(grid, pose, glm::dvec2(x + 0.5, y + 0.5));
+          const float* surface = &gbuffer.surface[4 * index];
+          s.normal = glm::dvec3(surface[0], surface[1], surface[2]);
+          const double length = glm::length(s.normal);
+          s.normal = length > 0.0 ? s.normal / length : glm::dvec3(0.0, 0.0, 1.0);
+          s.class_code = static_cast<int>(std::lround(surface[3]));
+          const double cos_alpha = glm::dot(s.direction, forward);
+          s.solid_angle_sr = cos_alpha * cos_alpha * cos_alpha / (focal * focal);
+          signals[count++] = model.sample(s, beam, frame);
+        }
+      }
+      const std::size_t pixel = row * detector.width_px + static_cast<std::size_t>(column);
+      RandomKey detector_key = key;
+      detector_key.b = pixel;
+      const DetectorReading reading =
+          model.detect(std::span<const SampleSignal>(signals.data(), count), detector_key);
+      images.range_m[pixel] = reading.range_m;
+      images.intensity[pixel] = reading.intensity_w_m2;
+      images.passive[pixel] = reading.passive_w_m2;
+      images.valid[pixel] = reading.valid ? 1.0f : 0.0f;
+      if (n > 1) {
+        images.first_m[pixel] = reading.first_m;
+        images.strongest_m[pixel] = reading.strongest_m;
+        images.last_m[pixel] = reading.last_m;
+      }
+    }
+  });
+  return images;
+}
+
+}  // namespace littoral::ladar

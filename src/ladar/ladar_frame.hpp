@@ -1,0 +1,39 @@
+#pragma once
+// One flash-ladar frame from the renderer's G-buffer (issue 7, item 2): the G-buffer holds, at
+// n x n samples per detector, the range, unit normal and class of the surface each sample's
+// pinhole ray meets; every sample gets its exact direction and focal-plane solid angle
+// Omega = cos^3(alpha) / f^2 (alpha off the optical axis, f the sample grid's focal length in
+// pixels), the signal model turns it into laser and passive irradiance, and each detector
+// gathers its samples into returns and detects them (signal_model.hpp). Deterministic: the
+// noise of a detector depends on (seed, sensor, frame, pixel) only, whatever the thread count.
+
+#include "geo/sensor_pose.hpp"
+#include "ladar/signal_model.hpp"
+#include "output/frame_images.hpp"
+
+#include <span>
+#include <string_view>
+
+namespace littoral::ladar {
+
+struct GBuffer {
+  int width = 0;   // samples: detector width x subsamples
+  int height = 0;
+  std::span<const float> range_m;  // width x height, rows from the top; NaN: nothing seen
+  std::span<const float> surface;  // 4 per sample: normal ENU x, y, z and the class code
+};
+
+// The beam axis (boresight turned by the configured offsets) and the sensor's altitude.
+FrameGeometry frame_geometry(const SignalModel& model, const geo::SensorPose& pose,
+                             const glm::dvec3& sun_direction_enu);
+
+// The key of a sensor's frame: the scene seed, a stream from the sensor name, the frame number.
+RandomKey frame_key(std::uint64_t seed, std::string_view sensor_name, std::uint64_t frame);
+
+// `detector`: the sensor's intrinsics; the G-buffer must be subsamples times its size.
+output::LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
+                                         const geo::PinholeIntrinsics& detector,
+                                         const geo::SensorPose& pose, const FrameGeometry& frame,
+                                         const RandomKey& key);
+
+}  // namespace littoral::ladar

@@ -1,0 +1,48 @@
+#pragma once
+// Reflection at the laser line (DESIGN.md, "Flash ladar: reflection"): per material class a
+// normalised Blinn-Phong BRDF with the class's in-band diffuse reflectance rho_d, specular
+// coefficient k_s and exponent s (lcc/material_table.hpp),
+//   f(l, v) = rho_d / pi + k_s F (s + 8) / (8 pi) (n . h)^s,   h = (l + v) / |l + v|,
+// where F = 1 for land and, for water, the Fresnel reflectance of water at the line for the
+// microfacet incidence l . h (radiometry/fresnel.hpp): specular water returns the pulse only
+// near normal incidence. The monostatic case (l = v) gives n . h = cos(incidence), l . h = 1.
+// Terrain without a class is Lambertian with a default reflectance. Plain C++.
+
+#include "lcc/material_table.hpp"
+#include "radiometry/fresnel.hpp"
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <vector>
+
+namespace littoral::ladar {
+
+struct LaserMaterial {
+  double diffuse = 0.0;    // rho_d in [0, 1]
+  double specular = 0.0;   // k_s
+  double shininess = 1.0;  // s
+  bool water = false;      // specular lobe weighted by the Fresnel reflectance of water
+};
+
+class LaserSurfaces {
+ public:
+  LaserSurfaces(const lcc::MaterialTable& table, double wavelength_m, double default_reflectance);
+
+  // Class code as the package stores it (package::Material; 255 or unknown: the default).
+  const LaserMaterial& material(int class_code) const;
+
+  // f (1/sr) for unit normal n, unit direction to the light l and to the viewer v.
+  double brdf(int class_code, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v) const;
+  // The monostatic BRDF (light at the viewer) for cos(incidence) = n . v.
+  double monostatic_brdf(int class_code, double cos_incidence) const;
+
+ private:
+  double lobe(const LaserMaterial& m, double cos_half, double cos_light_half) const;
+
+  std::vector<LaserMaterial> by_code_;  // index: class code
+  LaserMaterial default_;
+  radiometry::FresnelTable water_;
+};
+
+}  // namespace littoral::ladar

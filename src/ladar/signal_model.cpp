@@ -1,0 +1,257 @@
+#include "ladar/signal_model.hpp"
+
+#include "core/check.hpp"
+#include "radiometry/planck.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace littoral::ladar {
+namespace {
+
+constexpr double kSunTemperatureK = 5772.0;
+constexpr double kSunRadiusM = 6.957e8;
+constexpr double kAstronomicalUnitM = 1.495978707e11;
+constexpr std::size_t kMaxSamples = 64;  // subsamples <= 8
+
+LaserAtmosphere make_atmosphere(const LadarConfig& config) {
+  if (config.atmosphere_table) {
+    return LaserAtmosphere(radiometry::AtmosphereTable::read_csv(*config.atmosphere_table));
+  }
+  return LaserAtmosphere(
+      radiometry::BeerLambert{config.extinction_per_km / 1000.0, config.scale_height_m, 0.0});
+}
+
+double sun_band_irradiance(double wavelength_m, double filter_width_m) {
+  const double radiance = radiometry::band_radiance(wavelength_m - 0.5 * filter_width_m,
+                                                    wavelength_m + 0.5 * filter_width_m,
+                                                    kSunTemperatureK);
+  const double angular = kSunRadiusM / kAstronomicalUnitM;
+  return std::numbers::pi * radiance * angular * angular;
+}
+
+}  // namespace
+
+radiometry::PathOptics LaserAtmosphere::path(double sensor_altitude_m, double target_altitude_m,
+                                             double slant_range_m) const {
+  if (table_) return table_->at(sensor_altitude_m, target_altitude_m, slant_range_m);
+  return radiometry::beer_lambert(model_, sensor_altitude_m, target_altitude_m, slant_range_m);
+}
+
+double LaserAtmosphere::sun_transmission(double altitude_m, double sun_elevation_rad) const {
+  if (sun_elevation_rad <= 0.0) return 0.0;
+  // Ten scale heights (or 100 km) up: the rest of the column is below e^-10 of it.
+  const double depth = table_ ? 1.0e5 : std::min(10.0 * model_.scale_height_m, 1.0e5);
+  const double slant = depth / std::sin(sun_elevation_rad);
+  return path(altitude_m + depth, altitude_m, slant).transmission;
+}
+
+SignalModel::SignalModel(const SensorConfig& sensor, const lcc::MaterialTable& materials)
+    : config_(sensor.ladar.value()),
+      near_m_(sensor.near_m),
+      max_range_m_(sensor.max_range_m),
+      peak_power_w_(config_.pulse_energy_mj * 1e-3 / (config_.pulse_width_ns * 1e-9)),
+      beam_sigma_rad_(config_.beam_sigma_deg.value_or(sensor.fov_x_deg / 6.0) *
+                      std::numbers::pi / 180.0),
+      aperture_area_m2_(std::numbers::pi / 4.0 * config_.aperture_m * config_.aperture_m),
+      sun_w_m2_(sun_band_irradiance(config_.wavelength_um * 1e-6, config_.filter_width_nm * 1e-9)),
+      photon_energy_j_(radiometry::kPlanck * radiometry::kLightSpeed /
+                       (config_.wavelength_um * 1e-6)),
+      surfaces_(materials, config_.wavelength_um * 1e-6, config_.default_reflectance),
+      atmosphere_(make_atmosphere(config_)) {}
+
+double SignalModel::range_resolution_m() const {
+  return 0.5 * radiometry::kLightSpeed * config_.pulse_width_ns * 1e-9;
+}
+
+SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& beam,
+                                 const FrameGeometry& frame) const {
+  SampleSignal out;
+  const double eta = config_.optics_transmission;
+  const double z_sensor = frame.sensor_altitude_m;
+  if (!(s.range_m >= near_m_ && s.range_m <= max_range_m_)) {
+    const double z_end = z_sensor + max_range_m_ * s.direction.z;
+    out.passive_w_m2 =
+        eta * atmosphere_.path(z_sensor, z_end, max_range_m_).path_radiance * s.solid_angle_sr;
+    return out;
+  }
+  const double range = s.range_m;
+  const glm::dvec3 to_sensor = -s.direction;
+  const double z_target = z_sensor + range * s.direction.z;
+  const radiometry::PathOptics path = atmosphere_.path(z_sensor, z_target, range);
+  out.range_m = range;
+  const double cos_incidence = glm::dot(s.normal, to_sensor);
+  if (cos_incidence > 0.0) {
+    out.laser_w_m2 = eta * beam.intensity_w_sr(s.direction) *
+                     surfaces_.monostatic_brdf(s.class_code, cos_incidence) * cos_incidence *
+                     s.solid_angle_sr * path.transmission * path.transmission / (range * range);
+  }
+  double surface_radiance = 0.0;
+  const glm::dvec3& sun = frame.sun_direction_enu;
+  const double cos_sun = glm::dot(s.normal, sun);
+  if (sun.z > 0.0 && cos_sun > 0.0 && cos_incidence > 0.0) {
+    const double elevation = std::asin(std::clamp(sun.z, -1.0, 1.0));
+    surface_radiance = sun_w_m2_ * atmosphere_.sun_transmission(z_target, elevation) * cos_sun *
+                       surfaces_.brdf(s.class_code, s.normal, sun, to_sensor);
+  }
+  out.passive_w_m2 =
+      eta * (surface_radiance * path.transmission + path.path_radiance) * s.solid_angle_sr;
+  return out;
+}
+
+double SignalModel::measure(double mean_w_m2, const RandomKey& key) const {
+  double value = mean_w_m2;
+  if (config_.noise == LadarNoise::kPoisson) {
+    const double joules_per_w_m2 = aperture_area_m2_ * config_.pulse_width_ns * 1e-9;
+    const double photons = random_poisson(mean_w_m2 * joules_per_w_m2 / photon_energy_j_, key, 3);
+    value = photons * photon_energy_j_ / joules_per_w_m2;
+  }
+  if (config_.noise_sigma_w_m2 > 0.0) {
+    value += config_.noise_sigma_w_m2 * random_normal_pair(key, 0).first;
+  }
+  return value;
+}
+
+namespace {
+
+struct Candidate {
+  double range_m = NAN;
+  double laser_w_m2 = 0.0;
+  double measured_w_m2 = 0.0;
+  bool detected = false;
+  double reported_m = NAN;
+};
+
+// Surface samples sorted by range, split where consecutive ranges differ by more than `gap`.
+std::size_t group_returns(std::span<const SampleSignal> samples, double gap,
+                          std::array<Candidate, kMaxSamples>& out) {
+  std::array<SampleSignal, kMaxSamples> surface;
+  std::size_t count = 0;
+  for (const SampleSignal& s : samples) {
+    if (!std::isnan(s.range_m)) surface[count++] = s;
+  }
+  std::sort(surface.begin(), surface.begin() + static_cast<std::ptrdiff_t>(count),
+            [](const SampleSignal& a, const SampleSignal& b) { return a.range_m < b.range_m; });
+  std::size_t groups = 0;
+  double weighted = 0.0, plain = 0.0;
+  std::size_t members = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i == 0 || surface[i].range_m - surface[i - 1].range_m > gap) {
+      ++groups;
+      weighted = plain = 0.0;
+      members = 0;
+    }
+    Candidate& c = out[groups - 1];
+    c.laser_w_m2 += surface[i].laser_w_m2;
+    weighted += surface[i].laser_w_m2 * surface[i].range_m;
+    plain += surface[i].range_m;
+    ++members;
+    c.range_m = c.laser_w_m2 > 0.0 ? weighted / c.laser_w_m2 : plain / static_cast<double>(members);
+  }
+  return groups;
+}
+
+}  // namespace
+
+DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, RandomKey key) const {
+  LITTORAL_CHECK(!samples.empty() && samples.size() <= kMaxSamples, "1 to 64 samples a detector");
+  double passive = 0.0;
+  for (const SampleSignal& s : samples) passive += s.passive_w_m2;
+  std::array<Candidate, kMaxSamples> candidates{};
+  std::size_t count = group_returns(samples, range_resolution_m(), candidates);
+  if (count == 0) count = 1;  // nothing seen: the noise alone may still cross the threshold
+
+  DetectorReading reading;
+  reading.passive_w_m2 = static_cast<float>(passive);
+  int first = -1, last = -1, strongest = -1, loudest = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    Candidate& c = candidates[k];
+    key.c = k;
+    c.measured_w_m2 = measure(c.laser_w_m2 + passive, key);
+    if (c.measured_w_m2 > candidates[static_cast<std::size_t>(loudest)].measured_w_m2) {
+      loudest = static_cast<int>(k);
+    }
+    if (!(c.measured_w_m2 > config_.threshold_w_m2)) continue;
+    c.detected = true;
+    c.reported_m = std::isnan(c.range_m)
+                       ? near_m_ + (max_range_m_ - near_m_) * random_uniform(key, 2)
+                       : c.range_m + config_.range_sigma_m * random_normal_pair(key, 0).second;
+    if (first < 0) first = static_cast<int>(k);
+    last = static_cast<int>(k);
+    if (strongest < 0 || c.measured_w_m2 > candidates[static_cast<std::size_t>(strongest)].measured_w_m2) {
+      strongest = static_cast<int>(k);
+    }
+    ++reading.returns;
+  }
+  if (reading.returns == 0) {
+    reading.intensity_w_m2 = static_cast<float>(candidates[static_cast<std::size_t>(loudest)].measured_w_m2);
+    return reading;
+  }
+  const auto at = [&](int k) { return candidates[static_cast<std::size_t>(k)]; };
+  reading.valid = true;
+  reading.first_m = static_cast<float>(at(first).reported_m);
+  reading.last_m = static_cast<float>(at(last).reported_m);
+  reading.strongest_m = static_cast<float>(at(strongest).reported_m);
+  const int chosen = config_.range_return == LadarReturn::kFirst       ? first
+                     : config_.range_return == LadarReturn::kStrongest ? strongest
+                                                                       : last;
+  reading.range_m = static_cast<float>(at(chosen).reported_m);
+  reading.intensity_w_m2 = static_cast<float>(at(chosen).measured_w_m2);
+  return reading;
+}
+
+std::optional<double> SignalModel::detection_range_m(double reflectance, double pixel_solid_angle_sr,
+                                                     double sensor_altitude_m) const {
+  const GaussianBeam axis_beam = beam(glm::dvec3(0.0, 0.0, -1.0));
+  const auto signal = [&](double range) {
+    const double t = atmosphere_.path(sensor_altitude_m, sensor_altitude_m, range).transmission;
+    return config_.optics_transmission * axis_beam.on_axis_intensity_w_sr() * reflectance /
+           std::numbers::pi * pixel_solid_angle_sr * t * t / (range * range);
+  };
+  const double threshold = config_.threshold_w_m2;
+  if (!(signal(near_m_) > threshold)) return std::nullopt;
+  if (signal(max_range_m_) > threshold) return max_range_m_;
+  double lo = std::log(near_m_), hi = std::log(max_range_m_);
+  for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (signal(std::exp(mid)) > threshold ? lo : hi) = mid;
+  }
+  return std::exp(0.5 * (lo + hi));
+}
+
+double random_poisson(double mean, const RandomKey& key, std::uint64_t first_draw) {
+  if (!(mean > 0.0)) return 0.0;
+  if (mean < 10.0) {
+    const double u = random_uniform(key, first_draw);
+    double p = std::exp(-mean), cumulative = p;
+    int k = 0;
+    while (u > cumulative && k < 1000) {
+      ++k;
+      p *= mean / k;
+      cumulative += p;
+    }
+    return k;
+  }
+  const double root = std::sqrt(mean), log_mean = std::log(mean);
+  const double b = 0.931 + 2.53 * root, a = -0.059 + 0.02483 * b;
+  const double inv_alpha = 1.1239 + 1.1328 / (b - 3.4), vr = 0.9277 - 3.6224 / (b - 2.0);
+  for (std::uint64_t draw = first_draw; draw < first_draw + 2000; draw += 2) {
+    const double u = random_uniform(key, draw) - 0.5, v = random_uniform(key, draw + 1);
+    const double us = 0.5 - std::abs(u);
+    const double k = std::floor((2.0 * a / us + b) * u + mean + 0.43);
+    if (us >= 0.07 && v <= vr) return k;
+    if (k < 0.0 || (us < 0.013 && v > us)) continue;
+    if (std::log(v) + std::log(inv_alpha) - std::log(a / (us * us) + b) <=
+        -mean + k * log_mean - std::lgamma(k + 1.0)) {
+      return k;
+    }
+  }
+  return std::round(mean);  // not reached in practice: each try accepts with p > 0.9
+}
+
+}  // namespace littoral::ladar

@@ -1,0 +1,132 @@
+#pragma once
+// The flash-ladar signal model (DESIGN.md, "Flash ladar"; issue 7, item 1), per G-buffer sample
+// and per detector. A sample at range R along unit direction d, seeing a surface of normal n
+// and BRDF f, within solid angle Omega of the focal plane, gives at the receiver aperture
+//   laser    E_L = eta I(phi) f_mono cos(theta_i) Omega T(R)^2 / R^2            (W/m^2)
+//   passive  E_B = eta (E_sun T_sun cos(theta_s) f(s, -d) T(R) + L_path) Omega
+// (I: beam intensity, beam.hpp; eta: optics transmission; T, L_path: the in-band atmosphere;
+// E_sun: the sun's in-band irradiance, a 5772 K blackbody at 1 au). Over a Lambertian plate
+// this is the ladar range equation P = P_t rho A cos(theta) T^2 / (pi R^2) per unit beam.
+// A detector gathers its n x n samples into returns (samples within the range resolution
+// c tau / 2 of one another are one return, at their signal-weighted mean range), adds the
+// noise to each return's total E_L + E_B (Gaussian sigma2, or Poisson photon counts over the
+// pulse width plus Gaussian sigma2), and detects a return whose measured total exceeds the
+// threshold, giving it range R + N(0, sigma3^2). Where no surface is seen, noise alone can
+// still cross the threshold: a false alarm at a uniform range within [near, max range].
+// Every random number is counter-based, keyed by (seed, sensor, frame, pixel, return).
+
+#include "core/counter_rng.hpp"
+#include "core/scene.hpp"
+#include "ladar/beam.hpp"
+#include "ladar/laser_surface.hpp"
+#include "radiometry/atmosphere.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cmath>
+#include <optional>
+#include <span>
+
+namespace littoral::ladar {
+
+// The in-band path: Beer-Lambert with altitude scale height by default, or a table.
+class LaserAtmosphere {
+ public:
+  explicit LaserAtmosphere(const radiometry::BeerLambert& model) : model_(model) {}
+  explicit LaserAtmosphere(radiometry::AtmosphereTable table) : table_(std::move(table)) {}
+
+  radiometry::PathOptics path(double sensor_altitude_m, double target_altitude_m,
+                              double slant_range_m) const;
+  // Transmission from the top of the atmosphere down to `altitude_m` along the sun's direction.
+  double sun_transmission(double altitude_m, double sun_elevation_rad) const;
+
+ private:
+  radiometry::BeerLambert model_;
+  std::optional<radiometry::AtmosphereTable> table_;
+};
+
+// What the renderer's G-buffer gives for one sample.
+struct SurfaceSample {
+  double range_m = NAN;       // NaN: nothing within the sensor's range
+  glm::dvec3 direction{0.0};  // unit, ENU, from the sensor
+  glm::dvec3 normal{0.0, 0.0, 1.0};
+  int class_code = 255;
+  double solid_angle_sr = 0.0;
+};
+
+struct SampleSignal {
+  double range_m = NAN;   // NaN: no surface
+  double laser_w_m2 = 0.0;
+  double passive_w_m2 = 0.0;
+};
+
+struct DetectorReading {
+  float range_m = NAN;      // the scene's chosen return (first, strongest or last), with noise
+  float first_m = NAN;
+  float strongest_m = NAN;
+  float last_m = NAN;
+  float intensity_w_m2 = 0.0f;  // measured total of the chosen return (or of the strongest
+                                // candidate when nothing is detected); Gaussian noise can
+                                // make it negative
+  float passive_w_m2 = 0.0f;    // the noise-free passive background of the detector
+  bool valid = false;
+  int returns = 0;              // detected returns
+};
+
+// The per-frame state: where the sensor is and what lights the scene.
+struct FrameGeometry {
+  glm::dvec3 beam_axis_enu{0.0, 0.0, -1.0};
+  double sensor_altitude_m = 0.0;  // above the ellipsoid
+  glm::dvec3 sun_direction_enu{0.0, 0.0, 1.0};
+};
+
+inline constexpr std::uint64_t kLadarNoiseStream = 0x6c616461722d6e6fULL;  // "ladar-no"
+
+class SignalModel {
+ public:
+  // Needs sensor.ladar. Throws DataError for a broken atmosphere table.
+  SignalModel(const SensorConfig& sensor, const lcc::MaterialTable& materials);
+
+  const LadarConfig& config() const { return config_; }
+  double peak_power_w() const { return peak_power_w_; }
+  double beam_sigma_rad() const { return beam_sigma_rad_; }
+  double range_resolution_m() const;
+  double aperture_area_m2() const { return aperture_area_m2_; }
+  double sun_band_irradiance_w_m2() const { return sun_w_m2_; }
+  const LaserSurfaces& surfaces() const { return surfaces_; }
+  const LaserAtmosphere& atmosphere() const { return atmosphere_; }
+
+  GaussianBeam beam(const glm::dvec3& axis_enu) const {
+    return GaussianBeam(peak_power_w_, beam_sigma_rad_, axis_enu);
+  }
+
+  SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam,
+                      const FrameGeometry& frame) const;
+
+  // `key` names the detector (its stream, a, b); the return index goes into key.c.
+  DetectorReading detect(std::span<const SampleSignal> samples, RandomKey key) const;
+
+  // The measured irradiance for a noise-free total `mean_w_m2`, with draw index base `draw`.
+  double measure(double mean_w_m2, const RandomKey& key) const;
+
+  // On axis, at normal incidence, a Lambertian plate of `reflectance` filling a pixel of
+  // `pixel_solid_angle_sr` at the sensor's altitude: the range where the mean laser signal
+  // falls to the threshold (nullopt: never within [near, max range]; max range if it is
+  // above the threshold there).
+  std::optional<double> detection_range_m(double reflectance, double pixel_solid_angle_sr,
+                                          double sensor_altitude_m) const;
+
+ private:
+  LadarConfig config_;
+  double near_m_, max_range_m_;
+  double peak_power_w_, beam_sigma_rad_, aperture_area_m2_, sun_w_m2_, photon_energy_j_;
+  LaserSurfaces surfaces_;
+  LaserAtmosphere atmosphere_;
+};
+
+// A Poisson deviate of mean `mean` >= 0 from the counter-based stream `key` (draws from
+// `first_draw` on): inversion below a mean of 10, Hormann's transformed rejection (PTRS, 1993)
+// above.
+double random_poisson(double mean, const RandomKey& key, std::uint64_t first_draw);
+
+}  // namespace littoral::ladar
