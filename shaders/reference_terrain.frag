@@ -5,6 +5,7 @@
 // the horizon colour with distance (Koschmieder haze). With WITH_CLASSES (a clipmap over a
 // package with land cover) the albedo is the material table's for the triangle's class (its
 // provoking vertex's: hard class edges until the land-cover splatting replaces them).
+// Surface (the ladar pass's G-buffer): the unit normal in ENU and the class code (255: none).
 
 in vec3 v_position_rel_m;
 in vec3 v_normal_enu;
@@ -25,6 +26,7 @@ uniform float visibility_m;      // meteorological range of the haze
 
 layout(location = 0) out vec4 out_visual;
 layout(location = 1) out float out_range_m;
+layout(location = 2) out vec4 out_surface;
 
 #ifdef WITH_VISUAL
 vec3 albedo(float height, float slope) {
@@ -47,8 +49,13 @@ void main() {
   float range_m = length(v_position_rel_m);
   if (range_m > max_range_m) discard;
   out_range_m = range_m;
-#ifdef WITH_VISUAL
   vec3 normal = normalize(v_normal_enu);
+#ifdef WITH_CLASSES
+  out_surface = vec4(normal, float(min(v_class, 255u)));
+#else
+  out_surface = vec4(normal, 255.0);
+#endif
+#ifdef WITH_VISUAL
   float direct = max(dot(normal, sun_direction_enu), 0.0) * step(0.0, sun_direction_enu.z);
   float sky = 0.25 * (0.5 + 0.5 * normal.z);
   vec3 base = albedo(v_height_m, v_slope_deg);

@@ -41,6 +41,8 @@ littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS
 littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltest.cpp
               DEPENDS littoral::gl)
 littoral_test(clipmap_extremes_gltest GL SOURCES render/clipmap_extremes_gltest.cpp
+              render/support/flat_package.cpp DEPENDS littoral::render littoral::dataprep)
+littoral_test(ladar_gltest GL SOURCES render/ladar_gltest.cpp render/support/flat_package.cpp
               DEPENDS littoral::render littoral::dataprep)
 littoral_test(clipmap_gltest GL LOCK dataprep SOURCES render/clipmap_renderer_gltest.cpp
               data-prep/prep_fixtures.cpp DEPENDS littoral::render littoral::dataprep

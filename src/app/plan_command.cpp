@@ -2,6 +2,9 @@
 #include "core/plan.hpp"
 #include "core/scene_reader.hpp"
 #include "geo/scene_frame.hpp"
+#include "geo/sensor_pose.hpp"
+#include "ladar/ladar_record.hpp"
+#include "lcc/material_table.hpp"
 #include "package/package_reader.hpp"
 #include "terrain/dem_reader.hpp"
 
@@ -45,6 +48,21 @@ void print_package(const package::TerrainPackage& package, std::ostream& out) {
       << '\n';
 }
 
+// What the ladar model derives from the sensor's table, and the range it reaches.
+void print_ladar(const SensorConfig& sensor, const geo::SceneFrame& frame, std::ostream& out) {
+  const ladar::SignalModel model(sensor, lcc::MaterialTable::builtin());
+  const geo::SensorPose pose = geo::make_sensor_pose(frame, sensor);
+  const auto range =
+      ladar::reference_detection_range_m(model, geo::intrinsics_of(sensor), pose.geodetic.height_m);
+  out << "    ladar: " << fixed(sensor.ladar->wavelength_um, 3) << " um, peak power "
+      << fixed(model.peak_power_w() / 1e6, 3) << " MW, beam sigma "
+      << fixed(model.beam_sigma_rad() * 1e3, 2) << " mrad, range resolution "
+      << fixed(model.range_resolution_m(), 2) << " m, " << sensor.ladar->subsamples << " x "
+      << sensor.ladar->subsamples << " samples a detector\n"
+      << "    ladar: a 30 % Lambertian plate on axis is detected "
+      << (range ? "out to " + fixed(*range, 0) + " m" : std::string("nowhere in range")) << '\n';
+}
+
 }  // namespace
 
 void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
@@ -71,7 +89,12 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
     out << "  " << sensor.name << ": " << sensor.width_px << " x " << sensor.height_px
         << " px, passes:";
     for (const ImageKind pass : sensor.passes) out << ' ' << to_string(pass);
-    out << "\n    writes:";
+    if (sensor.ladar) out << " ladar";
+    out << '\n';
+    for (const SensorConfig& config : scene.sensors) {
+      if (config.name == sensor.name && config.ladar) print_ladar(config, frame, out);
+    }
+    out << "    writes:";
     for (const std::string& file : sensor.files) out << ' ' << file;
     out << '\n';
   }

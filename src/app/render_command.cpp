@@ -36,8 +36,9 @@ void render_command(const std::filesystem::path& scene_file,
   std::vector<std::filesystem::path> written;
   for (const render::SensorFrame& sensor_frame : frames) {
     const SensorConfig& sensor = *sensor_frame.sensor;
-    const nlohmann::json sidecar = output::make_sidecar(
+    nlohmann::json sidecar = output::make_sidecar(
         scene, sensor, kFrame, frame, sensor_frame.pose, sensor_frame.record, sensor_frame.images);
+    if (!sensor_frame.ladar_record.is_null()) sidecar["ladar"] = sensor_frame.ladar_record;
     const auto paths = output::write_frame(files, out_dir, sensor.name, kFrame,
                                            sensor_frame.images, scene.output, sidecar);
     written.insert(written.end(), paths.begin(), paths.end());

@@ -21,8 +21,9 @@ std::string frame_file_name(const std::string& sensor, int frame, const std::str
 
 namespace {
 
-std::vector<std::string> sensor_files(const Scene& scene, const std::string& sensor) {
+std::vector<std::string> sensor_files(const Scene& scene, const SensorConfig& config) {
   const OutputConfig& output = scene.output;
+  const std::string& sensor = config.name;
   std::vector<std::string> files;
   if (output.exr) files.push_back(frame_file_name(sensor, 0, kExrSuffix));
   if (output.png && output.wants(ImageKind::kRange)) {
@@ -30,6 +31,10 @@ std::vector<std::string> sensor_files(const Scene& scene, const std::string& sen
   }
   if (output.png && output.wants(ImageKind::kVisual)) {
     files.push_back(frame_file_name(sensor, 0, kVisualPngSuffix));
+  }
+  if (output.png && config.ladar) {
+    files.push_back(frame_file_name(sensor, 0, kLadarRangePngSuffix));
+    files.push_back(frame_file_name(sensor, 0, kLadarIntensityPngSuffix));
   }
   if (output.sidecar) files.push_back(frame_file_name(sensor, 0, kSidecarSuffix));
   return files;
@@ -81,13 +86,22 @@ Plan make_plan(const Scene& scene) {
   if (output.wants(ImageKind::kVisual)) {
     plan.subsystems.push_back({"pass.visual", "sun-lit albedo by height and slope"});
   }
+  std::string ladars;
+  for (const SensorConfig& sensor : scene.sensors) {
+    if (sensor.ladar) ladars += (ladars.empty() ? "" : ", ") + sensor.name;
+  }
+  if (!ladars.empty()) {
+    plan.subsystems.push_back({"pass.ladar", "flash ladar (" + ladars +
+                                                 "): G-buffer of normal and class, signal model, "
+                                                 "noise and detection"});
+  }
   if (output.exr) plan.subsystems.push_back({"output.exr", "float32 channels per image"});
   if (output.png) plan.subsystems.push_back({"output.png", "previews"});
   if (output.sidecar) plan.subsystems.push_back({"output.sidecar", "JSON per frame"});
 
   for (const SensorConfig& sensor : scene.sensors) {
     plan.sensors.push_back({sensor.name, sensor.width_px, sensor.height_px, output.images,
-                            sensor_files(scene, sensor.name)});
+                            sensor.ladar.has_value(), sensor_files(scene, sensor)});
   }
   return plan;
 }

@@ -25,6 +25,7 @@ struct PlannedSensor {
   int width_px = 0;
   int height_px = 0;
   std::vector<ImageKind> passes;
+  bool ladar = false;              // a flash ladar: G-buffer and signal model
   std::vector<std::string> files;  // written for frame 0, relative to the output directory
 };
 
@@ -45,5 +46,7 @@ inline constexpr const char* kExrSuffix = ".exr";
 inline constexpr const char* kRangePngSuffix = "_range.png";
 inline constexpr const char* kVisualPngSuffix = "_visual.png";
 inline constexpr const char* kSidecarSuffix = ".json";
+inline constexpr const char* kLadarRangePngSuffix = "_ladar_range.png";
+inline constexpr const char* kLadarIntensityPngSuffix = "_ladar_intensity.png";
 
 }  // namespace littoral

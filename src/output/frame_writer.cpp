@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <span>
 
 namespace littoral::output {
 namespace {
@@ -65,14 +66,34 @@ void draw_legend(OIIO::ImageBuf& canvas, int width, int height, double min_m, do
   }
 }
 
+// Every single-channel image of the frame with its EXR channel name, in channel order.
+std::vector<std::pair<std::string, const std::vector<float>*>> scalar_channels(
+    const FrameImages& images) {
+  std::vector<std::pair<std::string, const std::vector<float>*>> channels;
+  if (images.has_range()) channels.emplace_back("range", &images.range_m);
+  if (images.has_ladar()) {
+    const LadarImages& ladar = images.ladar;
+    channels.emplace_back("ladar.range", &ladar.range_m);
+    channels.emplace_back("ladar.intensity", &ladar.intensity);
+    channels.emplace_back("ladar.passive", &ladar.passive);
+    channels.emplace_back("ladar.valid", &ladar.valid);
+    if (ladar.has_returns()) {
+      channels.emplace_back("ladar.first", &ladar.first_m);
+      channels.emplace_back("ladar.strongest", &ladar.strongest_m);
+      channels.emplace_back("ladar.last", &ladar.last_m);
+    }
+  }
+  return channels;
+}
+
 }  // namespace
 
-RangeStatistics range_statistics(const FrameImages& images) {
+RangeStatistics range_statistics(std::span<const float> range_m) {
   RangeStatistics statistics;
   double sum = 0.0;
   statistics.min_m = std::numeric_limits<double>::max();
   statistics.max_m = 0.0;
-  for (const float range : images.range_m) {
+  for (const float range : range_m) {
     if (std::isnan(range)) continue;
     ++statistics.valid_pixels;
     sum += range;
@@ -87,11 +108,16 @@ RangeStatistics range_statistics(const FrameImages& images) {
   return statistics;
 }
 
+RangeStatistics range_statistics(const FrameImages& images) {
+  return range_statistics(images.range_m);
+}
+
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
                const std::string& description) {
   std::vector<std::string> names;
   if (images.has_visual()) names.insert(names.end(), {"R", "G", "B"});
-  if (images.has_range()) names.emplace_back("range");
+  const auto scalars = scalar_channels(images);
+  for (const auto& [name, image] : scalars) names.push_back(name);
   LITTORAL_CHECK(!names.empty(), "a frame with no image");
   const std::size_t channels = names.size(), pixels = images.pixel_count();
   std::vector<float> interleaved(pixels * channels);
@@ -100,7 +126,7 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
     if (images.has_visual()) {
       for (int c = 0; c < 3; ++c) *out++ = images.visual_rgb[p * 3 + static_cast<std::size_t>(c)];
     }
-    if (images.has_range()) *out = images.range_m[p];
+    for (const auto& [name, image] : scalars) *out++ = (*image)[p];
   }
   OIIO::ImageSpec spec(images.width, images.height, static_cast<int>(channels),
                        OIIO::TypeDesc::FLOAT);
@@ -110,6 +136,11 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
   spec.attribute("ImageDescription", description);
   spec.attribute("littoral:range_units", "m (NaN: no surface)");
   spec.attribute("littoral:visual_units", "linear relative radiance");
+  if (images.has_ladar()) {
+    spec.attribute("littoral:ladar_units",
+                   "range m (NaN: no detection); intensity, passive W/m^2 at the aperture; "
+                   "valid 0/1");
+  }
   auto writer = OIIO::ImageOutput::create(path.string());
   if (!writer || !writer->open(path.string(), spec) ||
       !writer->write_image(OIIO::TypeDesc::FLOAT, interleaved.data()) || !writer->close()) {
@@ -118,24 +149,58 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
   }
 }
 
-void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
-                     double max_m) {
-  LITTORAL_CHECK(images.has_range(), "no range image");
+void write_range_png(const std::filesystem::path& path, int width, int height,
+                     std::span<const float> range_m, double min_m, double max_m) {
+  LITTORAL_CHECK(range_m.size() == static_cast<std::size_t>(width) * height, "a range image");
   constexpr int kLegendWidth = 112;
-  OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width + kLegendWidth, images.height, 3,
-                                        OIIO::TypeDesc::FLOAT));
+  OIIO::ImageBuf canvas(OIIO::ImageSpec(width + kLegendWidth, height, 3, OIIO::TypeDesc::FLOAT));
   const float background[3] = {0.12f, 0.12f, 0.12f};
   OIIO::ImageBufAlgo::fill(canvas, background);
   const double span = std::max(max_m - min_m, 1e-6);
-  for (int y = 0; y < images.height; ++y) {
-    for (int x = 0; x < images.width; ++x) {
-      const float range = images.range_m[static_cast<std::size_t>(y) * images.width + x];
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const float range = range_m[static_cast<std::size_t>(y) * width + x];
       const std::array<float, 3> black{0.0f, 0.0f, 0.0f};
       const auto colour = std::isnan(range) ? black : jet((range - min_m) / span);
       canvas.setpixel(x, y, colour.data());
     }
   }
-  draw_legend(canvas, images.width, images.height, min_m, max_m);
+  draw_legend(canvas, width, height, min_m, max_m);
+  save(canvas, path);
+}
+
+void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
+                     double max_m) {
+  LITTORAL_CHECK(images.has_range(), "no range image");
+  write_range_png(path, images.width, images.height, images.range_m, min_m, max_m);
+}
+
+void write_intensity_png(const std::filesystem::path& path, int width, int height,
+                         std::span<const float> intensity) {
+  LITTORAL_CHECK(intensity.size() == static_cast<std::size_t>(width) * height,
+                 "an intensity image");
+  std::vector<float> positive;
+  for (const float value : intensity) {
+    if (value > 0.0f) positive.push_back(value);
+  }
+  double lo = 1.0, hi = 10.0;
+  if (!positive.empty()) {
+    std::sort(positive.begin(), positive.end());
+    lo = positive[positive.size() / 100];
+    hi = positive[std::min(positive.size() - 1, positive.size() * 995 / 1000)];
+    if (hi <= lo) hi = lo * 10.0;
+  }
+  const double log_lo = std::log10(lo), log_span = std::log10(hi) - log_lo;
+  OIIO::ImageBuf canvas(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const float value = intensity[static_cast<std::size_t>(y) * width + x];
+      const float grey = value > 0.0f ? static_cast<float>(std::clamp(
+                                            (std::log10(value) - log_lo) / log_span, 0.0, 1.0))
+                                      : 0.0f;
+      canvas.setpixel(x, y, &grey);
+    }
+  }
   save(canvas, path);
 }
 
@@ -185,6 +250,14 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
     write_range_png(stage(kRangePngSuffix), images, min_m, max_m);
   }
   if (output.png && images.has_visual()) write_visual_png(stage(kVisualPngSuffix), images);
+  if (output.png && images.has_ladar()) {
+    const LadarImages& ladar = images.ladar;
+    const auto [min_m, max_m] = range_preview_scale(output, range_statistics(ladar.range_m));
+    write_range_png(stage(kLadarRangePngSuffix), images.width, images.height, ladar.range_m,
+                    min_m, max_m);
+    write_intensity_png(stage(kLadarIntensityPngSuffix), images.width, images.height,
+                        ladar.intensity);
+  }
   if (output.sidecar) write_json(stage(kSidecarSuffix), sidecar);
   return written;
 }

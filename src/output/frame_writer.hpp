@@ -1,7 +1,9 @@
 #pragma once
 // Writes one sensor frame through OpenImageIO: a float32 OpenEXR with every image as channels
-// ("R", "G", "B" linear visual radiance; "range" in metres, NaN where nothing is seen), PNG
-// previews (colour-coded range with a legend bar; sRGB visual) and the JSON sidecar. A frame's
+// ("R", "G", "B" linear visual radiance; "range" in metres, NaN where nothing is seen; for a
+// ladar the layer "ladar": range, intensity, passive, valid and, with subsamples, first,
+// strongest and last), PNG previews (colour-coded range with a legend bar; sRGB visual; ladar
+// range and log intensity) and the JSON sidecar. A frame's
 // files are written all or nothing (atomic_files.hpp).
 
 #include "core/scene.hpp"
@@ -12,12 +14,14 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace littoral::output {
 
 RangeStatistics range_statistics(const FrameImages& images);
+RangeStatistics range_statistics(std::span<const float> range_m);  // NaN: no return
 
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
                const std::string& description);
@@ -26,6 +30,13 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
 // legend bar labelled in metres to the right of the image.
 void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
                      double max_m);
+void write_range_png(const std::filesystem::path& path, int width, int height,
+                     std::span<const float> range_m, double min_m, double max_m);
+
+// Grey, logarithmic in the intensity between its 1st and 99.5th percentiles over the pixels
+// with a positive value; zero or negative (noise) is black.
+void write_intensity_png(const std::filesystem::path& path, int width, int height,
+                         std::span<const float> intensity);
 
 void write_visual_png(const std::filesystem::path& path, const FrameImages& images);
 

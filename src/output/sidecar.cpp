@@ -56,6 +56,17 @@ json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
   if (images.has_range()) {
     channels.push_back({{"name", "range"}, {"unit", "m"}, {"no_return", "NaN"}});
   }
+  if (images.has_ladar()) {
+    channels.push_back({{"name", "ladar.range"}, {"unit", "m"}, {"no_detection", "NaN"}});
+    channels.push_back({{"name", "ladar.intensity"}, {"unit", "W/m^2 at the aperture"}});
+    channels.push_back({{"name", "ladar.passive"}, {"unit", "W/m^2 at the aperture"}});
+    channels.push_back({{"name", "ladar.valid"}, {"unit", "1: detected, 0: not"}});
+    if (images.ladar.has_returns()) {
+      for (const char* name : {"ladar.first", "ladar.strongest", "ladar.last"}) {
+        channels.push_back({{"name", name}, {"unit", "m"}, {"no_detection", "NaN"}});
+      }
+    }
+  }
   json document = {
       {"software", {{"name", "littoral"}, {"version", kVersion}, {"git", kGitDescribe}}},
       {"scene", {{"name", scene.name}, {"file", scene.source_file.string()}}},

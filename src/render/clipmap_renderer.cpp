@@ -231,7 +231,7 @@ output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighti
   begin_terrain_pass(targets_, sky_.get(), program_, view, lighting);
   draw_levels(view);
   FrameTimings frame;
-  output::FrameImages images = end_terrain_pass(targets_, with_visual_, start, frame);
+  output::FrameImages images = end_terrain_pass(targets_, with_visual_, view.read_surface, start, frame);
   timings_.draw_ms = frame.draw_ms;
   timings_.read_back_ms = frame.read_back_ms;
   return images;

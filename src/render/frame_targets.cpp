@@ -35,9 +35,11 @@ void FrameTargets::ensure_size(int width_px, int height_px) {
   framebuffer_ = gl::Framebuffer::create();
   visual_ = make_texture(GL_RGBA32F, width_, height_);
   range_ = make_texture(GL_R32F, width_, height_);
+  surface_ = make_texture(GL_RGBA32F, width_, height_);
   depth_ = make_texture(GL_DEPTH_COMPONENT32F, width_, height_);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT0, visual_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT1, range_.name(), 0);
+  glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT2, surface_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_DEPTH_ATTACHMENT, depth_.name(), 0);
   const GLenum status = glCheckNamedFramebufferStatus(framebuffer_.name(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -50,17 +52,23 @@ void FrameTargets::ensure_size(int width_px, int height_px) {
 void FrameTargets::bind_and_clear() {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.name());
   glViewport(0, 0, width_, height_);
-  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glNamedFramebufferDrawBuffers(framebuffer_.name(), 2, buffers);
+  draw_to_all(framebuffer_.name());
   const float no_visual[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const float no_range[4] = {-1.0f, 0.0f, 0.0f, 0.0f};
+  const float no_surface[4] = {0.0f, 0.0f, 1.0f, 255.0f};
   const float far_depth = 0.0f;  // reversed Z
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 0, no_visual);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 1, no_range);
+  glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 2, no_surface);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_DEPTH, 0, &far_depth);
 }
 
-output::FrameImages FrameTargets::read_back(bool with_visual) const {
+void FrameTargets::draw_to_all(GLuint framebuffer) {
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  glNamedFramebufferDrawBuffers(framebuffer, 3, buffers);
+}
+
+output::FrameImages FrameTargets::read_back(bool with_visual, bool with_surface) const {
   output::FrameImages images;
   images.width = width_;
   images.height = height_;
@@ -79,6 +87,13 @@ output::FrameImages FrameTargets::read_back(bool with_visual) const {
                       static_cast<GLsizei>(images.visual_rgb.size() * sizeof(float)),
                       images.visual_rgb.data());
     flip_rows(images.visual_rgb, width_, height_, 3);
+  }
+  if (with_surface) {
+    images.surface.resize(images.pixel_count() * 4);
+    glGetTextureImage(surface_.name(), 0, GL_RGBA, GL_FLOAT,
+                      static_cast<GLsizei>(images.surface.size() * sizeof(float)),
+                      images.surface.data());
+    flip_rows(images.surface, width_, height_, 4);
   }
   return images;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // The off-screen targets of one sensor frame: a linear RGBA32F visual attachment, an R32F range
-// attachment and a 32-bit float depth buffer (reversed Z), with read-back into FrameImages.
+// attachment, an RGBA32F surface attachment (the G-buffer of the ladar pass: unit normal in ENU
+// and the material class code) and a 32-bit float depth buffer (reversed Z), with read-back
+// into FrameImages.
 
 #include "gl/objects.hpp"
 #include "output/frame_images.hpp"
@@ -13,8 +15,11 @@ class FrameTargets {
   // Reallocates only when the size changes.
   void ensure_size(int width_px, int height_px);
   void bind_and_clear();
-  // Reads back the attachments; range values below zero (the clear value) become NaN.
-  output::FrameImages read_back(bool with_visual) const;
+  // Reads back the attachments; range values below zero (the clear value) become NaN. The
+  // surface of pixels where nothing is seen is (0, 0, 1, 255).
+  output::FrameImages read_back(bool with_visual, bool with_surface) const;
+  // Every colour attachment as a draw buffer (the terrain shaders write them all).
+  static void draw_to_all(GLuint framebuffer);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -26,6 +31,7 @@ class FrameTargets {
   gl::Framebuffer framebuffer_;
   gl::Texture visual_;
   gl::Texture range_;
+  gl::Texture surface_;
   gl::Texture depth_;
 };
 

@@ -104,7 +104,7 @@ output::FrameImages ReferenceRenderer::render(const SensorView& view, const Ligh
   begin_terrain_pass(targets_, sky_.get(), terrain_program_, view, lighting);
   glBindVertexArray(vertex_array_.name());
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
-  return end_terrain_pass(targets_, with_visual_, start, timings_);
+  return end_terrain_pass(targets_, with_visual_, view.read_surface, start, timings_);
 }
 
 }  // namespace littoral::render

@@ -25,6 +25,7 @@ struct SensorView {
   geo::SensorPose pose;
   double near_m = 1.0;
   double max_range_m = 1.0e5;
+  bool read_surface = false;  // read the G-buffer's surface attachment back (the ladar pass)
 };
 
 struct Lighting {

@@ -5,9 +5,13 @@
 #include "core/log.hpp"
 #include "geo/sensor_pose.hpp"
 #include "gl/gl_info.hpp"
+#include "ladar/ladar_frame.hpp"
+#include "ladar/ladar_record.hpp"
 #include "render/clipmap_renderer.hpp"
+#include "render/terrain_pass.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -114,22 +118,72 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
 
 SceneRenderer::~SceneRenderer() = default;
 
-SensorFrame SceneRenderer::render(const SensorConfig& sensor) {
-  SensorFrame frame;
-  frame.sensor = &sensor;
-  frame.pose = geo::make_sensor_pose(*frame_, sensor);
-  const SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
-  frame.record = record_template_;
+output::FrameImages SceneRenderer::draw(const SensorView& view, SensorFrame& frame) {
   if (clipmap_) {
-    frame.images = clipmap_->render(view, lighting_);
+    output::FrameImages images = clipmap_->render(view, lighting_);
     const ClipmapTimings& t = clipmap_->last_timings();
     frame.timings = {t.update_ms, t.draw_ms, t.read_back_ms};
     frame.record.triangles = t.triangles;
     frame.record.gpu_bytes = clipmap_->gpu_memory().total();
-  } else {
-    frame.images = reference_->render(view, lighting_);
-    frame.timings = reference_->last_timings();
+    return images;
   }
+  output::FrameImages images = reference_->render(view, lighting_);
+  frame.timings = reference_->last_timings();
+  return images;
+}
+
+const ladar::SignalModel& SceneRenderer::ladar_model(const SensorConfig& sensor) {
+  auto found = ladars_.find(sensor.name);
+  if (found == ladars_.end()) {
+    static const lcc::MaterialTable materials = lcc::MaterialTable::builtin();
+    found = ladars_.emplace(sensor.name, ladar::SignalModel(sensor, materials)).first;
+  }
+  return found->second;
+}
+
+// The G-buffer is the frame's own attachments with one sample a detector, else a second draw
+// at subsamples times the sensor's resolution (finer clipmap levels kept accordingly).
+void SceneRenderer::run_ladar(const SensorView& view, int frame_index, SensorFrame& frame) {
+  const SensorConfig& sensor = *frame.sensor;
+  const ladar::SignalModel& model = ladar_model(sensor);
+  const int n = sensor.ladar->subsamples;
+  const auto start = std::chrono::steady_clock::now();
+  output::FrameImages fine;
+  const output::FrameImages* gbuffer_images = &frame.images;
+  double gbuffer_ms = 0.0;
+  if (n > 1) {
+    SensorView sampled = view;
+    sampled.intrinsics.width_px *= n;
+    sampled.intrinsics.height_px *= n;
+    sampled.read_surface = true;
+    SensorFrame scratch;
+    fine = draw(sampled, scratch);
+    gbuffer_images = &fine;
+    gbuffer_ms = scratch.timings.total_ms();
+  }
+  const ladar::GBuffer gbuffer{gbuffer_images->width, gbuffer_images->height,
+                               gbuffer_images->range_m, gbuffer_images->surface};
+  const auto signal_start = std::chrono::steady_clock::now();
+  const ladar::FrameGeometry geometry =
+      ladar::frame_geometry(model, frame.pose, lighting_.sun_direction_enu);
+  frame.images.ladar = ladar::simulate_ladar_frame(
+      model, gbuffer, view.intrinsics, frame.pose, geometry,
+      ladar::frame_key(scene_->seed, sensor.name, static_cast<std::uint64_t>(frame_index)));
+  frame.images.surface.clear();
+  const double signal_ms = milliseconds_since(signal_start);
+  frame.ladar_record = ladar_record(model, view.intrinsics, geometry, frame.images.ladar,
+                                    {gbuffer_ms, signal_ms, milliseconds_since(start)});
+}
+
+SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index) {
+  SensorFrame frame;
+  frame.sensor = &sensor;
+  frame.pose = geo::make_sensor_pose(*frame_, sensor);
+  SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
+  view.read_surface = sensor.ladar && sensor.ladar->subsamples == 1;
+  frame.record = record_template_;
+  frame.images = draw(view, frame);
+  if (sensor.ladar) run_ladar(view, frame_index, frame);
   if (!scene_->output.wants(ImageKind::kRange)) frame.images.range_m.clear();
   frame.record.render_time_ms = frame.timings.total_ms();
   log::info("sensor {}: {} x {} px in {:.1f} ms", sensor.name, sensor.width_px, sensor.height_px,
@@ -137,9 +191,9 @@ SensorFrame SceneRenderer::render(const SensorConfig& sensor) {
   return frame;
 }
 
-std::vector<SensorFrame> SceneRenderer::render_all() {
+std::vector<SensorFrame> SceneRenderer::render_all(int frame_index) {
   std::vector<SensorFrame> frames;
-  for (const SensorConfig& sensor : scene_->sensors) frames.push_back(render(sensor));
+  for (const SensorConfig& sensor : scene_->sensors) frames.push_back(render(sensor, frame_index));
   return frames;
 }
 

@@ -3,11 +3,14 @@
 // clipmap (the default) it opens the scene's terrain package and picks the level count; for the
 // reference renderer it reads and warps the DEM (or the package's elevation layer) and builds
 // the full-resolution mesh. SceneRenderer then draws every sensor of the scene with the passes
-// the plan asks for (range always, visual when the scene wants it).
+// the plan asks for (range always, visual when the scene wants it, the flash ladar for a sensor
+// with a ladar table: the G-buffer, at the ladar's subsamples, through the same terrain pass,
+// then the signal model of ladar/ladar_frame.hpp).
 
 #include "core/scene.hpp"
 #include "geo/scene_frame.hpp"
 #include "geo/sensor_pose.hpp"
+#include "ladar/signal_model.hpp"
 #include "output/frame_images.hpp"
 #include "output/sidecar.hpp"
 #include "package/package_reader.hpp"
@@ -15,6 +18,7 @@
 #include "terrain/dem_reader.hpp"
 #include "terrain/terrain_mesh.hpp"
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -49,6 +53,7 @@ struct SensorFrame {
   output::FrameImages images;
   output::RenderRecord record;
   FrameTimings timings;
+  nlohmann::json ladar_record;  // null for a passive sensor: the ladar's parameters, timings
 };
 
 class SceneRenderer {
@@ -57,16 +62,21 @@ class SceneRenderer {
   SceneRenderer(const Scene& scene, const geo::SceneFrame& frame, const TerrainScene& terrain);
   ~SceneRenderer();
 
-  SensorFrame render(const SensorConfig& sensor);
-  std::vector<SensorFrame> render_all();
+  SensorFrame render(const SensorConfig& sensor, int frame_index = 0);
+  std::vector<SensorFrame> render_all(int frame_index = 0);
 
  private:
+  output::FrameImages draw(const SensorView& view, SensorFrame& frame);
+  void run_ladar(const SensorView& view, int frame_index, SensorFrame& frame);
+  const ladar::SignalModel& ladar_model(const SensorConfig& sensor);
+
   const Scene* scene_;
   const geo::SceneFrame* frame_;
   std::unique_ptr<ReferenceRenderer> reference_;
   std::unique_ptr<ClipmapRenderer> clipmap_;
   Lighting lighting_;
   output::RenderRecord record_template_;
+  std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
 };
 
 }  // namespace littoral::render

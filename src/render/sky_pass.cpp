@@ -1,6 +1,7 @@
 #include "render/sky_pass.hpp"
 
 #include "gl/shader_program.hpp"
+#include "render/frame_targets.hpp"
 #include "render/reference_renderer.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -18,8 +19,8 @@ SkyPass::SkyPass() {
 
 void SkyPass::draw(GLuint framebuffer, const glm::dmat4& view_projection,
                    const geo::SensorPose& pose, const Lighting& lighting) const {
-  const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE};
-  glNamedFramebufferDrawBuffers(framebuffer, 2, visual_only);
+  const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE};
+  glNamedFramebufferDrawBuffers(framebuffer, 3, visual_only);
   glDisable(GL_DEPTH_TEST);
   glUseProgram(program_.name());
   const auto location = [&](const char* name) {
@@ -34,8 +35,7 @@ void SkyPass::draw(GLuint framebuffer, const glm::dmat4& view_projection,
   glUniform3fv(location("zenith_radiance"), 1, glm::value_ptr(lighting.zenith_radiance));
   glBindVertexArray(empty_vertex_array_.name());
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glNamedFramebufferDrawBuffers(framebuffer, 2, both);
+  FrameTargets::draw_to_all(framebuffer);
 }
 
 }  // namespace littoral::render

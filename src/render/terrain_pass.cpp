@@ -29,13 +29,13 @@ void begin_terrain_pass(FrameTargets& targets, const SkyPass* sky, const gl::Pro
   glUniform1f(location("visibility_m"), static_cast<float>(lighting.visibility_m));
 }
 
-output::FrameImages end_terrain_pass(FrameTargets& targets, bool with_visual,
+output::FrameImages end_terrain_pass(FrameTargets& targets, bool with_visual, bool with_surface,
                                      std::chrono::steady_clock::time_point draw_start,
                                      FrameTimings& timings) {
   glFinish();
   timings.draw_ms = milliseconds_since(draw_start);
   const auto start = std::chrono::steady_clock::now();
-  output::FrameImages images = targets.read_back(with_visual);
+  output::FrameImages images = targets.read_back(with_visual, with_surface);
   timings.read_back_ms = milliseconds_since(start);
   glBindVertexArray(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -21,7 +21,7 @@ inline double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 // The end of both renderers' frames: waits for the draws (their time, from `draw_start`, goes
 // into timings.draw_ms), reads the attachments back (timings.read_back_ms) and unbinds.
-output::FrameImages end_terrain_pass(FrameTargets& targets, bool with_visual,
+output::FrameImages end_terrain_pass(FrameTargets& targets, bool with_visual, bool with_surface,
                                      std::chrono::steady_clock::time_point draw_start,
                                      FrameTimings& timings);
 

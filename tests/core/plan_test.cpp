@@ -24,8 +24,15 @@ TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoidThroughTheClipmap) {
     EXPECT_TRUE(plan.has_subsystem(name)) << name;
   }
   EXPECT_FALSE(plan.has_subsystem("render.reference-mesh"));
-  ASSERT_EQ(plan.sensors.size(), 2u);
+  ASSERT_EQ(plan.sensors.size(), 3u);
   EXPECT_EQ(plan.sensors[0].name, "oblique");
+  EXPECT_FALSE(plan.sensors[0].ladar);
+  EXPECT_TRUE(plan.sensors[2].ladar);
+  EXPECT_TRUE(plan.has_subsystem("pass.ladar"));
+  EXPECT_THAT(plan.sensors[2].files,
+              ElementsAre("ladar_000000.exr", "ladar_000000_range.png", "ladar_000000_visual.png",
+                          "ladar_000000_ladar_range.png", "ladar_000000_ladar_intensity.png",
+                          "ladar_000000.json"));
   EXPECT_THAT(plan.sensors[1].files,
               ElementsAre("nadir_000000.exr", "nadir_000000_range.png",
                           "nadir_000000_visual.png", "nadir_000000.json"));
@@ -34,6 +41,17 @@ TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoidThroughTheClipmap) {
   EXPECT_EQ(plan.data[2].path, *demo_scene().terrain.lcc);
   EXPECT_EQ(plan.data[3].path, prepared_package_dir(demo_scene()).string());
   EXPECT_TRUE(plan.has_subsystem("lcc.classes"));
+}
+
+TEST(PlanTest, PassiveSensorsBuildNoLadarPass) {
+  Scene scene = demo_scene();
+  for (SensorConfig& sensor : scene.sensors) sensor.ladar.reset();
+  const Plan plan = make_plan(scene);
+  EXPECT_FALSE(plan.has_subsystem("pass.ladar"));
+  for (const PlannedSensor& sensor : plan.sensors) {
+    EXPECT_FALSE(sensor.ladar);
+    for (const std::string& file : sensor.files) EXPECT_EQ(file.find("ladar_range"), std::string::npos);
+  }
 }
 
 TEST(PlanTest, ReferenceRendererMeshesAndPreparesNoPackage) {

@@ -130,6 +130,18 @@ const BadCase kBadCases[] = {
      "legend =", {"terrain.lcc as well"}},
     {"unknown_renderer", "[[sensor]]", "[render]\nterrain = \"clipmpa\"\n\n[[sensor]]",
      "render.terrain", "terrain = ", {"did you mean \"clipmap\"?"}},
+    {"ladar_subsamples", "height_m = 4000.0 }",
+     "height_m = 4000.0 }\n[sensor.ladar]\nsubsamples = 16\n", "sensor[0].ladar.subsamples",
+     "subsamples", {"= 16", "an integer in [1, 8]"}},
+    {"ladar_beam_wider_than_view", "height_m = 4000.0 }",
+     "height_m = 4000.0 }\nfov_x_deg = 10.0\n[sensor.ladar]\nbeam_sigma_deg = 20.0\n",
+     "sensor[0].ladar.beam_sigma_deg", "beam_sigma_deg", {"= 20.0", "fov_x_deg = 10"}},
+    {"ladar_noise_model", "height_m = 4000.0 }",
+     "height_m = 4000.0 }\n[sensor.ladar]\nnoise = \"poison\"\n", "sensor[0].ladar.noise",
+     "noise =", {"did you mean \"poisson\"?"}},
+    {"ladar_missing_table", "height_m = 4000.0 }",
+     "height_m = 4000.0 }\n[sensor.ladar]\natmosphere_table = \"modtran.csv\"\n",
+     "sensor[0].ladar.atmosphere_table", "atmosphere_table", {"no such file", "modtran.csv"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(BadInput, SceneValidationTest, ::testing::ValuesIn(kBadCases),
@@ -163,6 +175,15 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.render.clipmap_level_drop, LevelDrop::kExtent);
   EXPECT_EQ(scene.terrain.legend, "corine");
   EXPECT_TRUE(std::filesystem::path(*scene.terrain.lcc).is_absolute());
+  ASSERT_TRUE(scene.sensors[0].ladar.has_value());
+  const LadarConfig& ladar = *scene.sensors[0].ladar;
+  EXPECT_DOUBLE_EQ(ladar.wavelength_um, 1.55);
+  EXPECT_DOUBLE_EQ(*ladar.beam_sigma_deg, 7.0);
+  EXPECT_EQ(ladar.noise, LadarNoise::kPoisson);
+  EXPECT_EQ(ladar.range_return, LadarReturn::kStrongest);
+  EXPECT_EQ(ladar.subsamples, 2);
+  EXPECT_TRUE(ladar.atmosphere_table->is_absolute());
+  EXPECT_FALSE(scene.sensors[1].ladar.has_value());
 }
 
 TEST(SceneReaderTest, ReadsAPackageTerrain) {

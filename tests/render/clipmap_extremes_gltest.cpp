@@ -4,14 +4,13 @@
 // synthetic GeoTIFFs with real CRSs.
 
 #include "core/scene_reader.hpp"
-#include "data-prep/prep.hpp"
 #include "gl/context.hpp"
 #include "render/clipmap_renderer.hpp"
 #include "render/scene_renderer.hpp"
 #include "support/image_checks.hpp"
 #include "support/ray_surface.hpp"
 #include "support/test_paths.hpp"
-#include "terrain/raster_fixtures.hpp"
+#include "render/support/flat_package.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,23 +22,10 @@ namespace {
 
 constexpr GeodeticPosition kAnchor{36.958, -3.459, 0.0};
 
-// A package of a lon/lat raster (0.001 deg cells from (lon0, lat0) at the north-west corner).
 package::TerrainPackage flat_package(const std::string& name, int width, int height,
                                      std::vector<double> values, double lon0 = -3.6,
                                      double lat0 = 37.2) {
-  const std::filesystem::path dir = test::fresh_output_dir(name);
-  const test::RasterSpec spec{width, height, {lon0, 0.001, 0.0, lat0, 0.0, -0.001}, "EPSG:4326",
-                              GDT_Float32, -9999.0, 1.0, 0.0, "m"};
-  test::write_geotiff(dir / "dem.tif", spec, std::move(values));
-  prep::PrepOptions options;
-  options.dems = {(dir / "dem.tif").string()};
-  options.anchor = kAnchor;
-  options.vertical_datum = "ellipsoid";
-  options.resolution_m = 40.0;
-  options.out = dir / "package";
-  prep::Progress quiet(false);
-  prep::run_prep(options, quiet);
-  return package::TerrainPackage::open(options.out.string());
+  return test::flat_package(name, kAnchor, width, height, std::move(values), lon0, lat0);
 }
 
 SensorConfig camera(const GeodeticPosition& position, double pitch_deg, int size_px,
