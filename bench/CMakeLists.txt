@@ -13,3 +13,8 @@ littoral_apply_warnings(bench_clipmap)
 add_executable(bench_ocean ocean_bench.cpp)
 target_link_libraries(bench_ocean PRIVATE littoral::ocean)
 littoral_apply_warnings(bench_ocean)
+
+add_executable(bench_ladar ladar_bench.cpp)
+target_link_libraries(bench_ladar PRIVATE littoral::render littoral::dataprep)
+target_compile_definitions(bench_ladar PRIVATE LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+littoral_apply_warnings(bench_ladar)

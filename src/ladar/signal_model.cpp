@@ -127,7 +127,9 @@ struct Candidate {
   double reported_m = NAN;
 };
 
-// Surface samples sorted by range, split where consecutive ranges differ by more than `gap`.
+// Surface samples sorted by range, in range bins `gap` deep, each starting at its nearest sample:
+// a continuous slope gives a train of returns (its first at the nearest surface) rather than one
+// return at its mean range.
 std::size_t group_returns(std::span<const SampleSignal> samples, double gap,
                           std::array<Candidate, kMaxSamples>& out) {
   std::array<SampleSignal, kMaxSamples> surface;
@@ -138,13 +140,14 @@ std::size_t group_returns(std::span<const SampleSignal> samples, double gap,
   std::sort(surface.begin(), surface.begin() + static_cast<std::ptrdiff_t>(count),
             [](const SampleSignal& a, const SampleSignal& b) { return a.range_m < b.range_m; });
   std::size_t groups = 0;
-  double weighted = 0.0, plain = 0.0;
+  double weighted = 0.0, plain = 0.0, start = 0.0;
   std::size_t members = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    if (i == 0 || surface[i].range_m - surface[i - 1].range_m > gap) {
+    if (i == 0 || surface[i].range_m - start > gap) {
       ++groups;
       weighted = plain = 0.0;
       members = 0;
+      start = surface[i].range_m;
     }
     Candidate& c = out[groups - 1];
     c.laser_w_m2 += surface[i].laser_w_m2;

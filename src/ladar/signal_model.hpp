@@ -7,8 +7,8 @@
 // (I: beam intensity, beam.hpp; eta: optics transmission; T, L_path: the in-band atmosphere;
 // E_sun: the sun's in-band irradiance, a 5772 K blackbody at 1 au). Over a Lambertian plate
 // this is the ladar range equation P = P_t rho A cos(theta) T^2 / (pi R^2) per unit beam.
-// A detector gathers its n x n samples into returns (samples within the range resolution
-// c tau / 2 of one another are one return, at their signal-weighted mean range), adds the
+// A detector gathers its n x n samples into returns (range bins c tau / 2 deep, each from its
+// nearest sample: one return at the bin's signal-weighted mean range), adds the
 // noise to each return's total E_L + E_B (Gaussian sigma2, or Poisson photon counts over the
 // pulse width plus Gaussian sigma2), and detects a return whose measured total exceeds the
 // threshold, giving it range R + N(0, sigma3^2). Where no surface is seen, noise alone can

@@ -288,6 +288,13 @@ TEST(SignalModelTest, ReturnsSplitAtTheRangeResolution) {
   EXPECT_NEAR(two.last_m, 150.1, 1e-4);
   EXPECT_NEAR(two.strongest_m, 150.1, 1e-4);
   EXPECT_EQ(two.range_m, two.first_m);  // the default return is the first
+  // A slope sampled every 0.5 m: bins 0.75 m deep from the nearest sample, not one chain.
+  std::vector<SampleSignal> slope;
+  for (int i = 0; i < 8; ++i) slope.push_back({200.0 + 0.5 * i, 1e-6, 0.0});
+  const DetectorReading train = model.detect(slope, RandomKey{});
+  EXPECT_EQ(train.returns, 4);  // {200, 200.5}, {201, 201.5}, {202, 202.5}, {203, 203.5}
+  EXPECT_NEAR(train.first_m, 200.25, 1e-4);
+  EXPECT_NEAR(train.last_m, 203.25, 1e-4);
 }
 
 TEST(SignalModelTest, NoiseIsAPureFunctionOfTheKey) {
