@@ -29,7 +29,7 @@ target_compile_definitions(littoral_test_support PRIVATE
 
 littoral_test(core_test SOURCES core/closest_match_test.cpp core/scene_reader_test.cpp
               core/plan_test.cpp core/scene_doc_test.cpp DEPENDS littoral::core)
-littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp
+littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp geo/trajectory_test.cpp
               DEPENDS littoral::geo GDAL::GDAL)
 littoral_test(terrain_test SOURCES terrain/dem_reader_test.cpp terrain/geoid_test.cpp
               terrain/terrain_mesh_test.cpp DEPENDS littoral::terrain)

@@ -86,6 +86,13 @@ struct LadarConfig {
   LadarReturn range_return = LadarReturn::kFirst;
 };
 
+// A pose of a sensor's trajectory at a time (scene time, seconds).
+struct Keyframe {
+  double time_s = 0.0;
+  std::variant<GeodeticPosition, LocalPosition> position;
+  Attitude attitude;
+};
+
 struct SensorConfig {
   std::string name;  // unique; used in output file names
   int width_px = 640;
@@ -93,9 +100,19 @@ struct SensorConfig {
   double fov_x_deg = 60.0;  // full horizontal field of view of the pinhole camera
   double near_m = 1.0;      // nothing nearer than this is seen
   double max_range_m = 100000.0;  // nothing farther than this is seen
+  // The fixed pose; with a trajectory, its first keyframe's.
   std::variant<GeodeticPosition, LocalPosition> position;
   Attitude attitude;
+  // Keyframes in increasing time, interpolated smoothly (geo/trajectory.hpp); empty: fixed.
+  std::vector<Keyframe> trajectory;
   std::optional<LadarConfig> ladar;  // none: a passive sensor
+};
+
+// The frames of a scenario: frame k at time scene.time_s + k / rate_hz, for k in [0, count).
+struct FramesConfig {
+  double rate_hz = 1.0;
+  int count = 1;
+  double time_of(double start_s, int frame) const { return start_s + frame / rate_hz; }
 };
 
 struct OutputConfig {
@@ -124,6 +141,7 @@ struct Scene {
   RenderConfig render;
   SunConfig sun;
   std::vector<SensorConfig> sensors;
+  FramesConfig frames;  // one frame at time_s unless the scene has a [frames] table
   OutputConfig output;
 };
 

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <array>
 #include <system_error>
@@ -84,6 +85,24 @@ Attitude read_attitude(TomlTableReader& sensor) {
   return attitude;
 }
 
+std::vector<Keyframe> read_trajectory(TomlTableReader& sensor) {
+  std::vector<Keyframe> keyframes;
+  for (TomlTableReader& table :
+       sensor.array_of_tables("keyframe", "[[sensor.keyframe]] tables {time_s, position, orientation}")) {
+    Keyframe key;
+    key.time_s = table.number("time_s", {0.0, 1.0e9, "seconds"});
+    if (!keyframes.empty() && key.time_s <= keyframes.back().time_s) {
+      table.fail_value("time_s", "a time after the previous keyframe's " +
+                                     std::to_string(keyframes.back().time_s) + " s");
+    }
+    key.position = read_position(table);
+    key.attitude = read_attitude(table);
+    table.finish();
+    keyframes.push_back(key);
+  }
+  return keyframes;
+}
+
 bool is_valid_name(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
@@ -105,8 +124,18 @@ SensorConfig read_sensor(TomlTableReader& table, const std::filesystem::path& sc
   if (sensor.max_range_m <= sensor.near_m) {
     table.fail_value("max_range_m", "a range beyond near_m = " + std::to_string(sensor.near_m));
   }
-  sensor.position = read_position(table);
-  sensor.attitude = read_attitude(table);
+  if (table.has("keyframe")) {
+    if (table.has("position") || table.has("orientation")) {
+      table.fail_value(table.has("position") ? "position" : "orientation",
+                       "no fixed pose in a sensor with [[sensor.keyframe]] tables");
+    }
+    sensor.trajectory = read_trajectory(table);
+    sensor.position = sensor.trajectory.front().position;
+    sensor.attitude = sensor.trajectory.front().attitude;
+  } else {
+    sensor.position = read_position(table);
+    sensor.attitude = read_attitude(table);
+  }
   if (auto ladar = table.optional_table("ladar")) {
     sensor.ladar = detail::read_ladar(*ladar, scene_dir, sensor.fov_x_deg);
   }
@@ -303,6 +332,17 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     sun->finish();
   }
   scene.sensors = read_sensors(root, absolute.parent_path());
+  if (auto frames = root.optional_table("frames")) {
+    scene.frames.rate_hz = frames->number("rate_hz", {0.0, 1.0e4, "frames a second", true, false});
+    const double duration = frames->number("duration_s", {0.0, 1.0e7, "seconds", true, false});
+    const double count = std::round(duration * scene.frames.rate_hz);
+    if (count < 1.0 || count > 1.0e7) {
+      frames->fail_value("duration_s", "a duration of 1 to 1e7 frames at rate_hz = " +
+                                           std::to_string(scene.frames.rate_hz));
+    }
+    scene.frames.count = static_cast<int>(count);
+    frames->finish();
+  }
   scene.output = read_output(root);
   root.finish();
   return scene;

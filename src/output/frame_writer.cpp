@@ -134,6 +134,10 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
   spec.alpha_channel = -1;
   spec.attribute("compression", "zip");
   spec.attribute("ImageDescription", description);
+  // OpenImageIO stamps the wall-clock time where DateTime is unset: the same frame must give the
+  // same bytes (determinism, shards), so it is the EXIF "unknown" date (the sidecar has the
+  // scene time).
+  spec.attribute("DateTime", "    :  :     :  :  ");
   spec.attribute("littoral:range_units", "m (NaN: no surface)");
   spec.attribute("littoral:visual_units", "linear relative radiance");
   if (images.has_ladar()) {

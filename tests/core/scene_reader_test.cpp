@@ -130,6 +130,15 @@ const BadCase kBadCases[] = {
      "legend =", {"terrain.lcc as well"}},
     {"unknown_renderer", "[[sensor]]", "[render]\nterrain = \"clipmpa\"\n\n[[sensor]]",
      "render.terrain", "terrain = ", {"did you mean \"clipmap\"?"}},
+    {"keyframes_out_of_order", "name = \"camera\"\nposition = { lat_deg = 36.958, lon_deg = -3.459, height_m = 4000.0 }",
+     "name = \"camera\"\n[[sensor.keyframe]]\ntime_s = 5.0\nposition = { x_m = 0.0, y_m = 0.0, z_m = 900.0 }\n"
+     "[[sensor.keyframe]]\ntime_s = 2.0\nposition = { x_m = 9.0, y_m = 0.0, z_m = 900.0 }\n",
+     "sensor[0].keyframe[1].time_s", "time_s = 2.0", {"= 2.0", "a time after the previous keyframe's 5"}},
+    {"keyframes_and_fixed_pose", "height_m = 4000.0 }",
+     "height_m = 4000.0 }\n[[sensor.keyframe]]\ntime_s = 5.0\nposition = { x_m = 0.0, y_m = 0.0, z_m = 900.0 }\n",
+     "sensor[0].position", "position = { lat", {"no fixed pose in a sensor with [[sensor.keyframe]]"}},
+    {"frames_too_short", "[[sensor]]", "[frames]\nrate_hz = 10.0\nduration_s = 0.01\n\n[[sensor]]",
+     "frames.duration_s", "duration_s", {"= 0.01", "1 to 1e7 frames at rate_hz = 10"}},
     {"ladar_subsamples", "height_m = 4000.0 }",
      "height_m = 4000.0 }\n[sensor.ladar]\nsubsamples = 16\n", "sensor[0].ladar.subsamples",
      "subsamples", {"= 16", "an integer in [1, 8]"}},
@@ -160,8 +169,15 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   ASSERT_TRUE(scene.terrain.window.has_value());
   EXPECT_DOUBLE_EQ(scene.terrain.window->y_max_m, 1500.0);
   EXPECT_TRUE(std::filesystem::path(scene.terrain.dem).is_absolute());
-  ASSERT_EQ(scene.sensors.size(), 2u);
+  ASSERT_EQ(scene.sensors.size(), 3u);
   EXPECT_DOUBLE_EQ(scene.sensors[0].attitude.roll_deg, 2.0);
+  EXPECT_TRUE(scene.sensors[0].trajectory.empty());
+  ASSERT_EQ(scene.sensors[2].trajectory.size(), 2u);
+  EXPECT_DOUBLE_EQ(scene.sensors[2].trajectory[1].time_s, 30.0);
+  EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.sensors[2].trajectory[1].position));
+  EXPECT_DOUBLE_EQ(scene.sensors[2].attitude.pitch_deg, -20.0);  // the first keyframe's
+  EXPECT_DOUBLE_EQ(scene.frames.rate_hz, 5.0);
+  EXPECT_EQ(scene.frames.count, 10);
   EXPECT_TRUE(std::holds_alternative<GeodeticPosition>(scene.sensors[0].position));
   ASSERT_TRUE(std::holds_alternative<LocalPosition>(scene.sensors[1].position));
   EXPECT_DOUBLE_EQ(std::get<LocalPosition>(scene.sensors[1].position).y_m, -200.0);
