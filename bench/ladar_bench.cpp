@@ -56,11 +56,11 @@ void frames(const Scene& base, const geo::SceneFrame& frame, const render::Terra
     for (int i = 0; i <= 10; ++i) {
       const auto start = std::chrono::steady_clock::now();
       const render::SensorFrame f = renderer.render(scene.sensors.front(), i);
-      const double signal_ms = f.ladar_record["timings_ms"]["signal_model"].get<double>();
+      const double signal_ms = f.ladar_timings.signal_ms;
       const auto write_start = std::chrono::steady_clock::now();
       output::AtomicFileSet files;
-      nlohmann::json sidecar = output::make_sidecar(scene, scene.sensors.front(), i, frame, f.pose,
-                                                    f.record, f.images);
+      nlohmann::json sidecar = output::make_sidecar(scene, scene.sensors.front(), i, scene.time_s,
+                                                    frame, f.pose, f.record, f.images);
       sidecar["ladar"] = f.ladar_record;
       output::write_frame(files, out, "ladar", i, f.images, scene.output, sidecar);
       files.commit();

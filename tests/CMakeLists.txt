@@ -27,7 +27,7 @@ target_compile_definitions(littoral_test_support PRIVATE
   LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LITTORAL_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
-littoral_test(core_test SOURCES core/closest_match_test.cpp core/scene_reader_test.cpp
+littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection_test.cpp core/scene_reader_test.cpp
               core/plan_test.cpp core/scene_doc_test.cpp DEPENDS littoral::core)
 littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp geo/trajectory_test.cpp
               DEPENDS littoral::geo GDAL::GDAL)
@@ -51,7 +51,7 @@ littoral_test(render_gltest GL SOURCES render/reference_renderer_gltest.cpp
               render/golden_image_gltest.cpp render/support/golden.cpp
               DEPENDS littoral::render OpenImageIO::OpenImageIO)
 # The command line renders, so its tests need GL.
-littoral_test(app_test GL SOURCES app/cli_test.cpp DEPENDS littoral::app)
+littoral_test(app_test GL SOURCES app/cli_test.cpp app/scenario_test.cpp DEPENDS littoral::app)
 
 # The installed binary itself: a misspelled key is exit code 2, names key and line, writes nothing.
 add_test(NAME LittoralBinary.MisspelledKeyExitsTwo

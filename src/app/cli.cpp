@@ -84,10 +84,17 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* plan = app.add_subcommand("plan", "print what a scene builds and reads");
   plan->add_option("scene", scene_file, "scene file (TOML)")->required();
 
-  std::filesystem::path out_dir;
+  RenderRequest render_request;
   CLI::App* render = app.add_subcommand("render", "render a scene's sensors to images");
-  render->add_option("scene", scene_file, "scene file (TOML)")->required();
-  render->add_option("--out", out_dir, "output directory (created if missing)")->required();
+  render->add_option("scene", render_request.scene_file, "scene file (TOML)")->required();
+  render->add_option("--out", render_request.out_dir, "output directory (created if missing)")
+      ->required();
+  render->add_option("--frames", render_request.frames,
+                     "frames A:B (A to B - 1), A:, :B or A; default: all the scene's frames");
+  render->add_option("--shard", render_request.shard,
+                     "i/N: render block i (from 0) of N of the selected frames");
+  render->add_option("--timings", render_request.timings,
+                     "write each frame's stage times (ms) and triangles to this CSV file");
   add_platform_option(*render, platform);
 
   PrepRequest prep_request;
@@ -105,7 +112,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     log::set_level(quiet ? "warn" : log_level);
     if (info->parsed()) info_command(platform, out);
     if (plan->parsed()) plan_command(scene_file, out);
-    if (render->parsed()) render_command(scene_file, out_dir, platform, quiet, out);
+    if (render->parsed()) {
+      render_request.platform = platform;
+      render_request.quiet = quiet;
+      render_command(render_request, out);
+    }
     if (prep->parsed()) {
       prep_request.quiet = prep_request.quiet || quiet;
       prep_command(prep_request, out);

@@ -5,6 +5,7 @@
 #include "data-prep/prep.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -18,11 +19,20 @@ void info_command(Platform platform, std::ostream& out);
 // `littoral plan SCENE`: which subsystems the scene builds and which data it reads.
 void plan_command(const std::filesystem::path& scene_file, std::ostream& out);
 
-// `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR (preparing the
-// terrain package first when the scene names a DEM and renders through the clipmap).
-void render_command(const std::filesystem::path& scene_file,
-                    const std::filesystem::path& out_dir, Platform platform, bool quiet,
-                    std::ostream& out);
+struct RenderRequest {
+  std::filesystem::path scene_file;
+  std::filesystem::path out_dir;
+  Platform platform = Platform::kAuto;
+  bool quiet = false;
+  std::optional<std::string> frames;  // --frames A:B (core/frame_selection.hpp)
+  std::optional<std::string> shard;   // --shard i/N
+  std::optional<std::filesystem::path> timings;  // --timings FILE: per-frame costs, CSV
+};
+
+// `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR, frame by frame
+// (preparing the terrain package first when the scene names a DEM and renders through the
+// clipmap); prints each file written.
+void render_command(const RenderRequest& request, std::ostream& out);
 
 struct PrepRequest {
   prep::PrepOptions options;   // all but the anchor

@@ -84,6 +84,15 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
   } else {
     print_dem(terrain::probe_dem(scene.terrain, frame), out);
   }
+  const FramesConfig& frames = scene.frames;
+  out << "\nframes: " << frames.count;
+  if (frames.count > 1) {
+    out << " at " << fixed(frames.rate_hz, 3) << " Hz, t = " << fixed(scene.time_s, 3) << " to "
+        << fixed(frames.time_of(scene.time_s, frames.count - 1), 3) << " s";
+  } else {
+    out << " at t = " << fixed(scene.time_s, 3) << " s";
+  }
+  out << " (each frame writes the files listed for frame 0)\n";
   out << "\nsensors:\n";
   for (const PlannedSensor& sensor : plan.sensors) {
     out << "  " << sensor.name << ": " << sensor.width_px << " x " << sensor.height_px
@@ -92,7 +101,13 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
     if (sensor.ladar) out << " ladar";
     out << '\n';
     for (const SensorConfig& config : scene.sensors) {
-      if (config.name == sensor.name && config.ladar) print_ladar(config, frame, out);
+      if (config.name != sensor.name) continue;
+      if (!config.trajectory.empty()) {
+        out << "    trajectory: " << config.trajectory.size() << " keyframes, t = "
+            << fixed(config.trajectory.front().time_s, 3) << " to "
+            << fixed(config.trajectory.back().time_s, 3) << " s\n";
+      }
+      if (config.ladar) print_ladar(config, frame, out);
     }
     out << "    writes:";
     for (const std::string& file : sensor.files) out << ' ' << file;

@@ -56,8 +56,7 @@ std::optional<double> reference_detection_range_m(const SignalModel& model,
 }
 
 nlohmann::json ladar_record(const SignalModel& model, const geo::PinholeIntrinsics& detector,
-                            const FrameGeometry& frame, const output::LadarImages& images,
-                            const LadarTimings& timings) {
+                            const FrameGeometry& frame, const output::LadarImages& images) {
   std::size_t detected = 0;
   double intensity = 0.0, passive = 0.0;
   for (std::size_t p = 0; p < images.valid.size(); ++p) {
@@ -84,9 +83,6 @@ nlohmann::json ladar_record(const SignalModel& model, const geo::PinholeIntrinsi
         {"detected_fraction", static_cast<double>(detected) / pixels},
         {"mean_intensity_w_m2", intensity / pixels},
         {"mean_passive_w_m2", passive / pixels}}},
-      {"timings_ms",
-       {{"gbuffer", timings.gbuffer_ms}, {"signal_model", timings.signal_ms},
-        {"total", timings.total_ms}}},
   };
 }
 

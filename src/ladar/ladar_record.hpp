@@ -1,8 +1,8 @@
 #pragma once
 // What a frame's sidecar says about its flash ladar: every parameter as configured, what the
 // model derives from them (peak power, beam width and intensity, range resolution, the sun's
-// in-band irradiance, the detection range of a reference target), the frame's detection
-// statistics and its timings. Plain C++.
+// in-band irradiance, the detection range of a reference target) and the frame's detection
+// statistics: deterministic, like the rest of the sidecar (timings go to --timings). Plain C++.
 
 #include "geo/sensor_pose.hpp"
 #include "ladar/signal_model.hpp"
@@ -28,7 +28,6 @@ std::optional<double> reference_detection_range_m(const SignalModel& model,
                                                   double reflectance = 0.3);
 
 nlohmann::json ladar_record(const SignalModel& model, const geo::PinholeIntrinsics& detector,
-                            const FrameGeometry& frame, const output::LadarImages& images,
-                            const LadarTimings& timings);
+                            const FrameGeometry& frame, const output::LadarImages& images);
 
 }  // namespace littoral::ladar

@@ -45,7 +45,7 @@ nlohmann::json terrain_record(const TerrainConfig& terrain) {
 
 }  // namespace
 
-json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
+json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame, double time_s,
                   const geo::SceneFrame& scene_frame, const geo::SensorPose& pose,
                   const RenderRecord& render, const FrameImages& images) {
   const geo::PinholeIntrinsics intrinsics{sensor.width_px, sensor.height_px, sensor.fov_x_deg};
@@ -71,7 +71,8 @@ json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
       {"software", {{"name", "littoral"}, {"version", kVersion}, {"git", kGitDescribe}}},
       {"scene", {{"name", scene.name}, {"file", scene.source_file.string()}}},
       {"frame", frame},
-      {"time_s", scene.time_s},
+      {"time_s", time_s},
+      {"scenario", {{"frame_count", scene.frames.count}, {"rate_hz", scene.frames.rate_hz}}},
       {"seed", scene.seed},
       {"anchor", geodetic_json(scene.anchor)},
       {"frames",
@@ -95,9 +96,7 @@ json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
         {"gl_vendor", render.gl_vendor},
         {"gl_renderer", render.gl_renderer},
         {"gl_version", render.gl_version},
-        {"triangles", render.triangles},
-        {"gpu_bytes", render.gpu_bytes},
-        {"render_time_ms", render.render_time_ms}}},
+        {"gpu_bytes", render.gpu_bytes}}},
       {"channels", channels},
   };
   if (images.has_range()) {

@@ -24,7 +24,9 @@ struct RenderRecord {
   std::size_t gpu_bytes = 0;    // GPU memory of the terrain renderer's buffers and textures
 };
 
-nlohmann::json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame,
+// Deterministic: the same scene and frame give the same document (no timings, no counts that
+// depend on what was rendered before, such as culled triangles: those go to --timings).
+nlohmann::json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame, double time_s,
                             const geo::SceneFrame& scene_frame, const geo::SensorPose& pose,
                             const RenderRecord& render, const FrameImages& images);
 

@@ -55,11 +55,19 @@ int default_clipmap_levels(const Scene& scene, const geo::SceneFrame& frame,
   const double half_width = 0.5 * (n - 1) * gt[1];
   double reach = half_width;
   for (const SensorConfig& sensor : scene.sensors) {
-    const LocalPosition local = frame.to_local(geo::make_sensor_pose(frame, sensor).geodetic);
-    const double sx = local.x_m, sy = local.y_m;
-    const double dx = std::max(std::abs(x0 - sx), std::abs(x1 - sx));
-    const double dy = std::max(std::abs(y0 - sy), std::abs(y1 - sy));
-    reach = std::max(reach, std::min(std::max(dx, dy), sensor.max_range_m));
+    std::vector<SensorConfig> poses{sensor};  // the fixed pose, or every keyframe's
+    for (const Keyframe& key : sensor.trajectory) {
+      poses.push_back(sensor);
+      poses.back().position = key.position;
+      poses.back().attitude = key.attitude;
+    }
+    for (const SensorConfig& pose : poses) {
+      const LocalPosition local = frame.to_local(geo::make_sensor_pose(frame, pose).geodetic);
+      const double sx = local.x_m, sy = local.y_m;
+      const double dx = std::max(std::abs(x0 - sx), std::abs(x1 - sx));
+      const double dy = std::max(std::abs(y0 - sy), std::abs(y1 - sy));
+      reach = std::max(reach, std::min(std::max(dx, dy), sensor.max_range_m));
+    }
   }
   const int levels = 1 + static_cast<int>(std::ceil(std::log2(reach / half_width) - 1e-9));
   return std::clamp(levels, 1, 16);
@@ -171,8 +179,8 @@ void SceneRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
       ladar::frame_key(scene_->seed, sensor.name, static_cast<std::uint64_t>(frame_index)));
   frame.images.surface.clear();
   const double signal_ms = milliseconds_since(signal_start);
-  frame.ladar_record = ladar_record(model, view.intrinsics, geometry, frame.images.ladar,
-                                    {gbuffer_ms, signal_ms, milliseconds_since(start)});
+  frame.ladar_record = ladar::ladar_record(model, view.intrinsics, geometry, frame.images.ladar);
+  frame.ladar_timings = {gbuffer_ms, signal_ms, milliseconds_since(start)};
 }
 
 SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index) {
@@ -186,7 +194,7 @@ SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index) {
   if (sensor.ladar) run_ladar(view, frame_index, frame);
   if (!scene_->output.wants(ImageKind::kRange)) frame.images.range_m.clear();
   frame.record.render_time_ms = frame.timings.total_ms();
-  log::info("sensor {}: {} x {} px in {:.1f} ms", sensor.name, sensor.width_px, sensor.height_px,
+  log::debug("sensor {} frame {}: {} x {} px in {:.1f} ms", sensor.name, frame_index, sensor.width_px, sensor.height_px,
             frame.record.render_time_ms);
   return frame;
 }

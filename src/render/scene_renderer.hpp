@@ -10,6 +10,7 @@
 #include "core/scene.hpp"
 #include "geo/scene_frame.hpp"
 #include "geo/sensor_pose.hpp"
+#include "ladar/ladar_record.hpp"
 #include "ladar/signal_model.hpp"
 #include "output/frame_images.hpp"
 #include "output/sidecar.hpp"
@@ -42,8 +43,9 @@ struct TerrainScene {
 // Throws InputError when the package was prepared for another anchor.
 TerrainScene load_terrain(const Scene& scene, const geo::SceneFrame& frame);
 
-// Levels whose coarsest one reaches, from every sensor, the farthest corner of the package's
-// extent (within the sensor's max range): 1 + ceil(log2(distance / level-0 half-width)).
+// Levels whose coarsest one reaches, from every sensor (every keyframe of a trajectory), the
+// farthest corner of the package's extent (within the sensor's max range):
+// 1 + ceil(log2(distance / level-0 half-width)).
 int default_clipmap_levels(const Scene& scene, const geo::SceneFrame& frame,
                            const package::PackageManifest& manifest, int n);
 
@@ -53,7 +55,8 @@ struct SensorFrame {
   output::FrameImages images;
   output::RenderRecord record;
   FrameTimings timings;
-  nlohmann::json ladar_record;  // null for a passive sensor: the ladar's parameters, timings
+  nlohmann::json ladar_record;  // null for a passive sensor: the ladar's parameters, statistics
+  ladar::LadarTimings ladar_timings;
 };
 
 class SceneRenderer {

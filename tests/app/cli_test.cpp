@@ -1,6 +1,7 @@
 // The command line end to end, in process: exit codes, messages, files written (or not).
 
 #include "app/cli.hpp"
+#include "app/cli_support.hpp"
 #include "support/test_paths.hpp"
 
 #include <gmock/gmock.h>
@@ -16,47 +17,6 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-struct Result {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Result run_cli(const std::vector<std::string>& args) {
-  std::vector<const char*> argv{"littoral"};
-  for (const std::string& arg : args) argv.push_back(arg.c_str());
-  std::ostringstream out, err;
-  const int code = run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
-
-// A small version of the demo: same DEM, coarse mesh, small images.
-std::filesystem::path small_scene(const std::string& directory, const std::string& edit_from = "",
-                                  const std::string& edit_to = "") {
-  std::string text =
-      "[scene]\nname = \"small\"\nanchor = { lat_deg = 36.958, lon_deg = -3.459, height_m = 0.0 }\n"
-      "[terrain]\ndem = \"" +
-      (test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").string() +
-      "\"\nresolution_m = 100.0\n"
-      "[[sensor]]\nname = \"nadir\"\nwidth_px = 32\nheight_px = 24\nfov_x_deg = 40.0\n"
-      "position = { lat_deg = 36.958, lon_deg = -3.459, height_m = 4500.0 }\n"
-      "orientation = { pitch_deg = -90.0 }\n";
-  if (!edit_from.empty()) text.replace(text.find(edit_from), edit_from.size(), edit_to);
-  return test::write_text_file(directory, "scene.toml", text);
-}
-
-nlohmann::json read_json(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  return nlohmann::json::parse(file);
-}
-
-// Each test that renders through the clipmap gets a cache of its own.
-std::filesystem::path use_fresh_cache(const std::string& name) {
-  const std::filesystem::path cache = test::fresh_output_dir(name);
-  setenv("LITTORAL_CACHE_DIR", cache.c_str(), 1);
-  return cache;
-}
 
 TEST(CliTest, HelpListsOnlyWorkingCommands) {
   const Result result = run_cli({"--help"});
@@ -98,6 +58,7 @@ TEST(CliTest, RenderWritesExrPngAndSidecar) {
                            "nadir_000000.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
   }
+  EXPECT_FALSE(std::filesystem::exists(out / "nadir_000001.exr"));  // no [frames]: one frame
   std::ifstream json_file(out / "nadir_000000.json");
   const nlohmann::json sidecar = nlohmann::json::parse(json_file);
   EXPECT_EQ(sidecar["sensor"]["name"], "nadir");
@@ -105,7 +66,10 @@ TEST(CliTest, RenderWritesExrPngAndSidecar) {
   EXPECT_EQ(sidecar["seed"], 0);
   EXPECT_FALSE(sidecar["software"]["version"].get<std::string>().empty());
   EXPECT_GT(sidecar["range_statistics"]["valid_pixels"].get<int>(), 700);
-  EXPECT_GT(sidecar["render"]["triangles"].get<int>(), 10000);
+  // Deterministic: no timings, no history-dependent counts (those go to --timings).
+  EXPECT_FALSE(sidecar["render"].contains("render_time_ms"));
+  EXPECT_FALSE(sidecar["render"].contains("triangles"));
+  EXPECT_DOUBLE_EQ(sidecar["time_s"].get<double>(), 0.0);
 }
 
 TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {

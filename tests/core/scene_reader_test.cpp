@@ -202,6 +202,15 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_FALSE(scene.sensors[1].ladar.has_value());
 }
 
+TEST(SceneReaderTest, ReadsTheDemoScenes) {
+  const Scene still = read_scene(test::data_dir() / "demo/lanjaron.toml");
+  EXPECT_EQ(still.frames.count, 1);
+  EXPECT_TRUE(still.sensors.back().ladar.has_value());
+  const Scene flight = read_scene(test::data_dir() / "demo/lanjaron_flight.toml");
+  EXPECT_EQ(flight.frames.count, 20);
+  for (const SensorConfig& sensor : flight.sensors) EXPECT_EQ(sensor.trajectory.size(), 3u);
+}
+
 TEST(SceneReaderTest, ReadsAPackageTerrain) {
   const Scene scene = read_scene(scenes_dir() / "package_terrain.toml");
   ASSERT_TRUE(scene.terrain.package.has_value());

@@ -1,0 +1,109 @@
+// Scenarios from the command line: a moving ladar over the real Lanjaron DTM rendered whole and
+// in three shards gives the same files byte for byte (frames, sidecars, noise); --frames picks
+// frames; bad selections are refused before anything is written; --timings writes its CSV.
+
+#include "app/cli_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+
+namespace littoral::app {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Six frames at 2 Hz of a ladar flying north-east over the anchor, with noise and subsamples.
+std::filesystem::path scenario(const std::string& directory) {
+  return small_scene(directory,
+                     "position = { lat_deg = 36.958, lon_deg = -3.459, height_m = 4500.0 }\n"
+                     "orientation = { pitch_deg = -90.0 }\n",
+                     "[[sensor.keyframe]]\ntime_s = 0.0\n"
+                     "position = { lat_deg = 36.950, lon_deg = -3.465, height_m = 3000.0 }\n"
+                     "orientation = { heading_deg = 30.0, pitch_deg = -60.0 }\n"
+                     "[[sensor.keyframe]]\ntime_s = 3.0\n"
+                     "position = { lat_deg = 36.960, lon_deg = -3.455, height_m = 3200.0 }\n"
+                     "orientation = { heading_deg = 40.0, pitch_deg = -55.0 }\n"
+                     "[sensor.ladar]\nsubsamples = 2\nnoise_sigma_w_m2 = 1e-8\n"
+                     "[frames]\nrate_hz = 2.0\nduration_s = 3.0\n");
+}
+
+std::set<std::string> names_in(const std::filesystem::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    names.insert(entry.path().filename().string());
+  }
+  return names;
+}
+
+std::string bytes_of(const std::filesystem::path& path) {
+  std::string bytes(std::filesystem::file_size(path), '\0');
+  std::ifstream file(path, std::ios::binary);
+  file.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
+}
+
+TEST(ScenarioTest, ShardsTogetherAreByteIdenticalToOneRun) {
+  use_fresh_cache("scenario_cache");
+  const auto scene = scenario("scenario");
+  const auto whole = test::fresh_output_dir("scenario_whole");
+  const auto sharded = test::fresh_output_dir("scenario_sharded");
+  ASSERT_EQ(run_cli({"-q", "render", scene.string(), "--out", whole.string()}).code, kExitSuccess);
+  for (const char* shard : {"2/3", "0/3", "1/3"}) {  // any order: no shard depends on another
+    const Result r = run_cli({"-q", "render", scene.string(), "--out", sharded.string(), "--shard", shard});
+    ASSERT_EQ(r.code, kExitSuccess) << shard << ": " << r.err;
+  }
+  const std::set<std::string> names = names_in(whole);
+  EXPECT_EQ(names.size(), 6u * 6u);  // exr, range, visual and two ladar PNGs, sidecar
+  EXPECT_EQ(names_in(sharded), names);
+  for (const std::string& name : names) {
+    EXPECT_TRUE(bytes_of(whole / name) == bytes_of(sharded / name)) << name << " differs";
+  }
+  // The sensor moved: first and last sidecars have different poses and times.
+  const nlohmann::json first = read_json(whole / "nadir_000000.json");
+  const nlohmann::json last = read_json(whole / "nadir_000005.json");
+  EXPECT_DOUBLE_EQ(last["time_s"].get<double>(), 2.5);
+  EXPECT_NE(first["sensor"]["pose"]["geodetic"], last["sensor"]["pose"]["geodetic"]);
+  EXPECT_EQ(first["scenario"]["frame_count"], 6);
+}
+
+TEST(ScenarioTest, FramesOptionPicksFramesAndTimingsAreWritten) {
+  use_fresh_cache("scenario_frames_cache");
+  const auto scene = scenario("scenario_frames");
+  const auto out = test::fresh_output_dir("scenario_frames_out");
+  const auto timings = out.parent_path() / "scenario_timings.csv";
+  const Result r = run_cli({"-q", "render", scene.string(), "--out", out.string(), "--frames", "2:4",
+                            "--timings", timings.string()});
+  ASSERT_EQ(r.code, kExitSuccess) << r.err;
+  const std::set<std::string> names = names_in(out);
+  EXPECT_TRUE(names.count("nadir_000002.exr") && names.count("nadir_000003.json"));
+  EXPECT_FALSE(names.count("nadir_000001.exr") || names.count("nadir_000004.exr"));
+  std::ifstream csv(timings);
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_THAT(header, HasSubstr("frame,time_s,sensor,update_ms,draw_ms"));
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 2);
+}
+
+TEST(ScenarioTest, BadSelectionsAreRefusedBeforeAnythingIsWritten) {
+  use_fresh_cache("scenario_bad_cache");
+  const auto scene = scenario("scenario_bad");
+  const auto out = test::fresh_output_dir("scenario_bad_out") / "never";
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--frames", "4:9"}, {"--shard", "3/3"}, {"--frames", "x"}}) {
+    std::vector<std::string> args{"render", scene.string(), "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = run_cli(args);
+    EXPECT_EQ(r.code, kExitBadInput) << extra[1];
+    EXPECT_THAT(r.err, HasSubstr(extra[0] + " " + extra[1]));
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
+
+}  // namespace
+}  // namespace littoral::app
