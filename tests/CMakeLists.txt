@@ -51,7 +51,9 @@ littoral_test(render_gltest GL SOURCES render/reference_renderer_gltest.cpp
               render/golden_image_gltest.cpp render/support/golden.cpp
               DEPENDS littoral::render OpenImageIO::OpenImageIO)
 # The command line renders, so its tests need GL.
-littoral_test(app_test GL SOURCES app/cli_test.cpp app/scenario_test.cpp DEPENDS littoral::app)
+littoral_test(app_test GL SOURCES app/cli_test.cpp app/scenario_test.cpp app/fly_gltest.cpp
+              DEPENDS littoral::app OpenImageIO::OpenImageIO)
+littoral_test(flight_controls_test SOURCES app/flight_controls_test.cpp DEPENDS littoral::app)
 
 # The installed binary itself: a misspelled key is exit code 2, names key and line, writes nothing.
 add_test(NAME LittoralBinary.MisspelledKeyExitsTwo

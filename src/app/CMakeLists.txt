@@ -1,6 +1,7 @@
 littoral_module(app
-  SOURCES cli.cpp gl_platform.cpp info_command.cpp plan_command.cpp prep_command.cpp
-          render_command.cpp terrain_package.cpp
+  SOURCES cli.cpp flight_controls.cpp fly_command.cpp fly_script.cpp gl_platform.cpp
+          info_command.cpp plan_command.cpp prep_command.cpp render_command.cpp
+          terrain_package.cpp
   DEPENDS littoral::core littoral::geo littoral::terrain littoral::output littoral::gl
           littoral::render littoral::dataprep CLI11::CLI11 OpenImageIO::OpenImageIO)
 add_executable(littoral main.cpp)

@@ -97,6 +97,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                      "write each frame's stage times (ms) and triangles to this CSV file");
   add_platform_option(*render, platform);
 
+  FlyRequest fly_request;
+  CLI::App* fly = app.add_subcommand("fly", "fly a scene's sensor in a window (GLFW)");
+  fly->add_option("scene", fly_request.scene_file, "scene file (TOML)")->required();
+  fly->add_option("--sensor", fly_request.sensor, "which sensor flies (default: the first)");
+  fly->add_option("--script", fly_request.script, "scripted input instead of the keyboard");
+  fly->add_option("--screenshots", fly_request.screenshots, "directory for screenshots (P)");
+
   PrepRequest prep_request;
   CLI::App* prep = app.add_subcommand("prep", "build a terrain package from DEM and land-cover rasters");
   add_prep_options(*prep, prep_request);
@@ -116,6 +123,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       render_request.platform = platform;
       render_request.quiet = quiet;
       render_command(render_request, out);
+    }
+    if (fly->parsed()) {
+      fly_request.quiet = quiet;
+      fly_command(fly_request, out);
     }
     if (prep->parsed()) {
       prep_request.quiet = prep_request.quiet || quiet;

@@ -34,6 +34,18 @@ struct RenderRequest {
 // clipmap); prints each file written.
 void render_command(const RenderRequest& request, std::ostream& out);
 
+struct FlyRequest {
+  std::filesystem::path scene_file;
+  std::string sensor;                              // default: the scene's first
+  std::optional<std::filesystem::path> script;     // scripted input (app/fly_script.hpp)
+  std::optional<std::filesystem::path> screenshots;  // where P writes; default: here
+  bool quiet = false;
+};
+
+// `littoral fly SCENE`: a GLFW window flying the scene's sensor (app/flight_controls.hpp for
+// the keys), switching sensor modes live; prints screenshot paths and the last pose.
+void fly_command(const FlyRequest& request, std::ostream& out);
+
 struct PrepRequest {
   prep::PrepOptions options;   // all but the anchor
   std::string anchor;          // "LAT,LON", or

@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include <mutex>
+#include <utility>
 
 namespace littoral::gl {
 namespace {
@@ -19,9 +20,41 @@ std::string last_glfw_error() {
   return description ? description : "unknown GLFW error";
 }
 
+// GLFW's key codes for letters and digits are their ASCII codes; the rest are mapped here.
+int key_code(int glfw_key) {
+  if (glfw_key == GLFW_KEY_ESCAPE) return kKeyEscape;
+  if (glfw_key == GLFW_KEY_LEFT_SHIFT || glfw_key == GLFW_KEY_RIGHT_SHIFT) return kKeyShift;
+  if (glfw_key == GLFW_KEY_KP_ADD) return '=';
+  if (glfw_key == GLFW_KEY_KP_SUBTRACT) return '-';
+  if (glfw_key >= 32 && glfw_key < 127) return glfw_key;
+  return -1;
+}
+
+int glfw_key(int key) {
+  if (key == kKeyEscape) return GLFW_KEY_ESCAPE;
+  if (key == kKeyShift) return GLFW_KEY_LEFT_SHIFT;
+  return key;
+}
+
 class GlfwWindow final : public Window {
  public:
-  explicit GlfwWindow(GLFWwindow* window) : window_(window) {}
+  explicit GlfwWindow(GLFWwindow* window) : window_(window) {
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+      auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w));
+      const int code = key_code(key);
+      if (action == GLFW_PRESS && code >= 0) self->presses_.push_back(code);
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+      auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w));
+      const glm::dvec2 at(x, y);
+      if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && self->has_cursor_) {
+        self->drag_ += at - self->cursor_;
+      }
+      self->cursor_ = at;
+      self->has_cursor_ = true;
+    });
+  }
   ~GlfwWindow() override { glfwDestroyWindow(window_); }
 
   void make_current() override { glfwMakeContextCurrent(window_); }
@@ -41,9 +74,22 @@ class GlfwWindow final : public Window {
     glfwGetFramebufferSize(window_, &width, &height);
     return height;
   }
+  bool key_held(int key) const override {
+    if (key == kKeyShift) {
+      return glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+             glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    }
+    return glfwGetKey(window_, glfw_key(key)) == GLFW_PRESS;
+  }
+  std::vector<int> take_key_presses() override { return std::exchange(presses_, {}); }
+  glm::dvec2 take_drag() override { return std::exchange(drag_, glm::dvec2(0.0)); }
 
  private:
   GLFWwindow* window_;
+  std::vector<int> presses_;
+  glm::dvec2 cursor_{0.0};
+  glm::dvec2 drag_{0.0};
+  bool has_cursor_ = false;
 };
 
 }  // namespace

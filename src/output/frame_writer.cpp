@@ -5,6 +5,7 @@
 #include "core/log.hpp"
 #include "core/plan.hpp"
 #include "output/colormap.hpp"
+#include "output/display_image.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -183,18 +184,8 @@ void write_intensity_png(const std::filesystem::path& path, int width, int heigh
                          std::span<const float> intensity) {
   LITTORAL_CHECK(intensity.size() == static_cast<std::size_t>(width) * height,
                  "an intensity image");
-  std::vector<float> positive;
-  for (const float value : intensity) {
-    if (value > 0.0f) positive.push_back(value);
-  }
-  double lo = 1.0, hi = 10.0;
-  if (!positive.empty()) {
-    std::sort(positive.begin(), positive.end());
-    lo = positive[positive.size() / 100];
-    hi = positive[std::min(positive.size() - 1, positive.size() * 995 / 1000)];
-    if (hi <= lo) hi = lo * 10.0;
-  }
-  const double log_lo = std::log10(lo), log_span = std::log10(hi) - log_lo;
+  const auto [log_lo, log_hi] = intensity_scale(intensity);
+  const double log_span = log_hi - log_lo;
   OIIO::ImageBuf canvas(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {

@@ -133,6 +133,7 @@ output::FrameImages SceneRenderer::draw(const SensorView& view, SensorFrame& fra
     frame.timings = {t.update_ms, t.draw_ms, t.read_back_ms};
     frame.record.triangles = t.triangles;
     frame.record.gpu_bytes = clipmap_->gpu_memory().total();
+    frame.clipmap = t;
     return images;
   }
   output::FrameImages images = reference_->render(view, lighting_);

@@ -15,6 +15,7 @@
 #include "output/frame_images.hpp"
 #include "output/sidecar.hpp"
 #include "package/package_reader.hpp"
+#include "render/clipmap_renderer.hpp"
 #include "render/reference_renderer.hpp"
 #include "terrain/dem_reader.hpp"
 #include "terrain/terrain_mesh.hpp"
@@ -26,7 +27,6 @@
 
 namespace littoral::render {
 
-class ClipmapRenderer;
 
 struct TerrainScene {
   TerrainRenderer renderer = TerrainRenderer::kClipmap;
@@ -57,6 +57,7 @@ struct SensorFrame {
   FrameTimings timings;
   nlohmann::json ladar_record;  // null for a passive sensor: the ladar's parameters, statistics
   ladar::LadarTimings ladar_timings;
+  ClipmapTimings clipmap;  // with the clipmap: uploads, culling, the finest level drawn
 };
 
 class SceneRenderer {

@@ -21,8 +21,10 @@ using ::testing::Not;
 TEST(CliTest, HelpListsOnlyWorkingCommands) {
   const Result result = run_cli({"--help"});
   EXPECT_EQ(result.code, kExitSuccess);
-  for (const char* command : {"info", "plan", "render", "prep"}) EXPECT_THAT(result.out, HasSubstr(command));
-  for (const char* later : {"fly", "bench", "not implemented"}) {
+  for (const char* command : {"info", "plan", "render", "fly", "prep"}) {
+    EXPECT_THAT(result.out, HasSubstr(command));
+  }
+  for (const char* later : {"bench", "not implemented"}) {
     EXPECT_THAT(result.out, Not(HasSubstr(later)));
   }
 }

@@ -1,0 +1,123 @@
+#include "output/display_image.hpp"
+
+#include "core/check.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "output/colormap.hpp"
+#include "output/frame_writer.hpp"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace littoral::output {
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+float srgb(float linear) {
+  const float x = std::clamp(linear, 0.0f, 1.0f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+// The colour of source pixel p, in display (sRGB-encoded) values.
+std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::size_t p,
+                            double lo, double hi) {
+  const std::array<float, 3> black{0.0f, 0.0f, 0.0f};
+  switch (kind) {
+    case DisplayKind::kVisual: {
+      const float* v = &images.visual_rgb[3 * p];
+      return {srgb(v[0]), srgb(v[1]), srgb(v[2])};
+    }
+    case DisplayKind::kRange:
+    case DisplayKind::kLadarRange: {
+      const float r = kind == DisplayKind::kRange ? images.range_m[p] : images.ladar.range_m[p];
+      return std::isnan(r) ? black : jet((r - lo) / std::max(hi - lo, 1e-6));
+    }
+    case DisplayKind::kLadarIntensity: {
+      const float v = images.ladar.intensity[p];
+      const float g = v > 0.0f ? static_cast<float>(std::clamp(
+                                     (std::log10(v) - lo) / std::max(hi - lo, 1e-9), 0.0, 1.0))
+                               : 0.0f;
+      return {g, g, g};
+    }
+  }
+  return black;
+}
+
+std::pair<double, double> scale_of(const FrameImages& images, DisplayKind kind) {
+  if (kind == DisplayKind::kLadarIntensity) return intensity_scale(images.ladar.intensity);
+  if (kind == DisplayKind::kVisual) return {0.0, 1.0};
+  const RangeStatistics s = range_statistics(kind == DisplayKind::kRange
+                                                 ? std::span<const float>(images.range_m)
+                                                 : std::span<const float>(images.ladar.range_m));
+  return {s.min_m, s.max_m > s.min_m ? s.max_m : s.min_m + 1.0};
+}
+
+}  // namespace
+
+std::pair<double, double> intensity_scale(std::span<const float> intensity) {
+  std::vector<float> positive;
+  for (const float value : intensity) {
+    if (value > 0.0f) positive.push_back(value);
+  }
+  if (positive.empty()) return {0.0, 1.0};
+  std::sort(positive.begin(), positive.end());
+  const double lo = positive[positive.size() / 100];
+  double hi = positive[std::min(positive.size() - 1, positive.size() * 995 / 1000)];
+  if (hi <= lo) hi = lo * 10.0;
+  return {std::log10(lo), std::log10(hi)};
+}
+
+bool can_display(const FrameImages& images, DisplayKind kind) {
+  switch (kind) {
+    case DisplayKind::kVisual: return images.has_visual();
+    case DisplayKind::kRange: return images.has_range();
+    case DisplayKind::kLadarRange:
+    case DisplayKind::kLadarIntensity: return images.has_ladar();
+  }
+  return false;
+}
+
+Rgb8Image display_image(const FrameImages& images, DisplayKind kind, int width, int height,
+                        const std::vector<std::string>& hud_lines) {
+  LITTORAL_CHECK(can_display(images, kind), "the image to display");
+  LITTORAL_CHECK(width > 0 && height > 0, "a display size");
+  const auto [lo, hi] = scale_of(images, kind);
+  OIIO::ImageBuf canvas(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
+  for (int y = 0; y < height; ++y) {
+    const int sy = std::min(images.height - 1, y * images.height / height);
+    for (int x = 0; x < width; ++x) {
+      const int sx = std::min(images.width - 1, x * images.width / width);
+      const auto c = colour(images, kind, static_cast<std::size_t>(sy) * images.width + sx, lo, hi);
+      canvas.setpixel(x, y, c.data());
+    }
+  }
+  const int font_px = std::clamp(height / 30, 10, 18);
+  const float white[3] = {1.0f, 1.0f, 1.0f};
+  for (std::size_t i = 0; i < hud_lines.size(); ++i) {
+    const int baseline = static_cast<int>(i + 1) * (font_px + 4);
+    if (!OIIO::ImageBufAlgo::render_text(canvas, 6, baseline, hud_lines[i], font_px, kFont, white)) {
+      log::warn("HUD text left out: {}", canvas.geterror());
+      break;
+    }
+  }
+  Rgb8Image out{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
+  canvas.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, out.rgb.data());
+  return out;
+}
+
+void write_png(const std::filesystem::path& path, const Rgb8Image& image) {
+  OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8),
+                        const_cast<std::uint8_t*>(image.rgb.data()));
+  if (!buffer.write(path.string(), OIIO::TypeDesc::UINT8)) {
+    throw RuntimeFailure("cannot write " + path.string() + ": " + buffer.geterror());
+  }
+}
+
+}  // namespace littoral::output
