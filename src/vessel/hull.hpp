@@ -1,0 +1,46 @@
+#pragma once
+// Hulls as closed triangle meshes in the body frame (x forward, y to port, z up; metres), the
+// parametric hulls of the validation cases (a box barge, a Wigley hull), their mass properties
+// by the divergence theorem (Mirtich 1996, "Fast and accurate computation of polyhedral mass
+// properties": volume, centroid and inertia of the enclosed solid as sums over signed
+// tetrahedra from the origin), and the watertightness check the hydrostatics rely on: every
+// edge used exactly twice, in opposite directions. Plain C++ (issue 8, item 1).
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace littoral::vessel {
+
+struct HullMesh {
+  std::vector<glm::dvec3> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+};
+
+struct SolidProperties {
+  double volume_m3 = 0.0;
+  glm::dvec3 centroid{0.0};
+  glm::dmat3 inertia_per_density{0.0};  // about the centroid, for density 1 (kg/m^3)
+};
+
+// Length along x, beam along y, depth along z; keel at z = 0, centred in x and y.
+HullMesh box_hull(double length_m, double beam_m, double depth_m);
+
+// Wigley's parabolic hull y = (B/2)(1 - (2x/L)^2)(1 - (z/T)^2) below the design waterline z = 0
+// (keel at z = -T), extended wall-sided to z = freeboard; `stations` x `waterlines` facets a
+// side, closed by a deck.
+HullMesh wigley_hull(double length_m, double beam_m, double draft_m, double freeboard_m,
+                     int stations = 40, int waterlines = 12);
+
+SolidProperties solid_properties(const HullMesh& hull);
+
+// "a -> b" for every edge not matched by its reverse exactly once; empty for a closed mesh.
+std::vector<std::string> open_edges(const HullMesh& hull);
+// Throws DataError naming `source` and up to ten open edges.
+void check_watertight(const HullMesh& hull, const std::string& source);
+
+}  // namespace littoral::vessel

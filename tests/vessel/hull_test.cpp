@@ -1,0 +1,60 @@
+// Hull meshes against closed forms: the box's volume, centroid and inertia; Wigley's volume
+// (4/9) L B T below the waterline plus (2/3) L B F above, converging with the mesh; closed
+// meshes pass the watertight check and an open one is refused naming its edges.
+
+#include "vessel/hull.hpp"
+
+#include "core/error.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace littoral::vessel {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(HullTest, BoxMassPropertiesAreExact) {
+  const HullMesh box = box_hull(10.0, 4.0, 3.0);
+  EXPECT_TRUE(open_edges(box).empty());
+  const SolidProperties p = solid_properties(box);
+  EXPECT_NEAR(p.volume_m3, 120.0, 1e-9);
+  EXPECT_NEAR(p.centroid.z, 1.5, 1e-12);
+  EXPECT_NEAR(p.centroid.x, 0.0, 1e-12);
+  // Solid cuboid: I_xx = V (B^2 + D^2) / 12 etc. (density 1), no products of inertia.
+  EXPECT_NEAR(p.inertia_per_density[0][0], 120.0 * (16.0 + 9.0) / 12.0, 1e-9);
+  EXPECT_NEAR(p.inertia_per_density[1][1], 120.0 * (100.0 + 9.0) / 12.0, 1e-9);
+  EXPECT_NEAR(p.inertia_per_density[2][2], 120.0 * (100.0 + 16.0) / 12.0, 1e-9);
+  EXPECT_NEAR(p.inertia_per_density[0][1], 0.0, 1e-9);
+  EXPECT_NEAR(p.inertia_per_density[1][2], 0.0, 1e-9);
+}
+
+TEST(HullTest, WigleyVolumeConvergesToTheClosedForm) {
+  const double l = 100.0, b = 10.0, t = 6.25, f = 3.0;
+  const double expected = 4.0 / 9.0 * l * b * t + 2.0 / 3.0 * l * b * f;
+  double previous_error = 1e30;
+  for (const int stations : {20, 40, 80}) {
+    const HullMesh hull = wigley_hull(l, b, t, f, stations, stations / 2);
+    ASSERT_TRUE(open_edges(hull).empty()) << stations;
+    const double error = std::abs(solid_properties(hull).volume_m3 / expected - 1.0);
+    EXPECT_LT(error, previous_error);
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 2e-3);
+}
+
+TEST(HullTest, OpenHullIsRefusedNamingItsEdges) {
+  HullMesh box = box_hull(2.0, 1.0, 1.0);
+  box.triangles.pop_back();  // a hole in the stern
+  try {
+    check_watertight(box, "boat.obj");
+    FAIL() << "an open hull was accepted";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("boat.obj"));
+    EXPECT_THAT(e.what(), HasSubstr("not watertight: 3 edge(s)"));
+    EXPECT_THAT(e.what(), HasSubstr("->"));
+  }
+}
+
+}  // namespace
+}  // namespace littoral::vessel
