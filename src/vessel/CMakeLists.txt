@@ -2,4 +2,4 @@
 # the water surface interface, the 6-DOF rigid body and its sub-stepped integration.
 littoral_module(vessel
   SOURCES hull.cpp hull_forces.cpp vessel.cpp
-  DEPENDS littoral::core glm::glm)
+  DEPENDS littoral::core littoral::ocean glm::glm)

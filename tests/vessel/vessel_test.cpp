@@ -3,6 +3,7 @@
 // 6 m box ship has GM = 0.556 m, heave 6.95 s and roll 21.5 s; energy is conserved in calm water
 // without damping; and the stiff and extreme cases stay finite and bounded.
 
+#include "vessel/ocean_water.hpp"
 #include "vessel/vessel.hpp"
 
 #include <glm/gtc/quaternion.hpp>
@@ -218,6 +219,45 @@ TEST(VesselTest, DegenerateFacetsChangeNothing) {
   EXPECT_EQ(with.hydrostatic.force, clean.hydrostatic.force);
   EXPECT_EQ(with.drag.force, clean.drag.force);
   EXPECT_EQ(with.drag.torque, clean.drag.torque);
+}
+
+// In a 10 m/s wind sea (waves of 50-100 m) a small light box rides the surface: its waterline
+// follows the ocean's height under it, through the same physics query the renderer's surface
+// uses.
+TEST(VesselTest, SmallBoxRidesTheOceanSurface) {
+  ocean::OceanConfig config;
+  config.sea.wind_speed_mps = 10.0;
+  config.n = 64;
+  config.cascades = 1;
+  config.foam = false;
+  config.seed = 3;
+  ocean::OceanSurface sea(config);
+  const OceanWater water(sea);
+  VesselConfig c = box_config(2.0, 2.0, 1.0, 400.0, 0.4);
+  const double draft = 400.0 / (kRho * 4.0);
+  sea.update(0.0);
+  VesselState start = floating(c, draft);
+  start.position.z += water.at(0.0, 0.0).height_m;
+  Vessel boat(c, start);
+  double sum2 = 0.0, eta2 = 0.0;
+  int count = 0;
+  for (int i = 1; i <= 20 * 30; ++i) {
+    sea.update(i / 30.0);
+    boat.step(1.0 / 30.0, water);
+    ASSERT_TRUE(std::isfinite(boat.state().position.z));
+    if (i < 5 * 30) continue;  // let the start-up transient pass
+    const glm::dvec3 p = boat.state().position;
+    const double eta = water.at(p.x, p.y).height_m;
+    const double waterline = p.z - c.cog_body.z + draft;  // keel + draft
+    sum2 += (waterline - eta) * (waterline - eta);
+    eta2 += eta * eta;
+    ++count;
+  }
+  const double rms_error = std::sqrt(sum2 / count), rms_eta = std::sqrt(eta2 / count);
+  EXPECT_GT(rms_eta, 0.3);                  // there are waves (Hs ~ 4 x rms)
+  EXPECT_LT(rms_error, 0.25 * rms_eta);     // and the box rides them
+  std::printf("box in a 10 m/s sea: surface rms %.3f m, waterline - surface rms %.3f m\n", rms_eta,
+              rms_error);
 }
 
 }  // namespace
