@@ -18,3 +18,7 @@ add_executable(bench_ladar ladar_bench.cpp)
 target_link_libraries(bench_ladar PRIVATE littoral::render littoral::dataprep)
 target_compile_definitions(bench_ladar PRIVATE LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 littoral_apply_warnings(bench_ladar)
+
+add_executable(bench_vessel vessel_bench.cpp)
+target_link_libraries(bench_vessel PRIVATE littoral::vessel)
+littoral_apply_warnings(bench_vessel)

@@ -1,5 +1,8 @@
-# Boats (no GL): hull meshes and their mass properties, hydrostatic and drag forces per facet on
-# the water surface interface, the 6-DOF rigid body and its sub-stepped integration.
+# Boats (no GL): hull meshes (parametric and OBJ) and their mass properties, hydrostatic and
+# drag forces per facet on the water surface interface (calm, or the FFT ocean), the 6-DOF
+# rigid body and its sub-stepped integration.
+find_package(tinyobjloader CONFIG REQUIRED)
 littoral_module(vessel
-  SOURCES hull.cpp hull_forces.cpp vessel.cpp
-  DEPENDS littoral::core littoral::ocean glm::glm)
+  SOURCES hull.cpp hull_forces.cpp obj_hull.cpp vessel.cpp
+  DEPENDS littoral::core littoral::ocean glm::glm
+  PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double)

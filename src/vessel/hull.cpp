@@ -139,7 +139,7 @@ std::vector<std::string> open_edges(const HullMesh& hull) {
   for (const auto& [edge, count] : edges) {
     const auto reverse = edges.find({edge.second, edge.first});
     if (count != 1 || reverse == edges.end() || reverse->second != 1) {
-      open.push_back(std::to_string(edge.first) + " -> " + std::to_string(edge.second));
+      open.push_back("v" + std::to_string(edge.first + 1) + " -> v" + std::to_string(edge.second + 1));
     }
   }
   return open;

@@ -38,7 +38,8 @@ HullMesh wigley_hull(double length_m, double beam_m, double draft_m, double free
 
 SolidProperties solid_properties(const HullMesh& hull);
 
-// "a -> b" for every edge not matched by its reverse exactly once; empty for a closed mesh.
+// "va -> vb" (vertex numbers from 1, as in OBJ files) for every edge not matched by its reverse
+// exactly once; empty for a closed mesh.
 std::vector<std::string> open_edges(const HullMesh& hull);
 // Throws DataError naming `source` and up to ten open edges.
 void check_watertight(const HullMesh& hull, const std::string& source);

@@ -3,8 +3,10 @@
 // meshes pass the watertight check and an open one is refused naming its edges.
 
 #include "vessel/hull.hpp"
+#include "vessel/obj_hull.hpp"
 
 #include "core/error.hpp"
+#include "support/test_paths.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -53,6 +55,38 @@ TEST(HullTest, OpenHullIsRefusedNamingItsEdges) {
     EXPECT_THAT(e.what(), HasSubstr("boat.obj"));
     EXPECT_THAT(e.what(), HasSubstr("not watertight: 3 edge(s)"));
     EXPECT_THAT(e.what(), HasSubstr("->"));
+  }
+}
+
+// A 4 x 2 x 1 m box as OBJ quads (triangulated on reading), numbered from 1.
+constexpr const char* kBoxObj =
+    "# box\nv -2 -1 0\nv 2 -1 0\nv 2 1 0\nv -2 1 0\nv -2 -1 1\nv 2 -1 1\nv 2 1 1\nv -2 1 1\n"
+    "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 2 3 7 6\n";
+
+TEST(HullTest, ObjHullIsReadTriangulatedAndChecked) {
+  const auto good = test::write_text_file("obj_hull", "box.obj", std::string(kBoxObj) + "f 4 1 5 8\n");
+  const HullMesh box = read_obj_hull(good);
+  EXPECT_EQ(box.triangles.size(), 12u);
+  EXPECT_NEAR(solid_properties(box).volume_m3, 8.0, 1e-12);
+  const auto open = test::write_text_file("obj_hull", "open.obj", kBoxObj);  // no stern
+  try {
+    read_obj_hull(open);
+    FAIL() << "an open OBJ hull was accepted";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("open.obj"));
+    EXPECT_THAT(e.what(), HasSubstr("not watertight: 4 edge(s)"));
+    EXPECT_THAT(e.what(), HasSubstr("v5 -> v1"));  // the stern face 4 1 5 8 is missing
+  }
+  for (const char* name : {"missing.obj", "empty.obj"}) {
+    const auto path = std::string(name) == "empty.obj"
+                          ? test::write_text_file("obj_hull_empty", name, "# nothing\nv 0 0 0\n")
+                          : test::output_dir("obj_hull_missing") / name;
+    try {
+      read_obj_hull(path);
+      FAIL() << name;
+    } catch (const DataError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(name));
+    }
   }
 }
 
