@@ -44,6 +44,8 @@ littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltes
               DEPENDS littoral::gl)
 littoral_test(clipmap_extremes_gltest GL SOURCES render/clipmap_extremes_gltest.cpp
               render/support/flat_package.cpp DEPENDS littoral::render littoral::dataprep)
+littoral_test(infrared_gltest GL LOCK dataprep SOURCES render/infrared_gltest.cpp
+              DEPENDS littoral::render littoral::dataprep littoral::output)
 littoral_test(ladar_gltest GL SOURCES render/ladar_gltest.cpp render/support/flat_package.cpp
               DEPENDS littoral::render littoral::dataprep)
 littoral_test(clipmap_gltest GL LOCK dataprep SOURCES render/clipmap_renderer_gltest.cpp
@@ -84,4 +86,4 @@ littoral_test(ocean_test SOURCES ocean/spectrum_test.cpp ocean/sea_state_test.cp
   ocean/cascade_test.cpp ocean/ocean_surface_test.cpp DEPENDS littoral::ocean)
 littoral_test(radiometry_test SOURCES radiometry/planck_test.cpp radiometry/fresnel_test.cpp
               radiometry/atmosphere_test.cpp DEPENDS littoral::radiometry)
-littoral_test(lcc_test SOURCES lcc/material_table_test.cpp DEPENDS littoral::lcc littoral::dataprep)
+littoral_test(lcc_test SOURCES lcc/material_table_test.cpp lcc/infrared_test.cpp DEPENDS littoral::lcc littoral::dataprep)

@@ -32,7 +32,7 @@ Scene flight_scene(Scene scene, const std::string& sensor_name) {
   chosen->trajectory.clear();
   if (!chosen->ladar) chosen->ladar = LadarConfig{};
   scene.sensors = {*chosen};
-  scene.output.images = {ImageKind::kRange, ImageKind::kVisual};
+  scene.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kMwir, ImageKind::kLwir};
   return scene;
 }
 
@@ -66,6 +66,8 @@ output::DisplayKind display_kind(FlyMode mode) {
     case FlyMode::kRange: return output::DisplayKind::kRange;
     case FlyMode::kLadarRange: return output::DisplayKind::kLadarRange;
     case FlyMode::kLadarIntensity: return output::DisplayKind::kLadarIntensity;
+    case FlyMode::kMwir: return output::DisplayKind::kMwir;
+    case FlyMode::kLwir: return output::DisplayKind::kLwir;
     default: return output::DisplayKind::kVisual;
   }
 }
@@ -73,11 +75,9 @@ output::DisplayKind display_kind(FlyMode mode) {
 std::vector<std::string> hud(const FlightControls& controls, const render::SensorFrame& f,
                              int levels, double frame_ms, const geo::SensorPose& pose) {
   char line[4][160];
-  const FlyMode mode = controls.mode();
-  const bool ir = mode == FlyMode::kMwir || mode == FlyMode::kLwir;
-  std::snprintf(line[0], sizeof line[0], "%s%s   frame %.1f ms (terrain %.1f, ladar %.1f)",
-                std::string(to_string(mode)).c_str(), ir ? ": no IR pass yet, showing visual" : "",
-                frame_ms, f.timings.total_ms(), f.ladar_timings.total_ms);
+  std::snprintf(line[0], sizeof line[0], "%s   frame %.1f ms (terrain %.1f, ladar %.1f)",
+                std::string(to_string(controls.mode())).c_str(), frame_ms, f.timings.total_ms(),
+                f.ladar_timings.total_ms);
   std::snprintf(line[1], sizeof line[1], "clipmap: levels %d-%d of %d, %llu texels uploaded (%.1f kB)",
                 f.clipmap.first_level, levels - 1, levels,
                 static_cast<unsigned long long>(f.clipmap.texels_uploaded),

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <tuple>
 
 namespace littoral {
 
@@ -31,6 +32,12 @@ std::vector<std::string> sensor_files(const Scene& scene, const SensorConfig& co
   }
   if (output.png && output.wants(ImageKind::kVisual)) {
     files.push_back(frame_file_name(sensor, 0, kVisualPngSuffix));
+  }
+  if (output.png && output.wants(ImageKind::kMwir)) {
+    files.push_back(frame_file_name(sensor, 0, kMwirPngSuffix));
+  }
+  if (output.png && output.wants(ImageKind::kLwir)) {
+    files.push_back(frame_file_name(sensor, 0, kLwirPngSuffix));
   }
   if (output.png && config.ladar) {
     files.push_back(frame_file_name(sensor, 0, kLadarRangePngSuffix));
@@ -85,6 +92,14 @@ Plan make_plan(const Scene& scene) {
   plan.subsystems.push_back({"pass.range", "ideal range, camera-relative"});
   if (output.wants(ImageKind::kVisual)) {
     plan.subsystems.push_back({"pass.visual", "sun-lit albedo by height and slope"});
+  }
+  for (const auto& [kind, name, band] :
+       {std::tuple{ImageKind::kMwir, "pass.mwir", "3-5 um"}, std::tuple{ImageKind::kLwir, "pass.lwir", "8-12 um"}}) {
+    if (output.wants(kind)) {
+      plan.subsystems.push_back({name, std::string("in-band radiance ") + band +
+                                           ": per-class Planck radiance once, emission, sky and "
+                                           "sun reflection, Beer-Lambert path"});
+    }
   }
   std::string ladars;
   for (const SensorConfig& sensor : scene.sensors) {

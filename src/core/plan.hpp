@@ -46,6 +46,8 @@ inline constexpr const char* kExrSuffix = ".exr";
 inline constexpr const char* kRangePngSuffix = "_range.png";
 inline constexpr const char* kVisualPngSuffix = "_visual.png";
 inline constexpr const char* kSidecarSuffix = ".json";
+inline constexpr const char* kMwirPngSuffix = "_mwir.png";
+inline constexpr const char* kLwirPngSuffix = "_lwir.png";
 inline constexpr const char* kLadarRangePngSuffix = "_ladar_range.png";
 inline constexpr const char* kLadarIntensityPngSuffix = "_ladar_intensity.png";
 

@@ -15,7 +15,7 @@ namespace littoral {
 
 enum class VerticalDatum { kEllipsoid, kEgm96 };
 enum class Resampling { kNearest, kBilinear, kCubic };
-enum class ImageKind { kRange, kVisual };
+enum class ImageKind { kRange, kVisual, kMwir, kLwir };
 
 // A rectangle in the scene frame (metres, x east, y north).
 struct LocalWindow {
@@ -52,6 +52,15 @@ struct RenderConfig {
   int clipmap_n = 255;                  // samples a level side, 2^k - 1 in [63, 1023]
   std::optional<int> clipmap_levels;    // default: enough to cover the terrain from each sensor
   LevelDrop clipmap_level_drop = LevelDrop::kPixel;
+};
+
+// The infrared passes' atmosphere (lcc/infrared.hpp).
+struct InfraredConfig {
+  double air_temperature_k = 288.15;
+  double sky_emissivity_mwir = 0.55;   // downwelling sky radiance / B_band(T_air)
+  double sky_emissivity_lwir = 0.75;
+  double extinction_mwir_per_km = 0.25;  // Beer-Lambert at sea level
+  double extinction_lwir_per_km = 0.15;
 };
 
 struct SunConfig {
@@ -140,6 +149,7 @@ struct Scene {
   TerrainConfig terrain;
   RenderConfig render;
   SunConfig sun;
+  InfraredConfig infrared;
   std::vector<SensorConfig> sensors;
   FramesConfig frames;  // one frame at time_s unless the scene has a [frames] table
   OutputConfig output;

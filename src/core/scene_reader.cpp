@@ -24,7 +24,7 @@ constexpr NumberRange kLongitude{-180.0, 180.0, "degrees"};
 constexpr NumberRange kHeight{-12000.0, 1.0e6, "metres above the WGS84 ellipsoid"};
 constexpr NumberRange kLocalCoordinate{-1.0e6, 1.0e6, "metres"};
 
-constexpr std::array<std::string_view, 2> kImageNames{"range", "visual"};
+constexpr std::array<std::string_view, 4> kImageNames{"range", "visual", "mwir", "lwir"};
 constexpr std::array<std::string_view, 2> kDatumNames{"ellipsoid", "egm96"};
 constexpr std::array<std::string_view, 3> kResamplingNames{"nearest", "bilinear", "cubic"};
 constexpr std::array<std::string_view, 2> kTerrainRendererNames{"clipmap", "reference"};
@@ -271,7 +271,7 @@ OutputConfig read_output(TomlTableReader& root) {
     for (const std::string& name : *names) {
       const auto found = std::find(kImageNames.begin(), kImageNames.end(), name);
       if (found == kImageNames.end()) {
-        table->fail_value("images", "a list drawn from \"range\", \"visual\"");
+        table->fail_value("images", "a list drawn from \"range\", \"visual\", \"mwir\", \"lwir\"");
       }
       const auto kind = static_cast<ImageKind>(found - kImageNames.begin());
       if (output.wants(kind)) table->fail_value("images", "a list without repeats");
@@ -330,6 +330,15 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
         sun->number_or("azimuth_deg", 135.0, {0.0, 360.0, "degrees", false, true});
     scene.sun.elevation_deg = sun->number_or("elevation_deg", 45.0, {-90.0, 90.0, "degrees"});
     sun->finish();
+  }
+  if (auto ir = root.optional_table("infrared")) {
+    InfraredConfig& c = scene.infrared;
+    c.air_temperature_k = ir->number_or("air_temperature_k", 288.15, {150.0, 400.0, "kelvin"});
+    c.sky_emissivity_mwir = ir->number_or("sky_emissivity_mwir", 0.55, {0.0, 1.0, ""});
+    c.sky_emissivity_lwir = ir->number_or("sky_emissivity_lwir", 0.75, {0.0, 1.0, ""});
+    c.extinction_mwir_per_km = ir->number_or("extinction_mwir_per_km", 0.25, {0.0, 100.0, "per km"});
+    c.extinction_lwir_per_km = ir->number_or("extinction_lwir_per_km", 0.15, {0.0, 100.0, "per km"});
+    ir->finish();
   }
   scene.sensors = read_sensors(root, absolute.parent_path());
   if (auto frames = root.optional_table("frames")) {

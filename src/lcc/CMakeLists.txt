@@ -5,5 +5,5 @@ configure_file(builtin_materials.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/builtin_mat
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              "${PROJECT_SOURCE_DIR}/data/materials/materials.csv")
 littoral_module(lcc
-  SOURCES material_table.cpp "${CMAKE_CURRENT_BINARY_DIR}/builtin_materials.cpp"
-  DEPENDS littoral::core littoral::package littoral::radiometry)
+  SOURCES material_table.cpp infrared.cpp "${CMAKE_CURRENT_BINARY_DIR}/builtin_materials.cpp"
+  DEPENDS littoral::core littoral::package littoral::radiometry glm::glm)

@@ -39,6 +39,12 @@ std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::si
       const float r = kind == DisplayKind::kRange ? images.range_m[p] : images.ladar.range_m[p];
       return std::isnan(r) ? black : jet((r - lo) / std::max(hi - lo, 1e-6));
     }
+    case DisplayKind::kMwir:
+    case DisplayKind::kLwir: {
+      const float v = kind == DisplayKind::kMwir ? images.mwir[p] : images.lwir[p];
+      const float g = static_cast<float>(std::clamp((v - lo) / std::max(hi - lo, 1e-9), 0.0, 1.0));
+      return {g, g, g};
+    }
     case DisplayKind::kLadarIntensity: {
       const float v = images.ladar.intensity[p];
       const float g = v > 0.0f ? static_cast<float>(std::clamp(
@@ -53,6 +59,12 @@ std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::si
 std::pair<double, double> scale_of(const FrameImages& images, DisplayKind kind) {
   if (kind == DisplayKind::kLadarIntensity) return intensity_scale(images.ladar.intensity);
   if (kind == DisplayKind::kVisual) return {0.0, 1.0};
+  if (kind == DisplayKind::kMwir || kind == DisplayKind::kLwir) {
+    std::vector<float> sorted = kind == DisplayKind::kMwir ? images.mwir : images.lwir;
+    std::sort(sorted.begin(), sorted.end());
+    const double lo = sorted[sorted.size() / 100], hi = sorted[sorted.size() * 99 / 100];
+    return {lo, hi > lo ? hi : lo + 1.0};
+  }
   const RangeStatistics s = range_statistics(kind == DisplayKind::kRange
                                                  ? std::span<const float>(images.range_m)
                                                  : std::span<const float>(images.ladar.range_m));
@@ -80,6 +92,8 @@ bool can_display(const FrameImages& images, DisplayKind kind) {
     case DisplayKind::kRange: return images.has_range();
     case DisplayKind::kLadarRange:
     case DisplayKind::kLadarIntensity: return images.has_ladar();
+    case DisplayKind::kMwir: return images.has_mwir();
+    case DisplayKind::kLwir: return images.has_lwir();
   }
   return false;
 }

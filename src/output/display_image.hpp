@@ -1,7 +1,7 @@
 #pragma once
 // The images of a frame as a person looks at them (the flythrough's window and screenshots):
 // sRGB visual, colour-coded range (the frame's own scale, black where nothing was seen or
-// detected), logarithmic ladar intensity; scaled to a display size (nearest pixel) and with
+// detected), logarithmic ladar intensity, IR radiance in grey (1st to 99th percentile); scaled to a display size (nearest pixel) and with
 // lines of HUD text at the top left.
 
 #include "output/frame_images.hpp"
@@ -15,7 +15,7 @@
 
 namespace littoral::output {
 
-enum class DisplayKind { kVisual, kRange, kLadarRange, kLadarIntensity };
+enum class DisplayKind { kVisual, kRange, kLadarRange, kLadarIntensity, kMwir, kLwir };
 
 struct Rgb8Image {
   int width = 0;

@@ -30,11 +30,15 @@ struct FrameImages {
   std::vector<float> surface;     // G-buffer: 4 per pixel, unit normal (ENU) and class code;
                                   // only when a pass asks for it
   LadarImages ladar;              // empty for a passive sensor
+  std::vector<float> mwir;        // in-band radiance, W m^-2 sr^-1 (3-5 um); when asked
+  std::vector<float> lwir;        // (8-12 um)
 
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * height; }
   bool has_range() const { return !range_m.empty(); }
   bool has_visual() const { return !visual_rgb.empty(); }
   bool has_ladar() const { return !ladar.empty(); }
+  bool has_mwir() const { return !mwir.empty(); }
+  bool has_lwir() const { return !lwir.empty(); }
 };
 
 struct RangeStatistics {

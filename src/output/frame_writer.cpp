@@ -72,6 +72,8 @@ std::vector<std::pair<std::string, const std::vector<float>*>> scalar_channels(
     const FrameImages& images) {
   std::vector<std::pair<std::string, const std::vector<float>*>> channels;
   if (images.has_range()) channels.emplace_back("range", &images.range_m);
+  if (images.has_mwir()) channels.emplace_back("mwir", &images.mwir);
+  if (images.has_lwir()) channels.emplace_back("lwir", &images.lwir);
   if (images.has_ladar()) {
     const LadarImages& ladar = images.ladar;
     channels.emplace_back("ladar.range", &ladar.range_m);
@@ -199,6 +201,24 @@ void write_intensity_png(const std::filesystem::path& path, int width, int heigh
   save(canvas, path);
 }
 
+void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
+                        std::span<const float> radiance) {
+  std::vector<float> sorted(radiance.begin(), radiance.end());
+  std::sort(sorted.begin(), sorted.end());
+  const double lo = sorted.empty() ? 0.0 : sorted[sorted.size() / 100];
+  const double hi = sorted.empty() ? 1.0 : sorted[sorted.size() * 99 / 100];
+  const double span = hi > lo ? hi - lo : 1.0;
+  OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width, images.height, 1, OIIO::TypeDesc::FLOAT));
+  for (int y = 0; y < images.height; ++y) {
+    for (int x = 0; x < images.width; ++x) {
+      const float grey = static_cast<float>(std::clamp(
+          (radiance[static_cast<std::size_t>(y) * images.width + x] - lo) / span, 0.0, 1.0));
+      canvas.setpixel(x, y, &grey);
+    }
+  }
+  save(canvas, path);
+}
+
 void write_visual_png(const std::filesystem::path& path, const FrameImages& images) {
   LITTORAL_CHECK(images.has_visual(), "no visual image");
   OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width, images.height, 3, OIIO::TypeDesc::FLOAT));
@@ -245,6 +265,8 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
     write_range_png(stage(kRangePngSuffix), images, min_m, max_m);
   }
   if (output.png && images.has_visual()) write_visual_png(stage(kVisualPngSuffix), images);
+  if (output.png && images.has_mwir()) write_radiance_png(stage(kMwirPngSuffix), images, images.mwir);
+  if (output.png && images.has_lwir()) write_radiance_png(stage(kLwirPngSuffix), images, images.lwir);
   if (output.png && images.has_ladar()) {
     const LadarImages& ladar = images.ladar;
     const auto [min_m, max_m] = range_preview_scale(output, range_statistics(ladar.range_m));

@@ -38,6 +38,10 @@ void write_range_png(const std::filesystem::path& path, int width, int height,
 void write_intensity_png(const std::filesystem::path& path, int width, int height,
                          std::span<const float> intensity);
 
+// Grey, linear in radiance between its 1st and 99th percentiles (an IR image).
+void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
+                        std::span<const float> radiance);
+
 void write_visual_png(const std::filesystem::path& path, const FrameImages& images);
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& document);

@@ -56,6 +56,12 @@ json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame, dou
   if (images.has_range()) {
     channels.push_back({{"name", "range"}, {"unit", "m"}, {"no_return", "NaN"}});
   }
+  if (images.has_mwir()) {
+    channels.push_back({{"name", "mwir"}, {"unit", "W m^-2 sr^-1"}, {"band_um", {3.0, 5.0}}});
+  }
+  if (images.has_lwir()) {
+    channels.push_back({{"name", "lwir"}, {"unit", "W m^-2 sr^-1"}, {"band_um", {8.0, 12.0}}});
+  }
   if (images.has_ladar()) {
     channels.push_back({{"name", "ladar.range"}, {"unit", "m"}, {"no_detection", "NaN"}});
     channels.push_back({{"name", "ladar.intensity"}, {"unit", "W/m^2 at the aperture"}});

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 namespace littoral::render {
 namespace {
@@ -118,6 +119,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     record_template_.triangles = reference_->triangle_count();
   }
   lighting_.sun_direction_enu = sun_direction_enu(scene.sun);
+  set_infrared(scene.output.wants(ImageKind::kMwir), scene.output.wants(ImageKind::kLwir));
   const gl::GlInfo info = gl::query_gl_info();
   record_template_.gl_vendor = info.vendor;
   record_template_.gl_renderer = info.renderer;
@@ -184,15 +186,50 @@ void SceneRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
   frame.ladar_timings = {gbuffer_ms, signal_ms, milliseconds_since(start)};
 }
 
+double SceneRenderer::set_infrared(bool mwir, bool lwir) {
+  static const lcc::MaterialTable materials = lcc::MaterialTable::builtin();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::pair<ImageKind, lcc::InfraredBand>> bands;
+  for (const auto& [kind, band, on] : {std::tuple{ImageKind::kMwir, radiometry::mwir_band(), mwir},
+                                       std::tuple{ImageKind::kLwir, radiometry::lwir_band(), lwir}}) {
+    if (on) bands.emplace_back(kind, lcc::InfraredBand(materials, band,
+                                                       lcc::infrared_conditions(*scene_, band.kind)));
+  }
+  infrared_ = std::move(bands);
+  const double ms = milliseconds_since(start);
+  log::debug("infrared bands switched in {:.3f} ms", ms);
+  return ms;
+}
+
+void SceneRenderer::run_infrared(const SensorView& view, SensorFrame& frame) const {
+  output::FrameImages& images = frame.images;
+  std::vector<glm::dvec3> rays(images.pixel_count());
+  for (int y = 0; y < images.height; ++y) {
+    for (int x = 0; x < images.width; ++x) {
+      rays[static_cast<std::size_t>(y) * images.width + x] =
+          geo::pixel_ray(view.intrinsics, view.pose, glm::dvec2(x + 0.5, y + 0.5));
+    }
+  }
+  for (const auto& [kind, band] : infrared_) {
+    std::vector<float> image = lcc::infrared_image(band, images.range_m, images.surface, rays,
+                                                   view.pose.geodetic.height_m);
+    (kind == ImageKind::kMwir ? images.mwir : images.lwir) = std::move(image);
+  }
+}
+
 SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index) {
   SensorFrame frame;
   frame.sensor = &sensor;
   frame.pose = geo::make_sensor_pose(*frame_, sensor);
   SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
-  view.read_surface = sensor.ladar && sensor.ladar->subsamples == 1;
+  view.read_surface =
+      (sensor.ladar && sensor.ladar->subsamples == 1) || !infrared_.empty() || keep_surface_;
   frame.record = record_template_;
   frame.images = draw(view, frame);
+  std::vector<float> surface = keep_surface_ ? frame.images.surface : std::vector<float>{};
+  if (!infrared_.empty()) run_infrared(view, frame);
   if (sensor.ladar) run_ladar(view, frame_index, frame);
+  frame.images.surface = std::move(surface);
   if (!scene_->output.wants(ImageKind::kRange)) frame.images.range_m.clear();
   frame.record.render_time_ms = frame.timings.total_ms();
   log::debug("sensor {} frame {}: {} x {} px in {:.1f} ms", sensor.name, frame_index, sensor.width_px, sensor.height_px,

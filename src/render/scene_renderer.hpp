@@ -12,6 +12,7 @@
 #include "geo/sensor_pose.hpp"
 #include "ladar/ladar_record.hpp"
 #include "ladar/signal_model.hpp"
+#include "lcc/infrared.hpp"
 #include "output/frame_images.hpp"
 #include "output/sidecar.hpp"
 #include "package/package_reader.hpp"
@@ -67,11 +68,19 @@ class SceneRenderer {
   ~SceneRenderer();
 
   SensorFrame render(const SensorConfig& sensor, int frame_index = 0);
+  // Switches the infrared images on or off in the running renderer (the terrain stays loaded):
+  // each band newly switched to converts the class table to in-band radiance once. Returns the
+  // time that took, ms. (The visual image is compiled into the terrain program: it stays as
+  // the scene set it.)
+  double set_infrared(bool mwir, bool lwir);
+  // Keep the G-buffer's surface attachment (normal, class) in the frame's images (tests).
+  void keep_surface(bool keep) { keep_surface_ = keep; }
   std::vector<SensorFrame> render_all(int frame_index = 0);
 
  private:
   output::FrameImages draw(const SensorView& view, SensorFrame& frame);
   void run_ladar(const SensorView& view, int frame_index, SensorFrame& frame);
+  void run_infrared(const SensorView& view, SensorFrame& frame) const;
   const ladar::SignalModel& ladar_model(const SensorConfig& sensor);
 
   const Scene* scene_;
@@ -81,6 +90,9 @@ class SceneRenderer {
   Lighting lighting_;
   output::RenderRecord record_template_;
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
+  // The infrared bands the scene asks for, converted once (the "mode switch").
+  std::vector<std::pair<ImageKind, lcc::InfraredBand>> infrared_;
+  bool keep_surface_ = false;
 };
 
 }  // namespace littoral::render

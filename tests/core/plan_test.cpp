@@ -8,6 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace littoral {
 namespace {
 
@@ -52,6 +54,21 @@ TEST(PlanTest, PassiveSensorsBuildNoLadarPass) {
     EXPECT_FALSE(sensor.ladar);
     for (const std::string& file : sensor.files) EXPECT_EQ(file.find("ladar_range"), std::string::npos);
   }
+}
+
+TEST(PlanTest, LadarOnlySceneBuildsNoVisualOrInfraredPass) {
+  Scene scene = demo_scene();
+  scene.output.images = {ImageKind::kRange};
+  scene.sensors = {scene.sensors.back()};  // the ladar
+  const Plan plan = make_plan(scene);
+  EXPECT_TRUE(plan.has_subsystem("pass.ladar"));
+  for (const char* name : {"pass.visual", "pass.mwir", "pass.lwir"}) EXPECT_FALSE(plan.has_subsystem(name)) << name;
+  scene.output.images = {ImageKind::kRange, ImageKind::kLwir};
+  const Plan ir = make_plan(scene);
+  EXPECT_TRUE(ir.has_subsystem("pass.lwir"));
+  EXPECT_FALSE(ir.has_subsystem("pass.mwir"));
+  EXPECT_NE(std::find(ir.sensors[0].files.begin(), ir.sensors[0].files.end(), "ladar_000000_lwir.png"),
+            ir.sensors[0].files.end());
 }
 
 TEST(PlanTest, ReferenceRendererMeshesAndPreparesNoPackage) {

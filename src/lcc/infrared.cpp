@@ -1,0 +1,112 @@
+#include "lcc/infrared.hpp"
+
+#include "core/check.hpp"
+#include "core/parallel.hpp"
+#include "radiometry/planck.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace littoral::lcc {
+namespace {
+
+constexpr double kSunTemperatureK = 5772.0;
+constexpr double kSunAngularRadius = 6.957e8 / 1.495978707e11;
+
+}  // namespace
+
+InfraredConditions infrared_conditions(const Scene& scene, radiometry::BandKind band) {
+  InfraredConditions c;
+  const InfraredConfig& ir = scene.infrared;
+  c.air_temperature_k = ir.air_temperature_k;
+  const bool mwir = band == radiometry::BandKind::kMwir;
+  c.sky_emissivity = mwir ? ir.sky_emissivity_mwir : ir.sky_emissivity_lwir;
+  c.extinction_per_km = mwir ? ir.extinction_mwir_per_km : ir.extinction_lwir_per_km;
+  const double az = scene.sun.azimuth_deg * std::numbers::pi / 180.0;
+  const double el = scene.sun.elevation_deg * std::numbers::pi / 180.0;
+  c.sun_direction_enu = {std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
+  return c;
+}
+
+InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::SpectralBand& band,
+                           const InfraredConditions& conditions)
+    : band_(band),
+      conditions_(conditions),
+      water_(radiometry::water_refractive_index(band.centre_m())),
+      air_{conditions.extinction_per_km / 1000.0, conditions.scale_height_m,
+           radiometry::band_radiance(band.lo_m, band.hi_m, conditions.air_temperature_k)} {
+  LITTORAL_CHECK(band.kind == radiometry::BandKind::kMwir || band.kind == radiometry::BandKind::kLwir,
+                 "an infrared band");
+  const double sun_elevation =
+      std::asin(std::clamp(conditions.sun_direction_enu.z, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  const BandAttributes attributes = band_attributes(table, band, sun_elevation);
+  for (std::size_t i = 0; i < table.all().size(); ++i) {
+    const MaterialProperties& m = table.all()[i];
+    const auto code = static_cast<std::size_t>(m.material);
+    if (classes_.size() <= code) classes_.resize(code + 1);
+    const bool water = package::material_info(m.material).water;
+    const double emissivity = 1.0 - attributes.reflectance[i];
+    classes_[code] = {attributes.emitted_radiance[i], emissivity,
+                      emissivity > 0.0 ? attributes.emitted_radiance[i] / emissivity : 0.0, water};
+    if (m.material == package::Material::kBareSoil) default_ = classes_[code];
+  }
+  sky_ = conditions.sky_emissivity * air_.air_radiance;
+  sun_ = std::numbers::pi * radiometry::band_radiance(band.lo_m, band.hi_m, kSunTemperatureK) *
+         kSunAngularRadius * kSunAngularRadius;
+}
+
+const InfraredBand::ClassRadiance& InfraredBand::of(int class_code) const {
+  if (class_code < 0 || static_cast<std::size_t>(class_code) >= classes_.size()) return default_;
+  const ClassRadiance& c = classes_[static_cast<std::size_t>(class_code)];
+  return c.emissivity > 0.0 ? c : default_;
+}
+
+double InfraredBand::emitted(int class_code) const { return of(class_code).emitted; }
+
+double InfraredBand::surface_radiance(int class_code, double cos_view, double cos_sun) const {
+  const ClassRadiance& c = of(class_code);
+  double emissivity = c.emissivity, emitted = c.emitted;
+  if (c.water) {  // Kirchhoff with the Fresnel reflectance at the viewing angle
+    emissivity = water_.emissivity(std::clamp(cos_view, 0.0, 1.0));
+    emitted = emissivity * c.planck;
+  }
+  double reflected = sky_;
+  const glm::dvec3& s = conditions_.sun_direction_enu;
+  if (s.z > 0.0 && cos_sun > 0.0) {
+    const double slant = std::min(10.0 * conditions_.scale_height_m, 1.0e5);
+    const double tau_sun = radiometry::beer_lambert(air_, slant, 0.0, slant / s.z).transmission;
+    reflected += sun_ * tau_sun * cos_sun / std::numbers::pi;
+  }
+  return emitted + (1.0 - emissivity) * reflected;
+}
+
+double InfraredBand::sensor_radiance(int class_code, double range_m, const glm::dvec3& direction,
+                                     const glm::dvec3& normal, double sensor_altitude_m) const {
+  if (std::isnan(range_m)) return sky_;  // the sky seen directly
+  const double target_altitude = sensor_altitude_m + range_m * direction.z;
+  const radiometry::PathOptics path =
+      radiometry::beer_lambert(air_, sensor_altitude_m, target_altitude, range_m);
+  const double cos_view = -glm::dot(normal, direction);
+  const double cos_sun = glm::dot(normal, conditions_.sun_direction_enu);
+  return path.transmission * surface_radiance(class_code, cos_view, cos_sun) + path.path_radiance;
+}
+
+std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
+                                  std::span<const float> surface,
+                                  std::span<const glm::dvec3> directions, double sensor_altitude_m) {
+  LITTORAL_CHECK(surface.size() == 4 * range_m.size() && directions.size() == range_m.size(),
+                 "a G-buffer and a ray per pixel");
+  std::vector<float> image(range_m.size());
+  parallel_for(range_m.size(), [&](std::size_t p) {
+    const glm::dvec3 normal(surface[4 * p], surface[4 * p + 1], surface[4 * p + 2]);
+    const int code = static_cast<int>(std::lround(surface[4 * p + 3]));
+    image[p] = static_cast<float>(
+        band.sensor_radiance(code, range_m[p], directions[p], normal, sensor_altitude_m));
+  });
+  return image;
+}
+
+}  // namespace littoral::lcc

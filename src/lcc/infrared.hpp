@@ -1,0 +1,78 @@
+#pragma once
+// In-band infrared radiance of the land (issue 5, items 4-6): switching to a band converts every
+// material class's apparent temperature and emissivity to in-band radiance once (Planck band
+// integral, lcc/material_table.hpp), then each pixel of the G-buffer (range, normal, class) gets
+//   L = tau(R) [eps B(T) + (1 - eps) (L_sky + E_sun tau_sun cos(theta_s) / pi)] + L_path,
+// with eps the class's band emissivity (water: 1 - R(theta) of its Fresnel reflectance at the
+// band centre and the viewing angle), L_sky = eps_sky B(T_air) the downwelling sky, E_sun the
+// sun's in-band irradiance (5772 K blackbody at 1 au; clutter in the MWIR by day), and tau,
+// L_path = (1 - tau) B(T_air) Beer-Lambert along the slant path (extinction falling off with a
+// 1.2 km scale height). Terrain without a class radiates as bare soil. Plain C++.
+
+#include "core/scene.hpp"
+#include "lcc/material_table.hpp"
+#include "radiometry/atmosphere.hpp"
+#include "radiometry/band.hpp"
+#include "radiometry/fresnel.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
+namespace littoral::lcc {
+
+struct InfraredConditions {
+  double air_temperature_k = 288.15;
+  double sky_emissivity = 0.75;
+  double extinction_per_km = 0.15;
+  double scale_height_m = 1200.0;
+  glm::dvec3 sun_direction_enu{0.0, 0.0, 1.0};
+};
+
+// The conditions a scene sets for `band` (its [infrared] table and sun).
+InfraredConditions infrared_conditions(const Scene& scene, radiometry::BandKind band);
+
+class InfraredBand {
+ public:
+  // The mode switch: per-class radiances for `band` (MWIR or LWIR).
+  InfraredBand(const MaterialTable& table, const radiometry::SpectralBand& band,
+               const InfraredConditions& conditions);
+
+  const radiometry::SpectralBand& band() const { return band_; }
+  double sky_radiance() const { return sky_; }
+  double sun_irradiance() const { return sun_; }
+  // Emitted in-band radiance eps B(T) of a class (package code; 255 or unknown: bare soil).
+  double emitted(int class_code) const;
+
+  // Radiance leaving the surface towards the sensor: cos_view = n . (to sensor), cos_sun = n . s.
+  double surface_radiance(int class_code, double cos_view, double cos_sun) const;
+  // Radiance at the sensor from a surface at `range_m` along `direction` (NaN range: the sky).
+  double sensor_radiance(int class_code, double range_m, const glm::dvec3& direction,
+                         const glm::dvec3& normal, double sensor_altitude_m) const;
+
+ private:
+  struct ClassRadiance {
+    double emitted = 0.0;     // eps B(T)
+    double emissivity = 0.0;
+    double planck = 0.0;      // B(T)
+    bool water = false;
+  };
+  const ClassRadiance& of(int class_code) const;
+
+  radiometry::SpectralBand band_;
+  InfraredConditions conditions_;
+  std::vector<ClassRadiance> classes_;  // by class code
+  ClassRadiance default_;
+  radiometry::FresnelTable water_;
+  radiometry::BeerLambert air_;
+  double sky_ = 0.0, sun_ = 0.0;
+};
+
+// One band's image from a G-buffer at the sensor's resolution (rows from the top): range
+// (NaN: sky), surface (normal ENU, class code) and each pixel's unit ray direction (ENU).
+std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
+                                  std::span<const float> surface,
+                                  std::span<const glm::dvec3> directions, double sensor_altitude_m);
+
+}  // namespace littoral::lcc

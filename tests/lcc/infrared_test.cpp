@@ -1,0 +1,102 @@
+// The infrared model against closed forms: each class emits eps B_band(T) (the Planck band
+// integral of the class table's temperature); the surface adds (1 - eps) of the sky and the
+// sun; water's emissivity follows its Fresnel reflectance with the viewing angle; the path is
+// Beer-Lambert with the air's own emission; a mode switch costs microseconds.
+
+#include "lcc/infrared.hpp"
+
+#include "radiometry/planck.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace littoral::lcc {
+namespace {
+
+const MaterialTable& table() {
+  static const MaterialTable t = MaterialTable::builtin();
+  return t;
+}
+
+InfraredConditions night() {
+  InfraredConditions c;
+  c.extinction_per_km = 0.0;
+  c.sun_direction_enu = {0.0, 0.6, -0.8};
+  return c;
+}
+
+TEST(InfraredTest, LandEmitsItsPlanckRadianceAndReflectsTheSky) {
+  const radiometry::SpectralBand lwir = radiometry::lwir_band();
+  const InfraredBand band(table(), lwir, night());
+  const double sky = 0.75 * radiometry::band_radiance(8e-6, 12e-6, 288.15);
+  EXPECT_NEAR(band.sky_radiance(), sky, 1e-12 * sky);
+  for (const MaterialProperties& m : table().all()) {
+    if (package::material_info(m.material).water) continue;
+    const int code = static_cast<int>(m.material);
+    const double e = m.emissivity_lwir;
+    const double planck = radiometry::band_radiance(8e-6, 12e-6, m.temperature(-10.0));
+    EXPECT_NEAR(band.emitted(code), e * planck, 1e-9 * planck) << package::material_info(m.material).name;
+    // Lambertian: the same from every direction.
+    for (const double c : {1.0, 0.5, 0.1}) {
+      EXPECT_NEAR(band.surface_radiance(code, c, 0.0), e * planck + (1.0 - e) * sky, 1e-9 * planck);
+    }
+  }
+  EXPECT_EQ(band.emitted(255), band.emitted(static_cast<int>(package::Material::kBareSoil)));
+}
+
+TEST(InfraredTest, WaterEmissivityFollowsFresnelWithTheViewingAngle) {
+  const InfraredBand band(table(), radiometry::lwir_band(), night());
+  const int sea = static_cast<int>(package::Material::kSeaWater);
+  const radiometry::FresnelTable fresnel(radiometry::water_refractive_index(10e-6));
+  const double t = table()[package::Material::kSeaWater].temperature(-10.0);
+  const double planck = radiometry::band_radiance(8e-6, 12e-6, t);
+  for (const double c : {1.0, 0.5, 0.2, 0.05}) {
+    const double e = fresnel.emissivity(c);
+    EXPECT_NEAR(band.surface_radiance(sea, c, 0.0), e * planck + (1.0 - e) * band.sky_radiance(),
+                1e-6 * planck) << c;
+  }
+  // Grazing water reflects the (colder) sky: darker than at nadir.
+  EXPECT_LT(band.surface_radiance(sea, 0.05, 0.0), band.surface_radiance(sea, 1.0, 0.0));
+}
+
+TEST(InfraredTest, SunReflectionAndPathRadiance) {
+  InfraredConditions day = night();
+  day.sun_direction_enu = {0.0, 0.0, 1.0};
+  const InfraredBand mwir(table(), radiometry::mwir_band(), day);
+  const int rock = static_cast<int>(package::Material::kBareRock);
+  const double e = table()[package::Material::kBareRock].emissivity_mwir;
+  const double expected_sun = (1.0 - e) * mwir.sun_irradiance() / std::numbers::pi;  // no extinction
+  EXPECT_NEAR(mwir.surface_radiance(rock, 1.0, 1.0) - mwir.surface_radiance(rock, 1.0, 0.0),
+              expected_sun, 1e-9 * expected_sun);
+  EXPECT_GT(mwir.sun_irradiance(), 5.0);  // W/m^2 of sunlight at 3-5 um: MWIR clutter by day
+  InfraredConditions hazy = night();
+  hazy.extinction_per_km = 0.5;
+  const InfraredBand lwir(table(), radiometry::lwir_band(), hazy);
+  const glm::dvec3 level(0.0, 1.0, 0.0), up(0.0, 0.0, 1.0);
+  const double surface = lwir.surface_radiance(rock, 0.0, 0.0);
+  const double tau = std::exp(-0.5e-3 * 4000.0);  // along the ground at sea level
+  const double air = radiometry::band_radiance(8e-6, 12e-6, 288.15);
+  EXPECT_NEAR(lwir.sensor_radiance(rock, 4000.0, level, up, 0.0), tau * surface + (1 - tau) * air,
+              1e-9 * air);
+  EXPECT_EQ(lwir.sensor_radiance(rock, NAN, level, up, 0.0), lwir.sky_radiance());
+}
+
+TEST(InfraredTest, ModeSwitchCostsLittle) {
+  constexpr int kSwitches = 200;
+  const auto start = std::chrono::steady_clock::now();
+  double sum = 0.0;
+  for (int i = 0; i < kSwitches; ++i) {
+    const InfraredBand band(table(), i % 2 ? radiometry::mwir_band() : radiometry::lwir_band(), night());
+    sum += band.emitted(11);
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GT(sum, 0.0);
+  std::printf("infrared mode switch: %.4f ms (mean of %d)\n", ms / kSwitches, kSwitches);
+}
+
+}  // namespace
+}  // namespace littoral::lcc
