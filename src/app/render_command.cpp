@@ -66,8 +66,9 @@ void create_output_directory(const std::filesystem::path& out_dir) {
 // before the output directory is touched. Each frame's files (every sensor's) are then written
 // together or not at all: a render that fails keeps the frames finished before the failure.
 void render_command(const RenderRequest& request, std::ostream& out) {
-  const Scene scene = with_terrain_package(read_scene(request.scene_file), request.quiet);
-  const FrameRange frames = frames_to_render(scene, request);
+  Scene scene = read_scene(request.scene_file);
+  const FrameRange frames = frames_to_render(scene, request);  // before preparing any terrain
+  scene = with_terrain_package(std::move(scene), request.quiet);
   const geo::SceneFrame frame(scene.anchor);
   const render::TerrainScene terrain = render::load_terrain(scene, frame);
   const auto context = make_context(request.platform);

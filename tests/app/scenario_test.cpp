@@ -1,6 +1,7 @@
 // Scenarios from the command line: a moving ladar over the real Lanjaron DTM rendered whole and
 // in three shards gives the same files byte for byte (frames, sidecars, noise); --frames picks
-// frames; bad selections are refused before anything is written; --timings writes its CSV.
+// frames; bad selections are refused before anything is written (not even the terrain
+// package); --timings writes its CSV.
 
 #include "app/cli_support.hpp"
 
@@ -91,7 +92,7 @@ TEST(ScenarioTest, FramesOptionPicksFramesAndTimingsAreWritten) {
 }
 
 TEST(ScenarioTest, BadSelectionsAreRefusedBeforeAnythingIsWritten) {
-  use_fresh_cache("scenario_bad_cache");
+  const auto cache = use_fresh_cache("scenario_bad_cache");
   const auto scene = scenario("scenario_bad");
   const auto out = test::fresh_output_dir("scenario_bad_out") / "never";
   for (const std::vector<std::string>& extra :
@@ -102,6 +103,7 @@ TEST(ScenarioTest, BadSelectionsAreRefusedBeforeAnythingIsWritten) {
     EXPECT_EQ(r.code, kExitBadInput) << extra[1];
     EXPECT_THAT(r.err, HasSubstr(extra[0] + " " + extra[1]));
     EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_FALSE(std::filesystem::exists(cache / "packages"));  // no terrain prepared either
   }
 }
 
