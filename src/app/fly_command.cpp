@@ -73,15 +73,15 @@ output::DisplayKind display_kind(FlyMode mode) {
 }
 
 std::vector<std::string> hud(const FlightControls& controls, const render::SensorFrame& f,
-                             int levels, double frame_ms, const geo::SensorPose& pose) {
+                             int levels, double frame_ms, double dt_s, const geo::SensorPose& pose) {
   char line[4][160];
   std::snprintf(line[0], sizeof line[0], "%s   frame %.1f ms (terrain %.1f, ladar %.1f)",
                 std::string(to_string(controls.mode())).c_str(), frame_ms, f.timings.total_ms(),
                 f.ladar_timings.total_ms);
-  std::snprintf(line[1], sizeof line[1], "clipmap: levels %d-%d of %d, %llu texels uploaded (%.1f kB)",
-                f.clipmap.first_level, levels - 1, levels,
-                static_cast<unsigned long long>(f.clipmap.texels_uploaded),
-                static_cast<double>(f.clipmap.texels_uploaded) * 16.0 / 1024.0);
+  const double upload_kb = static_cast<double>(f.clipmap.texels_uploaded) * 16.0 / 1024.0;
+  std::snprintf(line[1], sizeof line[1], "clipmap: levels %d-%d of %d, upload %.1f kB (%.0f kB/s)",
+                f.clipmap.first_level, levels - 1, levels, upload_kb,
+                dt_s > 0.0 ? upload_kb / dt_s : 0.0);
   std::snprintf(line[2], sizeof line[2], "%.5f N %.5f E %.0f m   heading %.0f pitch %.0f",
                 pose.geodetic.lat_deg, pose.geodetic.lon_deg, pose.geodetic.height_m,
                 controls.attitude().heading_deg, controls.attitude().pitch_deg);
@@ -163,7 +163,7 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
     const int w = window->framebuffer_width(), h = window->framebuffer_height();
     const output::Rgb8Image image = output::display_image(
         f.images, kind, w, h,
-        hud(controls, f, terrain.clipmap_levels, render::milliseconds_since(frame_start), pose));
+        hud(controls, f, terrain.clipmap_levels, render::milliseconds_since(frame_start), dt, pose));
     presenter.show(image, w, h);
     window->swap_buffers();
     if (screenshot) {
