@@ -9,11 +9,12 @@
 //        L B^3 / 12 and B L^3 / 12), and
 //   h <= 0.5 / rate, rate = 2 |F_drag| / (m |v|), the linearised rate of the quadratic drag
 //        (and its rotational counterpart) at the last evaluation;
-// and a drag kick never exceeds the velocity it damps (it can stop the body, not throw it back), so an impact from a 5 m drop stays bounded. A 2 kg, 0.5 m box
-// and a 100 m ship are both stable at a 1/30 s frame step. Added mass is a constant addition to
-// the inertia in the body frame (never a force proportional to the acceleration, which is what
-// blows up for light hulls). Deterministic: the same inputs give the same trajectory, bit for
-// bit.
+// and a drag kick never exceeds the velocity it damps (it can stop the body, not throw it
+// back), so an impact from a 5 m drop stays bounded. Each step() starts with a fresh evaluation
+// (the water and the thruster may have changed since the last). A 2 kg, 0.5 m box and a 100 m
+// ship are both stable at a 1/30 s frame step. Added mass is a constant addition to the inertia
+// in the body frame (never a force proportional to the acceleration, which is what blows up for
+// light hulls). Deterministic: the same inputs give the same trajectory, bit for bit.
 
 #include "vessel/hull.hpp"
 #include "vessel/hull_forces.hpp"
