@@ -18,16 +18,14 @@ constexpr double kSunAngularRadius = 6.957e8 / 1.495978707e11;
 
 }  // namespace
 
-InfraredConditions infrared_conditions(const Scene& scene, radiometry::BandKind band) {
+InfraredConditions infrared_conditions(const InfraredConfig& ir, radiometry::BandKind band,
+                                       const glm::dvec3& sun_direction_enu) {
   InfraredConditions c;
-  const InfraredConfig& ir = scene.infrared;
   c.air_temperature_k = ir.air_temperature_k;
   const bool mwir = band == radiometry::BandKind::kMwir;
   c.sky_emissivity = mwir ? ir.sky_emissivity_mwir : ir.sky_emissivity_lwir;
   c.extinction_per_km = mwir ? ir.extinction_mwir_per_km : ir.extinction_lwir_per_km;
-  const double az = scene.sun.azimuth_deg * std::numbers::pi / 180.0;
-  const double el = scene.sun.elevation_deg * std::numbers::pi / 180.0;
-  c.sun_direction_enu = {std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
+  c.sun_direction_enu = sun_direction_enu;
   return c;
 }
 

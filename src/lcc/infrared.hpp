@@ -30,8 +30,9 @@ struct InfraredConditions {
   glm::dvec3 sun_direction_enu{0.0, 0.0, 1.0};
 };
 
-// The conditions a scene sets for `band` (its [infrared] table and sun).
-InfraredConditions infrared_conditions(const Scene& scene, radiometry::BandKind band);
+// The conditions a scene's [infrared] table sets for `band`, with the sun's unit direction.
+InfraredConditions infrared_conditions(const InfraredConfig& config, radiometry::BandKind band,
+                                       const glm::dvec3& sun_direction_enu);
 
 class InfraredBand {
  public:

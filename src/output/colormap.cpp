@@ -13,4 +13,9 @@ std::array<float, 3> jet(double t) {
   return {channel(3.0), channel(2.0), channel(1.0)};
 }
 
+float srgb_encode(float linear) {
+  const float x = std::clamp(linear, 0.0f, 1.0f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
 }  // namespace littoral::output

@@ -20,11 +20,6 @@ namespace OIIO = OIIO_NAMESPACE;
 
 constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-float srgb(float linear) {
-  const float x = std::clamp(linear, 0.0f, 1.0f);
-  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
-}
-
 // The colour of source pixel p, in display (sRGB-encoded) values.
 std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::size_t p,
                             double lo, double hi) {
@@ -32,7 +27,7 @@ std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::si
   switch (kind) {
     case DisplayKind::kVisual: {
       const float* v = &images.visual_rgb[3 * p];
-      return {srgb(v[0]), srgb(v[1]), srgb(v[2])};
+      return {srgb_encode(v[0]), srgb_encode(v[1]), srgb_encode(v[2])};
     }
     case DisplayKind::kRange:
     case DisplayKind::kLadarRange: {
@@ -59,12 +54,8 @@ std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::si
 std::pair<double, double> scale_of(const FrameImages& images, DisplayKind kind) {
   if (kind == DisplayKind::kLadarIntensity) return intensity_scale(images.ladar.intensity);
   if (kind == DisplayKind::kVisual) return {0.0, 1.0};
-  if (kind == DisplayKind::kMwir || kind == DisplayKind::kLwir) {
-    std::vector<float> sorted = kind == DisplayKind::kMwir ? images.mwir : images.lwir;
-    std::sort(sorted.begin(), sorted.end());
-    const double lo = sorted[sorted.size() / 100], hi = sorted[sorted.size() * 99 / 100];
-    return {lo, hi > lo ? hi : lo + 1.0};
-  }
+  if (kind == DisplayKind::kMwir) return radiance_scale(images.mwir);
+  if (kind == DisplayKind::kLwir) return radiance_scale(images.lwir);
   const RangeStatistics s = range_statistics(kind == DisplayKind::kRange
                                                  ? std::span<const float>(images.range_m)
                                                  : std::span<const float>(images.ladar.range_m));
@@ -72,6 +63,14 @@ std::pair<double, double> scale_of(const FrameImages& images, DisplayKind kind) 
 }
 
 }  // namespace
+
+std::pair<double, double> radiance_scale(std::span<const float> radiance) {
+  std::vector<float> sorted(radiance.begin(), radiance.end());
+  std::sort(sorted.begin(), sorted.end());
+  const double lo = sorted.empty() ? 0.0 : sorted[sorted.size() / 100];
+  const double hi = sorted.empty() ? 1.0 : sorted[sorted.size() * 99 / 100];
+  return {lo, hi > lo ? hi : lo + 1.0};
+}
 
 std::pair<double, double> intensity_scale(std::span<const float> intensity) {
   std::vector<float> positive;

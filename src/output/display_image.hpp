@@ -32,6 +32,9 @@ Rgb8Image display_image(const FrameImages& images, DisplayKind kind, int width, 
 
 void write_png(const std::filesystem::path& path, const Rgb8Image& image);
 
+// The grey scale [lo, hi] of a radiance image: its 1st and 99th percentiles (hi > lo).
+std::pair<double, double> radiance_scale(std::span<const float> radiance);
+
 // The log10 range [lo, hi] of an intensity image's positive values: its 1st and 99.5th
 // percentiles (1 and 10 when none is positive).
 std::pair<double, double> intensity_scale(std::span<const float> intensity);

@@ -31,11 +31,6 @@ void save(OIIO::ImageBuf& buffer, const std::filesystem::path& path) {
   }
 }
 
-float srgb_encode(float linear) {
-  const float x = std::clamp(linear, 0.0f, 1.0f);
-  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
-}
-
 std::string metres_label(double value) {
   char text[32];
   std::snprintf(text, sizeof text, value >= 100.0 ? "%.0f m" : "%.1f m", value);
@@ -203,11 +198,8 @@ void write_intensity_png(const std::filesystem::path& path, int width, int heigh
 
 void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
                         std::span<const float> radiance) {
-  std::vector<float> sorted(radiance.begin(), radiance.end());
-  std::sort(sorted.begin(), sorted.end());
-  const double lo = sorted.empty() ? 0.0 : sorted[sorted.size() / 100];
-  const double hi = sorted.empty() ? 1.0 : sorted[sorted.size() * 99 / 100];
-  const double span = hi > lo ? hi - lo : 1.0;
+  const auto [lo, hi] = radiance_scale(radiance);
+  const double span = hi - lo;
   OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width, images.height, 1, OIIO::TypeDesc::FLOAT));
   for (int y = 0; y < images.height; ++y) {
     for (int x = 0; x < images.width; ++x) {

@@ -85,17 +85,26 @@ TEST(InfraredTest, SunReflectionAndPathRadiance) {
   EXPECT_EQ(lwir.sensor_radiance(rock, NAN, level, up, 0.0), lwir.sky_radiance());
 }
 
-TEST(InfraredTest, ModeSwitchCostsLittle) {
+// Switching LWIR -> MWIR -> LWIR many times gives the same radiances every time (the switch
+// holds no state); its cost is printed, not asserted (performance lives in the benchmarks).
+TEST(InfraredTest, ModeSwitchingIsRepeatable) {
   constexpr int kSwitches = 200;
+  const InfraredBand first_lwir(table(), radiometry::lwir_band(), night());
+  const InfraredBand first_mwir(table(), radiometry::mwir_band(), night());
+  EXPECT_NE(first_lwir.emitted(11), first_mwir.emitted(11));
   const auto start = std::chrono::steady_clock::now();
-  double sum = 0.0;
   for (int i = 0; i < kSwitches; ++i) {
-    const InfraredBand band(table(), i % 2 ? radiometry::mwir_band() : radiometry::lwir_band(), night());
-    sum += band.emitted(11);
+    const bool mwir = i % 2 == 1;
+    const InfraredBand band(table(), mwir ? radiometry::mwir_band() : radiometry::lwir_band(), night());
+    const InfraredBand& reference = mwir ? first_mwir : first_lwir;
+    for (const MaterialProperties& m : table().all()) {
+      const int code = static_cast<int>(m.material);
+      ASSERT_EQ(band.emitted(code), reference.emitted(code));
+      ASSERT_EQ(band.surface_radiance(code, 0.7, 0.3), reference.surface_radiance(code, 0.7, 0.3));
+    }
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_GT(sum, 0.0);
-  std::printf("infrared mode switch: %.4f ms (mean of %d)\n", ms / kSwitches, kSwitches);
+  std::printf("infrared mode switch (with the checks): %.4f ms (mean of %d)\n", ms / kSwitches, kSwitches);
 }
 
 }  // namespace
