@@ -9,22 +9,55 @@
 namespace littoral::clipmap {
 
 LevelStore::LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
-                       const ClipmapLayout& layout)
-    : package_(&package), frame_(&frame), layout_(layout), reader_(package),
+                       const ClipmapLayout& layout, StoreLayer layer, int level_offset)
+    : package_(&package), frame_(&frame), layout_(layout), layer_(layer),
+      level_offset_(level_offset), reader_(package),
       origins_(static_cast<std::size_t>(layout.level_count())),
       bounds_(static_cast<std::size_t>(layout.level_count())),
       current_(static_cast<std::size_t>(layout.level_count()), false) {
+  LITTORAL_CHECK(level_offset <= 0, "store levels start at or below the package's level 0");
   const auto& manifest = package.manifest();
   spacing_m_ = manifest.geotransform[1];
   grid_corner_m_ = {manifest.geotransform[0], manifest.geotransform[3]};
   if (manifest.vertical_datum == "egm96") geoid_ = terrain::Egm96Geoid::load();
 }
 
+double LevelStore::sea_level_m(double x_m, double y_m) const {
+  if (!geoid_) return 0.0;
+  const GeodeticPosition p = frame_->to_geodetic(LocalPosition{x_m, y_m, 0.0});
+  return geoid_->undulation_m(p.lat_deg, p.lon_deg);
+}
+
+Texel LevelStore::texel_of(double x, double y, double height, std::uint8_t water) const {
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  const double half_cell = lattice_offset_m();
+  if (layer_ == StoreLayer::kTerrain && std::isnan(height)) return {0.0f, 0.0f, 0.0f, kNaN};
+  const double sea = sea_level_m(x + half_cell, y + half_cell);
+  if (layer_ == StoreLayer::kTerrain) {
+    const double h = height + sea;  // heights above the geoid become ellipsoidal
+    const glm::dvec3 enu = frame_->local_to_enu({x + half_cell, y + half_cell, h});
+    return {static_cast<float>(enu.x - x), static_cast<float>(enu.y - y), static_cast<float>(enu.z),
+            static_cast<float>(h)};
+  }
+  const glm::dvec3 enu = frame_->local_to_enu({x + half_cell, y + half_cell, sea});
+  float depth = kNaN;
+  if (water == 1) {
+    if (std::isnan(height)) {
+      depth = kDeepWater_m;
+    } else if (height <= kSeaTolerance_m) {  // heights here are above the sea level
+      depth = static_cast<float>(std::max(-height, 0.0));
+    }
+  }
+  return {static_cast<float>(enu.x - x), static_cast<float>(enu.y - y), static_cast<float>(enu.z),
+          depth};
+}
+
 LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) {
-  const double s = cell_size_m(level), half_cell = 0.5 * spacing_m_;
-  // Levels coarser than the package's coarsest read that one (at a stride of 2^excess nodes).
-  const int source_level = std::min(level, package_->level_count() - 1);
-  const double source_s = cell_size_m(source_level);
+  const double s = cell_size_m(level), half_cell = lattice_offset_m();
+  // Levels coarser than the package's coarsest read that one (at a stride of 2^excess nodes);
+  // levels finer than its level 0 interpolate level 0.
+  const int source_level = std::clamp(level + level_offset_, 0, package_->level_count() - 1);
+  const double source_s = spacing_m_ * std::ldexp(1.0, source_level);
   // Continuous cell coordinates of a vertex in the source level (cell centres are integers).
   auto u_of = [&](std::int64_t x) {
     return (static_cast<double>(x) * s + half_cell - grid_corner_m_[0]) / source_s - 0.5;
@@ -40,24 +73,27 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
   std::vector<float> cells(static_cast<std::size_t>(window.width) * window.height);
   const std::uint64_t before = reader_.bytes_read();
   reader_.read_elevation(source_level, window, cells);
+  // The nearest-cell layer: classes for the terrain, the water mask for the water layer.
+  const bool with_codes = has_classes() || layer_ == StoreLayer::kWater;
+  std::vector<std::uint8_t> codes(with_codes ? cells.size() : 0, package::kNoMaterial);
+  if (with_codes) {
+    if (layer_ == StoreLayer::kWater) {
+      reader_.read_water(source_level, window, codes);
+    } else {
+      reader_.read_classes(source_level, window, codes);
+    }
+  }
   counters_.bytes_read += reader_.bytes_read() - before;
 
   Samples samples;
-  std::vector<std::uint8_t> class_cells;
-  if (has_classes()) {
-    class_cells.resize(cells.size());
-    const std::uint64_t at = reader_.bytes_read();
-    reader_.read_classes(source_level, window, class_cells);
-    counters_.bytes_read += reader_.bytes_read() - at;
-    samples.classes.resize(static_cast<std::size_t>(rect.width) * rect.height);
-  }
-  std::vector<Texel>& texels = samples.texels;
-  texels.resize(static_cast<std::size_t>(rect.width) * rect.height);
+  if (has_classes()) samples.classes.resize(static_cast<std::size_t>(rect.width) * rect.height);
+  samples.texels.resize(static_cast<std::size_t>(rect.width) * rect.height);
   for (int j = 0; j < rect.height; ++j) {
     const double v = v_of(rect.y + j);
     const double v_floor = std::floor(v);
     const int row = static_cast<int>(v_floor) - window.y;
     const double fy = v - v_floor;
+    const int nearest_row = static_cast<int>(std::floor(v + 0.5)) - window.y;
     for (int i = 0; i < rect.width; ++i) {
       const double u = u_of(rect.x + i);
       const double u_floor = std::floor(u);
@@ -76,29 +112,16 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
           weight += w;
         }
       }
-      const double x = static_cast<double>(rect.x + i) * s, y = static_cast<double>(rect.y + j) * s;
+      // Nearest cell: the one whose centre (an integer coordinate) is closest.
+      const int nearest_column = static_cast<int>(std::floor(u + 0.5)) - window.x;
+      const std::uint8_t code =
+          codes.empty() ? package::kNoMaterial
+                        : codes[static_cast<std::size_t>(nearest_row) * window.width + nearest_column];
       const std::size_t out = static_cast<std::size_t>(j) * rect.width + i;
-      if (!class_cells.empty()) {
-        // Nearest cell: the one whose centre (an integer coordinate) is closest.
-        const int nearest_row = static_cast<int>(std::floor(v + 0.5)) - window.y;
-        const int nearest_column = static_cast<int>(std::floor(u + 0.5)) - window.x;
-        samples.classes[out] =
-            class_cells[static_cast<std::size_t>(nearest_row) * window.width + nearest_column];
-      }
-      Texel& texel = texels[out];
-      if (weight <= 0.0) {
-        texel = {0.0f, 0.0f, 0.0f, std::numeric_limits<float>::quiet_NaN()};
-        continue;
-      }
-      double h = sum / weight;
-      const LocalPosition at{x + half_cell, y + half_cell, 0.0};
-      if (geoid_) {
-        const GeodeticPosition p = frame_->to_geodetic(at);
-        h += geoid_->undulation_m(p.lat_deg, p.lon_deg);
-      }
-      const glm::dvec3 enu = frame_->local_to_enu({at.x_m, at.y_m, h});
-      texel = {static_cast<float>(enu.x - x), static_cast<float>(enu.y - y),
-               static_cast<float>(enu.z), static_cast<float>(h)};
+      if (has_classes()) samples.classes[out] = code;
+      const double x = static_cast<double>(rect.x + i) * s, y = static_cast<double>(rect.y + j) * s;
+      samples.texels[out] = texel_of(
+          x, y, weight > 0.0 ? sum / weight : std::numeric_limits<double>::quiet_NaN(), code);
     }
   }
   return samples;

@@ -16,6 +16,18 @@
 // map position (X s_l + s_0 / 2, Y s_l + s_0 / 2). Coarser vertices take the bilinear value of
 // the package's level l (its 2^l-averaged overview) there, or of the coarsest level for levels
 // beyond the package's; no-data cells are left out of the bilinear weights.
+//
+// The water layer (the ocean's water pass, issue 6) is a second store over the same package with
+// its own levels, which may start finer than the package (level_offset < 0: cells of s_0 / 2^k,
+// bilinear between the package's cells, so the waves get vertices at or under 1 m). Its texel
+// holds the still-water point instead of the terrain's:
+//   (dx, dy, dz) = ENU(x, y, w) - (x, y, 0)   w the sea level: the geoid (egm96 packages) or the
+//                                            ellipsoid (heights above it), at every vertex
+//   depth                                     w - h of the bilinear terrain under it (deep, 1e4 m,
+//                                            where the terrain has no data; 0 where h >= w), or
+//                                            NaN where the vertex is not sea
+// A vertex is sea where its nearest water-mask cell says water and the terrain there is no
+// higher than w + kSeaTolerance_m (a lake above sea level stays the land pass's water class).
 
 #include "clipmap/layout.hpp"
 #include "clipmap/toroidal.hpp"
@@ -52,6 +64,10 @@ struct DeltaBounds {
   void add(const Texel& t);
 };
 
+enum class StoreLayer { kTerrain, kWater };
+inline constexpr float kDeepWater_m = 1.0e4f;
+inline constexpr double kSeaTolerance_m = 1.0;
+
 struct StoreCounters {
   std::uint64_t strips_requested = 0;
   std::uint64_t strips_served = 0;
@@ -63,8 +79,11 @@ struct StoreCounters {
 class LevelStore {
  public:
   // Levels beyond the package's coarsest read that level at a stride (every 2nd, 4th ... node).
+  // Level i of `layout` holds package level i + level_offset (level_offset <= 0; finer ones
+  // interpolate level 0).
   LevelStore(const package::TerrainPackage& package, const geo::SceneFrame& frame,
-             const ClipmapLayout& layout);
+             const ClipmapLayout& layout, StoreLayer layer = StoreLayer::kTerrain,
+             int level_offset = 0);
 
   // Moves every level from `first` on to the viewer (map-frame metres) and returns what to
   // upload. With `toroidal` false every level is refreshed whole on every move (the comparison
@@ -72,9 +91,18 @@ class LevelStore {
   // they are refilled whole.
   std::vector<TexelUpload> update(double x_m, double y_m, bool toroidal = true, int first = 0);
 
-  double cell_size_m(int level) const { return spacing_m_ * std::ldexp(1.0, level); }
+  double cell_size_m(int level) const {
+    return spacing_m_ * std::ldexp(1.0, level + level_offset_);
+  }
+  // The lattice's offset from the map grid: half a package cell (both layers).
+  double lattice_offset_m() const { return 0.5 * spacing_m_; }
   // A map-frame coordinate in finest cells of the (half-cell offset) clipmap lattice.
-  double viewer_cells(double map_m) const { return (map_m - 0.5 * spacing_m_) / spacing_m_; }
+  double viewer_cells(double map_m) const {
+    return (map_m - lattice_offset_m()) / cell_size_m(0);
+  }
+  StoreLayer layer() const { return layer_; }
+  // The sea level w (height above the ellipsoid) at a map-frame point.
+  double sea_level_m(double x_m, double y_m) const;
   Int2 origin(int level) const { return origins_.at(static_cast<std::size_t>(level)); }
   const StoreCounters& counters() const { return counters_; }
   const DeltaBounds& delta_bounds(int level) const {
@@ -86,7 +114,9 @@ class LevelStore {
   // The material class of vertex (X, Y): the package's class cell nearest to it at the level's
   // source resolution (its MODE overview); package::kNoMaterial without a class layer.
   std::uint8_t class_at(int level, std::int64_t x, std::int64_t y);
-  bool has_classes() const { return package_->manifest().has_classes; }
+  bool has_classes() const {
+    return layer_ == StoreLayer::kTerrain && package_->manifest().has_classes;
+  }
 
  private:
   struct Samples {
@@ -94,10 +124,15 @@ class LevelStore {
     std::vector<std::uint8_t> classes;
   };
   Samples read_samples(int level, const SampleRect& rect);
+  // The texel of either layer at map-frame lattice point (x, y) (half-cell offset applied here)
+  // from the bilinear height (NaN: no data) and the nearest water cell.
+  Texel texel_of(double x, double y, double height, std::uint8_t water) const;
 
   const package::TerrainPackage* package_;
   const geo::SceneFrame* frame_;
   ClipmapLayout layout_;
+  StoreLayer layer_;
+  int level_offset_;
   package::WindowReader reader_;
   std::optional<terrain::Egm96Geoid> geoid_;
   double spacing_m_ = 0.0;                 // level 0 cell size

@@ -8,6 +8,7 @@
 
 #include "clipmap/layout.hpp"
 #include "clipmap/level_store.hpp"
+#include "render/clipmap_draw.hpp"
 #include "render/reference_renderer.hpp"
 
 #include <map>
@@ -70,8 +71,6 @@ class ClipmapRenderer {
   void update_levels(const SensorView& view);
   int first_level(const SensorView& view);
   void draw_levels(const SensorView& view);
-  // Cached index buffer of a region shape, and its index count.
-  std::pair<GLuint, GLsizei> grid_indices(int width, int height);
 
   const geo::SceneFrame* frame_;
   clipmap::ClipmapLayout layout_;
@@ -86,10 +85,7 @@ class ClipmapRenderer {
   gl::Texture levels_;
   gl::Texture classes_;
   gl::Program program_;
-  gl::VertexArray vertex_array_;
-  std::map<std::pair<int, int>, std::pair<gl::Buffer, GLsizei>> grids_;
-  gl::Buffer boundary_indices_;
-  GLsizei boundary_count_ = 0;
+  ClipmapGeometry geometry_;
   std::unique_ptr<SkyPass> sky_;
   FrameTargets targets_;
   ClipmapTimings timings_;

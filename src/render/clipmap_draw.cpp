@@ -1,0 +1,133 @@
+#include "render/clipmap_draw.hpp"
+
+#include "clipmap/culling.hpp"
+
+#include <vector>
+
+namespace littoral::render {
+namespace {
+
+int positive_mod(std::int64_t value, int modulus) {
+  const auto r = static_cast<int>(value % modulus);
+  return r < 0 ? r + modulus : r;
+}
+
+clipmap::DeltaBounds widened(clipmap::DeltaBounds bounds, float reach_m) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    bounds.lo[k] -= reach_m;
+    bounds.hi[k] += reach_m;
+  }
+  return bounds;
+}
+
+}  // namespace
+
+ClipmapGeometry::ClipmapGeometry(int n) {
+  vertex_array_ = gl::VertexArray::create();
+  // Degenerate triangles on the outer ring: vertex side * n + k (see the vertex shaders).
+  std::vector<GLuint> ring;
+  for (GLuint k = 0; k + 2 < static_cast<GLuint>(n); k += 2) {
+    for (GLuint side = 0; side < 4; ++side) {
+      const GLuint base = side * static_cast<GLuint>(n);
+      ring.insert(ring.end(), {base + k, base + k + 1, base + k + 2});
+    }
+  }
+  boundary_count_ = static_cast<GLsizei>(ring.size());
+  boundary_indices_ = gl::Buffer::create();
+  glNamedBufferStorage(boundary_indices_.name(),
+                       static_cast<GLsizeiptr>(ring.size() * sizeof(GLuint)), ring.data(), 0);
+}
+
+std::size_t ClipmapGeometry::index_bytes() const {
+  std::size_t bytes = static_cast<std::size_t>(boundary_count_) * sizeof(GLuint);
+  for (const auto& [shape, entry] : grids_) {
+    bytes += static_cast<std::size_t>(entry.second) * sizeof(GLuint);
+  }
+  return bytes;
+}
+
+std::pair<GLuint, GLsizei> ClipmapGeometry::grid_indices(int width, int height) {
+  auto& entry = grids_[{width, height}];
+  if (!entry.first) {
+    std::vector<GLuint> indices;
+    indices.reserve(static_cast<std::size_t>(width) * height * 6);
+    const auto row = static_cast<GLuint>(width + 1);
+    for (GLuint j = 0; j < static_cast<GLuint>(height); ++j) {
+      for (GLuint i = 0; i < static_cast<GLuint>(width); ++i) {
+        const GLuint v = j * row + i;
+        indices.insert(indices.end(), {v, v + 1, v + row + 1, v, v + row + 1, v + row});
+      }
+    }
+    entry.first = gl::Buffer::create();
+    glNamedBufferStorage(entry.first.name(),
+                         static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
+                         0);
+    entry.second = static_cast<GLsizei>(indices.size());
+  }
+  return {entry.first.name(), entry.second};
+}
+
+ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLayout& layout,
+                                       const clipmap::LevelStore& store,
+                                       const glm::dvec2& viewer_map, int first_level,
+                                       const SensorView& view, bool culling, float reach_m,
+                                       const std::function<void(int level)>& per_level) {
+  const glm::dvec3& camera_enu = view.pose.position_enu;
+  const glm::dmat4 view_projection =
+      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
+  const auto location = [&](const char* name) { return glGetUniformLocation(program, name); };
+  const int n = layout.n();
+  glUniform1i(location("n"), n);
+  glUniform1f(location("camera_up_m"), static_cast<float>(camera_enu.z));
+  glUniform1f(location("blend_width"), static_cast<float>(std::max(1, n / 10)));
+  glBindVertexArray(vertex_array_.name());
+  ClipmapDrawStats stats;
+  const auto levels = layout.levels_around(store.viewer_cells(viewer_map.x),
+                                           store.viewer_cells(viewer_map.y), first_level);
+  const double offset = store.lattice_offset_m();
+  for (const clipmap::LevelLayout& level : levels) {
+    const double s = store.cell_size_m(level.level);
+    const bool blends = level.level + 1 < layout.level_count();
+    glUniform1i(location("level"), level.level);
+    glUniform1i(location("coarsest"), !blends);
+    glUniform2i(location("origin_mod_2n"), positive_mod(level.origin.x, 2 * n),
+                positive_mod(level.origin.y, 2 * n));
+    glUniform2f(location("origin_rel_m"),
+                static_cast<float>(static_cast<double>(level.origin.x) * s - camera_enu.x),
+                static_cast<float>(static_cast<double>(level.origin.y) * s - camera_enu.y));
+    glUniform1f(location("cell_m"), static_cast<float>(s));
+    glUniform2f(location("viewer_cells"),
+                static_cast<float>((viewer_map.x - offset) / s - static_cast<double>(level.origin.x)),
+                static_cast<float>((viewer_map.y - offset) / s - static_cast<double>(level.origin.y)));
+    glUniform1i(location("boundary"), 0);
+    if (per_level) per_level(level.level);
+    const clipmap::DeltaBounds bounds = widened(
+        blends ? clipmap::merged(store.delta_bounds(level.level), store.delta_bounds(level.level + 1))
+               : store.delta_bounds(level.level),
+        reach_m);
+    for (const clipmap::Region& region : level.regions) {
+      if (culling && (!bounds.any ||
+                      clipmap::outside_frustum(view_projection, clipmap::region_box(level, region, s,
+                                                                                    camera_enu, bounds)))) {
+        ++stats.regions_culled;
+        continue;
+      }
+      ++stats.regions_drawn;
+      const auto [indices, count] = grid_indices(region.width, region.height);
+      glVertexArrayElementBuffer(vertex_array_.name(), indices);
+      glUniform2i(location("region"), region.x, region.y);
+      glUniform1i(location("region_width"), region.width);
+      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+      stats.triangles += static_cast<std::size_t>(count / 3);
+    }
+    if (blends) {
+      glUniform1i(location("boundary"), 1);
+      glVertexArrayElementBuffer(vertex_array_.name(), boundary_indices_.name());
+      glDrawElements(GL_TRIANGLES, boundary_count_, GL_UNSIGNED_INT, nullptr);
+      stats.triangles += static_cast<std::size_t>(boundary_count_ / 3);
+    }
+  }
+  return stats;
+}
+
+}  // namespace littoral::render

@@ -1,0 +1,51 @@
+#pragma once
+// The draw loop both clipmap passes share (Asirvatham & Hoppe 2005, sec. 2.3-2.4): for each
+// level from the first drawn, the per-level uniforms of the clipmap vertex interface
+// (shaders/clipmap_terrain.vert and shaders/clipmap_water.vert: level, n, origin, viewer, cell
+// size, region), one attribute-less draw per region that survives frustum culling, and the
+// degenerate triangles of the level's outer ring. The land pass and the water pass each hold one
+// over their own layout and level store. Needs a current OpenGL 4.5 context.
+
+#include "clipmap/layout.hpp"
+#include "clipmap/level_store.hpp"
+#include "gl/objects.hpp"
+#include "render/reference_renderer.hpp"
+
+#include <glm/vec2.hpp>
+
+#include <functional>
+#include <map>
+#include <utility>
+
+namespace littoral::render {
+
+struct ClipmapDrawStats {
+  std::size_t triangles = 0;  // drawn, degenerate ones included
+  std::size_t regions_drawn = 0;
+  std::size_t regions_culled = 0;
+};
+
+class ClipmapGeometry {
+ public:
+  explicit ClipmapGeometry(int n);
+
+  // Draws with `program` (bound by the caller). `reach_m` widens every level's delta bounds for
+  // culling (the waves' displacement); `per_level` sets a pass's own uniforms for a level.
+  ClipmapDrawStats draw(GLuint program, const clipmap::ClipmapLayout& layout,
+                        const clipmap::LevelStore& store, const glm::dvec2& viewer_map,
+                        int first_level, const SensorView& view, bool culling, float reach_m = 0.0f,
+                        const std::function<void(int level)>& per_level = {});
+
+  // Bytes of the index buffers built so far (one per region shape, and the ring's).
+  std::size_t index_bytes() const;
+
+ private:
+  std::pair<GLuint, GLsizei> grid_indices(int width, int height);
+
+  gl::VertexArray vertex_array_;
+  std::map<std::pair<int, int>, std::pair<gl::Buffer, GLsizei>> grids_;
+  gl::Buffer boundary_indices_;
+  GLsizei boundary_count_ = 0;
+};
+
+}  // namespace littoral::render
