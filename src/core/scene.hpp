@@ -41,6 +41,10 @@ struct TerrainConfig {
   // (built-in name or CSV path) mapping its codes onto material classes.
   std::optional<std::string> lcc;
   std::optional<std::string> legend;
+  // Sea for the package (with a DEM): a coarse topo-bathymetry grid that fills the water with
+  // depths, and a water mask (0 land, 255 not covered, else water) that overrides the land cover.
+  std::optional<std::string> bathymetry;
+  std::optional<std::string> water_mask;
 };
 
 enum class TerrainRenderer { kClipmap, kReference };
@@ -61,6 +65,28 @@ struct InfraredConfig {
   double sky_emissivity_lwir = 0.75;
   double extinction_mwir_per_km = 0.25;  // Beer-Lambert at sea level
   double extinction_lwir_per_km = 0.15;
+};
+
+// The sea (src/ocean/): FFT wave cascades drawn by the clipmap's water pass wherever the terrain
+// package holds sea. A scene without an [ocean] table builds no ocean.
+enum class OceanSpectrum { kJonswap, kPiersonMoskowitz, kPhillips, kTma };
+
+struct OceanSceneConfig {
+  OceanSpectrum spectrum = OceanSpectrum::kJonswap;
+  double wind_speed_mps = 8.0;     // at 10 m (19.5 m for Pierson-Moskowitz); 0: a flat sea
+  double wind_from_deg = 270.0;    // where the wind comes from, clockwise from north
+  double fetch_km = 100.0;         // JONSWAP, TMA
+  double gamma = 3.3;              // JONSWAP, TMA peak enhancement
+  double spreading = 8.0;          // s of the cos^2s(theta / 2) directional spreading
+  double phillips_amplitude = 1.0e-3;
+  int fft_size = 256;              // samples a cascade side, a power of two in [64, 1024]
+  int cascades = 2;
+  std::optional<double> first_patch_m;  // default: ten peak wavelengths
+  double choppiness = 1.0;         // lambda of the horizontal displacement
+  std::vector<double> depth_bands_m{20.0, 6.0, 2.0};  // shallow-water cascades besides deep
+  double breaking_ratio = 0.55;    // Hs <= ratio x depth in each band
+  bool foam = true;
+  double finest_cell_m = 1.0;      // the water pass's finest level spacing (at most)
 };
 
 struct SunConfig {
@@ -150,6 +176,7 @@ struct Scene {
   RenderConfig render;
   SunConfig sun;
   InfraredConfig infrared;
+  std::optional<OceanSceneConfig> ocean;
   std::vector<SensorConfig> sensors;
   FramesConfig frames;  // one frame at time_s unless the scene has a [frames] table
   OutputConfig output;

@@ -1,6 +1,7 @@
 #include "core/scene_reader.hpp"
 
 #include "core/detail/ladar_reader.hpp"
+#include "core/detail/ocean_reader.hpp"
 #include "core/detail/toml_reader.hpp"
 #include "core/error.hpp"
 
@@ -30,9 +31,9 @@ constexpr std::array<std::string_view, 3> kResamplingNames{"nearest", "bilinear"
 constexpr std::array<std::string_view, 2> kTerrainRendererNames{"clipmap", "reference"};
 constexpr std::array<std::string_view, 3> kLevelDropNames{"none", "pixel", "extent"};
 // Keys that describe how to read a DEM; a package has fixed all of them.
-constexpr std::array<std::string_view, 9> kDemOnlyKeys{
-    "band",        "src_srs", "vertical_datum", "height_offset_m", "resolution_m",
-    "resampling",  "window",  "lcc",            "legend"};
+constexpr std::array<std::string_view, 11> kDemOnlyKeys{
+    "band",       "src_srs", "vertical_datum", "height_offset_m", "resolution_m", "resampling",
+    "window",     "lcc",     "legend",         "bathymetry",      "water_mask"};
 
 bool is_url(const std::string& path) {
   return path.rfind("http://", 0) == 0 || path.rfind("https://", 0) == 0;
@@ -227,6 +228,14 @@ TerrainConfig read_terrain(TomlTableReader& root, const std::filesystem::path& s
   } else if (table.has("legend")) {
     table.fail_value("legend", "terrain.lcc as well (a legend maps a land-cover raster's codes)");
   }
+  if (table.has("bathymetry")) {
+    terrain.bathymetry = existing_file(
+        table, "bathymetry", "a path to a topo-bathymetry raster GDAL reads", scene_dir);
+  }
+  if (table.has("water_mask")) {
+    terrain.water_mask =
+        existing_file(table, "water_mask", "a path to a water-mask raster GDAL reads", scene_dir);
+  }
   // The clipmap streams a package prepared from the whole DEM (band 1, heights as they are).
   if (render.terrain == TerrainRenderer::kClipmap) {
     const std::string why = " with render.terrain = \"clipmap\" (it streams a package prepared "
@@ -340,6 +349,7 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     c.extinction_lwir_per_km = ir->number_or("extinction_lwir_per_km", 0.15, {0.0, 100.0, "per km"});
     ir->finish();
   }
+  if (auto ocean = root.optional_table("ocean")) scene.ocean = detail::read_ocean(*ocean);
   scene.sensors = read_sensors(root, absolute.parent_path());
   if (auto frames = root.optional_table("frames")) {
     scene.frames.rate_hz = frames->number("rate_hz", {0.0, 1.0e4, "frames a second", true, false});

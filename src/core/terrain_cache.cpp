@@ -49,6 +49,9 @@ std::string prepared_package_key(const Scene& scene) {
     std::snprintf(resolution, sizeof resolution, "%.9g", *t.resolution_m);
     text += resolution;
   }
+  // Sea inputs enter the key only where a scene names them (older keys stay valid).
+  if (t.bathymetry) text += "|bathymetry=" + *t.bathymetry;
+  if (t.water_mask) text += "|water_mask=" + *t.water_mask;
   char key[17];
   std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
   return key;

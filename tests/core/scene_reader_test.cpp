@@ -151,6 +151,16 @@ const BadCase kBadCases[] = {
     {"ladar_missing_table", "height_m = 4000.0 }",
      "height_m = 4000.0 }\n[sensor.ladar]\natmosphere_table = \"modtran.csv\"\n",
      "sensor[0].ladar.atmosphere_table", "atmosphere_table", {"no such file", "modtran.csv"}},
+    {"ocean_fft_size", "[[sensor]]", "[ocean]\nfft_size = 300\n\n[[sensor]]", "ocean.fft_size",
+     "fft_size", {"= 300", "a power of two from 64 to 1024"}},
+    {"ocean_depth_band", "[[sensor]]", "[ocean]\ndepth_bands_m = [20.0, -3.0]\n\n[[sensor]]",
+     "ocean.depth_bands_m", "depth_bands_m", {"numbers, each a number in [0.1, 1000] metres"}},
+    {"ocean_spectrum", "[[sensor]]", "[ocean]\nspectrum = \"jonswop\"\n\n[[sensor]]",
+     "ocean.spectrum", "spectrum", {"did you mean \"jonswap\"?"}},
+    {"ocean_wind", "[[sensor]]", "[ocean]\nwind_speed_mps = 80\n\n[[sensor]]",
+     "ocean.wind_speed_mps", "wind_speed_mps", {"= 80", "[0, 60] m/s"}},
+    {"terrain_missing_bathymetry", "[terrain]\n", "[terrain]\nbathymetry = \"gebco.nc\"\n",
+     "terrain.bathymetry", "bathymetry", {"no such file", "gebco.nc"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(BadInput, SceneValidationTest, ::testing::ValuesIn(kBadCases),
@@ -200,6 +210,18 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(ladar.subsamples, 2);
   EXPECT_TRUE(ladar.atmosphere_table->is_absolute());
   EXPECT_FALSE(scene.sensors[1].ladar.has_value());
+  EXPECT_TRUE(std::filesystem::path(*scene.terrain.bathymetry).is_absolute());
+  EXPECT_TRUE(scene.terrain.water_mask.has_value());
+  ASSERT_TRUE(scene.ocean.has_value());
+  const OceanSceneConfig& ocean = *scene.ocean;
+  EXPECT_EQ(ocean.spectrum, OceanSpectrum::kTma);
+  EXPECT_DOUBLE_EQ(ocean.wind_speed_mps, 12.0);
+  EXPECT_EQ(ocean.fft_size, 128);
+  EXPECT_EQ(ocean.cascades, 3);
+  EXPECT_EQ(ocean.depth_bands_m, (std::vector<double>{15.0, 4.0}));
+  EXPECT_FALSE(ocean.foam);
+  EXPECT_DOUBLE_EQ(*ocean.first_patch_m, 400.0);
+  EXPECT_DOUBLE_EQ(ocean.finest_cell_m, 2.0);
 }
 
 TEST(SceneReaderTest, ReadsTheDemoScenes) {
@@ -222,6 +244,8 @@ TEST(SceneReaderTest, ReadsAPackageTerrain) {
 
 TEST(SceneReaderTest, DefaultsWhereKeysAreAbsent) {
   const Scene scene = read_scene(scenes_dir() / "minimal.toml");
+  EXPECT_FALSE(scene.ocean.has_value());  // no [ocean] table: no ocean
+  EXPECT_FALSE(scene.terrain.bathymetry.has_value());
   EXPECT_EQ(scene.terrain.vertical_datum, VerticalDatum::kEllipsoid);
   EXPECT_EQ(scene.terrain.resampling, Resampling::kBilinear);
   EXPECT_FALSE(scene.terrain.resolution_m.has_value());

@@ -4,6 +4,8 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -11,11 +13,11 @@
 namespace littoral::detail {
 namespace {
 
+// The shortest text that reads back as the same double (0.1, not 0.10000000000000001).
 std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(std::numeric_limits<double>::max_digits10);
-  out << value;
-  return out.str();
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+  return std::string(text.data(), result.ptr);
 }
 
 const char* type_name(const toml::node& node) {
@@ -191,6 +193,30 @@ std::optional<std::vector<std::string>> TomlTableReader::optional_string_array(
     return std::nullopt;
   }
   return string_array(key, expected);
+}
+
+std::optional<std::vector<double>> TomlTableReader::optional_number_array(
+    std::string_view key, const NumberRange& range, std::size_t max_count) {
+  const std::string expected = "an array of at most " + std::to_string(max_count) +
+                               " numbers, each " + range.describe();
+  const toml::node* node = take(key);
+  if (!node) return std::nullopt;
+  const auto* array = node->as_array();
+  if (!array || array->size() > max_count) fail_value(key, expected);
+  std::vector<double> values;
+  for (const toml::node& element : *array) {
+    double value = 0.0;
+    if (const auto* integer = element.as_integer()) {
+      value = static_cast<double>(integer->get());
+    } else if (const auto* floating = element.as_floating_point()) {
+      value = floating->get();
+    } else {
+      fail_value(key, expected);
+    }
+    if (!std::isfinite(value) || !range.contains(value)) fail_value(key, expected);
+    values.push_back(value);
+  }
+  return values;
 }
 
 std::size_t TomlTableReader::choice(std::string_view key, std::span<const std::string_view> names,

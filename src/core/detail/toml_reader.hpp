@@ -54,6 +54,10 @@ class TomlTableReader {
   std::vector<std::string> string_array(std::string_view key, std::string_view expected);
   std::optional<std::vector<std::string>> optional_string_array(std::string_view key,
                                                                 std::string_view expected);
+  // An array of numbers, each in `range`, of at most `max_count` elements.
+  std::optional<std::vector<double>> optional_number_array(std::string_view key,
+                                                           const NumberRange& range,
+                                                           std::size_t max_count);
 
   // A string that must be one of `names`; returns its index.
   std::size_t choice(std::string_view key, std::span<const std::string_view> names,
