@@ -6,7 +6,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <numbers>
 
 namespace littoral::render {
 
@@ -17,7 +20,7 @@ SkyPass::SkyPass() {
   empty_vertex_array_ = gl::VertexArray::create();
 }
 
-void SkyPass::draw(GLuint framebuffer, const glm::dmat4& view_projection,
+void SkyPass::draw(GLuint framebuffer, const geo::PinholeIntrinsics& intrinsics,
                    const geo::SensorPose& pose, const Lighting& lighting) const {
   const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE};
   glNamedFramebufferDrawBuffers(framebuffer, 3, visual_only);
@@ -28,9 +31,19 @@ void SkyPass::draw(GLuint framebuffer, const glm::dmat4& view_projection,
   };
   const glm::mat3 camera_to_enu(pose.camera_to_enu);
   glUniformMatrix3fv(location("camera_to_enu"), 1, GL_FALSE, glm::value_ptr(camera_to_enu));
+  // The projection's own scale (not the view-projection's diagonal, which the camera's rotation
+  // mixes in: it flipped the sky for sensors looking south).
+  const double half = std::numbers::pi / 360.0;
   glUniform2f(location("inverse_projection_scale"),
-              static_cast<float>(1.0 / view_projection[0][0]),
-              static_cast<float>(1.0 / view_projection[1][1]));
+              static_cast<float>(std::tan(intrinsics.fov_x_deg * half)),
+              static_cast<float>(std::tan(intrinsics.fov_y_deg() * half)));
+  // The geometric horizon's dip for the sensor's height over a sphere of the earth's mean radius,
+  // with the height counted from 110 m below the ellipsoid (below the geoid's lowest point, and the
+  // earth's radii of curvature differ from the mean by under 0.5 %), so that no ray that reaches
+  // the sea or the land at the limb falls on the "no data" colour.
+  const double height = std::max(pose.geodetic.height_m + 110.0, 0.0);
+  const double dip = std::acos(6.371e6 / (6.371e6 + height));
+  glUniform1f(location("horizon_dip_sin"), static_cast<float>(std::sin(dip)));
   glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
   glUniform3fv(location("zenith_radiance"), 1, glm::value_ptr(lighting.zenith_radiance));
   glBindVertexArray(empty_vertex_array_.name());

@@ -16,8 +16,8 @@ class SkyPass {
  public:
   SkyPass();
   // Draws into attachment 0 of `framebuffer` only, without depth; restores both draw buffers.
-  void draw(GLuint framebuffer, const glm::dmat4& view_projection, const geo::SensorPose& pose,
-            const Lighting& lighting) const;
+  void draw(GLuint framebuffer, const geo::PinholeIntrinsics& intrinsics,
+            const geo::SensorPose& pose, const Lighting& lighting) const;
 
  private:
   gl::Program program_;

@@ -12,7 +12,7 @@ void begin_terrain_pass(FrameTargets& targets, const SkyPass* sky, const gl::Pro
   glDisable(GL_CULL_FACE);
   const glm::dmat4 view_projection =
       geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
-  if (sky) sky->draw(targets.framebuffer(), view_projection, view.pose, lighting);
+  if (sky) sky->draw(targets.framebuffer(), view.intrinsics, view.pose, lighting);
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);  // reversed Z: nearer is larger
