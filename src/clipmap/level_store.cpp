@@ -28,25 +28,33 @@ double LevelStore::sea_level_m(double x_m, double y_m) const {
   return geoid_->undulation_m(p.lat_deg, p.lon_deg);
 }
 
-Texel LevelStore::texel_of(double x, double y, double height, std::uint8_t water) const {
+bool LevelStore::is_sea(float height, std::uint8_t water) const {
+  // Heights here are above the sea level. Terrain under it is flooded whatever the mask says
+  // (prep's coast blend lowers land cells next to bathymetry below the sea level).
+  if (height < -kSeaTolerance_m) return true;
+  if (water == package::kWaterNoData) return sea_beyond_data_ && std::isnan(height);
+  return water == 1 && !(height > kSeaTolerance_m);
+}
+
+Texel LevelStore::texel_of(double x, double y, const CellSample& cells) const {
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   const double half_cell = lattice_offset_m();
-  if (layer_ == StoreLayer::kTerrain && std::isnan(height)) return {0.0f, 0.0f, 0.0f, kNaN};
+  if (layer_ == StoreLayer::kTerrain && std::isnan(cells.height)) return {0.0f, 0.0f, 0.0f, kNaN};
   const double sea = sea_level_m(x + half_cell, y + half_cell);
   if (layer_ == StoreLayer::kTerrain) {
-    const double h = height + sea;  // heights above the geoid become ellipsoidal
+    const double h = cells.height + sea;  // heights above the geoid become ellipsoidal
     const glm::dvec3 enu = frame_->local_to_enu({x + half_cell, y + half_cell, h});
     return {static_cast<float>(enu.x - x), static_cast<float>(enu.y - y), static_cast<float>(enu.z),
             static_cast<float>(h)};
   }
   const glm::dvec3 enu = frame_->local_to_enu({x + half_cell, y + half_cell, sea});
   float depth = kNaN;
-  if (water == 1) {
-    if (std::isnan(height)) {
-      depth = kDeepWater_m;
-    } else if (height <= kSeaTolerance_m) {  // heights here are above the sea level
-      depth = static_cast<float>(std::max(-height, 0.0));
-    }
+  if (is_sea(cells.nearest_height, cells.nearest_code)) {
+    depth = std::isnan(cells.nearest_height) || std::isnan(cells.height)
+                ? kDeepWater_m
+                : static_cast<float>(std::max(-cells.height, 0.0));
+  } else if (cells.touches_sea) {
+    depth = 0.0f;
   }
   return {static_cast<float>(enu.x - x), static_cast<float>(enu.y - y), static_cast<float>(enu.z),
           depth};
@@ -69,7 +77,10 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
   const auto v_first = static_cast<int>(std::floor(v_of(rect.y + rect.height - 1)));
   const auto u_last = static_cast<int>(std::floor(u_of(rect.x + rect.width - 1))) + 1;
   const auto v_last = static_cast<int>(std::floor(v_of(rect.y))) + 1;
-  const package::Window window{u_first, v_first, u_last - u_first + 1, v_last - v_first + 1};
+  // One cell of margin: the water layer looks at the 3 x 3 cells around each vertex's nearest.
+  const int margin = layer_ == StoreLayer::kWater ? 1 : 0;
+  const package::Window window{u_first - margin, v_first - margin,
+                               u_last - u_first + 1 + 2 * margin, v_last - v_first + 1 + 2 * margin};
   std::vector<float> cells(static_cast<std::size_t>(window.width) * window.height);
   const std::uint64_t before = reader_.bytes_read();
   reader_.read_elevation(source_level, window, cells);
@@ -101,27 +112,37 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
       const double fx = u - u_floor;
       // Bilinear over the valid cells of the four around the vertex.
       double sum = 0.0, weight = 0.0;
+      CellSample sample;
       for (int dr = 0; dr < 2; ++dr) {
         for (int dc = 0; dc < 2; ++dc) {
+          const auto at = static_cast<std::size_t>(row + dr) * window.width + column + dc;
+          const float value = cells[at];
           const double w = (dc ? fx : 1.0 - fx) * (dr ? fy : 1.0 - fy);
-          if (w == 0.0) continue;
-          const float value =
-              cells[static_cast<std::size_t>(row + dr) * window.width + column + dc];
-          if (std::isnan(value)) continue;
+          if (w == 0.0 || std::isnan(value)) continue;
           sum += w * value;
           weight += w;
         }
       }
+      sample.height = weight > 0.0 ? sum / weight : std::numeric_limits<double>::quiet_NaN();
       // Nearest cell: the one whose centre (an integer coordinate) is closest.
       const int nearest_column = static_cast<int>(std::floor(u + 0.5)) - window.x;
-      const std::uint8_t code =
-          codes.empty() ? package::kNoMaterial
-                        : codes[static_cast<std::size_t>(nearest_row) * window.width + nearest_column];
+      const auto nearest = static_cast<std::size_t>(nearest_row) * window.width +
+                           static_cast<std::size_t>(nearest_column);
+      sample.nearest_height = cells[nearest];
+      if (layer_ == StoreLayer::kWater) {
+        for (int dr = -1; dr <= 1 && !sample.touches_sea; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) {
+            const auto at = static_cast<std::size_t>(nearest_row + dr) * window.width +
+                            static_cast<std::size_t>(nearest_column + dc);
+            if (is_sea(cells[at], codes[at])) sample.touches_sea = true;
+          }
+        }
+      }
+      sample.nearest_code = codes.empty() ? package::kNoMaterial : codes[nearest];
       const std::size_t out = static_cast<std::size_t>(j) * rect.width + i;
-      if (has_classes()) samples.classes[out] = code;
+      if (has_classes()) samples.classes[out] = sample.nearest_code;
       const double x = static_cast<double>(rect.x + i) * s, y = static_cast<double>(rect.y + j) * s;
-      samples.texels[out] = texel_of(
-          x, y, weight > 0.0 ? sum / weight : std::numeric_limits<double>::quiet_NaN(), code);
+      samples.texels[out] = texel_of(x, y, sample);
     }
   }
   return samples;

@@ -24,10 +24,15 @@
 //   (dx, dy, dz) = ENU(x, y, w) - (x, y, 0)   w the sea level: the geoid (egm96 packages) or the
 //                                            ellipsoid (heights above it), at every vertex
 //   depth                                     w - h of the bilinear terrain under it (deep, 1e4 m,
-//                                            where the terrain has no data; 0 where h >= w), or
-//                                            NaN where the vertex is not sea
-// A vertex is sea where its nearest water-mask cell says water and the terrain there is no
-// higher than w + kSeaTolerance_m (a lake above sea level stays the land pass's water class).
+//                                            where the nearest cell has no terrain; 0 where
+//                                            h >= w), or NaN where the vertex is not sea
+// A vertex is sea where its nearest cell is: water in the mask with terrain no higher than
+// w + kSeaTolerance_m there, or none (a lake above sea level stays the land pass's water
+// class); terrain lower than w - kSeaTolerance_m, whatever the mask says (the sea floods it: a
+// polder behind a dike would be flooded too, a known limit); with set_sea_beyond_data(true), also where neither layer has data (beyond the
+// package's extent: the open sea runs on to the horizon, deep). A vertex that is not sea but
+// has a sea cell among the four around it is shore, depth 0: the land's triangles that touch a
+// cell without terrain are not drawn, and the water reaches under the land's edge to meet them.
 
 #include "clipmap/layout.hpp"
 #include "clipmap/toroidal.hpp"
@@ -101,6 +106,8 @@ class LevelStore {
     return (map_m - lattice_offset_m()) / cell_size_m(0);
   }
   StoreLayer layer() const { return layer_; }
+  void set_sea_beyond_data(bool on) { sea_beyond_data_ = on; }
+  const package::TerrainPackage& package() const { return *package_; }
   // The sea level w (height above the ellipsoid) at a map-frame point.
   double sea_level_m(double x_m, double y_m) const;
   Int2 origin(int level) const { return origins_.at(static_cast<std::size_t>(level)); }
@@ -124,15 +131,24 @@ class LevelStore {
     std::vector<std::uint8_t> classes;
   };
   Samples read_samples(int level, const SampleRect& rect);
-  // The texel of either layer at map-frame lattice point (x, y) (half-cell offset applied here)
-  // from the bilinear height (NaN: no data) and the nearest water cell.
-  Texel texel_of(double x, double y, double height, std::uint8_t water) const;
+  // What the cells around a vertex say: the bilinear height over the valid ones (NaN: none),
+  // the nearest cell's height and code (class or water), and whether any of the four is sea.
+  struct CellSample {
+    double height = 0.0;
+    float nearest_height = 0.0f;
+    std::uint8_t nearest_code = 0;
+    bool touches_sea = false;
+  };
+  bool is_sea(float height, std::uint8_t water) const;
+  // The texel of either layer at map-frame lattice point (x, y) (half-cell offset applied here).
+  Texel texel_of(double x, double y, const CellSample& cells) const;
 
   const package::TerrainPackage* package_;
   const geo::SceneFrame* frame_;
   ClipmapLayout layout_;
   StoreLayer layer_;
   int level_offset_;
+  bool sea_beyond_data_ = false;
   package::WindowReader reader_;
   std::optional<terrain::Egm96Geoid> geoid_;
   double spacing_m_ = 0.0;                 // level 0 cell size

@@ -29,6 +29,7 @@ OceanSceneConfig read_ocean(TomlTableReader& table) {
   ocean.foam = table.boolean_or("foam", true);
   ocean.finest_cell_m =
       table.number_or("finest_cell_m", 1.0, {0.05, 1000.0, "metres"});
+  ocean.sea_beyond_data = table.boolean_or("sea_beyond_data", true);
   table.finish();
   return ocean;
 }

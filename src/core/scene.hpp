@@ -87,6 +87,7 @@ struct OceanSceneConfig {
   double breaking_ratio = 0.55;    // Hs <= ratio x depth in each band
   bool foam = true;
   double finest_cell_m = 1.0;      // the water pass's finest level spacing (at most)
+  bool sea_beyond_data = true;     // the sea runs on beyond the package's extent
 };
 
 struct SunConfig {

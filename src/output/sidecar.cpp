@@ -105,6 +105,7 @@ json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame, dou
         {"gpu_bytes", render.gpu_bytes}}},
       {"channels", channels},
   };
+  if (!render.ocean.is_null()) document["ocean"] = render.ocean;
   if (images.has_range()) {
     const RangeStatistics statistics = range_statistics(images);
     document["range_statistics"] = {{"valid_pixels", statistics.valid_pixels},

@@ -2,6 +2,7 @@
 
 #include "clipmap/culling.hpp"
 
+#include <numbers>
 #include <vector>
 
 namespace littoral::render {
@@ -21,6 +22,22 @@ clipmap::DeltaBounds widened(clipmap::DeltaBounds bounds, float reach_m) {
 }
 
 }  // namespace
+
+int first_drawn_level(LevelDrop rule, const clipmap::ClipmapLayout& layout,
+                      const clipmap::LevelStore& store, double height_m, const SensorView& view) {
+  if (rule == LevelDrop::kNone) return 0;
+  const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
+                           static_cast<double>(view.intrinsics.width_px);
+  auto dropped = [&](int level) {
+    const double cell = store.cell_size_m(level);
+    return rule == LevelDrop::kPixel ? cell < 0.5 * height_m * pixel_rad
+                                     : (layout.n() - 1) * cell < 2.5 * height_m;
+  };
+  const int coarsest = layout.level_count() - 1;
+  int first = 0;
+  while (first < coarsest && dropped(first)) ++first;
+  return first;
+}
 
 ClipmapGeometry::ClipmapGeometry(int n) {
   vertex_array_ = gl::VertexArray::create();

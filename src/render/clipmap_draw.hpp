@@ -25,6 +25,11 @@ struct ClipmapDrawStats {
   std::size_t regions_culled = 0;
 };
 
+// The finest level to draw for a sensor `height_m` above the surface under it, by the rule of
+// render.clipmap_level_drop (clipmap_renderer.hpp, LevelDrop).
+int first_drawn_level(LevelDrop rule, const clipmap::ClipmapLayout& layout,
+                      const clipmap::LevelStore& store, double height_m, const SensorView& view);
+
 class ClipmapGeometry {
  public:
   explicit ClipmapGeometry(int n);

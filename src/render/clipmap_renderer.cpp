@@ -41,12 +41,20 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
   }
 }
 
+void ClipmapRenderer::enable_water(const ocean::OceanConfig& ocean, const WaterOptions& options) {
+  water_ = std::make_unique<WaterPass>(store_.package(), *frame_, ocean, layout_.n(),
+                                       layout_.level_count(), options, with_visual_);
+  water_->set_level_drop(drop_);
+  water_->set_culling(culling_);
+}
+
 ClipmapRenderer::GpuMemory ClipmapRenderer::gpu_memory() const {
   const auto texels = static_cast<std::size_t>(layout_.n()) * layout_.n() *
                       static_cast<std::size_t>(layout_.level_count());
   GpuMemory memory;
   memory.texture_bytes = texels * 4 * sizeof(float) + (classes_ ? texels : 0);
   memory.index_bytes = geometry_.index_bytes();
+  if (water_) memory.texture_bytes += water_->gpu_bytes();
   return memory;
 }
 
@@ -80,17 +88,7 @@ int ClipmapRenderer::first_level(const SensorView& view) {
     ground_m_ = std::isnan(ground[3]) ? 0.0 : ground[3];
     ground_node_ = at;
   }
-  const double height = view.pose.geodetic.height_m - ground_m_;
-  const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
-                           static_cast<double>(view.intrinsics.width_px);
-  auto dropped = [&](int level) {
-    const double cell = store_.cell_size_m(level);
-    return drop_ == LevelDrop::kPixel ? cell < 0.5 * height * pixel_rad
-                                      : (layout_.n() - 1) * cell < 2.5 * height;
-  };
-  int first = 0;
-  while (first < coarsest && dropped(first)) ++first;
-  return first;
+  return first_drawn_level(drop_, layout_, store_, view.pose.geodetic.height_m - ground_m_, view);
 }
 
 void ClipmapRenderer::update_levels(const SensorView& view) {
@@ -127,11 +125,16 @@ void ClipmapRenderer::draw_levels(const SensorView& view) {
 output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighting& lighting) {
   auto start = Clock::now();
   update_levels(view);
+  if (water_) water_->prepare(view);
   timings_.update_ms = milliseconds_since(start);
 
   start = Clock::now();
   begin_terrain_pass(targets_, sky_.get(), program_, view, lighting);
   draw_levels(view);
+  if (water_) {
+    water_->draw(view, lighting);
+    timings_.triangles += water_->last_timings().draw.triangles;
+  }
   FrameTimings frame;
   output::FrameImages images = end_terrain_pass(targets_, with_visual_, view.read_surface, start, frame);
   timings_.draw_ms = frame.draw_ms;

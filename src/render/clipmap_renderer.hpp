@@ -10,6 +10,7 @@
 #include "clipmap/level_store.hpp"
 #include "render/clipmap_draw.hpp"
 #include "render/reference_renderer.hpp"
+#include "render/water_pass.hpp"
 
 #include <map>
 #include <memory>
@@ -31,7 +32,7 @@ struct ClipmapTimings {
   double update_ms = 0.0;     // CPU: level data for the new position, and its upload
   double draw_ms = 0.0;       // sky and terrain, finished (glFinish)
   double read_back_ms = 0.0;
-  std::uint64_t texels_uploaded = 0;
+  std::uint64_t texels_uploaded = 0;  // land levels (the water pass counts its own)
   std::size_t triangles = 0;  // drawn, degenerate ones included
   std::size_t regions_drawn = 0;
   std::size_t regions_culled = 0;  // outside the view frustum
@@ -45,10 +46,19 @@ class ClipmapRenderer {
                   int levels, bool with_visual, bool toroidal = true);
 
   // Per-region frustum culling (clipmap/culling.hpp); on by default.
-  void set_culling(bool on) { culling_ = on; }
+  void set_culling(bool on) {
+    culling_ = on;
+    if (water_) water_->set_culling(on);
+  }
+  // Draws the sea (water_pass.hpp) after the land from now on.
+  void enable_water(const ocean::OceanConfig& ocean, const WaterOptions& options);
+  const WaterPass* water() const { return water_.get(); }
   // Which finer levels are neither drawn nor updated for the sensor's height h above the
   // terrain under it (LevelDrop); kPixel by default.
-  void set_level_drop(LevelDrop rule) { drop_ = rule; }
+  void set_level_drop(LevelDrop rule) {
+    drop_ = rule;
+    if (water_) water_->set_level_drop(rule);
+  }
 
   output::FrameImages render(const SensorView& view, const Lighting& lighting);
 
@@ -87,6 +97,7 @@ class ClipmapRenderer {
   gl::Program program_;
   ClipmapGeometry geometry_;
   std::unique_ptr<SkyPass> sky_;
+  std::unique_ptr<WaterPass> water_;
   FrameTargets targets_;
   ClipmapTimings timings_;
 };

@@ -26,6 +26,7 @@ struct SensorView {
   double near_m = 1.0;
   double max_range_m = 1.0e5;
   bool read_surface = false;  // read the G-buffer's surface attachment back (the ladar pass)
+  double time_s = 0.0;        // scene time of the frame (the sea's waves)
 };
 
 struct Lighting {

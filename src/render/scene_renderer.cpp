@@ -8,6 +8,7 @@
 #include "ladar/ladar_frame.hpp"
 #include "ladar/ladar_record.hpp"
 #include "render/clipmap_renderer.hpp"
+#include "ocean/scene_ocean.hpp"
 #include "render/terrain_pass.hpp"
 
 #include <algorithm>
@@ -113,6 +114,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     clipmap_->set_level_drop(scene.render.clipmap_level_drop);
     record_template_.renderer = "clipmap n=" + std::to_string(terrain.clipmap_n) +
                                 " levels=" + std::to_string(terrain.clipmap_levels);
+    build_ocean(terrain);
   } else {
     reference_ = std::make_unique<ReferenceRenderer>(terrain.mesh, visual);
     record_template_.renderer = "reference mesh";
@@ -127,6 +129,50 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
 }
 
 SceneRenderer::~SceneRenderer() = default;
+
+// The ocean where the scene asks for one and the package holds sea (the plan's rule: a scene
+// with no sea in its extent builds no ocean at all).
+void SceneRenderer::build_ocean(const TerrainScene& terrain) {
+  if (!scene_->ocean) return;
+  const std::uint64_t sea = count_sea_cells(*terrain.package);
+  if (sea == 0) {
+    log::info("ocean: the terrain package {} holds no sea; no ocean is built", terrain.package->location());
+    return;
+  }
+  const OceanSceneConfig& config = *scene_->ocean;
+  // The sea is seen to the horizon (or the sensor's maximum range) from every sensor.
+  double reach = 0.0;
+  for (const SensorConfig& sensor : scene_->sensors) {
+    const double height = std::max(geo::make_sensor_pose(*frame_, sensor).geodetic.height_m, 1.0);
+    const double horizon = std::sqrt(2.0 * 6.371e6 * height);
+    reach = std::max(reach, std::min(sensor.max_range_m, 1.2 * horizon));
+  }
+  clipmap_->enable_water(ocean::ocean_config(config, scene_->seed, false),
+                         {config.finest_cell_m, config.sea_beyond_data, reach});
+  const WaterPass& water = *clipmap_->water();
+  const ocean::OceanSurface& surface = water.ocean();
+  nlohmann::json cascades = nlohmann::json::array();
+  for (const ocean::CascadeSpec& spec : surface.specs()) {
+    cascades.push_back({{"n", spec.n}, {"patch_m", spec.patch_m}, {"k_lo", spec.k_lo}, {"k_hi", spec.k_hi}});
+  }
+  record_template_.ocean = {
+      {"spectrum", ocean::to_string(surface.config().sea.model)},
+      {"wind_speed_mps", config.wind_speed_mps},
+      {"wind_from_deg", config.wind_from_deg},
+      {"significant_height_m", surface.band_significant_height(0)},
+      {"peak_wavelength_m", ocean::peak_wavelength(surface.config().sea)},
+      {"choppiness", config.choppiness},
+      {"depth_bands_m", config.depth_bands_m},
+      {"cascades", cascades},
+      {"water_levels", water.layout().level_count()},
+      {"finest_water_cell_m", water.store().cell_size_m(0)},
+      {"sea_cells", sea}};
+  record_template_.renderer += " + water pass";
+  log::info("ocean: {} at {} m/s, Hs {:.2f} m, {} cascades of {}^2; water pass of {} levels from {:.2f} m cells",
+            ocean::to_string(surface.config().sea.model), config.wind_speed_mps,
+            surface.band_significant_height(0), surface.specs().size(), surface.config().n,
+            water.layout().level_count(), water.store().cell_size_m(0));
+}
 
 output::FrameImages SceneRenderer::draw(const SensorView& view, SensorFrame& frame) {
   if (clipmap_) {
@@ -225,6 +271,7 @@ SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index) {
   frame.sensor = &sensor;
   frame.pose = geo::make_sensor_pose(*frame_, sensor);
   SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
+  view.time_s = scene_->frames.time_of(scene_->time_s, frame_index);
   view.read_surface =
       (sensor.ladar && sensor.ladar->subsamples == 1) || !infrared_.empty() || keep_surface_;
   frame.record = record_template_;

@@ -73,6 +73,9 @@ class SceneRenderer {
   // time that took, ms. (The visual image is compiled into the terrain program: it stays as
   // the scene set it.)
   double set_infrared(bool mwir, bool lwir);
+  // The sea drawn by the clipmap's water pass; null without one (no [ocean] table, the reference
+  // renderer, or no sea in the package).
+  const WaterPass* water() const { return clipmap_ ? clipmap_->water() : nullptr; }
   // Keep the G-buffer's surface attachment (normal, class) in the frame's images (tests).
   void keep_surface(bool keep) { keep_surface_ = keep; }
   std::vector<SensorFrame> render_all(int frame_index = 0);
@@ -82,6 +85,7 @@ class SceneRenderer {
   void run_ladar(const SensorView& view, int frame_index, SensorFrame& frame);
   void run_infrared(const SensorView& view, SensorFrame& frame) const;
   const ladar::SignalModel& ladar_model(const SensorConfig& sensor);
+  void build_ocean(const TerrainScene& terrain);
 
   const Scene* scene_;
   const geo::SceneFrame* frame_;

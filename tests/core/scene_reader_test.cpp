@@ -222,6 +222,7 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_FALSE(ocean.foam);
   EXPECT_DOUBLE_EQ(*ocean.first_patch_m, 400.0);
   EXPECT_DOUBLE_EQ(ocean.finest_cell_m, 2.0);
+  EXPECT_FALSE(ocean.sea_beyond_data);
 }
 
 TEST(SceneReaderTest, ReadsTheDemoScenes) {

@@ -1,0 +1,139 @@
+#version 450 core
+// The water pass on the clipmap (issue 6): the same attribute-less region draws as
+// clipmap_terrain.vert, over the water levels of the level store (level_store.hpp, water layer),
+// each texel the still-water point's delta from its lattice position and the depth there (NaN:
+// not sea). Each vertex moves by the FFT ocean's choppy displacement and height
+// (ocean/cascade.hpp), summed over the cascades and blended between the two depth bands around
+// the local depth exactly as OceanSurface::band_weights() does on the CPU, so the physics query
+// and the drawn surface are the same surface. The fields are read at a mip level matching the
+// vertex spacing (no aliasing on coarse levels); patch coordinates come from a per-level origin
+// formed in double on the CPU, so nothing jitters far from the scene origin. A vertex that is not
+// sea but has a sea neighbour is kept with depth 0 (a still shoreline, hidden under the land),
+// so land and water meet without a gap.
+
+layout(binding = 0) uniform sampler2DArray water_levels;
+layout(binding = 2) uniform sampler2DArray displacement;  // dispX, dispY, height, foam
+
+uniform int level;
+uniform int n;
+uniform bool coarsest;
+uniform ivec2 origin_mod_2n;
+uniform ivec2 region;
+uniform int region_width;
+uniform int boundary;
+uniform vec2 origin_rel_m;
+uniform float camera_up_m;
+uniform float cell_m;
+uniform vec2 viewer_cells;
+uniform float blend_width;
+uniform mat4 view_projection;
+
+const int kMaxCascades = 4;
+const int kMaxBands = 7;
+uniform int cascades;
+uniform int bands;
+uniform float band_depth_m[kMaxBands];  // band 0: deep water (any large value)
+uniform vec2 origin_uv[kMaxCascades];   // this level's origin vertex in patch units, wrapped
+uniform float cell_uv[kMaxCascades];    // cell_m / patch side
+uniform float texels_per_cell[kMaxCascades];  // cell_m / (patch side / N)
+
+out vec3 v_position_rel_m;
+out vec2 v_uv[kMaxCascades];
+out float v_depth_m;
+out float v_valid;
+
+vec4 water_at(ivec2 local) {
+  return texelFetch(water_levels, ivec3((origin_mod_2n + clamp(local, ivec2(0), ivec2(n - 1))) % n, level), 0);
+}
+
+// The two bands and their weights for a depth (OceanSurface::band_weights).
+void band_weights(float depth, out ivec2 band, out vec2 weight) {
+  band = ivec2(0);
+  weight = vec2(0.0);
+  if (!(depth > 0.0)) return;
+  int last = bands - 1;
+  if (last == 0 || depth >= 2.0 * band_depth_m[1]) {
+    weight = vec2(1.0, 0.0);
+    return;
+  }
+  if (depth <= band_depth_m[last]) {
+    band = ivec2(last);
+    weight = vec2(depth / band_depth_m[last], 0.0);
+    return;
+  }
+  for (int b = 0; b < last; ++b) {
+    float upper = b == 0 ? 2.0 * band_depth_m[1] : band_depth_m[b];
+    float lower = band_depth_m[b + 1];
+    if (depth > lower) {
+      float f = log(depth / lower) / log(upper / lower);
+      band = ivec2(b, b + 1);
+      weight = vec2(f, 1.0 - f);
+      return;
+    }
+  }
+}
+
+// Displacement (x, y) and height of the sea at patch coordinates `uv` (one per cascade).
+vec3 sea_offset(vec2 uv[kMaxCascades], float depth, float cells) {
+  ivec2 band;
+  vec2 weight;
+  band_weights(depth, band, weight);
+  vec3 offset = vec3(0.0);
+  for (int c = 0; c < cascades; ++c) {
+    float lod = max(0.0, log2(cells * texels_per_cell[c]));
+    for (int k = 0; k < 2; ++k) {
+      if (weight[k] == 0.0) continue;
+      offset += weight[k] * textureLod(displacement, vec3(uv[c], float(band[k] * cascades + c)), lod).xyz;
+    }
+  }
+  return offset;
+}
+
+ivec2 vertex_local() {
+  if (boundary == 1) {
+    int side = gl_VertexID / n, k = gl_VertexID % n;
+    return side == 0 ? ivec2(k, 0) : side == 1 ? ivec2(k, n - 1) : side == 2 ? ivec2(0, k)
+                                                                             : ivec2(n - 1, k);
+  }
+  return region + ivec2(gl_VertexID % (region_width + 1), gl_VertexID / (region_width + 1));
+}
+
+void main() {
+  ivec2 local = vertex_local();
+  vec4 water = water_at(local);
+  bool sea = !isnan(water.w);
+  bool shore = !sea && (!isnan(water_at(local + ivec2(1, 0)).w) || !isnan(water_at(local - ivec2(1, 0)).w) ||
+                        !isnan(water_at(local + ivec2(0, 1)).w) || !isnan(water_at(local - ivec2(0, 1)).w));
+  float depth = sea ? water.w : 0.0;
+  // Towards the coarser level near this level's edge: the mip level of its spacing, and its
+  // still-water position (the mean of the coarse nodes around, as the terrain does).
+  float alpha = 0.0;
+  if (!coarsest) {
+    vec2 distance = abs(vec2(local) - viewer_cells);
+    vec2 a = clamp((distance - (0.5 * float(n - 1) - blend_width - 1.0)) / blend_width, 0.0, 1.0);
+    alpha = max(a.x, a.y);
+  }
+  vec3 still = water.xyz;
+  if (alpha > 0.0) {
+    ivec2 m = origin_mod_2n + local, lo = m >> 1, hi = (m + 1) >> 1;
+    vec3 coarse = 0.25 * (texelFetch(water_levels, ivec3(ivec2(lo.x, lo.y) % n, level + 1), 0).xyz +
+                          texelFetch(water_levels, ivec3(ivec2(hi.x, lo.y) % n, level + 1), 0).xyz +
+                          texelFetch(water_levels, ivec3(ivec2(lo.x, hi.y) % n, level + 1), 0).xyz +
+                          texelFetch(water_levels, ivec3(ivec2(hi.x, hi.y) % n, level + 1), 0).xyz);
+    still = mix(still, coarse, alpha);
+  }
+  vec2 uv[kMaxCascades];
+  for (int c = 0; c < kMaxCascades; ++c) {
+    uv[c] = c < cascades ? origin_uv[c] + vec2(local) * cell_uv[c] : vec2(0.0);
+    v_uv[c] = uv[c];
+  }
+  vec3 offset = sea || shore ? sea_offset(uv, depth, 1.0 + alpha) : vec3(0.0);
+  v_depth_m = depth;
+  v_valid = sea || shore ? 1.0 : 0.0;
+  vec3 rel = vec3(origin_rel_m + vec2(local) * cell_m + still.xy + offset.xy,
+                  still.z + offset.z - camera_up_m);
+  // A vertex that is neither stays where it is (not far away, which would smear the triangles
+  // that share it across the image); the fragments of its triangles are discarded.
+  v_position_rel_m = rel;
+  gl_Position = view_projection * vec4(rel, 1.0);
+}

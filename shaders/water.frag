@@ -1,0 +1,120 @@
+#version 450 core
+// The sea's fragments (issue 6): range as the terrain's; the normal from the cascades' slopes
+// (filtered by the hardware's mipmaps to the pixel's footprint, blended over depth bands like the
+// displacement); the G-buffer's surface attachment gets that normal and the sea-water class, so
+// the ladar and infrared passes see the waves (ladar/laser_surface.hpp, lcc/infrared.hpp).
+// Visual (WITH_VISUAL): Fresnel reflection of the sky gradient (the table of
+// radiometry/fresnel.hpp at 0.55 um), sun glint from the slopes the cascades do not resolve
+// (Cox & Munk 1954: a Gaussian slope distribution whose variance is the Cox-Munk total minus the
+// resolved part), the water body's upwelling light, whitecaps where the choppy map folds and foam
+// at the shore by depth; haze as the terrain's. In the terrain shader's units: a white
+// Lambertian surface facing the sun is 1.
+
+in vec3 v_position_rel_m;
+const int kMaxCascades = 4;
+const int kMaxBands = 7;
+in vec2 v_uv[kMaxCascades];
+in float v_depth_m;
+in float v_valid;
+
+layout(binding = 2) uniform sampler2DArray displacement;  // dispX, dispY, height, foam
+layout(binding = 3) uniform sampler2DArray slopes;        // d height / dx, d height / dy
+
+uniform int cascades;
+uniform int bands;
+uniform float band_depth_m[kMaxBands];
+uniform float max_range_m;
+uniform vec3 sun_direction_enu;
+uniform vec3 horizon_radiance;
+uniform vec3 zenith_radiance;
+uniform float visibility_m;
+uniform float fresnel[33];          // R at cos(incidence) = i / 32
+uniform float glint_variance;       // unresolved mean square slope
+uniform float shore_foam_depth_m;   // foam at the shore fades over this depth
+
+layout(location = 0) out vec4 out_visual;
+layout(location = 1) out float out_range_m;
+layout(location = 2) out vec4 out_surface;
+
+void band_weights(float depth, out ivec2 band, out vec2 weight) {
+  band = ivec2(0);
+  weight = vec2(0.0);
+  if (!(depth > 0.0)) return;
+  int last = bands - 1;
+  if (last == 0 || depth >= 2.0 * band_depth_m[1]) {
+    weight = vec2(1.0, 0.0);
+    return;
+  }
+  if (depth <= band_depth_m[last]) {
+    band = ivec2(last);
+    weight = vec2(depth / band_depth_m[last], 0.0);
+    return;
+  }
+  for (int b = 0; b < last; ++b) {
+    float upper = b == 0 ? 2.0 * band_depth_m[1] : band_depth_m[b];
+    float lower = band_depth_m[b + 1];
+    if (depth > lower) {
+      float f = log(depth / lower) / log(upper / lower);
+      band = ivec2(b, b + 1);
+      weight = vec2(f, 1.0 - f);
+      return;
+    }
+  }
+}
+
+float fresnel_reflectance(float cos_incidence) {
+  float x = clamp(cos_incidence, 0.0, 1.0) * 32.0;
+  int i = min(int(x), 31);
+  return mix(fresnel[i], fresnel[i + 1], x - float(i));
+}
+
+vec3 sky(vec3 direction) {
+  return mix(horizon_radiance, zenith_radiance, pow(clamp(direction.z, 0.0, 1.0), 0.5));
+}
+
+void main() {
+  if (v_valid < 0.999) discard;
+  float range_m = length(v_position_rel_m);
+  if (range_m > max_range_m) discard;
+  out_range_m = range_m;
+  ivec2 band;
+  vec2 weight;
+  band_weights(v_depth_m, band, weight);
+  vec2 slope = vec2(0.0);
+  float foam = 0.0;
+  for (int c = 0; c < cascades; ++c) {
+    for (int k = 0; k < 2; ++k) {
+      if (weight[k] == 0.0) continue;
+      slope += weight[k] * texture(slopes, vec3(v_uv[c], float(band[k] * cascades + c))).xy;
+    }
+    foam = max(foam, texture(displacement, vec3(v_uv[c], float(c))).w);  // deep-water whitecaps
+  }
+  vec3 normal = normalize(vec3(-slope, 1.0));
+  out_surface = vec4(normal, 1.0);  // package::MaterialClass::kSeaWater
+#ifdef WITH_VISUAL
+  vec3 to_eye = -v_position_rel_m / range_m;
+  float cos_view = max(dot(normal, to_eye), 1e-3);
+  float reflectance = fresnel_reflectance(cos_view);
+  vec3 reflected = reflect(-to_eye, normal);
+  reflected.z = abs(reflected.z);  // rays that would hit the sea again see the low sky
+  vec3 colour = reflectance * sky(reflected);
+  float sun_up = step(0.0, sun_direction_enu.z);
+  vec3 half_vector = normalize(to_eye + sun_direction_enu);
+  float cos_beta = max(half_vector.z * normal.z + dot(half_vector.xy, normal.xy), 1e-3);
+  float tan2 = (1.0 - cos_beta * cos_beta) / (cos_beta * cos_beta);
+  float slopes_pdf = exp(-tan2 / glint_variance) / (3.14159265 * glint_variance);
+  float glint = fresnel_reflectance(dot(to_eye, half_vector)) * slopes_pdf * 3.14159265 /
+                (4.0 * pow(cos_beta, 4.0) * cos_view);
+  colour += sun_up * glint * vec3(1.0, 0.98, 0.92);
+  float lit = max(dot(normal, sun_direction_enu), 0.0) * sun_up + 0.25 * (0.5 + 0.5 * normal.z);
+  vec3 body = mix(vec3(0.06, 0.11, 0.09), vec3(0.010, 0.022, 0.030), smoothstep(1.0, 15.0, v_depth_m));
+  colour += (1.0 - reflectance) * body * lit;
+  float shore = shore_foam_depth_m > 0.0 ? exp(-v_depth_m / shore_foam_depth_m) : 0.0;
+  float coverage = clamp(max(foam, shore), 0.0, 1.0);
+  colour = mix(colour, vec3(0.8) * lit, coverage);
+  float transmittance = exp(-3.912 * range_m / visibility_m);
+  out_visual = vec4(mix(horizon_radiance, colour, transmittance), 1.0);
+#else
+  out_visual = vec4(0.0);
+#endif
+}
