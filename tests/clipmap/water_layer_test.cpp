@@ -1,0 +1,165 @@
+// The level store's water layer (issue 6, "Littoral" and "Shared LOD") on a real coast: the
+// Kilauea 30 m DEM with the ETOPO5 bathymetry under it. Sea vertices carry the still-water point
+// (the geoid) and the depth of the terrain under it; land stays dry; the land's edge cells get a
+// still shoreline so the two passes meet; levels finer than the package interpolate it and nest
+// in the coarser ones; beyond the package the sea runs on.
+
+#include "clipmap/level_store.hpp"
+#include "data-prep/prep_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace littoral::clipmap {
+namespace {
+
+class WaterLayerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto options = prep::test::options_for("water_layer", {prep::test::data("kilauea/kilauea_utm_30m.nc")},
+                                           kAnchor);
+    options.bathymetry = prep::test::data("hawaii/etopo5_npacific_hawaii_0to360.nc");
+    options.src_srs = "EPSG:4326";  // the ETOPO grid has no CRS; the Kilauea grid keeps its own
+    prep::test::run_quietly(options);
+    package_ = new package::TerrainPackage(package::TerrainPackage::open(options.out.string()));
+  }
+  static void TearDownTestSuite() { delete package_; }
+
+  // Vertex (X, Y) of level 0 of a store whose level 0 is the package's sits on cell (column, row).
+  struct Cell {
+    int column, row;
+  };
+  Cell cell_of(std::int64_t x, std::int64_t y) const {
+    const auto& gt = package_->manifest().geotransform;
+    return {static_cast<int>(std::lround((x * gt[1] - gt[0]) / gt[1])),
+            static_cast<int>(std::lround((gt[3] - y * gt[1]) / gt[1])) - 1};
+  }
+
+  static constexpr GeodeticPosition kAnchor{19.30, -155.20, 0.0};
+  static package::TerrainPackage* package_;
+  const geo::SceneFrame frame_{kAnchor};
+};
+package::TerrainPackage* WaterLayerTest::package_ = nullptr;
+
+TEST_F(WaterLayerTest, SeaVerticesHoldTheGeoidPointAndTheDepthUnderIt) {
+  const ClipmapLayout layout(63, 2);
+  LevelStore store(*package_, frame_, layout, StoreLayer::kWater);
+  const auto heights = prep::test::read_float(package_->layer_path(package::Layer::kElevation));
+  const auto water = prep::test::read_float(package_->layer_path(package::Layer::kWater));
+  const terrain::Egm96Geoid geoid = terrain::Egm96Geoid::load();
+  const double s = store.cell_size_m(0);
+  int sea = 0, dry = 0;
+  for (std::int64_t y = -190; y <= -20; y += 9) {
+    for (std::int64_t x = -380; x <= 370; x += 11) {
+      const Cell c = cell_of(x, y);
+      if (c.column < 1 || c.row < 1 || c.column + 1 >= heights.width || c.row + 1 >= heights.height) continue;
+      const float h = heights.at(c.column, c.row);
+      const Texel t = store.texel_at(0, x, y);
+      // The still-water point is the geoid, exactly placed in ENU.
+      const LocalPosition at{x * s + s / 2, y * s + s / 2, 0.0};
+      const GeodeticPosition p = frame_.to_geodetic(at);
+      const glm::dvec3 exact =
+          frame_.local_to_enu({at.x_m, at.y_m, geoid.undulation_m(p.lat_deg, p.lon_deg)});
+      EXPECT_NEAR(x * s + t[0], exact.x, 1e-3);
+      EXPECT_NEAR(y * s + t[1], exact.y, 1e-3);
+      EXPECT_NEAR(t[2], exact.z, 1e-3);
+      if ((water.at(c.column, c.row) == 1.0f && !(h > 1.0f)) || h < -1.0f) {
+        ++sea;  // a sea cell: its depth below the sea level (bathymetry), never negative
+        ASSERT_FALSE(std::isnan(t[3])) << x << ", " << y;
+        EXPECT_NEAR(t[3], std::max(-h, 0.0f), 1e-3) << x << ", " << y;
+      } else if (h > 50.0f) {
+        ++dry;  // well inland: no water at all unless a sea cell is next to it
+        bool beside_sea = false;
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) beside_sea |= heights.at(c.column + dc, c.row + dr) < -1.0f;
+        }
+        if (!beside_sea) EXPECT_TRUE(std::isnan(t[3])) << x << ", " << y << " h " << h;
+      }
+    }
+  }
+  EXPECT_GT(sea, 50);
+  EXPECT_GT(dry, 50);
+}
+
+// A level's n x n vertices in lattice order (south-west first) from its uploads.
+std::vector<Texel> window(const LevelStore& store, const std::vector<TexelUpload>& uploads, int n) {
+  std::vector<Texel> out(static_cast<std::size_t>(n) * n);
+  const Int2 origin = store.origin(0);
+  for (const TexelUpload& upload : uploads) {
+    for (int j = 0; j < upload.rect.height; ++j) {
+      for (int i = 0; i < upload.rect.width; ++i) {
+        const auto x = static_cast<std::size_t>(upload.rect.sample_x - origin.x + i);
+        const auto y = static_cast<std::size_t>(upload.rect.sample_y - origin.y + j);
+        out[y * n + x] = upload.texels[static_cast<std::size_t>(j) * upload.rect.width + i];
+      }
+    }
+  }
+  return out;
+}
+
+// Every land vertex beside a sea vertex is shore (depth 0): the water reaches under the land's
+// edge, where the land pass drops the triangles that touch a cell without terrain.
+TEST_F(WaterLayerTest, TheShoreIsStillWaterUnderTheLandsEdge) {
+  const ClipmapLayout layout(255, 1);
+  LevelStore store(*package_, frame_, layout, StoreLayer::kWater);
+  LevelStore land(*package_, frame_, layout);
+  const int n = 255;
+  const std::vector<Texel> sea = window(store, store.update(8000.0, -3500.0), n);
+  const std::vector<Texel> terrain = window(land, land.update(8000.0, -3500.0), n);
+  int shore = 0, beside = 0;
+  for (int j = 1; j + 1 < n; ++j) {
+    for (int i = 1; i + 1 < n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * n + i;
+      if (!std::isnan(sea[k][3]) && sea[k][3] == 0.0f) ++shore;
+      if (!std::isnan(sea[k][3]) || std::isnan(terrain[k][3])) continue;
+      // A land vertex.
+      for (const std::size_t m : {k - 1, k + 1, k - n, k + n}) {
+        if (!std::isnan(sea[m][3]) && sea[m][3] > 0.0f) {
+          ++beside;
+          ADD_FAILURE() << "land vertex " << i << ", " << j << " beside the sea has no water";
+        }
+      }
+    }
+  }
+  EXPECT_EQ(beside, 0);
+  EXPECT_GT(shore, 20);
+}
+
+// Finer levels (level_offset < 0) interpolate the package and nest: vertex (2X, 2Y) of a level
+// is vertex (X, Y) of the next coarser one; a mid-cell vertex's depth is the mean of its cells'.
+TEST_F(WaterLayerTest, FinerLevelsInterpolateAndNest) {
+  const ClipmapLayout layout(63, 4);
+  LevelStore store(*package_, frame_, layout, StoreLayer::kWater, -2);
+  const auto& gt = package_->manifest().geotransform;
+  EXPECT_NEAR(store.cell_size_m(0), gt[1] / 4.0, 1e-12);
+  EXPECT_NEAR(store.cell_size_m(2), gt[1], 1e-12);
+  for (const auto& [X, Y] : std::vector<std::pair<int, int>>{{300, -170}, {250, -160}, {-100, -185}}) {
+    for (int level = 0; level < 2; ++level) {
+      const Texel fine = store.texel_at(level, 2 * X, 2 * Y), coarse = store.texel_at(level + 1, X, Y);
+      for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(fine[k], coarse[k], 1e-3);
+      if (!std::isnan(coarse[3])) EXPECT_NEAR(fine[3], coarse[3], 1e-3);
+    }
+    // Between two level-0 cells of the package (both sea, with depths): the mean depth.
+    const Texel a = store.texel_at(2, X, Y), b = store.texel_at(2, X + 1, Y);
+    const Texel mid = store.texel_at(1, 2 * X + 1, 2 * Y);
+    if (a[3] > 0.0f && b[3] > 0.0f && a[3] < kDeepWater_m && b[3] < kDeepWater_m) {
+      EXPECT_NEAR(mid[3], 0.5 * (a[3] + b[3]), 1e-3 * std::max(1.0f, a[3]));
+    }
+  }
+}
+
+TEST_F(WaterLayerTest, TheSeaRunsOnBeyondThePackageWhenAsked) {
+  const ClipmapLayout layout(63, 1);
+  LevelStore store(*package_, frame_, layout, StoreLayer::kWater);
+  const std::int64_t far_south = -2000;  // 60 km south of the anchor, beyond the package
+  EXPECT_TRUE(std::isnan(store.texel_at(0, 0, far_south)[3]));
+  store.set_sea_beyond_data(true);
+  EXPECT_EQ(store.texel_at(0, 0, far_south)[3], kDeepWater_m);
+  // The land layer is not affected: no terrain there.
+  LevelStore land(*package_, frame_, layout);
+  EXPECT_TRUE(std::isnan(land.texel_at(0, 0, far_south)[3]));
+}
+
+}  // namespace
+}  // namespace littoral::clipmap
