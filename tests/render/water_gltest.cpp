@@ -1,0 +1,217 @@
+// The water pass on a real coast (issue 6): the Kilauea 30 m DEM with the ETOPO5 bathymetry.
+// The drawn sea is the physics query's surface (a nadir view's ranges against rays traced on the
+// CPU through OceanSurface::sample); the G-buffer holds the sea-water class and the waves' normals
+// for the ladar and IR passes; the same seed and time give the same bytes and time moves the
+// waves; an oblique view across the shore has no gap between land and sea; a scene without sea
+// or without an [ocean] table builds no ocean.
+
+#include "data-prep/prep.hpp"
+#include "gl/context.hpp"
+#include "package/material_class.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/support/flat_package.hpp"
+#include "support/test_paths.hpp"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace littoral::render {
+namespace {
+
+constexpr GeodeticPosition kAnchor{19.30, -155.20, 0.0};
+
+class WaterGLTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::filesystem::path dir = test::fresh_output_dir("water_package");
+    prep::PrepOptions options;
+    options.dems = {(test::data_dir() / "kilauea/kilauea_utm_30m.nc").string()};
+    options.bathymetry = (test::data_dir() / "hawaii/etopo5_npacific_hawaii_0to360.nc").string();
+    options.src_srs = "EPSG:4326";
+    options.anchor = kAnchor;
+    options.out = dir / "package";
+    prep::Progress quiet(false);
+    prep::run_prep(options, quiet);
+    package_ = new std::string(options.out.string());
+  }
+  static void TearDownTestSuite() { delete package_; }
+  void SetUp() override { context_ = gl::create_headless_context(); }
+
+  // A sensor `height_m` above the sea at map (x, y), looking down (pitch -90) or obliquely.
+  static Scene scene(double x_m, double y_m, double height_m, double pitch_deg, int size_px,
+                     double fov_deg) {
+    Scene s;
+    s.name = "water";
+    s.seed = 11;
+    s.anchor = kAnchor;
+    s.terrain.package = *package_;
+    s.output.images = {ImageKind::kRange, ImageKind::kVisual};
+    s.ocean = OceanSceneConfig{};
+    s.ocean->wind_speed_mps = 9.0;
+    s.ocean->finest_cell_m = 0.25;
+    SensorConfig sensor;
+    sensor.name = "sea";
+    sensor.width_px = sensor.height_px = size_px;
+    sensor.fov_x_deg = fov_deg;
+    sensor.position = LocalPosition{x_m, y_m, height_m};
+    sensor.attitude = {170.0, pitch_deg, 0.0};
+    s.sensors = {sensor};
+    return s;
+  }
+
+  static std::string* package_;
+  std::unique_ptr<gl::Context> context_;
+};
+std::string* WaterGLTest::package_ = nullptr;
+
+// The range along a pixel's ray to the sea surface of the CPU query: the still-water point (the
+// geoid, placed in ENU by the scene frame) of the undisplaced grid point the query finds, raised
+// by the wave height there (the water pass moves that point by the displacement and the height).
+double traced_range(const ocean::OceanSurface& ocean, const geo::SceneFrame& frame,
+                    const clipmap::LevelStore& store, const glm::dvec3& origin,
+                    const glm::dvec3& ray, double depth_m) {
+  double t = 0.0;
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    const glm::dvec3 at = origin + t * ray;
+    const LocalPosition map = frame.to_local(frame.enu_to_geodetic(at));
+    const ocean::SurfaceSample s = ocean.sample({map.x_m, map.y_m, depth_m});
+    const auto [px, py] = s.undisplaced;
+    const glm::dvec3 still = frame.local_to_enu({px, py, store.sea_level_m(px, py)});
+    const double gap = at.z - (still.z + s.height_m);  // height of the ray's point above the sea
+    if (std::abs(gap) < 1e-5) break;
+    t += gap / -ray.z;
+  }
+  return t;
+}
+
+TEST_F(WaterGLTest, TheDrawnSeaIsThePhysicsQuerySurface) {
+  // 60 m over open water 4.5 km south-east of the anchor (the bathymetry is ~500 m deep there).
+  const Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 64, 20.0);
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  SceneRenderer renderer(s, frame, terrain);
+  ASSERT_NE(renderer.water(), nullptr);
+  const SensorFrame f = renderer.render(s.sensors.front());
+  const WaterPass& water = *renderer.water();
+  EXPECT_LE(water.store().cell_size_m(0), 0.25);
+  const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(s.sensors.front());
+  std::vector<double> errors;
+  for (int y = 0; y < 64; y += 3) {
+    for (int x = 0; x < 64; x += 3) {
+      const float range = f.images.range_m[static_cast<std::size_t>(y) * 64 + x];
+      ASSERT_FALSE(std::isnan(range)) << x << ", " << y;
+      const glm::dvec3 ray = geo::pixel_ray(intrinsics, f.pose, glm::dvec2(x + 0.5, y + 0.5));
+      const double traced =
+          traced_range(water.ocean(), frame, water.store(), f.pose.position_enu, ray, clipmap::kDeepWater_m);
+      errors.push_back(std::abs(range - traced));
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2], worst = errors.back();
+  RecordProperty("median_error_mm", std::to_string(median * 1e3));
+  RecordProperty("worst_error_mm", std::to_string(worst * 1e3));
+  std::printf("drawn vs queried sea surface over %zu rays: median %.2f mm, worst %.2f mm\n",
+              errors.size(), median * 1e3, worst * 1e3);
+  // Measured on llvmpipe: median 0.94 mm, worst 10 mm (triangles between 0.23 m vertices
+  // against the query's bilinear fields); a sea drawn without its waves would be off by metres.
+  EXPECT_LT(median, 0.003);
+  EXPECT_LT(worst, 0.025);
+}
+
+TEST_F(WaterGLTest, TheGBufferSeesSeaWaterAndItsWaves) {
+  Scene s = scene(9500.0, -5200.0, 200.0, -90.0, 48, 30.0);
+  s.output.images = {ImageKind::kRange, ImageKind::kLwir};
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  SceneRenderer renderer(s, frame, terrain);
+  renderer.keep_surface(true);
+  const SensorFrame f = renderer.render(s.sensors.front());
+  double tilt_sum = 0.0;
+  for (std::size_t p = 0; p < f.images.pixel_count(); ++p) {
+    EXPECT_EQ(std::lround(f.images.surface[4 * p + 3]), static_cast<long>(package::Material::kSeaWater));
+    const glm::dvec3 n(f.images.surface[4 * p], f.images.surface[4 * p + 1], f.images.surface[4 * p + 2]);
+    EXPECT_NEAR(glm::length(n), 1.0, 1e-3);
+    EXPECT_GT(n.z, 0.5);
+    tilt_sum += 1.0 - n.z;
+  }
+  // The waves tilt the normals (a flat sea would give n = up everywhere).
+  EXPECT_GT(tilt_sum / static_cast<double>(f.images.pixel_count()), 1e-4);
+  ASSERT_EQ(f.images.lwir.size(), f.images.pixel_count());
+  for (const float radiance : f.images.lwir) EXPECT_TRUE(std::isfinite(radiance) && radiance > 0.0f);
+}
+
+TEST_F(WaterGLTest, SameSeedSameBytesAndTimeMovesTheWaves) {
+  Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 32, 20.0);
+  s.frames = {1.0, 2};
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  std::vector<float> first, again, later;
+  {
+    SceneRenderer renderer(s, frame, terrain);
+    first = renderer.render(s.sensors.front(), 0).images.range_m;
+    later = renderer.render(s.sensors.front(), 1).images.range_m;
+  }
+  {
+    SceneRenderer renderer(s, frame, terrain);
+    again = renderer.render(s.sensors.front(), 0).images.range_m;
+  }
+  ASSERT_EQ(first.size(), again.size());
+  EXPECT_EQ(std::memcmp(first.data(), again.data(), first.size() * sizeof(float)), 0);
+  double moved = 0.0;
+  for (std::size_t p = 0; p < first.size(); ++p) moved = std::max(moved, double{std::abs(first[p] - later[p])});
+  EXPECT_GT(moved, 0.05);  // a 9 m/s sea moves by more than 5 cm in one second
+}
+
+// Looking along the coast from 300 m: every ray that points below the horizon meets land or sea.
+TEST_F(WaterGLTest, LandAndSeaMeetWithoutAGap) {
+  Scene s = scene(9000.0, -1500.0, 300.0, -8.0, 160, 50.0);
+  s.sensors.front().height_px = 120;
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  SceneRenderer renderer(s, frame, terrain);
+  const SensorFrame f = renderer.render(s.sensors.front());
+  const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(s.sensors.front());
+  const double dip = std::sqrt(2.0 * 300.0 / 6.371e6);
+  int below = 0, holes = 0;
+  for (int y = 0; y < 120; ++y) {
+    for (int x = 0; x < 160; ++x) {
+      const glm::dvec3 ray = geo::pixel_ray(intrinsics, f.pose, glm::dvec2(x + 0.5, y + 0.5));
+      if (ray.z > -2.0 * dip) continue;
+      ++below;
+      holes += std::isnan(f.images.range_m[static_cast<std::size_t>(y) * 160 + x]);
+    }
+  }
+  EXPECT_GT(below, 10000);
+  EXPECT_EQ(holes, 0);
+}
+
+TEST_F(WaterGLTest, NoSeaOrNoOceanTableBuildsNoOcean) {
+  {  // an [ocean] table over a package without sea (flat land at 100 m)
+    const package::TerrainPackage land = test::flat_package(
+        "water_no_sea", {36.958, -3.459, 0.0}, 12, 12, std::vector<double>(144, 100.0), -3.465, 36.964);
+    Scene s = scene(0.0, 0.0, 500.0, -90.0, 16, 20.0);
+    s.anchor = {36.958, -3.459, 0.0};
+    s.terrain.package = land.location();
+    const geo::SceneFrame frame(s.anchor);
+    const TerrainScene terrain = load_terrain(s, frame);
+    SceneRenderer renderer(s, frame, terrain);
+    EXPECT_EQ(renderer.water(), nullptr);
+    EXPECT_EQ(count_sea_cells(land), 0u);
+  }
+  {  // sea in the package but no [ocean] table
+    Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 16, 20.0);
+    s.ocean.reset();
+    const geo::SceneFrame frame(s.anchor);
+    const TerrainScene terrain = load_terrain(s, frame);
+    SceneRenderer renderer(s, frame, terrain);
+    EXPECT_EQ(renderer.water(), nullptr);
+    EXPECT_GT(count_sea_cells(*terrain.package), 1000u);
+  }
+}
+
+}  // namespace
+}  // namespace littoral::render
