@@ -134,6 +134,7 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
 
   auto last = std::chrono::steady_clock::now();
   int frames = 0;
+  double clock_s = scene.time_s;  // the scene's time runs with the flight (the sea's waves)
   geo::SensorPose pose;
   for (bool flying = true; flying && !window->should_close(); ++frames) {
     window->poll_events();
@@ -151,13 +152,14 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
     const double dt = script ? 1.0 / 30.0
                              : std::min(0.1, std::chrono::duration<double>(now - last).count());
     last = now;
+    clock_s += dt;
     controls.advance(held_input(*window, script ? &scripted : nullptr, drag), dt);
 
     SensorConfig posed = sensor;
     posed.position = controls.position();
     posed.attitude = controls.attitude();
     const auto frame_start = std::chrono::steady_clock::now();
-    const render::SensorFrame f = renderer.render(posed, frames);
+    const render::SensorFrame f = renderer.render(posed, frames, clock_s);
     pose = f.pose;
     const output::DisplayKind kind = display_kind(controls.mode());
     const int w = window->framebuffer_width(), h = window->framebuffer_height();

@@ -5,7 +5,9 @@
 #include "geo/sensor_pose.hpp"
 #include "ladar/ladar_record.hpp"
 #include "lcc/material_table.hpp"
+#include "core/terrain_cache.hpp"
 #include "package/package_reader.hpp"
+#include "render/water_pass.hpp"
 #include "terrain/dem_reader.hpp"
 
 #include <cstdio>
@@ -63,6 +65,24 @@ void print_ladar(const SensorConfig& sensor, const geo::SceneFrame& frame, std::
       << (range ? "out to " + fixed(*range, 0) + " m" : std::string("nowhere in range")) << '\n';
 }
 
+// Whether the ocean will be built: the package's sea cells, where the package can be read now.
+void print_sea(const Scene& scene, std::ostream& out) {
+  if (!scene.ocean || scene.render.terrain != TerrainRenderer::kClipmap) return;
+  std::filesystem::path location;
+  if (scene.terrain.package) {
+    location = *scene.terrain.package;
+  } else if (std::filesystem::is_regular_file(prepared_package_dir(scene) / package::kManifestFile)) {
+    location = prepared_package_dir(scene);
+  } else {
+    out << "    sea: decided when the terrain package is prepared (no sea: no ocean)\n";
+    return;
+  }
+  const std::uint64_t sea = render::count_sea_cells(package::TerrainPackage::open(location.string()));
+  out << "    sea: " << sea << " cells"
+      << (sea > 0 ? ": the ocean and the water pass are built\n"
+                  : ": the package holds no sea, no ocean will be built\n");
+}
+
 }  // namespace
 
 void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
@@ -84,6 +104,7 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
   } else {
     print_dem(terrain::probe_dem(scene.terrain, frame), out);
   }
+  print_sea(scene, out);
   const FramesConfig& frames = scene.frames;
   out << "\nframes: " << frames.count;
   if (frames.count > 1) {

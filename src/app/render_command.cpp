@@ -29,14 +29,17 @@ class TimingLog {
     file_.open(*path);
     if (!file_) throw RuntimeFailure("cannot write " + path->string());
     file_ << "frame,time_s,sensor,update_ms,draw_ms,read_back_ms,ladar_gbuffer_ms,"
-             "ladar_signal_ms,write_ms,triangles\n";
+             "ladar_signal_ms,write_ms,triangles,water_levels_ms,ocean_ms,ocean_upload_ms,"
+             "water_triangles\n";
   }
   void add(int frame, double time_s, const render::SensorFrame& f, double write_ms) {
     if (!file_.is_open()) return;
     file_ << frame << ',' << time_s << ',' << f.sensor->name << ',' << f.timings.cpu_ms << ','
           << f.timings.draw_ms << ',' << f.timings.read_back_ms << ','
           << f.ladar_timings.gbuffer_ms << ',' << f.ladar_timings.signal_ms << ',' << write_ms
-          << ',' << f.record.triangles << '\n';
+          << ',' << f.record.triangles << ',' << f.clipmap.water.levels_ms << ','
+          << f.clipmap.water.ocean_ms << ',' << f.clipmap.water.fields_ms << ','
+          << f.clipmap.water.draw.triangles << '\n';
     file_.flush();
   }
 

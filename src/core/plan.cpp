@@ -4,6 +4,7 @@
 #include "core/terrain_cache.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <tuple>
 
@@ -47,6 +48,12 @@ std::vector<std::string> sensor_files(const Scene& scene, const SensorConfig& co
   return files;
 }
 
+std::string format_metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g m", value);
+  return text;
+}
+
 }  // namespace
 
 Plan make_plan(const Scene& scene) {
@@ -67,6 +74,8 @@ Plan make_plan(const Scene& scene) {
       plan.subsystems.push_back({"terrain.geoid", "DEM heights are above the EGM96 geoid"});
       plan.data.push_back({"geoid undulation", "egm96_15.gtx from PROJ's data directory"});
     }
+    if (clipmap && terrain.bathymetry) plan.data.push_back({"bathymetry", *terrain.bathymetry});
+    if (clipmap && terrain.water_mask) plan.data.push_back({"water mask", *terrain.water_mask});
     if (clipmap && terrain.lcc) {
       plan.data.push_back({"land cover (legend " + terrain.legend.value_or("?") + ")", *terrain.lcc});
       plan.subsystems.push_back({"lcc.classes", "material class per vertex, visual albedo from the "
@@ -100,6 +109,20 @@ Plan make_plan(const Scene& scene) {
                                            ": per-class Planck radiance once, emission, sky and "
                                            "sun reflection, Beer-Lambert path"});
     }
+  }
+  // The sea: only with an [ocean] table, only on the clipmap, and only where the package holds
+  // sea (decided when the package is opened: `littoral plan` says so when it can look).
+  if (scene.ocean && clipmap) {
+    const OceanSceneConfig& ocean = *scene.ocean;
+    plan.subsystems.push_back(
+        {"ocean.fft", std::to_string(ocean.cascades) + " cascades of " +
+                          std::to_string(ocean.fft_size) + "^2 at " +
+                          std::to_string(static_cast<int>(std::lround(ocean.wind_speed_mps))) +
+                          " m/s, " + std::to_string(ocean.depth_bands_m.size()) +
+                          " shallow-water bands; only if the terrain package holds sea"});
+    plan.subsystems.push_back({"pass.water", "the sea on the clipmap's water levels (finest cell "
+                                             "at most " + format_metres(ocean.finest_cell_m) +
+                                             "): range, visual, G-buffer sea-water class"});
   }
   std::string ladars;
   for (const SensorConfig& sensor : scene.sensors) {

@@ -133,7 +133,8 @@ output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighti
   draw_levels(view);
   if (water_) {
     water_->draw(view, lighting);
-    timings_.triangles += water_->last_timings().draw.triangles;
+    timings_.water = water_->last_timings();
+    timings_.triangles += timings_.water.draw.triangles;
   }
   FrameTimings frame;
   output::FrameImages images = end_terrain_pass(targets_, with_visual_, view.read_surface, start, frame);

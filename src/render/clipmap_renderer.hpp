@@ -37,6 +37,7 @@ struct ClipmapTimings {
   std::size_t regions_drawn = 0;
   std::size_t regions_culled = 0;  // outside the view frustum
   int first_level = 0;             // finer levels dropped for the viewer's height
+  WaterTimings water;              // the water pass's part (in update_ms, draw_ms, triangles)
   double total_ms() const { return update_ms + draw_ms + read_back_ms; }
 };
 

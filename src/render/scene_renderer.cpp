@@ -266,12 +266,13 @@ void SceneRenderer::run_infrared(const SensorView& view, SensorFrame& frame) con
   }
 }
 
-SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index) {
+SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index,
+                                  std::optional<double> time_s) {
   SensorFrame frame;
   frame.sensor = &sensor;
   frame.pose = geo::make_sensor_pose(*frame_, sensor);
   SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
-  view.time_s = scene_->frames.time_of(scene_->time_s, frame_index);
+  view.time_s = time_s.value_or(scene_->frames.time_of(scene_->time_s, frame_index));
   view.read_surface =
       (sensor.ladar && sensor.ladar->subsamples == 1) || !infrared_.empty() || keep_surface_;
   frame.record = record_template_;

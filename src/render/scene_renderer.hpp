@@ -67,7 +67,10 @@ class SceneRenderer {
   SceneRenderer(const Scene& scene, const geo::SceneFrame& frame, const TerrainScene& terrain);
   ~SceneRenderer();
 
-  SensorFrame render(const SensorConfig& sensor, int frame_index = 0);
+  // Frame `frame_index` of the scenario, at its time (FramesConfig::time_of) unless `time_s`
+  // says otherwise (the fly window's clock).
+  SensorFrame render(const SensorConfig& sensor, int frame_index = 0,
+                     std::optional<double> time_s = std::nullopt);
   // Switches the infrared images on or off in the running renderer (the terrain stays loaded):
   // each band newly switched to converts the class table to in-band radiance once. Returns the
   // time that took, ms. (The visual image is compiled into the terrain program: it stays as

@@ -45,6 +45,25 @@ TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoidThroughTheClipmap) {
   EXPECT_TRUE(plan.has_subsystem("lcc.classes"));
 }
 
+// No [ocean] table, no ocean; with one, the FFT ocean and the water pass on the clipmap (whether
+// the package holds sea is decided when it is opened: render/water_pass.hpp, and its GL test);
+// the reference renderer has no water pass.
+TEST(PlanTest, OnlyAnOceanTableBuildsTheOcean) {
+  Scene scene = demo_scene();
+  EXPECT_FALSE(make_plan(scene).has_subsystem("ocean.fft"));
+  EXPECT_FALSE(make_plan(scene).has_subsystem("pass.water"));
+  scene.ocean = OceanSceneConfig{};
+  scene.terrain.bathymetry = "/data/gebco.nc";
+  const Plan plan = make_plan(scene);
+  EXPECT_TRUE(plan.has_subsystem("ocean.fft"));
+  EXPECT_TRUE(plan.has_subsystem("pass.water"));
+  EXPECT_TRUE(std::any_of(plan.data.begin(), plan.data.end(),
+                          [](const PlannedData& d) { return d.path == "/data/gebco.nc"; }));
+  scene.render.terrain = TerrainRenderer::kReference;
+  EXPECT_FALSE(make_plan(scene).has_subsystem("ocean.fft"));
+  EXPECT_FALSE(make_plan(scene).has_subsystem("pass.water"));
+}
+
 TEST(PlanTest, PassiveSensorsBuildNoLadarPass) {
   Scene scene = demo_scene();
   for (SensorConfig& sensor : scene.sensors) sensor.ladar.reset();
