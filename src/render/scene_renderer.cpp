@@ -149,7 +149,9 @@ void SceneRenderer::build_ocean(const TerrainScene& terrain) {
   }
   clipmap_->enable_water(ocean::ocean_config(config, scene_->seed, false),
                          {config.finest_cell_m, config.sea_beyond_data, reach});
-  const WaterPass& water = *clipmap_->water();
+  const WaterPass* pass = clipmap_->water();
+  LITTORAL_CHECK(pass != nullptr, "the water pass was just enabled");
+  const WaterPass& water = *pass;
   const ocean::OceanSurface& surface = water.ocean();
   nlohmann::json cascades = nlohmann::json::array();
   for (const ocean::CascadeSpec& spec : surface.specs()) {

@@ -232,6 +232,9 @@ TEST(SceneReaderTest, ReadsTheDemoScenes) {
   const Scene flight = read_scene(test::data_dir() / "demo/lanjaron_flight.toml");
   EXPECT_EQ(flight.frames.count, 20);
   for (const SensorConfig& sensor : flight.sensors) EXPECT_EQ(sensor.trajectory.size(), 3u);
+  const Scene coast = read_scene(test::data_dir() / "demo/kilauea_coast.toml");
+  ASSERT_TRUE(coast.ocean.has_value());
+  EXPECT_TRUE(coast.terrain.bathymetry.has_value());
 }
 
 TEST(SceneReaderTest, ReadsAPackageTerrain) {
