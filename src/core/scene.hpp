@@ -90,6 +90,30 @@ struct OceanSceneConfig {
   bool sea_beyond_data = true;     // the sea runs on beyond the package's extent
 };
 
+// A boat (src/vessel/): a faceted hull floating on the scene's sea (the [ocean]'s waves, else
+// calm water at the sea level), moved by its own 6-DOF dynamics from scene.time_s on, and drawn
+// in every pass. Body frame: x to the bow, y to port, z up, z = 0 the design waterline.
+enum class HullShape { kBox, kWigley, kObj };
+
+struct BoatConfig {
+  std::string name;                       // unique among the boats
+  HullShape hull = HullShape::kWigley;
+  std::filesystem::path obj;              // kObj: the mesh (metres, body frame)
+  double length_m = 10.0;
+  double beam_m = 3.0;
+  double draft_m = 0.8;                   // design draft: below the waterline
+  double freeboard_m = 1.0;               // above it
+  std::optional<double> mass_kg;          // default: floats at the design draft (box, Wigley)
+  // Horizontal start: geodetic (height ignored) or the scene frame; the boat starts on the
+  // still water at its design draft.
+  std::variant<GeodeticPosition, LocalPosition> position;
+  double heading_deg = 0.0;               // clockwise from north
+  double speed_mps = 0.0;                 // initial speed ahead
+  double max_thrust_n = 0.0;              // the stern thruster; 0: none
+  double throttle = 0.0;                  // [-1, 1]
+  double rudder_deg = 0.0;                // positive turns to port
+};
+
 struct SunConfig {
   double azimuth_deg = 135.0;   // clockwise from true north
   double elevation_deg = 45.0;  // above the horizon
@@ -179,6 +203,7 @@ struct Scene {
   InfraredConfig infrared;
   std::optional<OceanSceneConfig> ocean;
   std::vector<SensorConfig> sensors;
+  std::vector<BoatConfig> boats;
   FramesConfig frames;  // one frame at time_s unless the scene has a [frames] table
   OutputConfig output;
 };

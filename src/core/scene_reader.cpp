@@ -1,5 +1,6 @@
 #include "core/scene_reader.hpp"
 
+#include "core/detail/boat_reader.hpp"
 #include "core/detail/ladar_reader.hpp"
 #include "core/detail/ocean_reader.hpp"
 #include "core/detail/toml_reader.hpp"
@@ -351,6 +352,7 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
   }
   if (auto ocean = root.optional_table("ocean")) scene.ocean = detail::read_ocean(*ocean);
   scene.sensors = read_sensors(root, absolute.parent_path());
+  scene.boats = detail::read_boats(root, absolute.parent_path());
   if (auto frames = root.optional_table("frames")) {
     scene.frames.rate_hz = frames->number("rate_hz", {0.0, 1.0e4, "frames a second", true, false});
     const double duration = frames->number("duration_s", {0.0, 1.0e7, "seconds", true, false});

@@ -33,6 +33,7 @@ constexpr std::array kMaterials = {
                  "sparse vegetation, lichens, mosses", false},
     MaterialInfo{Material::kMangrove, "mangrove", "mangroves", false},
     MaterialInfo{Material::kUrbanGreen, "urban_green", "parks, sport and leisure grounds", false},
+    MaterialInfo{Material::kVesselHull, "vessel_hull", "boats' hulls (painted steel, GRP)", false},
 };
 
 }  // namespace

@@ -32,6 +32,7 @@ enum class Material : std::uint8_t {
   kSparseVegetation = 19, // sparsely vegetated land, lichens and mosses
   kMangrove = 20,
   kUrbanGreen = 21,       // parks, sport and leisure grounds
+  kVesselHull = 22,       // boats' hulls and superstructure (painted steel, GRP); no legend maps to it
 };
 
 // The material that stands for "no class" in the package's class layer.

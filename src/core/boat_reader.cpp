@@ -1,0 +1,76 @@
+#include "core/detail/boat_reader.hpp"
+
+#include <array>
+#include <set>
+#include <string>
+
+namespace littoral::detail {
+namespace {
+
+constexpr std::array<std::string_view, 2> kShapeNames{"box", "wigley"};
+
+// {lat_deg, lon_deg} or {x_m, y_m}: where the boat starts, on the water.
+std::variant<GeodeticPosition, LocalPosition> read_start(TomlTableReader& boat) {
+  TomlTableReader table = boat.table("position", "a table {lat_deg, lon_deg} or {x_m, y_m}");
+  const bool geodetic = table.has("lat_deg") || table.has("lon_deg");
+  const bool local = table.has("x_m") || table.has("y_m");
+  if (geodetic == local) {
+    boat.fail_value("position", "either {lat_deg, lon_deg} or {x_m, y_m}, not both or none");
+  }
+  std::variant<GeodeticPosition, LocalPosition> position;
+  if (geodetic) {
+    position = GeodeticPosition{table.number("lat_deg", {-90.0, 90.0, "degrees"}),
+                                table.number("lon_deg", {-180.0, 180.0, "degrees"}), 0.0};
+  } else {
+    position = LocalPosition{table.number("x_m", {-1.0e6, 1.0e6, "metres"}),
+                             table.number("y_m", {-1.0e6, 1.0e6, "metres"}), 0.0};
+  }
+  table.finish();
+  return position;
+}
+
+BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_dir) {
+  BoatConfig boat;
+  boat.name = table.string("name", "a boat name");
+  const std::string hull = table.string("hull", "\"box\", \"wigley\" or an OBJ file path");
+  if (hull == "box" || hull == "wigley") {
+    boat.hull = hull == "box" ? HullShape::kBox : HullShape::kWigley;
+  } else {
+    boat.hull = HullShape::kObj;
+    boat.obj = existing_file(table, "hull", "\"box\", \"wigley\" or an existing OBJ file", scene_dir);
+  }
+  const NumberRange size{0.05, 500.0, "metres"};
+  boat.length_m = table.number_or("length_m", 10.0, size);
+  boat.beam_m = table.number_or("beam_m", 3.0, size);
+  boat.draft_m = table.number_or("draft_m", 0.8, {0.01, 50.0, "metres"});
+  boat.freeboard_m = table.number_or("freeboard_m", 1.0, {0.01, 50.0, "metres"});
+  boat.mass_kg = table.optional_number("mass_kg", {0.0, 1.0e9, "kg", true, false});
+  if (boat.hull == HullShape::kObj && !boat.mass_kg) {
+    table.fail_value("hull", "an OBJ hull together with mass_kg (its draft is not known)");
+  }
+  boat.position = read_start(table);
+  boat.heading_deg = table.number_or("heading_deg", 0.0, {0.0, 360.0, "degrees", false, true});
+  boat.speed_mps = table.number_or("speed_mps", 0.0, {-20.0, 60.0, "m/s"});
+  boat.max_thrust_n = table.number_or("max_thrust_n", 0.0, {0.0, 1.0e8, "newtons"});
+  boat.throttle = table.number_or("throttle", 0.0, {-1.0, 1.0, ""});
+  boat.rudder_deg = table.number_or("rudder_deg", 0.0, {-45.0, 45.0, "degrees"});
+  table.finish();
+  return boat;
+}
+
+}  // namespace
+
+std::vector<BoatConfig> read_boats(TomlTableReader& root, const std::filesystem::path& scene_dir) {
+  std::vector<BoatConfig> boats;
+  if (!root.has("boat")) return boats;
+  std::set<std::string> names;
+  for (TomlTableReader& table : root.array_of_tables("boat", "an array of [[boat]] tables")) {
+    boats.push_back(read_boat(table, scene_dir));
+    if (!names.insert(boats.back().name).second) {
+      table.fail("name", "boat name '" + boats.back().name + "' is used twice; boat names must be unique");
+    }
+  }
+  return boats;
+}
+
+}  // namespace littoral::detail

@@ -1,0 +1,106 @@
+#include "vessel/fleet.hpp"
+
+#include "vessel/obj_hull.hpp"
+#include "vessel/ocean_water.hpp"
+#include "vessel/water_surface.hpp"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace littoral::vessel {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+HullMesh hull_of(const BoatConfig& boat) {
+  switch (boat.hull) {
+    case HullShape::kBox: {
+      HullMesh box = box_hull(boat.length_m, boat.beam_m, boat.draft_m + boat.freeboard_m);
+      for (glm::dvec3& v : box.vertices) v.z -= boat.draft_m;  // z = 0 at the design waterline
+      return box;
+    }
+    case HullShape::kObj: return read_obj_hull(boat.obj);
+    case HullShape::kWigley: break;
+  }
+  return wigley_hull(boat.length_m, boat.beam_m, boat.draft_m, boat.freeboard_m, 40, 12);
+}
+
+// The displacement at the design draft, rho V (box: L B T; Wigley: 4/9 L B T).
+double design_mass(const BoatConfig& boat, double density) {
+  const double block = boat.hull == HullShape::kBox ? 1.0 : 4.0 / 9.0;
+  return density * block * boat.length_m * boat.beam_m * boat.draft_m;
+}
+
+}  // namespace
+
+VesselConfig vessel_config(const BoatConfig& boat) {
+  VesselConfig c;
+  c.hull = hull_of(boat);
+  c.mass_kg = boat.mass_kg.value_or(design_mass(boat, c.water.density_kg_m3));
+  c.cog_body = {0.0, 0.0, 0.0};
+  c.inertia_body = gyration_inertia(c.mass_kg, {0.35 * boat.beam_m, 0.25 * boat.length_m,
+                                                0.25 * boat.length_m});
+  c.added_mass_kg = {0.05 * c.mass_kg, 0.5 * c.mass_kg, 0.5 * c.mass_kg};
+  c.thruster = {{-0.5 * boat.length_m, 0.0, -0.4 * boat.draft_m}, boat.max_thrust_n, boat.throttle,
+                boat.rudder_deg * kDegree, 0.0};
+  return c;
+}
+
+Fleet::Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfig>& ocean,
+             double start_time_s)
+    : starts_(std::move(boats)), start_s_(start_time_s) {
+  if (ocean) {
+    ocean::OceanConfig config = *ocean;
+    config.velocities = true;  // the drag uses the water's orbital velocity
+    config.foam = false;
+    // Boats query deep water (no depth under them yet): the deep band alone, the same cascades
+    // (seed, spectra) as the drawn sea's deep water.
+    config.depth_bands_m.clear();
+    ocean_ = std::make_unique<ocean::OceanSurface>(config);
+  }
+  reset();
+}
+
+void Fleet::reset() {
+  vessels_.clear();
+  for (const BoatStart& start : starts_) {
+    VesselState state;
+    state.position = {start.x_m, start.y_m, start.sea_level_m};
+    // Heading clockwise from north; the body's x axis (the bow) turned from east to it.
+    const double yaw = (90.0 - start.config.heading_deg) * kDegree;
+    state.orientation = glm::angleAxis(yaw, glm::dvec3(0.0, 0.0, 1.0));
+    state.velocity = state.orientation * glm::dvec3(start.config.speed_mps, 0.0, 0.0);
+    vessels_.emplace_back(vessel_config(start.config), state);
+  }
+  steps_ = 0;
+}
+
+void Fleet::advance_to(double t_s) {
+  const auto target = static_cast<long long>(std::floor((t_s - start_s_) / kFleetStep_s + 1e-9));
+  if (target < steps_) reset();
+  for (; steps_ < target; ++steps_) {
+    const double t = start_s_ + static_cast<double>(steps_) * kFleetStep_s;
+    if (ocean_) ocean_->update(t);
+    for (std::size_t i = 0; i < vessels_.size(); ++i) {
+      const double level = starts_[i].sea_level_m;
+      if (ocean_) {
+        vessels_[i].step(kFleetStep_s, OceanWater(*ocean_, level));
+      } else {
+        vessels_[i].step(kFleetStep_s, CalmWater(level));
+      }
+    }
+  }
+}
+
+std::vector<glm::dvec3> Fleet::hull_vertices(std::size_t i) const {
+  const Vessel& boat = vessels_.at(i);
+  const HullPose pose = boat.pose();
+  std::vector<glm::dvec3> out;
+  out.reserve(boat.config().hull.vertices.size());
+  for (const glm::dvec3& v : boat.config().hull.vertices) out.push_back(pose.origin + pose.orientation * v);
+  return out;
+}
+
+}  // namespace littoral::vessel

@@ -1,0 +1,61 @@
+#pragma once
+// The boats of a scene (issue 8, item 4): each [[boat]] table made a Vessel (hull, mass from the
+// design draft, radii of gyration 0.35 B, 0.25 L, 0.25 L, added mass 5 % / 50 % / 50 % of the
+// mass in surge / sway / heave, a stern thruster) and moved together from the scene's start time
+// on the sea the renderer draws: the FFT ocean when the scene has one (its own copy of the deep
+// water's cascades with the orbital velocities, advanced to each physics step; boats do not yet
+// feel the depth under them), else calm water at the sea level.
+// Physics runs on a fixed 1/30 s step from the start, whatever the frames asked for, so a frame
+// gets the same boats in any order, shard or rerun (going back in time restarts from the start).
+// Plain C++.
+
+#include "core/scene.hpp"
+#include "ocean/ocean_surface.hpp"
+#include "vessel/vessel.hpp"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace littoral::vessel {
+
+inline constexpr double kFleetStep_s = 1.0 / 30.0;
+
+// Where a boat starts: the scene frame position and the still-water level there (height above
+// the ellipsoid: the geoid for egm96 terrain).
+struct BoatStart {
+  BoatConfig config;
+  double x_m = 0.0, y_m = 0.0;
+  double sea_level_m = 0.0;
+};
+
+// The hull and dynamics a boat's table describes, its body frame as in scene.hpp.
+VesselConfig vessel_config(const BoatConfig& boat);
+
+class Fleet {
+ public:
+  // `ocean`: the scene's sea (its config is copied, with velocities); none: calm water.
+  Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfig>& ocean,
+        double start_time_s);
+
+  // Brings every boat to time t (to the nearest physics step at or before it).
+  void advance_to(double t_s);
+  double time() const { return start_s_ + static_cast<double>(steps_) * kFleetStep_s; }
+
+  std::size_t size() const { return vessels_.size(); }
+  const BoatConfig& config(std::size_t i) const { return starts_.at(i).config; }
+  const Vessel& vessel(std::size_t i) const { return vessels_.at(i); }
+  // The hull's vertices at the present pose, scene frame (x east, y north, z above the ellipsoid).
+  std::vector<glm::dvec3> hull_vertices(std::size_t i) const;
+
+ private:
+  void reset();
+
+  std::vector<BoatStart> starts_;
+  std::vector<Vessel> vessels_;
+  std::unique_ptr<ocean::OceanSurface> ocean_;
+  double start_s_ = 0.0;
+  long long steps_ = 0;
+};
+
+}  // namespace littoral::vessel

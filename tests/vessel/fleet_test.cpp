@@ -1,0 +1,87 @@
+// The boats of a scene (vessel/fleet.hpp): a box floats at its design draft on the sea level; a
+// boat under way keeps its heading; the fixed physics step makes a frame's boats the same in any
+// order of frames (going back restarts from the start); in a sea the boat rides the waves and
+// stays bounded.
+
+#include "vessel/fleet.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace littoral::vessel {
+namespace {
+
+BoatStart box_start(double heading_deg, double speed_mps) {
+  BoatStart start;
+  start.config.name = "box";
+  start.config.hull = HullShape::kBox;
+  start.config.length_m = 8.0;
+  start.config.beam_m = 3.0;
+  start.config.draft_m = 0.5;
+  start.config.freeboard_m = 1.0;
+  start.config.heading_deg = heading_deg;
+  start.config.speed_mps = speed_mps;
+  start.x_m = 100.0;
+  start.y_m = -50.0;
+  start.sea_level_m = 30.0;  // a geoid 30 m above the ellipsoid
+  return start;
+}
+
+TEST(FleetTest, DesignMassFloatsAtTheDesignDraft) {
+  const BoatStart start = box_start(0.0, 0.0);
+  const VesselConfig config = vessel_config(start.config);
+  EXPECT_NEAR(config.mass_kg, 1025.0 * 8.0 * 3.0 * 0.5, 1e-9);
+  BoatConfig wigley = start.config;
+  wigley.hull = HullShape::kWigley;
+  EXPECT_NEAR(vessel_config(wigley).mass_kg, 1025.0 * 4.0 / 9.0 * 8.0 * 3.0 * 0.5, 1e-9);
+  Fleet fleet({start}, std::nullopt, 0.0);
+  fleet.advance_to(5.0);
+  EXPECT_NEAR(fleet.time(), 5.0, 1e-9);
+  const VesselState& s = fleet.vessel(0).state();
+  EXPECT_NEAR(s.position.z, 30.0, 2e-3);  // the body origin is the design waterline
+  EXPECT_NEAR(s.position.x, 100.0, 1e-6);
+  // The hull's keel sits the draft below the water.
+  double keel = 1e9;
+  for (const glm::dvec3& v : fleet.hull_vertices(0)) keel = std::min(keel, v.z);
+  EXPECT_NEAR(keel, 30.0 - 0.5, 2e-3);
+}
+
+TEST(FleetTest, ABoatUnderWayKeepsItsHeading) {
+  Fleet fleet({box_start(90.0, 3.0)}, std::nullopt, 10.0);  // heading east at 3 m/s
+  fleet.advance_to(12.0);
+  const VesselState& s = fleet.vessel(0).state();
+  EXPECT_GT(s.position.x - 100.0, 2.0);   // drag slows it, but it went east
+  EXPECT_LT(s.position.x - 100.0, 6.0);
+  EXPECT_NEAR(s.position.y, -50.0, 1e-3);
+  const glm::dvec3 bow = s.orientation * glm::dvec3(1.0, 0.0, 0.0);
+  EXPECT_NEAR(std::atan2(bow.y, bow.x), 0.0, 1e-4);  // still east (6e-6 rad of yaw measured)
+}
+
+TEST(FleetTest, FramesInAnyOrderGetTheSameBoats) {
+  ocean::OceanConfig sea;
+  sea.sea.wind_speed_mps = 8.0;
+  sea.n = 64;
+  sea.cascades = 1;
+  sea.seed = 4;
+  const std::vector<BoatStart> boats{box_start(30.0, 2.0)};
+  Fleet forward(boats, sea, 0.0), jumped(boats, sea, 0.0);
+  forward.advance_to(1.0);
+  forward.advance_to(2.0);
+  jumped.advance_to(2.0);
+  const VesselState& a = forward.vessel(0).state();
+  const VesselState& b = jumped.vessel(0).state();
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_EQ(a.orientation, b.orientation);
+  forward.advance_to(1.0);  // back in time: restarts from the start
+  Fleet fresh(boats, sea, 0.0);
+  fresh.advance_to(1.0);
+  EXPECT_EQ(forward.vessel(0).state().position, fresh.vessel(0).state().position);
+  // It rode the waves: moved vertically, stayed near the sea level, and stayed finite.
+  EXPECT_GT(std::abs(a.position.z - 30.0), 1e-3);
+  EXPECT_LT(std::abs(a.position.z - 30.0), 3.0);
+  EXPECT_TRUE(std::isfinite(a.velocity.x + a.velocity.y + a.velocity.z));
+}
+
+}  // namespace
+}  // namespace littoral::vessel
