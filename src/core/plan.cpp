@@ -124,6 +124,15 @@ Plan make_plan(const Scene& scene) {
                                              "at most " + format_metres(ocean.finest_cell_m) +
                                              "): range, visual, G-buffer sea-water class"});
   }
+  // Boats: only with [[boat]] tables (drawn by the clipmap's passes).
+  if (!scene.boats.empty() && clipmap) {
+    plan.subsystems.push_back(
+        {"vessel.dynamics", std::to_string(scene.boats.size()) +
+                                " boat(s): 6-DOF per-facet hydrodynamics on a fixed 1/30 s step, on " +
+                                (scene.ocean ? "the FFT ocean's deep water" : "calm water")});
+    plan.subsystems.push_back({"pass.boats", "hull facets in every image, vessel_hull class in the "
+                                             "G-buffer, poses in the sidecar"});
+  }
   std::string ladars;
   for (const SensorConfig& sensor : scene.sensors) {
     if (sensor.ladar) ladars += (ladars.empty() ? "" : ", ") + sensor.name;

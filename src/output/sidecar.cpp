@@ -106,6 +106,7 @@ json make_sidecar(const Scene& scene, const SensorConfig& sensor, int frame, dou
       {"channels", channels},
   };
   if (!render.ocean.is_null()) document["ocean"] = render.ocean;
+  if (!render.boats.is_null()) document["boats"] = render.boats;
   if (images.has_range()) {
     const RangeStatistics statistics = range_statistics(images);
     document["range_statistics"] = {{"valid_pixels", statistics.valid_pixels},

@@ -23,6 +23,7 @@ struct RenderRecord {
   double render_time_ms = 0.0;  // draw and read back, GPU work finished
   std::size_t gpu_bytes = 0;    // GPU memory of the terrain renderer's buffers and textures
   nlohmann::json ocean;         // the sea state and cascades drawn; null: no ocean
+  nlohmann::json boats;         // each boat's pose and velocity at the frame's time; null: none
 };
 
 // Deterministic: the same scene and frame give the same document (no timings, no counts that

@@ -4,6 +4,7 @@
 #include "core/check.hpp"
 #include "gl/shader_program.hpp"
 #include "lcc/material_table.hpp"
+#include "render/boat_pass.hpp"
 #include "render/terrain_pass.hpp"
 
 
@@ -135,6 +136,10 @@ output::FrameImages ClipmapRenderer::render(const SensorView& view, const Lighti
     water_->draw(view, lighting);
     timings_.water = water_->last_timings();
     timings_.triangles += timings_.water.draw.triangles;
+  }
+  if (boats_) {
+    boats_->draw(view, lighting);
+    timings_.triangles += boats_->last_triangles();
   }
   FrameTimings frame;
   output::FrameImages images = end_terrain_pass(targets_, with_visual_, view.read_surface, start, frame);

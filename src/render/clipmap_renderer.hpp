@@ -19,6 +19,8 @@
 
 namespace littoral::render {
 
+class BoatPass;
+
 // Dropping finer levels when the viewer is high (Losasso & Hoppe 2004 sec. 4.1):
 //  kNone    every level is drawn;
 //  kPixel   a level whose cells are under half a pixel at h (cell < h x pixel angle / 2) is
@@ -54,6 +56,10 @@ class ClipmapRenderer {
   // Draws the sea (water_pass.hpp) after the land from now on.
   void enable_water(const ocean::OceanConfig& ocean, const WaterOptions& options);
   const WaterPass* water() const { return water_.get(); }
+  // Draws the boats (boat_pass.hpp) after the land and the sea; null: none. Not owned.
+  void set_boats(BoatPass* boats) { boats_ = boats; }
+  // The sea level (height above the ellipsoid) at a scene-frame point: the package's datum zero.
+  double sea_level_m(double x_m, double y_m) const { return store_.sea_level_m(x_m, y_m); }
   // Which finer levels are neither drawn nor updated for the sensor's height h above the
   // terrain under it (LevelDrop); kPixel by default.
   void set_level_drop(LevelDrop rule) {
@@ -99,6 +105,7 @@ class ClipmapRenderer {
   ClipmapGeometry geometry_;
   std::unique_ptr<SkyPass> sky_;
   std::unique_ptr<WaterPass> water_;
+  BoatPass* boats_ = nullptr;
   FrameTargets targets_;
   ClipmapTimings timings_;
 };

@@ -12,6 +12,7 @@
 #include "render/terrain_pass.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -115,6 +116,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     record_template_.renderer = "clipmap n=" + std::to_string(terrain.clipmap_n) +
                                 " levels=" + std::to_string(terrain.clipmap_levels);
     build_ocean(terrain);
+    build_boats();
   } else {
     reference_ = std::make_unique<ReferenceRenderer>(terrain.mesh, visual);
     record_template_.renderer = "reference mesh";
@@ -147,8 +149,8 @@ void SceneRenderer::build_ocean(const TerrainScene& terrain) {
     const double horizon = std::sqrt(2.0 * 6.371e6 * height);
     reach = std::max(reach, std::min(sensor.max_range_m, 1.2 * horizon));
   }
-  clipmap_->enable_water(ocean::ocean_config(config, scene_->seed, false),
-                         {config.finest_cell_m, config.sea_beyond_data, reach});
+  ocean_ = ocean::ocean_config(config, scene_->seed, false);
+  clipmap_->enable_water(*ocean_, {config.finest_cell_m, config.sea_beyond_data, reach});
   const WaterPass* pass = clipmap_->water();
   LITTORAL_CHECK(pass != nullptr, "the water pass was just enabled");
   const WaterPass& water = *pass;
@@ -189,6 +191,51 @@ output::FrameImages SceneRenderer::draw(const SensorView& view, SensorFrame& fra
   output::FrameImages images = reference_->render(view, lighting_);
   frame.timings = reference_->last_timings();
   return images;
+}
+
+// The boats, on the drawn sea (or calm water at the sea level), drawn after it. A scene without
+// boats builds no dynamics at all.
+void SceneRenderer::build_boats() {
+  if (scene_->boats.empty()) return;
+  std::vector<vessel::BoatStart> starts;
+  for (const BoatConfig& boat : scene_->boats) {
+    vessel::BoatStart start;
+    start.config = boat;
+    const LocalPosition at = std::holds_alternative<LocalPosition>(boat.position)
+                                 ? std::get<LocalPosition>(boat.position)
+                                 : frame_->to_local(std::get<GeodeticPosition>(boat.position));
+    start.x_m = at.x_m;
+    start.y_m = at.y_m;
+    start.sea_level_m = clipmap_->sea_level_m(at.x_m, at.y_m);
+    starts.push_back(std::move(start));
+  }
+  fleet_ = std::make_unique<vessel::Fleet>(std::move(starts), ocean_, scene_->time_s);
+  boat_pass_ = std::make_unique<BoatPass>(*fleet_, *frame_, scene_->output.wants(ImageKind::kVisual));
+  clipmap_->set_boats(boat_pass_.get());
+  log::info("boats: {} on {}", fleet_->size(), ocean_ ? "the FFT ocean" : "calm water");
+}
+
+// Ground truth for the frame: each boat's position, attitude and velocity.
+nlohmann::json SceneRenderer::boats_record() const {
+  nlohmann::json boats = nlohmann::json::array();
+  for (std::size_t i = 0; i < fleet_->size(); ++i) {
+    const vessel::VesselState& s = fleet_->vessel(i).state();
+    const GeodeticPosition p = frame_->to_geodetic({s.position.x, s.position.y, s.position.z});
+    const glm::dvec3 bow = s.orientation * glm::dvec3(1.0, 0.0, 0.0);
+    const glm::dvec3 port = s.orientation * glm::dvec3(0.0, 1.0, 0.0);
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    const double heading = std::fmod(90.0 - std::atan2(bow.y, bow.x) * kDeg + 360.0, 360.0);
+    boats.push_back({{"name", fleet_->config(i).name},
+                     {"local_m", {s.position.x, s.position.y, s.position.z}},
+                     {"lat_deg", p.lat_deg},
+                     {"lon_deg", p.lon_deg},
+                     {"height_m", p.height_m},
+                     {"heading_deg", heading},
+                     {"pitch_deg", std::asin(std::clamp(bow.z, -1.0, 1.0)) * kDeg},
+                     {"roll_deg", std::asin(std::clamp(port.z, -1.0, 1.0)) * kDeg},
+                     {"velocity_mps", {s.velocity.x, s.velocity.y, s.velocity.z}}});
+  }
+  return boats;
 }
 
 const ladar::SignalModel& SceneRenderer::ladar_model(const SensorConfig& sensor) {
@@ -278,6 +325,10 @@ SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index,
   view.read_surface =
       (sensor.ladar && sensor.ladar->subsamples == 1) || !infrared_.empty() || keep_surface_;
   frame.record = record_template_;
+  if (fleet_) {
+    fleet_->advance_to(view.time_s);
+    frame.record.boats = boats_record();
+  }
   frame.images = draw(view, frame);
   std::vector<float> surface = keep_surface_ ? frame.images.surface : std::vector<float>{};
   if (!infrared_.empty()) run_infrared(view, frame);

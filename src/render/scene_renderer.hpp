@@ -17,6 +17,7 @@
 #include "output/sidecar.hpp"
 #include "package/package_reader.hpp"
 #include "render/clipmap_renderer.hpp"
+#include "render/boat_pass.hpp"
 #include "render/reference_renderer.hpp"
 #include "terrain/dem_reader.hpp"
 #include "terrain/terrain_mesh.hpp"
@@ -79,6 +80,8 @@ class SceneRenderer {
   // The sea drawn by the clipmap's water pass; null without one (no [ocean] table, the reference
   // renderer, or no sea in the package).
   const WaterPass* water() const { return clipmap_ ? clipmap_->water() : nullptr; }
+  // The scene's boats (null without [[boat]] tables, or with the reference renderer).
+  const vessel::Fleet* fleet() const { return fleet_.get(); }
   // Keep the G-buffer's surface attachment (normal, class) in the frame's images (tests).
   void keep_surface(bool keep) { keep_surface_ = keep; }
   std::vector<SensorFrame> render_all(int frame_index = 0);
@@ -89,6 +92,8 @@ class SceneRenderer {
   void run_infrared(const SensorView& view, SensorFrame& frame) const;
   const ladar::SignalModel& ladar_model(const SensorConfig& sensor);
   void build_ocean(const TerrainScene& terrain);
+  void build_boats();
+  nlohmann::json boats_record() const;
 
   const Scene* scene_;
   const geo::SceneFrame* frame_;
@@ -100,6 +105,9 @@ class SceneRenderer {
   // The infrared bands the scene asks for, converted once (the "mode switch").
   std::vector<std::pair<ImageKind, lcc::InfraredBand>> infrared_;
   bool keep_surface_ = false;
+  std::optional<ocean::OceanConfig> ocean_;  // the drawn sea's configuration
+  std::unique_ptr<vessel::Fleet> fleet_;
+  std::unique_ptr<BoatPass> boat_pass_;
 };
 
 }  // namespace littoral::render

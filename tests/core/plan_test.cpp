@@ -64,6 +64,16 @@ TEST(PlanTest, OnlyAnOceanTableBuildsTheOcean) {
   EXPECT_FALSE(make_plan(scene).has_subsystem("pass.water"));
 }
 
+// No [[boat]] tables, no dynamics; the coastal demo's two boats get both.
+TEST(PlanTest, OnlyBoatsBuildTheDynamics) {
+  EXPECT_FALSE(make_plan(demo_scene()).has_subsystem("vessel.dynamics"));
+  EXPECT_FALSE(make_plan(demo_scene()).has_subsystem("pass.boats"));
+  const Plan coast = make_plan(read_scene(test::data_dir() / "demo/kilauea_coast.toml"));
+  EXPECT_TRUE(coast.has_subsystem("vessel.dynamics"));
+  EXPECT_TRUE(coast.has_subsystem("pass.boats"));
+  EXPECT_TRUE(coast.has_subsystem("pass.water"));
+}
+
 TEST(PlanTest, PassiveSensorsBuildNoLadarPass) {
   Scene scene = demo_scene();
   for (SensorConfig& sensor : scene.sensors) sensor.ladar.reset();

@@ -159,6 +159,15 @@ const BadCase kBadCases[] = {
      "ocean.spectrum", "spectrum", {"did you mean \"jonswap\"?"}},
     {"ocean_wind", "[[sensor]]", "[ocean]\nwind_speed_mps = 80\n\n[[sensor]]",
      "ocean.wind_speed_mps", "wind_speed_mps", {"= 80", "[0, 60] m/s"}},
+    {"boat_obj_without_mass", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"../../../data/demo/skiff.obj\"\nposition = { x_m = 0.0, y_m = 0.0 }\n\n[[sensor]]",
+     "boat[0].hull", "hull =", {"an OBJ hull together with mass_kg"}},
+    {"boat_position_both", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, lat_deg = 1.0 }\n\n[[sensor]]",
+     "boat[0].position", "position =", {"either {lat_deg, lon_deg} or {x_m, y_m}"}},
+    {"boat_throttle", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"box\"\nthrottle = 2.0\nposition = { x_m = 0.0, y_m = 0.0 }\n\n[[sensor]]",
+     "boat[0].throttle", "throttle", {"= 2.0", "[-1, 1]"}},
     {"terrain_missing_bathymetry", "[terrain]\n", "[terrain]\nbathymetry = \"gebco.nc\"\n",
      "terrain.bathymetry", "bathymetry", {"no such file", "gebco.nc"}},
 };
@@ -223,6 +232,14 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(*ocean.first_patch_m, 400.0);
   EXPECT_DOUBLE_EQ(ocean.finest_cell_m, 2.0);
   EXPECT_FALSE(ocean.sea_beyond_data);
+  ASSERT_EQ(scene.boats.size(), 2u);
+  EXPECT_EQ(scene.boats[0].hull, HullShape::kBox);
+  EXPECT_DOUBLE_EQ(*scene.boats[0].mass_kg, 90000.0);
+  EXPECT_DOUBLE_EQ(scene.boats[0].rudder_deg, 5.0);
+  EXPECT_TRUE(std::holds_alternative<GeodeticPosition>(scene.boats[0].position));
+  EXPECT_EQ(scene.boats[1].hull, HullShape::kObj);
+  EXPECT_TRUE(scene.boats[1].obj.is_absolute());
+  EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[1].position));
 }
 
 TEST(SceneReaderTest, ReadsTheDemoScenes) {

@@ -1,4 +1,4 @@
-// The water pass on a real coast (issue 6): the Kilauea 30 m DEM with the ETOPO5 bathymetry.
+// The water pass on a real coast (issue 6), and boats on it (issue 8): the Kilauea 30 m DEM with the ETOPO5 bathymetry.
 // The drawn sea is the physics query's surface (a nadir view's ranges against rays traced on the
 // CPU through OceanSurface::sample); the G-buffer holds the sea-water class and the waves' normals
 // for the ladar and IR passes; the same seed and time give the same bytes and time moves the
@@ -211,6 +211,61 @@ TEST_F(WaterGLTest, NoSeaOrNoOceanTableBuildsNoOcean) {
     EXPECT_EQ(renderer.water(), nullptr);
     EXPECT_GT(count_sea_cells(*terrain.package), 1000u);
   }
+}
+
+// Boats (issue 8, item 4): a Wigley hull under a nadir camera is drawn with its deck at the
+// freeboard above the sea level and the vessel_hull class in the G-buffer, radiates as that class
+// in the LWIR, and moves ahead in later frames; the sidecar's ground truth follows it.
+TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
+  Scene s = scene(9500.0, -5200.0, 80.0, -90.0, 64, 30.0);
+  s.sensors.front().attitude = {0.0, -90.0, 0.0};
+  s.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kLwir};
+  s.frames = {1.0, 3};
+  BoatConfig boat;
+  boat.name = "patrol";
+  boat.length_m = 24.0;
+  boat.beam_m = 5.0;
+  boat.draft_m = 1.2;
+  boat.freeboard_m = 2.0;
+  boat.position = LocalPosition{9500.0, -5200.0, 0.0};
+  boat.heading_deg = 270.0;
+  boat.speed_mps = 6.0;
+  s.boats = {boat};
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  SceneRenderer renderer(s, frame, terrain);
+  renderer.keep_surface(true);
+  ASSERT_NE(renderer.fleet(), nullptr);
+  const SensorFrame first = renderer.render(s.sensors.front(), 0);
+  const std::size_t centre = 32 * 64 + 32;
+  // The deck, 2 m above the sea level, under a camera 80 m above it (the frame at t = 0: the boat
+  // as placed, on its design waterline).
+  const double sea_level = renderer.water()->store().sea_level_m(9500.0, -5200.0);
+  const double camera_above_sea = first.pose.geodetic.height_m - sea_level;
+  EXPECT_NEAR(first.images.range_m[centre], camera_above_sea - 2.0, 0.05);
+  EXPECT_EQ(std::lround(first.images.surface[4 * centre + 3]),
+            static_cast<long>(package::Material::kVesselHull));
+  EXPECT_EQ(std::lround(first.images.surface[3]), static_cast<long>(package::Material::kSeaWater));
+  EXPECT_NE(first.images.lwir[centre], first.images.lwir[0]);
+  ASSERT_TRUE(first.record.boats.is_array());
+  EXPECT_EQ(first.record.boats[0]["name"], "patrol");
+  // Two seconds later it has gone west about 12 m (slowed a little by drag) and the centre pixel
+  // sees the sea behind it or its stern.
+  const SensorFrame later = renderer.render(s.sensors.front(), 2);
+  const double x = later.record.boats[0]["local_m"][0].get<double>();
+  EXPECT_LT(x, 9500.0 - 8.0);
+  EXPECT_GT(x, 9500.0 - 13.0);
+  EXPECT_LT(std::abs(later.record.boats[0]["local_m"][1].get<double>() + 5200.0), 0.5);
+  EXPECT_NE(later.images.range_m[centre], first.images.range_m[centre]);
+}
+
+TEST_F(WaterGLTest, NoBoatsBuildNoDynamics) {
+  const Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 16, 20.0);
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  SceneRenderer renderer(s, frame, terrain);
+  EXPECT_EQ(renderer.fleet(), nullptr);
+  EXPECT_TRUE(renderer.render(s.sensors.front()).record.boats.is_null());
 }
 
 }  // namespace

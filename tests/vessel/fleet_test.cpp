@@ -4,6 +4,7 @@
 // stays bounded.
 
 #include "vessel/fleet.hpp"
+#include "support/test_paths.hpp"
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,24 @@ TEST(FleetTest, FramesInAnyOrderGetTheSameBoats) {
   EXPECT_GT(std::abs(a.position.z - 30.0), 1e-3);
   EXPECT_LT(std::abs(a.position.z - 30.0), 3.0);
   EXPECT_TRUE(std::isfinite(a.velocity.x + a.velocity.y + a.velocity.z));
+}
+
+// The bundled OBJ skiff (data/demo/skiff.obj) is a closed hull with outward faces that floats.
+TEST(FleetTest, TheBundledObjSkiffFloats) {
+  BoatStart start = box_start(0.0, 0.0);
+  start.config.hull = HullShape::kObj;
+  start.config.obj = test::data_dir() / "demo/skiff.obj";
+  start.config.mass_kg = 400.0;
+  const VesselConfig config = vessel_config(start.config);
+  const SolidProperties solid = solid_properties(config.hull);
+  EXPECT_GT(solid.volume_m3, 2.0);  // about 5 m x 1.8 m x 0.9 m, tapered
+  EXPECT_LT(solid.volume_m3, 8.0);
+  Fleet fleet({start}, std::nullopt, 0.0);
+  fleet.advance_to(10.0);
+  const double z = fleet.vessel(0).state().position.z;
+  // 400 kg displaces 0.39 m^3: it floats with its waterline below the design one.
+  EXPECT_LT(z, 30.0 + 0.35);
+  EXPECT_GT(z, 30.0 - 0.05);
 }
 
 }  // namespace
