@@ -10,12 +10,13 @@ namespace {
 constexpr std::array<std::string_view, 2> kShapeNames{"box", "wigley"};
 
 // {lat_deg, lon_deg} or {x_m, y_m}: where the boat starts, on the water.
-std::variant<GeodeticPosition, LocalPosition> read_start(TomlTableReader& boat) {
-  TomlTableReader table = boat.table("position", "a table {lat_deg, lon_deg} or {x_m, y_m}");
+std::variant<GeodeticPosition, LocalPosition> read_place(TomlTableReader& table,
+                                                          TomlTableReader& parent,
+                                                          std::string_view key) {
   const bool geodetic = table.has("lat_deg") || table.has("lon_deg");
   const bool local = table.has("x_m") || table.has("y_m");
   if (geodetic == local) {
-    boat.fail_value("position", "either {lat_deg, lon_deg} or {x_m, y_m}, not both or none");
+    parent.fail_value(key, "either {lat_deg, lon_deg} or {x_m, y_m}, not both or none");
   }
   std::variant<GeodeticPosition, LocalPosition> position;
   if (geodetic) {
@@ -27,6 +28,11 @@ std::variant<GeodeticPosition, LocalPosition> read_start(TomlTableReader& boat) 
   }
   table.finish();
   return position;
+}
+
+std::variant<GeodeticPosition, LocalPosition> read_start(TomlTableReader& boat) {
+  TomlTableReader table = boat.table("position", "a table {lat_deg, lon_deg} or {x_m, y_m}");
+  return read_place(table, boat, "position");
 }
 
 BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_dir) {
@@ -54,6 +60,18 @@ BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_
   boat.max_thrust_n = table.number_or("max_thrust_n", 0.0, {0.0, 1.0e8, "newtons"});
   boat.throttle = table.number_or("throttle", 0.0, {-1.0, 1.0, ""});
   boat.rudder_deg = table.number_or("rudder_deg", 0.0, {-45.0, 45.0, "degrees"});
+  boat.cruise_speed_mps = table.number_or("cruise_speed_mps", 5.0, {0.0, 60.0, "m/s"});
+  boat.arrival_radius_m = table.number_or("arrival_radius_m", 20.0, {0.1, 1.0e5, "metres"});
+  if (table.has("waypoint")) {
+    for (TomlTableReader& waypoint :
+         table.array_of_tables("waypoint", "an array of [[boat.waypoint]] tables")) {
+      boat.waypoints.push_back(read_place(waypoint, waypoint, "lat_deg"));
+    }
+    if (boat.max_thrust_n <= 0.0) {
+      table.fail_value("waypoint", "waypoints together with max_thrust_n above 0 (the autopilot "
+                                   "steers and drives with the stern thruster)");
+    }
+  }
   table.finish();
   return boat;
 }

@@ -111,7 +111,11 @@ struct BoatConfig {
   double speed_mps = 0.0;                 // initial speed ahead
   double max_thrust_n = 0.0;              // the stern thruster; 0: none
   double throttle = 0.0;                  // [-1, 1]
-  double rudder_deg = 0.0;                // positive turns to port
+  double rudder_deg = 0.0;                // thrust deflected to port: the boat turns to starboard
+  // A waypoint autopilot (vessel/autopilot.hpp) when non-empty: it sets throttle and rudder.
+  std::vector<std::variant<GeodeticPosition, LocalPosition>> waypoints;
+  double cruise_speed_mps = 5.0;
+  double arrival_radius_m = 20.0;
 };
 
 struct SunConfig {

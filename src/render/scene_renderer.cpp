@@ -209,7 +209,7 @@ void SceneRenderer::build_boats() {
     start.sea_level_m = clipmap_->sea_level_m(at.x_m, at.y_m);
     starts.push_back(std::move(start));
   }
-  fleet_ = std::make_unique<vessel::Fleet>(std::move(starts), ocean_, scene_->time_s);
+  fleet_ = std::make_unique<vessel::Fleet>(std::move(starts), ocean_, scene_->time_s, *frame_);
   boat_pass_ = std::make_unique<BoatPass>(*fleet_, *frame_, scene_->output.wants(ImageKind::kVisual));
   clipmap_->set_boats(boat_pass_.get());
   log::info("boats: {} on {}", fleet_->size(), ocean_ ? "the FFT ocean" : "calm water");

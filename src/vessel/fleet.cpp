@@ -49,8 +49,8 @@ VesselConfig vessel_config(const BoatConfig& boat) {
 }
 
 Fleet::Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfig>& ocean,
-             double start_time_s)
-    : starts_(std::move(boats)), start_s_(start_time_s) {
+             double start_time_s, const geo::SceneFrame& frame)
+    : starts_(std::move(boats)), frame_(&frame), start_s_(start_time_s) {
   if (ocean) {
     ocean::OceanConfig config = *ocean;
     config.velocities = true;  // the drag uses the water's orbital velocity
@@ -65,6 +65,7 @@ Fleet::Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfi
 
 void Fleet::reset() {
   vessels_.clear();
+  autopilots_.clear();
   for (const BoatStart& start : starts_) {
     VesselState state;
     state.position = {start.x_m, start.y_m, start.sea_level_m};
@@ -73,6 +74,19 @@ void Fleet::reset() {
     state.orientation = glm::angleAxis(yaw, glm::dvec3(0.0, 0.0, 1.0));
     state.velocity = state.orientation * glm::dvec3(start.config.speed_mps, 0.0, 0.0);
     vessels_.emplace_back(vessel_config(start.config), state);
+    std::optional<Autopilot> pilot;
+    if (!start.config.waypoints.empty()) {
+      AutopilotConfig config;
+      for (const auto& waypoint : start.config.waypoints) {
+        config.waypoints.push_back(std::holds_alternative<GeodeticPosition>(waypoint)
+                                       ? std::get<GeodeticPosition>(waypoint)
+                                       : frame_->to_geodetic(std::get<LocalPosition>(waypoint)));
+      }
+      config.cruise_speed_mps = start.config.cruise_speed_mps;
+      config.arrival_radius_m = start.config.arrival_radius_m;
+      pilot.emplace(std::move(config), *frame_);
+    }
+    autopilots_.push_back(std::move(pilot));
   }
   steps_ = 0;
 }
@@ -84,6 +98,7 @@ void Fleet::advance_to(double t_s) {
     const double t = start_s_ + static_cast<double>(steps_) * kFleetStep_s;
     if (ocean_) ocean_->update(t);
     for (std::size_t i = 0; i < vessels_.size(); ++i) {
+      if (autopilots_[i]) autopilots_[i]->steer(vessels_[i], kFleetStep_s);
       const double level = starts_[i].sea_level_m;
       if (ocean_) {
         vessels_[i].step(kFleetStep_s, OceanWater(*ocean_, level));

@@ -10,7 +10,9 @@
 // Plain C++.
 
 #include "core/scene.hpp"
+#include "geo/scene_frame.hpp"
 #include "ocean/ocean_surface.hpp"
+#include "vessel/autopilot.hpp"
 #include "vessel/vessel.hpp"
 
 #include <memory>
@@ -34,9 +36,10 @@ VesselConfig vessel_config(const BoatConfig& boat);
 
 class Fleet {
  public:
-  // `ocean`: the scene's sea (its config is copied, with velocities); none: calm water.
+  // `ocean`: the scene's sea (its config is copied, with velocities); none: calm water. Boats with
+  // waypoints get an autopilot that steers them along geodesics (`frame` must outlive the fleet).
   Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfig>& ocean,
-        double start_time_s);
+        double start_time_s, const geo::SceneFrame& frame);
 
   // Brings every boat to time t (to the nearest physics step at or before it).
   void advance_to(double t_s);
@@ -45,6 +48,10 @@ class Fleet {
   std::size_t size() const { return vessels_.size(); }
   const BoatConfig& config(std::size_t i) const { return starts_.at(i).config; }
   const Vessel& vessel(std::size_t i) const { return vessels_.at(i); }
+  // The boat's autopilot; null for a boat without waypoints.
+  const Autopilot* autopilot(std::size_t i) const {
+    return autopilots_.at(i) ? &*autopilots_.at(i) : nullptr;
+  }
   // The hull's vertices at the present pose, scene frame (x east, y north, z above the ellipsoid).
   std::vector<glm::dvec3> hull_vertices(std::size_t i) const;
 
@@ -53,6 +60,8 @@ class Fleet {
 
   std::vector<BoatStart> starts_;
   std::vector<Vessel> vessels_;
+  std::vector<std::optional<Autopilot>> autopilots_;
+  const geo::SceneFrame* frame_;
   std::unique_ptr<ocean::OceanSurface> ocean_;
   double start_s_ = 0.0;
   long long steps_ = 0;

@@ -168,6 +168,9 @@ const BadCase kBadCases[] = {
     {"boat_throttle", "[[sensor]]",
      "[[boat]]\nname = \"b\"\nhull = \"box\"\nthrottle = 2.0\nposition = { x_m = 0.0, y_m = 0.0 }\n\n[[sensor]]",
      "boat[0].throttle", "throttle", {"= 2.0", "[-1, 1]"}},
+    {"boat_waypoints_without_thrust", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.waypoint]]\nx_m = 10.0\ny_m = 0.0\n\n[[sensor]]",
+     "boat[0].waypoint", "[[boat.waypoint]]", {"max_thrust_n above 0"}},
     {"terrain_missing_bathymetry", "[terrain]\n", "[terrain]\nbathymetry = \"gebco.nc\"\n",
      "terrain.bathymetry", "bathymetry", {"no such file", "gebco.nc"}},
 };
@@ -237,6 +240,10 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(*scene.boats[0].mass_kg, 90000.0);
   EXPECT_DOUBLE_EQ(scene.boats[0].rudder_deg, 5.0);
   EXPECT_TRUE(std::holds_alternative<GeodeticPosition>(scene.boats[0].position));
+  ASSERT_EQ(scene.boats[0].waypoints.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[0].waypoints[1]));
+  EXPECT_DOUBLE_EQ(scene.boats[0].cruise_speed_mps, 4.0);
+  EXPECT_DOUBLE_EQ(scene.boats[0].arrival_radius_m, 30.0);
   EXPECT_EQ(scene.boats[1].hull, HullShape::kObj);
   EXPECT_TRUE(scene.boats[1].obj.is_absolute());
   EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[1].position));

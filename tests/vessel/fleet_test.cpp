@@ -13,6 +13,8 @@
 namespace littoral::vessel {
 namespace {
 
+const geo::SceneFrame kFrame(GeodeticPosition{19.30, -155.20, 0.0});
+
 BoatStart box_start(double heading_deg, double speed_mps) {
   BoatStart start;
   start.config.name = "box";
@@ -36,7 +38,7 @@ TEST(FleetTest, DesignMassFloatsAtTheDesignDraft) {
   BoatConfig wigley = start.config;
   wigley.hull = HullShape::kWigley;
   EXPECT_NEAR(vessel_config(wigley).mass_kg, 1025.0 * 4.0 / 9.0 * 8.0 * 3.0 * 0.5, 1e-9);
-  Fleet fleet({start}, std::nullopt, 0.0);
+  Fleet fleet({start}, std::nullopt, 0.0, kFrame);
   fleet.advance_to(5.0);
   EXPECT_NEAR(fleet.time(), 5.0, 1e-9);
   const VesselState& s = fleet.vessel(0).state();
@@ -49,7 +51,7 @@ TEST(FleetTest, DesignMassFloatsAtTheDesignDraft) {
 }
 
 TEST(FleetTest, ABoatUnderWayKeepsItsHeading) {
-  Fleet fleet({box_start(90.0, 3.0)}, std::nullopt, 10.0);  // heading east at 3 m/s
+  Fleet fleet({box_start(90.0, 3.0)}, std::nullopt, 10.0, kFrame);  // heading east at 3 m/s
   fleet.advance_to(12.0);
   const VesselState& s = fleet.vessel(0).state();
   EXPECT_GT(s.position.x - 100.0, 2.0);   // drag slows it, but it went east
@@ -66,7 +68,7 @@ TEST(FleetTest, FramesInAnyOrderGetTheSameBoats) {
   sea.cascades = 1;
   sea.seed = 4;
   const std::vector<BoatStart> boats{box_start(30.0, 2.0)};
-  Fleet forward(boats, sea, 0.0), jumped(boats, sea, 0.0);
+  Fleet forward(boats, sea, 0.0, kFrame), jumped(boats, sea, 0.0, kFrame);
   forward.advance_to(1.0);
   forward.advance_to(2.0);
   jumped.advance_to(2.0);
@@ -75,7 +77,7 @@ TEST(FleetTest, FramesInAnyOrderGetTheSameBoats) {
   EXPECT_EQ(a.position, b.position);
   EXPECT_EQ(a.orientation, b.orientation);
   forward.advance_to(1.0);  // back in time: restarts from the start
-  Fleet fresh(boats, sea, 0.0);
+  Fleet fresh(boats, sea, 0.0, kFrame);
   fresh.advance_to(1.0);
   EXPECT_EQ(forward.vessel(0).state().position, fresh.vessel(0).state().position);
   // It rode the waves: moved vertically, stayed near the sea level, and stayed finite.
@@ -94,7 +96,7 @@ TEST(FleetTest, TheBundledObjSkiffFloats) {
   const SolidProperties solid = solid_properties(config.hull);
   EXPECT_GT(solid.volume_m3, 2.0);  // about 5 m x 1.8 m x 0.9 m, tapered
   EXPECT_LT(solid.volume_m3, 8.0);
-  Fleet fleet({start}, std::nullopt, 0.0);
+  Fleet fleet({start}, std::nullopt, 0.0, kFrame);
   fleet.advance_to(10.0);
   const double z = fleet.vessel(0).state().position.z;
   // 400 kg displaces 0.39 m^3: it floats with its waterline below the design one.
