@@ -157,6 +157,16 @@ struct Keyframe {
   Attitude attitude;
 };
 
+// A sensor on a boat's stabilised mount: at an offset in the boat's heading frame (x ahead,
+// y to port, z up from the boat's waterline: it heaves with the boat) and turned with the
+// boat's heading; the sensor's own heading is relative to the boat's, its pitch and roll to
+// the horizon.
+struct SensorFollow {
+  std::string boat;
+  double x_m = 0.0, y_m = 0.0, z_m = 10.0;
+  int line = 0;  // of the follow table, for errors found later (an unknown boat)
+};
+
 struct SensorConfig {
   std::string name;  // unique; used in output file names
   int width_px = 640;
@@ -170,6 +180,7 @@ struct SensorConfig {
   // Keyframes in increasing time, interpolated smoothly (geo/trajectory.hpp); empty: fixed.
   std::vector<Keyframe> trajectory;
   std::optional<LadarConfig> ladar;  // none: a passive sensor
+  std::optional<SensorFollow> follow;  // on a boat; `position` is then its start, for planning
 };
 
 // The frames of a scenario: frame k at time scene.time_s + k / rate_hz, for k in [0, count).

@@ -126,7 +126,21 @@ SensorConfig read_sensor(TomlTableReader& table, const std::filesystem::path& sc
   if (sensor.max_range_m <= sensor.near_m) {
     table.fail_value("max_range_m", "a range beyond near_m = " + std::to_string(sensor.near_m));
   }
-  if (table.has("keyframe")) {
+  if (auto follow = table.optional_table("follow")) {
+    if (table.has("position") || table.has("keyframe")) {
+      table.fail_value(table.has("position") ? "position" : "keyframe",
+                       "no position or keyframes in a sensor that follows a boat");
+    }
+    SensorFollow f;
+    f.boat = follow->string("boat", "the name of a [[boat]]");
+    f.x_m = follow->number_or("x_m", 0.0, {-1.0e4, 1.0e4, "metres"});
+    f.y_m = follow->number_or("y_m", 0.0, {-1.0e4, 1.0e4, "metres"});
+    f.z_m = follow->number_or("z_m", 10.0, {-1.0e3, 1.0e5, "metres"});
+    f.line = follow->line();
+    follow->finish();
+    sensor.follow = f;
+    sensor.attitude = read_attitude(table);
+  } else if (table.has("keyframe")) {
     if (table.has("position") || table.has("orientation")) {
       table.fail_value(table.has("position") ? "position" : "orientation",
                        "no fixed pose in a sensor with [[sensor.keyframe]] tables");
@@ -143,6 +157,29 @@ SensorConfig read_sensor(TomlTableReader& table, const std::filesystem::path& sc
   }
   table.finish();
   return sensor;
+}
+
+// A sensor that follows a boat starts where the boat starts (for the plan and the clipmap's level
+// count); its boat must exist.
+void place_followers(Scene& scene) {
+  for (std::size_t i = 0; i < scene.sensors.size(); ++i) {
+    SensorConfig& sensor = scene.sensors[i];
+    if (!sensor.follow) continue;
+    const auto boat = std::find_if(scene.boats.begin(), scene.boats.end(),
+                                   [&](const BoatConfig& b) { return b.name == sensor.follow->boat; });
+    if (boat == scene.boats.end()) {
+      throw SceneError(scene.source_file, sensor.follow->line,
+                       "sensor[" + std::to_string(i) + "].follow.boat",
+                       "key 'sensor[" + std::to_string(i) + "].follow.boat' = \"" +
+                           sensor.follow->boat + "\": expected the name of a [[boat]] in this scene");
+    }
+    if (const auto* local = std::get_if<LocalPosition>(&boat->position)) {
+      sensor.position = LocalPosition{local->x_m, local->y_m, sensor.follow->z_m};
+    } else {
+      const auto& geodetic = std::get<GeodeticPosition>(boat->position);
+      sensor.position = GeodeticPosition{geodetic.lat_deg, geodetic.lon_deg, sensor.follow->z_m};
+    }
+  }
 }
 
 std::vector<SensorConfig> read_sensors(TomlTableReader& root,
@@ -353,6 +390,7 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
   if (auto ocean = root.optional_table("ocean")) scene.ocean = detail::read_ocean(*ocean);
   scene.sensors = read_sensors(root, absolute.parent_path());
   scene.boats = detail::read_boats(root, absolute.parent_path());
+  place_followers(scene);
   if (auto frames = root.optional_table("frames")) {
     scene.frames.rate_hz = frames->number("rate_hz", {0.0, 1.0e4, "frames a second", true, false});
     const double duration = frames->number("duration_s", {0.0, 1.0e7, "seconds", true, false});

@@ -215,6 +215,26 @@ void SceneRenderer::build_boats() {
   log::info("boats: {} on {}", fleet_->size(), ocean_ ? "the FFT ocean" : "calm water");
 }
 
+// A sensor on its boat's stabilised mount, where the boat is now: the offset turned by the boat's
+// heading (in the scene frame), the sensor's heading added to the boat's.
+SensorConfig SceneRenderer::on_boat(const SensorConfig& sensor) const {
+  SensorConfig posed = sensor;
+  for (std::size_t i = 0; i < fleet_->size(); ++i) {
+    if (fleet_->config(i).name != sensor.follow->boat) continue;
+    const vessel::VesselState& s = fleet_->vessel(i).state();
+    const glm::dvec3 bow = s.orientation * glm::dvec3(1.0, 0.0, 0.0);
+    const double yaw = std::atan2(bow.y, bow.x);  // from east, counter-clockwise
+    const double c = std::cos(yaw), sn = std::sin(yaw);
+    const SensorFollow& f = *sensor.follow;
+    const double level = s.position.z;  // the boat's waterline
+    posed.position = LocalPosition{s.position.x + c * f.x_m - sn * f.y_m,
+                                   s.position.y + sn * f.x_m + c * f.y_m, level + f.z_m};
+    posed.attitude.heading_deg =
+        std::fmod(sensor.attitude.heading_deg + 90.0 - yaw * 180.0 / std::numbers::pi + 720.0, 360.0);
+  }
+  return posed;
+}
+
 // Ground truth for the frame: each boat's position, attitude and velocity.
 nlohmann::json SceneRenderer::boats_record() const {
   nlohmann::json boats = nlohmann::json::array();
@@ -319,16 +339,17 @@ SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index,
                                   std::optional<double> time_s) {
   SensorFrame frame;
   frame.sensor = &sensor;
-  frame.pose = geo::make_sensor_pose(*frame_, sensor);
-  SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
-  view.time_s = time_s.value_or(scene_->frames.time_of(scene_->time_s, frame_index));
-  view.read_surface =
-      (sensor.ladar && sensor.ladar->subsamples == 1) || !infrared_.empty() || keep_surface_;
   frame.record = record_template_;
+  const double t = time_s.value_or(scene_->frames.time_of(scene_->time_s, frame_index));
   if (fleet_) {
-    fleet_->advance_to(view.time_s);
+    fleet_->advance_to(t);
     frame.record.boats = boats_record();
   }
+  frame.pose = geo::make_sensor_pose(*frame_, sensor.follow && fleet_ ? on_boat(sensor) : sensor);
+  SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
+  view.time_s = t;
+  view.read_surface =
+      (sensor.ladar && sensor.ladar->subsamples == 1) || !infrared_.empty() || keep_surface_;
   frame.images = draw(view, frame);
   std::vector<float> surface = keep_surface_ ? frame.images.surface : std::vector<float>{};
   if (!infrared_.empty()) run_infrared(view, frame);

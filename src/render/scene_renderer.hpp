@@ -94,6 +94,7 @@ class SceneRenderer {
   void build_ocean(const TerrainScene& terrain);
   void build_boats();
   nlohmann::json boats_record() const;
+  SensorConfig on_boat(const SensorConfig& sensor) const;
 
   const Scene* scene_;
   const geo::SceneFrame* frame_;

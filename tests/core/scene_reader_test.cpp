@@ -171,6 +171,9 @@ const BadCase kBadCases[] = {
     {"boat_waypoints_without_thrust", "[[sensor]]",
      "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.waypoint]]\nx_m = 10.0\ny_m = 0.0\n\n[[sensor]]",
      "boat[0].waypoint", "[[boat.waypoint]]", {"max_thrust_n above 0"}},
+    {"follow_unknown_boat", "name = \"camera\"\nposition = { lat_deg = 36.958, lon_deg = -3.459, height_m = 4000.0 }",
+     "name = \"camera\"\nfollow = { boat = \"ghost\" }", "sensor[0].follow.boat", "follow =",
+     {"= \"ghost\"", "the name of a [[boat]]"}},
     {"terrain_missing_bathymetry", "[terrain]\n", "[terrain]\nbathymetry = \"gebco.nc\"\n",
      "terrain.bathymetry", "bathymetry", {"no such file", "gebco.nc"}},
 };
@@ -191,7 +194,13 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   ASSERT_TRUE(scene.terrain.window.has_value());
   EXPECT_DOUBLE_EQ(scene.terrain.window->y_max_m, 1500.0);
   EXPECT_TRUE(std::filesystem::path(scene.terrain.dem).is_absolute());
-  ASSERT_EQ(scene.sensors.size(), 3u);
+  ASSERT_EQ(scene.sensors.size(), 4u);
+  ASSERT_TRUE(scene.sensors[3].follow.has_value());
+  EXPECT_EQ(scene.sensors[3].follow->boat, "tug");
+  EXPECT_DOUBLE_EQ(scene.sensors[3].follow->z_m, 8.0);
+  EXPECT_DOUBLE_EQ(scene.sensors[3].attitude.pitch_deg, -15.0);
+  // It starts where its boat starts, for the plan.
+  EXPECT_DOUBLE_EQ(std::get<GeodeticPosition>(scene.sensors[3].position).lat_deg, 36.95);
   EXPECT_DOUBLE_EQ(scene.sensors[0].attitude.roll_deg, 2.0);
   EXPECT_TRUE(scene.sensors[0].trajectory.empty());
   ASSERT_EQ(scene.sensors[2].trajectory.size(), 2u);

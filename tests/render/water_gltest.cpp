@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 namespace littoral::render {
 namespace {
@@ -257,6 +258,50 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   EXPECT_GT(x, 9500.0 - 13.0);
   EXPECT_LT(std::abs(later.record.boats[0]["local_m"][1].get<double>() + 5200.0), 0.5);
   EXPECT_NE(later.images.range_m[centre], first.images.range_m[centre]);
+}
+
+// A sensor on the boat's mount, 30 m astern and 12 m up, looking ahead and down: the boat stays
+// where it was in the image while it moves 12 m; the sensor's pose follows it.
+TEST_F(WaterGLTest, ASensorFollowsItsBoat) {
+  Scene s = scene(0.0, 0.0, 0.0, -20.0, 64, 40.0);
+  s.output.images = {ImageKind::kRange};
+  s.frames = {1.0, 3};
+  BoatConfig boat;
+  boat.name = "patrol";
+  boat.length_m = 24.0;
+  boat.beam_m = 5.0;
+  boat.draft_m = 1.2;
+  boat.freeboard_m = 2.0;
+  boat.position = LocalPosition{9500.0, -5200.0, 0.0};
+  boat.heading_deg = 270.0;
+  boat.speed_mps = 6.0;
+  s.boats = {boat};
+  SensorConfig& sensor = s.sensors.front();
+  sensor.follow = SensorFollow{"patrol", -30.0, 0.0, 12.0, 0};
+  sensor.attitude = {0.0, -20.0, 0.0};  // relative to the boat's heading
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  SceneRenderer renderer(s, frame, terrain);
+  renderer.keep_surface(true);
+  auto boat_pixels = [](const SensorFrame& f) {
+    std::vector<std::size_t> pixels;
+    for (std::size_t p = 0; p < f.images.pixel_count(); ++p) {
+      if (std::lround(f.images.surface[4 * p + 3]) == static_cast<long>(package::Material::kVesselHull)) {
+        pixels.push_back(p);
+      }
+    }
+    return pixels;
+  };
+  const SensorFrame first = renderer.render(sensor, 0), later = renderer.render(sensor, 2);
+  const std::vector<std::size_t> a = boat_pixels(first), b = boat_pixels(later);
+  ASSERT_GT(a.size(), 100u);
+  // The sensor moved with the boat (west, about 12 m) and kept its station astern of it.
+  const LocalPosition p0 = frame.to_local(first.pose.geodetic), p2 = frame.to_local(later.pose.geodetic);
+  EXPECT_LT(p2.x_m - p0.x_m, -8.0);
+  EXPECT_NEAR(p0.x_m, 9500.0 + 30.0, 0.5);  // astern of a boat heading west is east of it
+  EXPECT_NEAR(first.pose.forward().x, -std::cos(20.0 * std::numbers::pi / 180.0), 0.01);
+  // The boat covers about the same pixels (it heaves and pitches a little in the waves).
+  EXPECT_NEAR(static_cast<double>(b.size()), static_cast<double>(a.size()), 0.2 * a.size());
 }
 
 TEST_F(WaterGLTest, NoBoatsBuildNoDynamics) {
