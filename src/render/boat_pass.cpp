@@ -2,6 +2,7 @@
 
 #include "gl/shader_program.hpp"
 #include "lcc/material_table.hpp"
+#include "render/terrain_pass.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -70,16 +71,7 @@ void BoatPass::draw(const SensorView& view, const Lighting& lighting) {
   }
   glNamedBufferSubData(buffer_.name(), 0, static_cast<GLsizeiptr>(bytes), vertices_.data());
   const GLuint p = program_.name();
-  glUseProgram(p);
-  const auto location = [&](const char* name) { return glGetUniformLocation(p, name); };
-  const glm::mat4 view_projection(
-      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m));
-  glUniformMatrix4fv(location("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniform1f(location("max_range_m"), static_cast<float>(view.max_range_m));
-  const glm::vec3 sun(lighting.sun_direction_enu);
-  glUniform3fv(location("sun_direction_enu"), 1, glm::value_ptr(sun));
-  glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
-  glUniform1f(location("visibility_m"), static_cast<float>(lighting.visibility_m));
+  use_view_program(p, view, lighting);
   glBindVertexArray(vertex_array_.name());
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
 }

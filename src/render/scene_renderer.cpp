@@ -132,6 +132,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
 
 SceneRenderer::~SceneRenderer() = default;
 
+const WaterPass* SceneRenderer::water() const { return clipmap_ ? clipmap_->water() : nullptr; }
+
 // The ocean where the scene asks for one and the package holds sea (the plan's rule: a scene
 // with no sea in its extent builds no ocean at all).
 void SceneRenderer::build_ocean(const TerrainScene& terrain) {

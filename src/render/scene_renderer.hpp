@@ -79,7 +79,7 @@ class SceneRenderer {
   double set_infrared(bool mwir, bool lwir);
   // The sea drawn by the clipmap's water pass; null without one (no [ocean] table, the reference
   // renderer, or no sea in the package).
-  const WaterPass* water() const { return clipmap_ ? clipmap_->water() : nullptr; }
+  const WaterPass* water() const;
   // The scene's boats (null without [[boat]] tables, or with the reference renderer).
   const vessel::Fleet* fleet() const { return fleet_.get(); }
   // Keep the G-buffer's surface attachment (normal, class) in the frame's images (tests).

@@ -10,22 +10,24 @@ void begin_terrain_pass(FrameTargets& targets, const SkyPass* sky, const gl::Pro
   targets.bind_and_clear();
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glDisable(GL_CULL_FACE);
-  const glm::dmat4 view_projection =
-      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
   if (sky) sky->draw(targets.framebuffer(), view.intrinsics, view.pose, lighting);
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);  // reversed Z: nearer is larger
-  glUseProgram(program.name());
-  const auto location = [&](const char* name) {
-    return glGetUniformLocation(program.name(), name);
-  };
-  const glm::mat4 view_projection_f(view_projection);
-  glUniformMatrix4fv(location("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_f));
+  use_view_program(program.name(), view, lighting);
+}
+
+void use_view_program(GLuint program, const SensorView& view, const Lighting& lighting) {
+  glUseProgram(program);
+  const auto location = [&](const char* name) { return glGetUniformLocation(program, name); };
+  const glm::mat4 view_projection(
+      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m));
+  glUniformMatrix4fv(location("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
   glUniform1f(location("max_range_m"), static_cast<float>(view.max_range_m));
   const glm::vec3 sun(lighting.sun_direction_enu);
   glUniform3fv(location("sun_direction_enu"), 1, glm::value_ptr(sun));
   glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
+  glUniform3fv(location("zenith_radiance"), 1, glm::value_ptr(lighting.zenith_radiance));
   glUniform1f(location("visibility_m"), static_cast<float>(lighting.visibility_m));
 }
 

@@ -15,6 +15,10 @@ namespace littoral::render {
 void begin_terrain_pass(FrameTargets& targets, const SkyPass* sky, const gl::Program& program,
                         const SensorView& view, const Lighting& lighting);
 
+// Binds `program` and sets the view and lighting uniforms every pass's shaders share (those a
+// shader lacks are ignored): view-projection, maximum range, sun, horizon and zenith, haze.
+void use_view_program(GLuint program, const SensorView& view, const Lighting& lighting);
+
 inline double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

@@ -224,17 +224,7 @@ void WaterPass::prepare(const SensorView& view) {
 void WaterPass::draw(const SensorView& view, const Lighting& lighting) {
   const auto start = Clock::now();
   const GLuint p = program_.name();
-  glUseProgram(p);
-  const auto location = [&](const char* name) { return glGetUniformLocation(p, name); };
-  const glm::mat4 view_projection(
-      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m));
-  glUniformMatrix4fv(location("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniform1f(location("max_range_m"), static_cast<float>(view.max_range_m));
-  const glm::vec3 sun(lighting.sun_direction_enu);
-  glUniform3fv(location("sun_direction_enu"), 1, glm::value_ptr(sun));
-  glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
-  glUniform3fv(location("zenith_radiance"), 1, glm::value_ptr(lighting.zenith_radiance));
-  glUniform1f(location("visibility_m"), static_cast<float>(lighting.visibility_m));
+  use_view_program(p, view, lighting);
   glBindTextureUnit(0, levels_.name());
   glBindTextureUnit(2, displacement_.name());
   glBindTextureUnit(3, slopes_.name());

@@ -214,14 +214,8 @@ TEST_F(WaterGLTest, NoSeaOrNoOceanTableBuildsNoOcean) {
   }
 }
 
-// Boats (issue 8, item 4): a Wigley hull under a nadir camera is drawn with its deck at the
-// freeboard above the sea level and the vessel_hull class in the G-buffer, radiates as that class
-// in the LWIR, and moves ahead in later frames; the sidecar's ground truth follows it.
-TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
-  Scene s = scene(9500.0, -5200.0, 80.0, -90.0, 64, 30.0);
-  s.sensors.front().attitude = {0.0, -90.0, 0.0};
-  s.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kLwir};
-  s.frames = {1.0, 3};
+// A 24 m Wigley hull at 6 m/s heading west, on the open water of the first test.
+BoatConfig patrol_boat() {
   BoatConfig boat;
   boat.name = "patrol";
   boat.length_m = 24.0;
@@ -231,7 +225,18 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   boat.position = LocalPosition{9500.0, -5200.0, 0.0};
   boat.heading_deg = 270.0;
   boat.speed_mps = 6.0;
-  s.boats = {boat};
+  return boat;
+}
+
+// Boats (issue 8, item 4): a Wigley hull under a nadir camera is drawn with its deck at the
+// freeboard above the sea level and the vessel_hull class in the G-buffer, radiates as that class
+// in the LWIR, and moves ahead in later frames; the sidecar's ground truth follows it.
+TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
+  Scene s = scene(9500.0, -5200.0, 80.0, -90.0, 64, 30.0);
+  s.sensors.front().attitude = {0.0, -90.0, 0.0};
+  s.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kLwir};
+  s.frames = {1.0, 3};
+  s.boats = {patrol_boat()};
   const geo::SceneFrame frame(s.anchor);
   const TerrainScene terrain = load_terrain(s, frame);
   SceneRenderer renderer(s, frame, terrain);
@@ -266,16 +271,7 @@ TEST_F(WaterGLTest, ASensorFollowsItsBoat) {
   Scene s = scene(0.0, 0.0, 0.0, -20.0, 64, 40.0);
   s.output.images = {ImageKind::kRange};
   s.frames = {1.0, 3};
-  BoatConfig boat;
-  boat.name = "patrol";
-  boat.length_m = 24.0;
-  boat.beam_m = 5.0;
-  boat.draft_m = 1.2;
-  boat.freeboard_m = 2.0;
-  boat.position = LocalPosition{9500.0, -5200.0, 0.0};
-  boat.heading_deg = 270.0;
-  boat.speed_mps = 6.0;
-  s.boats = {boat};
+  s.boats = {patrol_boat()};
   SensorConfig& sensor = s.sensors.front();
   sensor.follow = SensorFollow{"patrol", -30.0, 0.0, 12.0, 0};
   sensor.attitude = {0.0, -20.0, 0.0};  // relative to the boat's heading
@@ -301,7 +297,8 @@ TEST_F(WaterGLTest, ASensorFollowsItsBoat) {
   EXPECT_NEAR(p0.x_m, 9500.0 + 30.0, 0.5);  // astern of a boat heading west is east of it
   EXPECT_NEAR(first.pose.forward().x, -std::cos(20.0 * std::numbers::pi / 180.0), 0.01);
   // The boat covers about the same pixels (it heaves and pitches a little in the waves).
-  EXPECT_NEAR(static_cast<double>(b.size()), static_cast<double>(a.size()), 0.2 * a.size());
+  const auto count = static_cast<double>(a.size());
+  EXPECT_NEAR(static_cast<double>(b.size()), count, 0.2 * count);
 }
 
 TEST_F(WaterGLTest, NoBoatsBuildNoDynamics) {
