@@ -7,8 +7,6 @@
 namespace littoral::detail {
 namespace {
 
-constexpr std::array<std::string_view, 2> kShapeNames{"box", "wigley"};
-
 // {lat_deg, lon_deg} or {x_m, y_m}: where the boat starts, on the water.
 std::variant<GeodeticPosition, LocalPosition> read_place(TomlTableReader& table,
                                                           TomlTableReader& parent,
@@ -38,18 +36,25 @@ std::variant<GeodeticPosition, LocalPosition> read_start(TomlTableReader& boat) 
 BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_dir) {
   BoatConfig boat;
   boat.name = table.string("name", "a boat name");
-  const std::string hull = table.string("hull", "\"box\", \"wigley\" or an OBJ file path");
-  if (hull == "box" || hull == "wigley") {
-    boat.hull = hull == "box" ? HullShape::kBox : HullShape::kWigley;
+  const std::string hull =
+      table.string("hull", "\"box\", \"wigley\", \"planing\" or an OBJ file path");
+  if (hull == "box") {
+    boat.hull = HullShape::kBox;
+  } else if (hull == "wigley") {
+    boat.hull = HullShape::kWigley;
+  } else if (hull == "planing") {
+    boat.hull = HullShape::kPlaning;
   } else {
     boat.hull = HullShape::kObj;
-    boat.obj = existing_file(table, "hull", "\"box\", \"wigley\" or an existing OBJ file", scene_dir);
+    boat.obj = existing_file(table, "hull", "\"box\", \"wigley\", \"planing\" or an existing OBJ file",
+                             scene_dir);
   }
   const NumberRange size{0.05, 500.0, "metres"};
   boat.length_m = table.number_or("length_m", 10.0, size);
   boat.beam_m = table.number_or("beam_m", 3.0, size);
   boat.draft_m = table.number_or("draft_m", 0.8, {0.01, 50.0, "metres"});
   boat.freeboard_m = table.number_or("freeboard_m", 1.0, {0.01, 50.0, "metres"});
+  boat.deadrise_deg = table.number_or("deadrise_deg", 15.0, {0.0, 45.0, "degrees"});
   boat.mass_kg = table.optional_number("mass_kg", {0.0, 1.0e9, "kg", true, false});
   if (boat.hull == HullShape::kObj && !boat.mass_kg) {
     table.fail_value("hull", "an OBJ hull together with mass_kg (its draft is not known)");

@@ -93,7 +93,7 @@ struct OceanSceneConfig {
 // A boat (src/vessel/): a faceted hull floating on the scene's sea (the [ocean]'s waves, else
 // calm water at the sea level), moved by its own 6-DOF dynamics from scene.time_s on, and drawn
 // in every pass. Body frame: x to the bow, y to port, z up, z = 0 the design waterline.
-enum class HullShape { kBox, kWigley, kObj };
+enum class HullShape { kBox, kWigley, kPlaning, kObj };
 
 struct BoatConfig {
   std::string name;                       // unique among the boats
@@ -103,6 +103,7 @@ struct BoatConfig {
   double beam_m = 3.0;
   double draft_m = 0.8;                   // design draft: below the waterline
   double freeboard_m = 1.0;               // above it
+  double deadrise_deg = 15.0;             // planing hull: the V bottom's angle
   std::optional<double> mass_kg;          // default: floats at the design draft (box, Wigley)
   // Horizontal start: geodetic (height ignored) or the scene frame; the boat starts on the
   // still water at its design draft.

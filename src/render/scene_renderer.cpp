@@ -118,6 +118,10 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     build_ocean(terrain);
     build_boats();
   } else {
+    if (scene.ocean || !scene.boats.empty()) {
+      log::warn("the reference renderer draws terrain only: the scene's [ocean] and [[boat]] "
+                "tables need render.terrain = \"clipmap\"");
+    }
     reference_ = std::make_unique<ReferenceRenderer>(terrain.mesh, visual);
     record_template_.renderer = "reference mesh";
     record_template_.triangles = reference_->triangle_count();

@@ -22,15 +22,32 @@ HullMesh hull_of(const BoatConfig& boat) {
       return box;
     }
     case HullShape::kObj: return read_obj_hull(boat.obj);
+    case HullShape::kPlaning:
+      return planing_hull(boat.length_m, boat.beam_m, boat.draft_m, boat.freeboard_m, boat.deadrise_deg);
     case HullShape::kWigley: break;
   }
   return wigley_hull(boat.length_m, boat.beam_m, boat.draft_m, boat.freeboard_m, 40, 12);
 }
 
-// The displacement at the design draft, rho V (box: L B T; Wigley: 4/9 L B T).
-double design_mass(const BoatConfig& boat, double density) {
+// The displacement at the design draft, rho V (box: L B T; Wigley: 4/9 L B T; a planing hull:
+// its volume below the waterline, from the hydrostatics of the mesh in calm water).
+double design_mass(const BoatConfig& boat, const HullMesh& hull, const WaterProperties& water) {
+  if (boat.hull == HullShape::kPlaning) {
+    const HullForces f = hull_forces(hull, HullPose{}, CalmWater(0.0), water, DragCoefficients{}, false);
+    return water.density_kg_m3 * f.displaced_volume_m3;
+  }
   const double block = boat.hull == HullShape::kBox ? 1.0 : 4.0 / 9.0;
-  return density * block * boat.length_m * boat.beam_m * boat.draft_m;
+  return water.density_kg_m3 * block * boat.length_m * boat.beam_m * boat.draft_m;
+}
+
+// The centre of gravity over the centre of buoyancy at the design waterline (a hull floats level
+// there): x_B = -M_y / F_z of the calm-water hydrostatics about the body origin. The box and the
+// Wigley hull are symmetric fore and aft (x_B = 0); the planing hull's buoyancy lies aft.
+glm::dvec3 level_cog(const HullMesh& hull, const WaterProperties& water) {
+  HullPose pose;  // cog at the body origin, so the torque is about it
+  const HullForces f = hull_forces(hull, pose, CalmWater(0.0), water, DragCoefficients{}, false);
+  if (!(f.hydrostatic.force.z > 0.0)) return glm::dvec3(0.0);
+  return {-f.hydrostatic.torque.y / f.hydrostatic.force.z, 0.0, 0.0};
 }
 
 }  // namespace
@@ -38,8 +55,8 @@ double design_mass(const BoatConfig& boat, double density) {
 VesselConfig vessel_config(const BoatConfig& boat) {
   VesselConfig c;
   c.hull = hull_of(boat);
-  c.mass_kg = boat.mass_kg.value_or(design_mass(boat, c.water.density_kg_m3));
-  c.cog_body = {0.0, 0.0, 0.0};
+  c.mass_kg = boat.mass_kg.value_or(design_mass(boat, c.hull, c.water));
+  c.cog_body = boat.hull == HullShape::kPlaning ? level_cog(c.hull, c.water) : glm::dvec3(0.0);
   c.inertia_body = gyration_inertia(c.mass_kg, {0.35 * boat.beam_m, 0.25 * boat.length_m,
                                                 0.25 * boat.length_m});
   c.added_mass_kg = {0.05 * c.mass_kg, 0.5 * c.mass_kg, 0.5 * c.mass_kg};

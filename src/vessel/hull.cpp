@@ -4,8 +4,10 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <utility>
 
 namespace littoral::vessel {
@@ -93,6 +95,46 @@ HullMesh wigley_hull(double length_m, double beam_m, double draft_m, double free
                           std::array<std::uint32_t, 3>{ds[i], dp[i + 1], dp[i]}}) {
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh.triangles.push_back(t);
     }
+  }
+  return mesh;
+}
+
+HullMesh planing_hull(double length_m, double beam_m, double draft_m, double freeboard_m,
+                      double deadrise_deg, int stations) {
+  HullMesh mesh;
+  const double x_shoulder = 0.1 * length_m;  // from here forward the hull narrows and rises
+  const double tan_deadrise = std::tan(deadrise_deg * std::numbers::pi / 180.0);
+  constexpr int kLoop = 5;  // deck port, chine port, keel, chine starboard, deck starboard
+  for (int i = 0; i <= stations; ++i) {
+    const double x = -0.5 * length_m + length_m * i / stations;
+    const double u = std::clamp((x - x_shoulder) / (0.5 * length_m - x_shoulder), 0.0, 1.0);
+    const double half = std::max(0.5 * beam_m * std::sqrt(1.0 - u * u), 0.005);  // a thin stem
+    const double keel = -draft_m + u * (draft_m + 0.3 * freeboard_m);
+    const double chine = std::clamp(keel + half * tan_deadrise, keel, 0.99 * freeboard_m);
+    for (const auto& [y, z] : std::array<std::pair<double, double>, kLoop>{
+             {{half, freeboard_m}, {half, chine}, {0.0, keel}, {-half, chine}, {-half, freeboard_m}}}) {
+      mesh.vertices.push_back({x, y, z});
+    }
+  }
+  const auto at = [](int station, int k) { return static_cast<std::uint32_t>(station * kLoop + k); };
+  for (int i = 0; i < stations; ++i) {
+    for (int k = 0; k < kLoop; ++k) {  // the last edge of each loop is the deck's
+      const int k2 = (k + 1) % kLoop;
+      mesh.triangles.push_back({at(i, k), at(i, k2), at(i + 1, k2)});
+      mesh.triangles.push_back({at(i, k), at(i + 1, k2), at(i + 1, k)});
+    }
+  }
+  for (int k = 1; k + 1 < kLoop; ++k) {  // transom and stem
+    mesh.triangles.push_back({at(0, 0), at(0, k + 1), at(0, k)});
+    mesh.triangles.push_back({at(stations, 0), at(stations, k), at(stations, k + 1)});
+  }
+  // Counter-clockwise seen from outside: a positive enclosed volume (else flip every facet).
+  double volume = 0.0;
+  for (const auto& t : mesh.triangles) {
+    volume += glm::dot(mesh.vertices[t[0]], glm::cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
+  }
+  if (volume < 0.0) {
+    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
   }
   return mesh;
 }

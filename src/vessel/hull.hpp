@@ -36,6 +36,13 @@ HullMesh box_hull(double length_m, double beam_m, double depth_m);
 HullMesh wigley_hull(double length_m, double beam_m, double draft_m, double freeboard_m,
                      int stations = 40, int waterlines = 12);
 
+// A hard-chine planing hull: a V bottom of `deadrise_deg` from the keel to the chines, the keel
+// `draft_m` below the design waterline (z = 0) over the after 60 % of the length and rising
+// to 30 % of the freeboard at the stem, the chine beam constant aft and tapering elliptically
+// forward, vertical topsides to the deck at `freeboard_m`, a flat transom; `stations` sections.
+HullMesh planing_hull(double length_m, double beam_m, double draft_m, double freeboard_m,
+                      double deadrise_deg = 15.0, int stations = 24);
+
 SolidProperties solid_properties(const HullMesh& hull);
 
 // "va -> vb" (vertex numbers from 1, as in OBJ files) for every edge not matched by its reverse

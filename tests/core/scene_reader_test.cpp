@@ -244,7 +244,9 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(*ocean.first_patch_m, 400.0);
   EXPECT_DOUBLE_EQ(ocean.finest_cell_m, 2.0);
   EXPECT_FALSE(ocean.sea_beyond_data);
-  ASSERT_EQ(scene.boats.size(), 2u);
+  ASSERT_EQ(scene.boats.size(), 3u);
+  EXPECT_EQ(scene.boats[1].hull, HullShape::kPlaning);
+  EXPECT_DOUBLE_EQ(scene.boats[1].deadrise_deg, 20.0);
   EXPECT_EQ(scene.boats[0].hull, HullShape::kBox);
   EXPECT_DOUBLE_EQ(*scene.boats[0].mass_kg, 90000.0);
   EXPECT_DOUBLE_EQ(scene.boats[0].rudder_deg, 5.0);
@@ -253,9 +255,9 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[0].waypoints[1]));
   EXPECT_DOUBLE_EQ(scene.boats[0].cruise_speed_mps, 4.0);
   EXPECT_DOUBLE_EQ(scene.boats[0].arrival_radius_m, 30.0);
-  EXPECT_EQ(scene.boats[1].hull, HullShape::kObj);
-  EXPECT_TRUE(scene.boats[1].obj.is_absolute());
-  EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[1].position));
+  EXPECT_EQ(scene.boats[2].hull, HullShape::kObj);
+  EXPECT_TRUE(scene.boats[2].obj.is_absolute());
+  EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[2].position));
 }
 
 TEST(SceneReaderTest, ReadsTheDemoScenes) {

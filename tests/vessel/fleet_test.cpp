@@ -86,6 +86,18 @@ TEST(FleetTest, FramesInAnyOrderGetTheSameBoats) {
   EXPECT_TRUE(std::isfinite(a.velocity.x + a.velocity.y + a.velocity.z));
 }
 
+// A planing hull without a mass floats at its design waterline (its displacement is computed
+// from the mesh).
+TEST(FleetTest, APlaningHullFloatsAtItsDesignWaterline) {
+  BoatStart start = box_start(0.0, 0.0);
+  start.config.hull = HullShape::kPlaning;
+  start.config.length_m = 10.0;
+  start.config.draft_m = 0.6;
+  Fleet fleet({start}, std::nullopt, 0.0, kFrame);
+  fleet.advance_to(20.0);
+  EXPECT_NEAR(fleet.vessel(0).state().position.z, 30.0, 0.01);
+}
+
 // The bundled OBJ skiff (data/demo/skiff.obj) is a closed hull with outward faces that floats.
 TEST(FleetTest, TheBundledObjSkiffFloats) {
   BoatStart start = box_start(0.0, 0.0);

@@ -3,13 +3,18 @@
 // meshes pass the watertight check and an open one is refused naming its edges.
 
 #include "vessel/hull.hpp"
+#include "vessel/hull_forces.hpp"
 #include "vessel/obj_hull.hpp"
+#include "vessel/water_surface.hpp"
 
 #include "core/error.hpp"
 #include "support/test_paths.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 
 namespace littoral::vessel {
 namespace {
@@ -88,6 +93,31 @@ TEST(HullTest, ObjHullIsReadTriangulatedAndChecked) {
       EXPECT_THAT(e.what(), HasSubstr(name));
     }
   }
+}
+
+}  // namespace
+}  // namespace littoral::vessel
+
+namespace littoral::vessel {
+namespace {
+
+// The planing hull is closed, faces outwards, and its after 60 % is the prism of its V section:
+// below the waterline that is 2 b (b tan(beta)) / 2 + 2 b (T - b tan(beta)) a metre of length.
+TEST(PlaningHullTest, ClosedWithThePrismaticVolumeAft) {
+  const double length = 10.0, beam = 3.0, draft = 0.6, freeboard = 1.0, deadrise = 15.0;
+  const HullMesh hull = planing_hull(length, beam, draft, freeboard, deadrise);
+  EXPECT_NO_THROW(check_watertight(hull, "planing"));
+  EXPECT_TRUE(open_edges(hull).empty());
+  const SolidProperties solid = solid_properties(hull);
+  EXPECT_GT(solid.volume_m3, 0.0);
+  const double b = 0.5 * beam, rise = b * std::tan(deadrise * std::numbers::pi / 180.0);
+  const double section = b * rise + 2.0 * b * (draft - rise);  // below z = 0
+  const double prism = section * 0.6 * length;
+  const HullForces f = hull_forces(hull, HullPose{}, CalmWater(0.0), WaterProperties{},
+                                   DragCoefficients{}, false);
+  EXPECT_GT(f.displaced_volume_m3, prism);                        // plus the forward part
+  EXPECT_LT(f.displaced_volume_m3, prism + section * 0.4 * length);  // which is narrower
+  EXPECT_LT(f.displaced_volume_m3, solid.volume_m3);
 }
 
 }  // namespace
