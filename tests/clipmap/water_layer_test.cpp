@@ -32,8 +32,9 @@ class WaterLayerTest : public ::testing::Test {
   };
   Cell cell_of(std::int64_t x, std::int64_t y) const {
     const auto& gt = package_->manifest().geotransform;
-    return {static_cast<int>(std::lround((x * gt[1] - gt[0]) / gt[1])),
-            static_cast<int>(std::lround((gt[3] - y * gt[1]) / gt[1])) - 1};
+    const auto fx = static_cast<double>(x), fy = static_cast<double>(y);
+    return {static_cast<int>(std::lround((fx * gt[1] - gt[0]) / gt[1])),
+            static_cast<int>(std::lround((gt[3] - fy * gt[1]) / gt[1])) - 1};
   }
 
   static constexpr GeodeticPosition kAnchor{19.30, -155.20, 0.0};
@@ -57,12 +58,13 @@ TEST_F(WaterLayerTest, SeaVerticesHoldTheGeoidPointAndTheDepthUnderIt) {
       const float h = heights.at(c.column, c.row);
       const Texel t = store.texel_at(0, x, y);
       // The still-water point is the geoid, exactly placed in ENU.
-      const LocalPosition at{x * s + s / 2, y * s + s / 2, 0.0};
+      const double xs = static_cast<double>(x) * s, ys = static_cast<double>(y) * s;
+      const LocalPosition at{xs + s / 2, ys + s / 2, 0.0};
       const GeodeticPosition p = frame_.to_geodetic(at);
       const glm::dvec3 exact =
           frame_.local_to_enu({at.x_m, at.y_m, geoid.undulation_m(p.lat_deg, p.lon_deg)});
-      EXPECT_NEAR(x * s + t[0], exact.x, 1e-3);
-      EXPECT_NEAR(y * s + t[1], exact.y, 1e-3);
+      EXPECT_NEAR(xs + t[0], exact.x, 1e-3);
+      EXPECT_NEAR(ys + t[1], exact.y, 1e-3);
       EXPECT_NEAR(t[2], exact.z, 1e-3);
       if ((water.at(c.column, c.row) == 1.0f && !(h > 1.0f)) || h < -1.0f) {
         ++sea;  // a sea cell: its depth below the sea level (bathymetry), never negative
@@ -74,7 +76,9 @@ TEST_F(WaterLayerTest, SeaVerticesHoldTheGeoidPointAndTheDepthUnderIt) {
         for (int dr = -1; dr <= 1; ++dr) {
           for (int dc = -1; dc <= 1; ++dc) beside_sea |= heights.at(c.column + dc, c.row + dr) < -1.0f;
         }
-        if (!beside_sea) EXPECT_TRUE(std::isnan(t[3])) << x << ", " << y << " h " << h;
+        if (!beside_sea) {
+          EXPECT_TRUE(std::isnan(t[3])) << x << ", " << y << " h " << h;
+        }
       }
     }
   }
@@ -138,7 +142,9 @@ TEST_F(WaterLayerTest, FinerLevelsInterpolateAndNest) {
     for (int level = 0; level < 2; ++level) {
       const Texel fine = store.texel_at(level, 2 * X, 2 * Y), coarse = store.texel_at(level + 1, X, Y);
       for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(fine[k], coarse[k], 1e-3);
-      if (!std::isnan(coarse[3])) EXPECT_NEAR(fine[3], coarse[3], 1e-3);
+      if (!std::isnan(coarse[3])) {
+        EXPECT_NEAR(fine[3], coarse[3], 1e-3);
+      }
     }
     // Between two level-0 cells of the package (both sea, with depths): the mean depth.
     const Texel a = store.texel_at(2, X, Y), b = store.texel_at(2, X + 1, Y);
