@@ -36,6 +36,12 @@ const Column kColumns[] = {
     {"specular", 0.0, 1.0, false, &MaterialProperties::specular},
     {"shininess", 1.0, 10000.0, false, &MaterialProperties::shininess},
 };
+// Optional: a table without them (tables written before regions existed) keeps the defaults.
+const Column kOptionalColumns[] = {
+    {"texture_contrast", 0.0, 1.0, false, &MaterialProperties::texture_contrast},
+    {"temperature_contrast_k", 0.0, 30.0, false, &MaterialProperties::temperature_contrast_k},
+    {"texture_feature_m", 0.0, 1000.0, true, &MaterialProperties::texture_feature_m},
+};
 const char* const kAlbedo[] = {"albedo_r", "albedo_g", "albedo_b"};
 
 [[noreturn]] void fail_at(const std::string& source, int line, const std::string& message) {
@@ -100,6 +106,10 @@ MaterialTable MaterialTable::parse(std::string_view csv, const std::string& sour
     };
     for (std::size_t k = 0; k < 3; ++k) row.albedo[k] = number_at(kAlbedo[k], 0.0, 1.0, false);
     for (const Column& column : kColumns) {
+      row.*column.field = number_at(column.name, column.lo, column.hi, column.lo_open);
+    }
+    for (const Column& column : kOptionalColumns) {
+      if (std::find(header.begin(), header.end(), column.name) == header.end()) continue;
       row.*column.field = number_at(column.name, column.lo, column.hi, column.lo_open);
     }
   }

@@ -29,6 +29,12 @@ struct MaterialProperties {
   double reflectance_1550 = 0.0;
   double specular = 0.0;
   double shininess = 1.0;
+  // The class's tileable region (lcc/region_texture.hpp): relative amplitude of its albedo and
+  // laser-reflectance variation, amplitude of its temperature variation (K) and the size of its
+  // features (tree crowns, fields, roofs). Optional columns; these defaults where absent.
+  double texture_contrast = 0.2;
+  double temperature_contrast_k = 1.0;
+  double texture_feature_m = 8.0;
 
   double temperature(double sun_elevation_deg) const;
   double emissivity(const radiometry::SpectralBand& band) const;  // MWIR or LWIR band
