@@ -17,6 +17,7 @@ uniform float material_class;
 layout(location = 0) out vec4 out_visual;
 layout(location = 1) out float out_range_m;
 layout(location = 2) out vec4 out_surface;
+layout(location = 3) out vec4 out_blend;  // one class, no region variation
 
 void main() {
   float range_m = length(v_position_rel_m);
@@ -26,6 +27,7 @@ void main() {
   // Facets seen from inside (a deck seen from below the waterline) face the camera regardless.
   if (dot(normal, v_position_rel_m) > 0.0) normal = -normal;
   out_surface = vec4(normal, material_class);
+  out_blend = vec4(255.0, 0.0, 0.0, 0.0);
 #ifdef WITH_VISUAL
   float direct = max(dot(normal, sun_direction_enu), 0.0) * step(0.0, sun_direction_enu.z);
   float sky = 0.25 * (0.5 + 0.5 * normal.z);

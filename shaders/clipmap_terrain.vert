@@ -12,6 +12,7 @@ layout(binding = 0) uniform sampler2DArray levels;
 // Material class of each vertex (nearest package cell; 255 = none), for the land-cover passes.
 layout(binding = 1) uniform usampler2DArray classes;
 flat out uint v_class;
+out vec2 v_level_cells;  // the vertex in its level's cells from the level origin (splatting)
 #endif
 
 uniform int level;
@@ -99,6 +100,7 @@ void main() {
   v_valid = isnan(height) ? 0.0 : 1.0;
 #ifdef WITH_CLASSES
   v_class = texelFetch(classes, ivec3((origin_mod_2n + local) % n, level), 0).r;
+  v_level_cells = vec2(local);
 #endif
   vec3 rel = vec3(origin_rel_m + vec2(local) * cell_m + delta.xy, delta.z - camera_up_m);
   if (isnan(height)) rel = vec3(0.0, 0.0, -1.0e7);

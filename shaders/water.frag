@@ -35,6 +35,7 @@ uniform float shore_foam_depth_m;   // foam at the shore fades over this depth
 layout(location = 0) out vec4 out_visual;
 layout(location = 1) out float out_range_m;
 layout(location = 2) out vec4 out_surface;
+layout(location = 3) out vec4 out_blend;  // one class, no region variation
 
 void band_weights(float depth, out ivec2 band, out vec2 weight) {
   band = ivec2(0);
@@ -91,6 +92,7 @@ void main() {
   }
   vec3 normal = normalize(vec3(-slope, 1.0));
   out_surface = vec4(normal, 1.0);  // package::MaterialClass::kSeaWater
+  out_blend = vec4(255.0, 0.0, 0.0, 0.0);
 #ifdef WITH_VISUAL
   vec3 to_eye = -v_position_rel_m / range_m;
   float cos_view = max(dot(normal, to_eye), 1e-3);

@@ -67,6 +67,24 @@ struct InfraredConfig {
   double extinction_lwir_per_km = 0.15;
 };
 
+// Land-cover splatting (lcc/region_texture.hpp, shaders/reference_terrain.frag): each class's
+// tileable region, tiled every tile_m metres in world space and blended across class boundaries
+// displaced by up to boundary_noise_cells cells. A region is synthesized from the material
+// table unless a [[land_cover.region]] names an image for its class.
+struct LandCoverRegion {
+  std::string material;  // a material class name, checked when the renderer builds the regions
+  std::string image;     // absolute path
+  int line = 0;          // of the table in the scene file, for errors
+};
+
+struct LandCoverConfig {
+  bool splat = true;  // false: hard class edges, class means (the untextured baseline)
+  double tile_m = 64.0;
+  int region_px = 128;
+  double boundary_noise_cells = 0.5;
+  std::vector<LandCoverRegion> regions;
+};
+
 // The sea (src/ocean/): FFT wave cascades drawn by the clipmap's water pass wherever the terrain
 // package holds sea. A scene without an [ocean] table builds no ocean.
 enum class OceanSpectrum { kJonswap, kPiersonMoskowitz, kPhillips, kTma };
@@ -217,6 +235,7 @@ struct Scene {
   RenderConfig render;
   SunConfig sun;
   InfraredConfig infrared;
+  LandCoverConfig land_cover;
   std::optional<OceanSceneConfig> ocean;
   std::vector<SensorConfig> sensors;
   std::vector<BoatConfig> boats;

@@ -290,6 +290,26 @@ bool is_clipmap_size(std::int64_t n) {
   return n >= 63 && n <= 1023 && ((n + 1) & n) == 0;
 }
 
+LandCoverConfig read_land_cover(TomlTableReader& table, const std::filesystem::path& scene_dir) {
+  LandCoverConfig c;
+  c.splat = table.boolean_or("splat", true);
+  c.tile_m = table.number_or("tile_m", 64.0, {0.5, 1.0e4, "metres"});
+  const std::int64_t px = table.integer_or("region_px", 128, 8, 1024);
+  if ((px & (px - 1)) != 0) table.fail_value("region_px", "a power of two in [8, 1024]");
+  c.region_px = static_cast<int>(px);
+  c.boundary_noise_cells = table.number_or("boundary_noise_cells", 0.5, {0.0, 2.0, "cells"});
+  for (TomlTableReader& region : table.array_of_tables("region", "tables with class and image")) {
+    LandCoverRegion r;
+    r.line = region.line();
+    r.material = region.string("class", "a material class name");
+    r.image = existing_file(region, "image", "an image file (PNG, EXR, TIFF...)", scene_dir);
+    region.finish();
+    c.regions.push_back(std::move(r));
+  }
+  table.finish();
+  return c;
+}
+
 RenderConfig read_render(TomlTableReader& root) {
   RenderConfig render;
   auto table = root.optional_table("render");
@@ -386,6 +406,9 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     c.extinction_mwir_per_km = ir->number_or("extinction_mwir_per_km", 0.25, {0.0, 100.0, "per km"});
     c.extinction_lwir_per_km = ir->number_or("extinction_lwir_per_km", 0.15, {0.0, 100.0, "per km"});
     ir->finish();
+  }
+  if (auto land = root.optional_table("land_cover")) {
+    scene.land_cover = read_land_cover(*land, absolute.parent_path());
   }
   if (auto ocean = root.optional_table("ocean")) scene.ocean = detail::read_ocean(*ocean);
   scene.sensors = read_sensors(root, absolute.parent_path());

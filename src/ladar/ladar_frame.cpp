@@ -74,7 +74,7 @@ output::LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer
           s.normal = glm::dvec3(surface[0], surface[1], surface[2]);
           const double length = glm::length(s.normal);
           s.normal = length > 0.0 ? s.normal / length : glm::dvec3(0.0, 0.0, 1.0);
-          s.class_code = static_cast<int>(std::lround(surface[3]));
+          s.blend = lcc::surface_blend(gbuffer.surface, gbuffer.blend, index);
           const double cos_alpha = glm::dot(s.direction, forward);
           s.solid_angle_sr = cos_alpha * cos_alpha * cos_alpha / (focal * focal);
           signals[count++] = model.sample(s, beam, frame);

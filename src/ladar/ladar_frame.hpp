@@ -21,6 +21,7 @@ struct GBuffer {
   int height = 0;
   std::span<const float> range_m;  // width x height, rows from the top; NaN: nothing seen
   std::span<const float> surface;  // 4 per sample: normal ENU x, y, z and the class code
+  std::span<const float> blend;    // 4 per sample (lcc/surface_blend.hpp); empty: one class
 };
 
 // The beam axis (boresight turned by the configured offsets) and the sensor's altitude.

@@ -20,7 +20,7 @@ LaserSurfaces::LaserSurfaces(const lcc::MaterialTable& table, double wavelength_
     const auto code = static_cast<std::size_t>(row.material);
     if (by_code_.size() <= code) by_code_.resize(code + 1, default_);
     by_code_[code] = {row.laser_reflectance(wavelength_m), row.specular, row.shininess,
-                      package::material_info(row.material).water};
+                      package::material_info(row.material).water, row.texture_contrast};
   }
 }
 
@@ -39,17 +39,41 @@ double LaserSurfaces::lobe(const LaserMaterial& m, double cos_half, double cos_l
   return value;
 }
 
-double LaserSurfaces::brdf(int class_code, const glm::dvec3& n, const glm::dvec3& l,
-                           const glm::dvec3& v) const {
+double LaserSurfaces::half_vector_lobe(const LaserMaterial& m, const glm::dvec3& n,
+                                       const glm::dvec3& l, const glm::dvec3& v) const {
   const glm::dvec3 sum = l + v;
   const double length = glm::length(sum);
-  if (length < 1e-12) return material(class_code).diffuse / std::numbers::pi;  // grazing, opposite
+  if (length < 1e-12) return m.diffuse / std::numbers::pi;  // grazing, opposite
   const glm::dvec3 h = sum / length;
-  return lobe(material(class_code), glm::dot(n, h), glm::dot(l, h));
+  return lobe(m, glm::dot(n, h), glm::dot(l, h));
+}
+
+double LaserSurfaces::brdf(int class_code, const glm::dvec3& n, const glm::dvec3& l,
+                           const glm::dvec3& v) const {
+  return half_vector_lobe(material(class_code), n, l, v);
 }
 
 double LaserSurfaces::monostatic_brdf(int class_code, double cos_incidence) const {
   return lobe(material(class_code), cos_incidence, 1.0);
+}
+
+LaserMaterial LaserSurfaces::varied(int class_code, double variation) const {
+  LaserMaterial m = material(class_code);
+  m.diffuse = std::clamp(m.diffuse * (1.0 + m.contrast * variation), 0.0, 1.0);
+  return m;
+}
+
+double LaserSurfaces::brdf(const lcc::SurfaceBlend& b, const glm::dvec3& n, const glm::dvec3& l,
+                           const glm::dvec3& v) const {
+  const double first = half_vector_lobe(varied(b.primary, b.variation), n, l, v);
+  if (b.weight <= 0.0) return first;
+  return (1.0 - b.weight) * first + b.weight * half_vector_lobe(varied(b.second, b.second_variation), n, l, v);
+}
+
+double LaserSurfaces::monostatic_brdf(const lcc::SurfaceBlend& b, double cos_incidence) const {
+  const double first = lobe(varied(b.primary, b.variation), cos_incidence, 1.0);
+  if (b.weight <= 0.0) return first;
+  return (1.0 - b.weight) * first + b.weight * lobe(varied(b.second, b.second_variation), cos_incidence, 1.0);
 }
 
 }  // namespace littoral::ladar

@@ -6,9 +6,12 @@
 // where F = 1 for land and, for water, the Fresnel reflectance of water at the line for the
 // microfacet incidence l . h (radiometry/fresnel.hpp): specular water returns the pulse only
 // near normal incidence. The monostatic case (l = v) gives n . h = cos(incidence), l . h = 1.
-// Terrain without a class is Lambertian with a default reflectance. Plain C++.
+// Terrain without a class is Lambertian with a default reflectance. A splatted pixel
+// (lcc/surface_blend.hpp) reflects the weighted sum of its two classes' BRDFs, each class's
+// diffuse reflectance scaled by 1 + texture_contrast v for its region variation v. Plain C++.
 
 #include "lcc/material_table.hpp"
+#include "lcc/surface_blend.hpp"
 #include "radiometry/fresnel.hpp"
 
 #include <cstdint>
@@ -23,6 +26,7 @@ struct LaserMaterial {
   double specular = 0.0;   // k_s
   double shininess = 1.0;  // s
   bool water = false;      // specular lobe weighted by the Fresnel reflectance of water
+  double contrast = 0.0;   // relative diffuse variation across the class's region
 };
 
 class LaserSurfaces {
@@ -34,11 +38,18 @@ class LaserSurfaces {
 
   // f (1/sr) for unit normal n, unit direction to the light l and to the viewer v.
   double brdf(int class_code, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v) const;
+  double brdf(const lcc::SurfaceBlend& blend, const glm::dvec3& n, const glm::dvec3& l,
+              const glm::dvec3& v) const;
   // The monostatic BRDF (light at the viewer) for cos(incidence) = n . v.
   double monostatic_brdf(int class_code, double cos_incidence) const;
+  double monostatic_brdf(const lcc::SurfaceBlend& blend, double cos_incidence) const;
 
  private:
   double lobe(const LaserMaterial& m, double cos_half, double cos_light_half) const;
+  double half_vector_lobe(const LaserMaterial& m, const glm::dvec3& n, const glm::dvec3& l,
+                          const glm::dvec3& v) const;
+  // The class's material with its diffuse reflectance at region variation v.
+  LaserMaterial varied(int class_code, double variation) const;
 
   std::vector<LaserMaterial> by_code_;  // index: class code
   LaserMaterial default_;

@@ -88,7 +88,7 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
   const double cos_incidence = glm::dot(s.normal, to_sensor);
   if (cos_incidence > 0.0) {
     out.laser_w_m2 = eta * beam.intensity_w_sr(s.direction) *
-                     surfaces_.monostatic_brdf(s.class_code, cos_incidence) * cos_incidence *
+                     surfaces_.monostatic_brdf(s.blend, cos_incidence) * cos_incidence *
                      s.solid_angle_sr * path.transmission * path.transmission / (range * range);
   }
   double surface_radiance = 0.0;
@@ -97,7 +97,7 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
   if (sun.z > 0.0 && cos_sun > 0.0 && cos_incidence > 0.0) {
     const double elevation = std::asin(std::clamp(sun.z, -1.0, 1.0));
     surface_radiance = sun_w_m2_ * atmosphere_.sun_transmission(z_target, elevation) * cos_sun *
-                       surfaces_.brdf(s.class_code, s.normal, sun, to_sensor);
+                       surfaces_.brdf(s.blend, s.normal, sun, to_sensor);
   }
   out.passive_w_m2 =
       eta * (surface_radiance * path.transmission + path.path_radiance) * s.solid_angle_sr;

@@ -50,7 +50,7 @@ struct SurfaceSample {
   double range_m = NAN;       // NaN: nothing within the sensor's range
   glm::dvec3 direction{0.0};  // unit, ENU, from the sensor
   glm::dvec3 normal{0.0, 0.0, 1.0};
-  int class_code = 255;
+  lcc::SurfaceBlend blend;  // the class (or the two splatted classes) and region variations
   double solid_angle_sr = 0.0;
 };
 

@@ -47,8 +47,12 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     if (classes_.size() <= code) classes_.resize(code + 1);
     const bool water = package::material_info(m.material).water;
     const double emissivity = 1.0 - attributes.reflectance[i];
-    classes_[code] = {attributes.emitted_radiance[i], emissivity,
-                      emissivity > 0.0 ? attributes.emitted_radiance[i] / emissivity : 0.0, water};
+    const double t = m.temperature(sun_elevation);
+    const double warmer = radiometry::band_radiance(band.lo_m, band.hi_m, t + 1.0);
+    const double cooler = radiometry::band_radiance(band.lo_m, band.hi_m, t - 1.0);
+    const double planck = emissivity > 0.0 ? attributes.emitted_radiance[i] / emissivity : 0.0;
+    classes_[code] = {attributes.emitted_radiance[i], emissivity, planck, 0.5 * (warmer - cooler),
+                      warmer - 2.0 * planck + cooler, m.temperature_contrast_k, water};
     if (m.material == package::Material::kBareSoil) default_ = classes_[code];
   }
   sky_ = conditions.sky_emissivity * air_.air_radiance;
@@ -64,12 +68,16 @@ const InfraredBand::ClassRadiance& InfraredBand::of(int class_code) const {
 
 double InfraredBand::emitted(int class_code) const { return of(class_code).emitted; }
 
-double InfraredBand::surface_radiance(int class_code, double cos_view, double cos_sun) const {
+double InfraredBand::surface_radiance(int class_code, double cos_view, double cos_sun,
+                                      double variation) const {
   const ClassRadiance& c = of(class_code);
   double emissivity = c.emissivity, emitted = c.emitted;
   if (c.water) {  // Kirchhoff with the Fresnel reflectance at the viewing angle
     emissivity = water_.emissivity(std::clamp(cos_view, 0.0, 1.0));
     emitted = emissivity * c.planck;
+  } else if (variation != 0.0) {  // B(T + dT) to second order in dT
+    const double dt = c.temperature_contrast_k * variation;
+    emitted = emissivity * (c.planck + dt * (c.d_planck + 0.5 * dt * c.d2_planck));
   }
   double reflected = sky_;
   const glm::dvec3& s = conditions_.sun_direction_enu;
@@ -81,28 +89,37 @@ double InfraredBand::surface_radiance(int class_code, double cos_view, double co
   return emitted + (1.0 - emissivity) * reflected;
 }
 
-double InfraredBand::sensor_radiance(int class_code, double range_m, const glm::dvec3& direction,
-                                     const glm::dvec3& normal, double sensor_altitude_m) const {
+double InfraredBand::surface_radiance(const SurfaceBlend& blend, double cos_view,
+                                      double cos_sun) const {
+  const double first = surface_radiance(blend.primary, cos_view, cos_sun, blend.variation);
+  if (blend.weight <= 0.0) return first;
+  return (1.0 - blend.weight) * first +
+         blend.weight * surface_radiance(blend.second, cos_view, cos_sun, blend.second_variation);
+}
+
+double InfraredBand::sensor_radiance(const SurfaceBlend& blend, double range_m,
+                                     const glm::dvec3& direction, const glm::dvec3& normal,
+                                     double sensor_altitude_m) const {
   if (std::isnan(range_m)) return sky_;  // the sky seen directly
   const double target_altitude = sensor_altitude_m + range_m * direction.z;
   const radiometry::PathOptics path =
       radiometry::beer_lambert(air_, sensor_altitude_m, target_altitude, range_m);
   const double cos_view = -glm::dot(normal, direction);
   const double cos_sun = glm::dot(normal, conditions_.sun_direction_enu);
-  return path.transmission * surface_radiance(class_code, cos_view, cos_sun) + path.path_radiance;
+  return path.transmission * surface_radiance(blend, cos_view, cos_sun) + path.path_radiance;
 }
 
 std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
-                                  std::span<const float> surface,
+                                  std::span<const float> surface, std::span<const float> blend,
                                   std::span<const glm::dvec3> directions, double sensor_altitude_m) {
-  LITTORAL_CHECK(surface.size() == 4 * range_m.size() && directions.size() == range_m.size(),
+  LITTORAL_CHECK(surface.size() == 4 * range_m.size() && directions.size() == range_m.size() &&
+                     (blend.empty() || blend.size() == surface.size()),
                  "a G-buffer and a ray per pixel");
   std::vector<float> image(range_m.size());
   parallel_for(range_m.size(), [&](std::size_t p) {
     const glm::dvec3 normal(surface[4 * p], surface[4 * p + 1], surface[4 * p + 2]);
-    const int code = static_cast<int>(std::lround(surface[4 * p + 3]));
-    image[p] = static_cast<float>(
-        band.sensor_radiance(code, range_m[p], directions[p], normal, sensor_altitude_m));
+    image[p] = static_cast<float>(band.sensor_radiance(surface_blend(surface, blend, p), range_m[p],
+                                                       directions[p], normal, sensor_altitude_m));
   });
   return image;
 }

@@ -7,10 +7,15 @@
 // band centre and the viewing angle), L_sky = eps_sky B(T_air) the downwelling sky, E_sun the
 // sun's in-band irradiance (5772 K blackbody at 1 au; clutter in the MWIR by day), and tau,
 // L_path = (1 - tau) B(T_air) Beer-Lambert along the slant path (extinction falling off with a
-// 1.2 km scale height). Terrain without a class radiates as bare soil. Plain C++.
+// 1.2 km scale height). Terrain without a class radiates as bare soil. Where the land cover is
+// splatted (lcc/surface_blend.hpp), a pixel radiates the weighted sum of its two classes, each
+// at T + temperature_contrast_k v for its region variation v, with B(T + dT) from the band
+// radiance and its first two temperature derivatives at T, found once per switch (relative error
+// of order (dT/T)^3 n^3/6 for B ~ T^n: under 1e-4 for |dT| < 10 K). Plain C++.
 
 #include "core/scene.hpp"
 #include "lcc/material_table.hpp"
+#include "lcc/surface_blend.hpp"
 #include "radiometry/atmosphere.hpp"
 #include "radiometry/band.hpp"
 #include "radiometry/fresnel.hpp"
@@ -46,10 +51,13 @@ class InfraredBand {
   // Emitted in-band radiance eps B(T) of a class (package code; 255 or unknown: bare soil).
   double emitted(int class_code) const;
 
-  // Radiance leaving the surface towards the sensor: cos_view = n . (to sensor), cos_sun = n . s.
-  double surface_radiance(int class_code, double cos_view, double cos_sun) const;
+  // Radiance leaving the surface towards the sensor: cos_view = n . (to sensor), cos_sun = n . s;
+  // `variation`: the class's region variation in [-1, 1] at the point (0: the class's mean).
+  double surface_radiance(int class_code, double cos_view, double cos_sun,
+                          double variation = 0.0) const;
+  double surface_radiance(const SurfaceBlend& blend, double cos_view, double cos_sun) const;
   // Radiance at the sensor from a surface at `range_m` along `direction` (NaN range: the sky).
-  double sensor_radiance(int class_code, double range_m, const glm::dvec3& direction,
+  double sensor_radiance(const SurfaceBlend& blend, double range_m, const glm::dvec3& direction,
                          const glm::dvec3& normal, double sensor_altitude_m) const;
 
  private:
@@ -57,6 +65,9 @@ class InfraredBand {
     double emitted = 0.0;     // eps B(T)
     double emissivity = 0.0;
     double planck = 0.0;      // B(T)
+    double d_planck = 0.0;    // dB/dT (per K)
+    double d2_planck = 0.0;   // d2B/dT2
+    double temperature_contrast_k = 0.0;
     bool water = false;
   };
   const ClassRadiance& of(int class_code) const;
@@ -71,9 +82,10 @@ class InfraredBand {
 };
 
 // One band's image from a G-buffer at the sensor's resolution (rows from the top): range
-// (NaN: sky), surface (normal ENU, class code) and each pixel's unit ray direction (ENU).
+// (NaN: sky), surface (normal ENU, class code), blend (empty: one class a pixel) and each pixel's
+// unit ray direction (ENU).
 std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
-                                  std::span<const float> surface,
+                                  std::span<const float> surface, std::span<const float> blend,
                                   std::span<const glm::dvec3> directions, double sensor_altitude_m);
 
 }  // namespace littoral::lcc

@@ -29,6 +29,9 @@ struct FrameImages {
                                   // zenith sun); empty when the scene asks for no visual image
   std::vector<float> surface;     // G-buffer: 4 per pixel, unit normal (ENU) and class code;
                                   // only when a pass asks for it
+  std::vector<float> blend;       // with surface, 4 per pixel: second class code (255: none),
+                                  // its weight, the two classes' region variations
+                                  // (lcc/surface_blend.hpp)
   LadarImages ladar;              // empty for a passive sensor
   std::vector<float> mwir;        // in-band radiance, W m^-2 sr^-1 (3-5 um); when asked
   std::vector<float> lwir;        // (8-12 um)

@@ -109,6 +109,8 @@ ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLay
     glUniform1i(location("coarsest"), !blends);
     glUniform2i(location("origin_mod_2n"), positive_mod(level.origin.x, 2 * n),
                 positive_mod(level.origin.y, 2 * n));
+    glUniform2i(location("origin_mod_noise"), positive_mod(level.origin.x, 64),
+                positive_mod(level.origin.y, 64));  // LandCoverSplat::kNoiseCells
     glUniform2f(location("origin_rel_m"),
                 static_cast<float>(static_cast<double>(level.origin.x) * s - camera_enu.x),
                 static_cast<float>(static_cast<double>(level.origin.y) * s - camera_enu.y));

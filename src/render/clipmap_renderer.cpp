@@ -5,6 +5,7 @@
 #include "gl/shader_program.hpp"
 #include "lcc/material_table.hpp"
 #include "render/boat_pass.hpp"
+#include "render/land_cover_splat.hpp"
 #include "render/terrain_pass.hpp"
 
 
@@ -21,13 +22,6 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
                                  bool toroidal)
     : frame_(&frame), layout_(n, levels), store_(package, frame, layout_),
       with_visual_(with_visual), toroidal_(toroidal), geometry_(n) {
-  std::vector<std::string> defines = {"CLIPMAP 1"};
-  if (with_visual) defines.emplace_back("WITH_VISUAL 1");
-  if (store_.has_classes()) defines.emplace_back("WITH_CLASSES 1");
-  const std::array<gl::ShaderStage, 2> stages{
-      gl::ShaderStage{GL_VERTEX_SHADER, "clipmap_terrain.vert"},
-      gl::ShaderStage{GL_FRAGMENT_SHADER, "reference_terrain.frag"}};
-  program_ = gl::build_program(stages, defines);
   if (with_visual) sky_ = std::make_unique<SkyPass>();
   levels_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(levels_.name(), 1, GL_RGBA32F, n, n, levels);
@@ -38,8 +32,28 @@ ClipmapRenderer::ClipmapRenderer(const package::TerrainPackage& package,
     glTextureStorage3D(classes_.name(), 1, GL_R8UI, n, n, levels);
     glTextureParameteri(classes_.name(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(classes_.name(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    if (with_visual) set_class_albedos();
   }
+  build_program();
+}
+
+ClipmapRenderer::~ClipmapRenderer() = default;
+
+void ClipmapRenderer::build_program() {
+  std::vector<std::string> defines = {"CLIPMAP 1"};
+  if (with_visual_) defines.emplace_back("WITH_VISUAL 1");
+  if (store_.has_classes()) defines.emplace_back("WITH_CLASSES 1");
+  if (splat_) defines.emplace_back("SPLAT 1");
+  const std::array<gl::ShaderStage, 2> stages{
+      gl::ShaderStage{GL_VERTEX_SHADER, "clipmap_terrain.vert"},
+      gl::ShaderStage{GL_FRAGMENT_SHADER, "reference_terrain.frag"}};
+  program_ = gl::build_program(stages, defines);
+  if (with_visual_ && store_.has_classes()) set_class_albedos();
+}
+
+void ClipmapRenderer::enable_splatting(const SplatOptions& options) {
+  if (!store_.has_classes()) return;  // no land cover: nothing to splat
+  splat_ = std::make_unique<LandCoverSplat>(lcc::MaterialTable::builtin(), options, with_visual_);
+  build_program();
 }
 
 void ClipmapRenderer::enable_water(const ocean::OceanConfig& ocean, const WaterOptions& options) {
@@ -53,7 +67,8 @@ ClipmapRenderer::GpuMemory ClipmapRenderer::gpu_memory() const {
   const auto texels = static_cast<std::size_t>(layout_.n()) * layout_.n() *
                       static_cast<std::size_t>(layout_.level_count());
   GpuMemory memory;
-  memory.texture_bytes = texels * 4 * sizeof(float) + (classes_ ? texels : 0);
+  memory.texture_bytes = texels * 4 * sizeof(float) + (classes_ ? texels : 0) +
+                         (splat_ ? splat_->gpu_bytes() : 0);
   memory.index_bytes = geometry_.index_bytes();
   if (water_) memory.texture_bytes += water_->gpu_bytes();
   return memory;
@@ -116,6 +131,7 @@ void ClipmapRenderer::update_levels(const SensorView& view) {
 void ClipmapRenderer::draw_levels(const SensorView& view) {
   glBindTextureUnit(0, levels_.name());
   if (classes_) glBindTextureUnit(1, classes_.name());
+  if (splat_) splat_->bind(program_.name(), view.pose.position_enu);
   const ClipmapDrawStats stats = geometry_.draw(program_.name(), layout_, store_, viewer_map_,
                                                 timings_.first_level, view, culling_);
   timings_.triangles = stats.triangles;

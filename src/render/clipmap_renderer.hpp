@@ -20,6 +20,8 @@
 namespace littoral::render {
 
 class BoatPass;
+class LandCoverSplat;
+struct SplatOptions;
 
 // Dropping finer levels when the viewer is high (Losasso & Hoppe 2004 sec. 4.1):
 //  kNone    every level is drawn;
@@ -47,12 +49,18 @@ class ClipmapRenderer {
  public:
   ClipmapRenderer(const package::TerrainPackage& package, const geo::SceneFrame& frame, int n,
                   int levels, bool with_visual, bool toroidal = true);
+  ~ClipmapRenderer();
 
   // Per-region frustum culling (clipmap/culling.hpp); on by default.
   void set_culling(bool on) {
     culling_ = on;
     if (water_) water_->set_culling(on);
   }
+  // Blends the land cover's tileable regions across class boundaries from now on
+  // (land_cover_splat.hpp); without it, class edges are hard and each class is its mean. A
+  // package without a class layer has nothing to splat: no change.
+  void enable_splatting(const SplatOptions& options);
+  bool splatting() const { return splat_ != nullptr; }
   // Draws the sea (water_pass.hpp) after the land from now on.
   void enable_water(const ocean::OceanConfig& ocean, const WaterOptions& options);
   const WaterPass* water() const { return water_.get(); }
@@ -85,6 +93,7 @@ class ClipmapRenderer {
  private:
   static constexpr int kClassSlots = 32;  // shaders/reference_terrain.frag class_albedo[]
   void set_class_albedos();
+  void build_program();
   void update_levels(const SensorView& view);
   int first_level(const SensorView& view);
   void draw_levels(const SensorView& view);
@@ -105,6 +114,7 @@ class ClipmapRenderer {
   ClipmapGeometry geometry_;
   std::unique_ptr<SkyPass> sky_;
   std::unique_ptr<WaterPass> water_;
+  std::unique_ptr<LandCoverSplat> splat_;
   BoatPass* boats_ = nullptr;
   FrameTargets targets_;
   ClipmapTimings timings_;

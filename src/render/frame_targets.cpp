@@ -36,10 +36,12 @@ void FrameTargets::ensure_size(int width_px, int height_px) {
   visual_ = make_texture(GL_RGBA32F, width_, height_);
   range_ = make_texture(GL_R32F, width_, height_);
   surface_ = make_texture(GL_RGBA32F, width_, height_);
+  blend_ = make_texture(GL_RGBA32F, width_, height_);
   depth_ = make_texture(GL_DEPTH_COMPONENT32F, width_, height_);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT0, visual_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT1, range_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT2, surface_.name(), 0);
+  glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT3, blend_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_DEPTH_ATTACHMENT, depth_.name(), 0);
   const GLenum status = glCheckNamedFramebufferStatus(framebuffer_.name(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -56,16 +58,19 @@ void FrameTargets::bind_and_clear() {
   const float no_visual[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const float no_range[4] = {-1.0f, 0.0f, 0.0f, 0.0f};
   const float no_surface[4] = {0.0f, 0.0f, 1.0f, 255.0f};
+  const float no_blend[4] = {255.0f, 0.0f, 0.0f, 0.0f};
   const float far_depth = 0.0f;  // reversed Z
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 0, no_visual);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 1, no_range);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 2, no_surface);
+  glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 3, no_blend);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_DEPTH, 0, &far_depth);
 }
 
 void FrameTargets::draw_to_all(GLuint framebuffer) {
-  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glNamedFramebufferDrawBuffers(framebuffer, 3, buffers);
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                            GL_COLOR_ATTACHMENT3};
+  glNamedFramebufferDrawBuffers(framebuffer, 4, buffers);
 }
 
 output::FrameImages FrameTargets::read_back(bool with_visual, bool with_surface) const {
@@ -94,6 +99,10 @@ output::FrameImages FrameTargets::read_back(bool with_visual, bool with_surface)
                       static_cast<GLsizei>(images.surface.size() * sizeof(float)),
                       images.surface.data());
     flip_rows(images.surface, width_, height_, 4);
+    images.blend.resize(images.pixel_count() * 4);
+    glGetTextureImage(blend_.name(), 0, GL_RGBA, GL_FLOAT,
+                      static_cast<GLsizei>(images.blend.size() * sizeof(float)), images.blend.data());
+    flip_rows(images.blend, width_, height_, 4);
   }
   return images;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // The off-screen targets of one sensor frame: a linear RGBA32F visual attachment, an R32F range
-// attachment, an RGBA32F surface attachment (the G-buffer of the ladar pass: unit normal in ENU
-// and the material class code) and a 32-bit float depth buffer (reversed Z), with read-back
-// into FrameImages.
+// attachment, two RGBA32F G-buffer attachments for the ladar and IR passes (surface: unit normal
+// in ENU and the material class code; blend: the land cover's second class, its weight and both
+// classes' region variations, lcc/surface_blend.hpp) and a 32-bit float depth buffer (reversed
+// Z), with read-back into FrameImages.
 
 #include "gl/objects.hpp"
 #include "output/frame_images.hpp"
@@ -16,7 +17,7 @@ class FrameTargets {
   void ensure_size(int width_px, int height_px);
   void bind_and_clear();
   // Reads back the attachments; range values below zero (the clear value) become NaN. The
-  // surface of pixels where nothing is seen is (0, 0, 1, 255).
+  // surface of pixels where nothing is seen is (0, 0, 1, 255), their blend (255, 0, 0, 0).
   output::FrameImages read_back(bool with_visual, bool with_surface) const;
   // Every colour attachment as a draw buffer (the terrain shaders write them all).
   static void draw_to_all(GLuint framebuffer);
@@ -32,6 +33,7 @@ class FrameTargets {
   gl::Texture visual_;
   gl::Texture range_;
   gl::Texture surface_;
+  gl::Texture blend_;
   gl::Texture depth_;
 };
 

@@ -8,6 +8,7 @@
 #include "ladar/ladar_frame.hpp"
 #include "ladar/ladar_record.hpp"
 #include "render/clipmap_renderer.hpp"
+#include "render/land_cover_splat.hpp"
 #include "ocean/scene_ocean.hpp"
 #include "render/terrain_pass.hpp"
 
@@ -31,6 +32,27 @@ TerrainConfig package_as_dem(const package::TerrainPackage& package) {
   dem.resolution_m = package.manifest().geotransform[1];
   dem.resampling = Resampling::kNearest;  // the grids coincide: no resampling at all
   return dem;
+}
+
+// The scene's [land_cover] table as the splat's options; a region's class name is checked here.
+SplatOptions splat_options(const Scene& scene) {
+  SplatOptions options;
+  options.regions = {scene.land_cover.region_px, scene.land_cover.tile_m, scene.seed + 1};
+  options.boundary_noise_cells = scene.land_cover.boundary_noise_cells;
+  for (const LandCoverRegion& region : scene.land_cover.regions) {
+    const auto material = package::material_from_name(region.material);
+    if (!material) {
+      std::string names;
+      for (const package::MaterialInfo& info : package::materials()) {
+        names += (names.empty() ? "" : ", ") + std::string(info.name);
+      }
+      throw SceneError(scene.source_file, region.line, "land_cover.region.class",
+                       "key 'land_cover.region.class' = '" + region.material +
+                           "': expected a material class (" + names + ")");
+    }
+    options.images[*material] = region.image;
+  }
+  return options;
 }
 
 void check_anchor(const Scene& scene, const package::TerrainPackage& package) {
@@ -113,6 +135,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     clipmap_ = std::make_unique<ClipmapRenderer>(*terrain.package, frame, terrain.clipmap_n,
                                                  terrain.clipmap_levels, visual);
     clipmap_->set_level_drop(scene.render.clipmap_level_drop);
+    if (scene.land_cover.splat) clipmap_->enable_splatting(splat_options(scene));
     record_template_.renderer = "clipmap n=" + std::to_string(terrain.clipmap_n) +
                                 " levels=" + std::to_string(terrain.clipmap_levels);
     build_ocean(terrain);
@@ -294,7 +317,8 @@ void SceneRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
     gbuffer_ms = scratch.timings.total_ms();
   }
   const ladar::GBuffer gbuffer{gbuffer_images->width, gbuffer_images->height,
-                               gbuffer_images->range_m, gbuffer_images->surface};
+                               gbuffer_images->range_m, gbuffer_images->surface,
+                               gbuffer_images->blend};
   const auto signal_start = std::chrono::steady_clock::now();
   const ladar::FrameGeometry geometry =
       ladar::frame_geometry(model, frame.pose, lighting_.sun_direction_enu);
@@ -302,6 +326,7 @@ void SceneRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
       model, gbuffer, view.intrinsics, frame.pose, geometry,
       ladar::frame_key(scene_->seed, sensor.name, static_cast<std::uint64_t>(frame_index)));
   frame.images.surface.clear();
+  frame.images.blend.clear();
   const double signal_ms = milliseconds_since(signal_start);
   frame.ladar_record = ladar::ladar_record(model, view.intrinsics, geometry, frame.images.ladar);
   frame.ladar_timings = {gbuffer_ms, signal_ms, milliseconds_since(start)};
@@ -335,7 +360,7 @@ void SceneRenderer::run_infrared(const SensorView& view, SensorFrame& frame) con
     }
   }
   for (const auto& [kind, band] : infrared_) {
-    std::vector<float> image = lcc::infrared_image(band, images.range_m, images.surface, rays,
+    std::vector<float> image = lcc::infrared_image(band, images.range_m, images.surface, images.blend, rays,
                                                    view.pose.geodetic.height_m);
     (kind == ImageKind::kMwir ? images.mwir : images.lwir) = std::move(image);
   }
@@ -358,9 +383,11 @@ SensorFrame SceneRenderer::render(const SensorConfig& sensor, int frame_index,
       (sensor.ladar && sensor.ladar->subsamples == 1) || !infrared_.empty() || keep_surface_;
   frame.images = draw(view, frame);
   std::vector<float> surface = keep_surface_ ? frame.images.surface : std::vector<float>{};
+  std::vector<float> blend = keep_surface_ ? frame.images.blend : std::vector<float>{};
   if (!infrared_.empty()) run_infrared(view, frame);
   if (sensor.ladar) run_ladar(view, frame_index, frame);
   frame.images.surface = std::move(surface);
+  frame.images.blend = std::move(blend);
   if (!scene_->output.wants(ImageKind::kRange)) frame.images.range_m.clear();
   frame.record.render_time_ms = frame.timings.total_ms();
   log::debug("sensor {} frame {}: {} x {} px in {:.1f} ms", sensor.name, frame_index, sensor.width_px, sensor.height_px,

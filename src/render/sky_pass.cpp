@@ -22,8 +22,8 @@ SkyPass::SkyPass() {
 
 void SkyPass::draw(GLuint framebuffer, const geo::PinholeIntrinsics& intrinsics,
                    const geo::SensorPose& pose, const Lighting& lighting) const {
-  const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE};
-  glNamedFramebufferDrawBuffers(framebuffer, 3, visual_only);
+  const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE, GL_NONE};
+  glNamedFramebufferDrawBuffers(framebuffer, 4, visual_only);
   glDisable(GL_DEPTH_TEST);
   glUseProgram(program_.name());
   const auto location = [&](const char* name) {

@@ -151,6 +151,11 @@ const BadCase kBadCases[] = {
     {"ladar_missing_table", "height_m = 4000.0 }",
      "height_m = 4000.0 }\n[sensor.ladar]\natmosphere_table = \"modtran.csv\"\n",
      "sensor[0].ladar.atmosphere_table", "atmosphere_table", {"no such file", "modtran.csv"}},
+    {"land_cover_region_px", "[[sensor]]", "[land_cover]\nregion_px = 100\n\n[[sensor]]",
+     "land_cover.region_px", "region_px", {"= 100", "a power of two in [8, 1024]"}},
+    {"land_cover_missing_image", "[[sensor]]",
+     "[[land_cover.region]]\nclass = \"grassland\"\nimage = \"grass.png\"\n\n[[sensor]]",
+     "land_cover.region[0].image", "image", {"no such file", "grass.png"}},
     {"ocean_fft_size", "[[sensor]]", "[ocean]\nfft_size = 300\n\n[[sensor]]", "ocean.fft_size",
      "fft_size", {"= 300", "a power of two from 64 to 1024"}},
     {"ocean_depth_band", "[[sensor]]", "[ocean]\ndepth_bands_m = [20.0, -3.0]\n\n[[sensor]]",
@@ -238,6 +243,14 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(ocean.spectrum, OceanSpectrum::kTma);
   EXPECT_DOUBLE_EQ(ocean.wind_speed_mps, 12.0);
   EXPECT_EQ(ocean.fft_size, 128);
+  EXPECT_TRUE(scene.land_cover.splat);
+  EXPECT_DOUBLE_EQ(scene.land_cover.tile_m, 32.0);
+  EXPECT_EQ(scene.land_cover.region_px, 64);
+  EXPECT_DOUBLE_EQ(scene.land_cover.boundary_noise_cells, 0.7);
+  ASSERT_EQ(scene.land_cover.regions.size(), 1u);
+  EXPECT_EQ(scene.land_cover.regions[0].material, "broadleaf_forest");
+  EXPECT_TRUE(std::filesystem::path(scene.land_cover.regions[0].image).is_absolute());
+  EXPECT_GT(scene.land_cover.regions[0].line, 0);
   EXPECT_EQ(ocean.cascades, 3);
   EXPECT_EQ(ocean.depth_bands_m, (std::vector<double>{15.0, 4.0}));
   EXPECT_FALSE(ocean.foam);

@@ -54,7 +54,7 @@ FrameGeometry night() {
 }
 
 SurfaceSample plate(double range_m, const glm::dvec3& normal = kUp, int class_code = 255) {
-  return SurfaceSample{range_m, kDown, glm::normalize(normal), class_code, kPixel};
+  return SurfaceSample{range_m, kDown, glm::normalize(normal), lcc::SurfaceBlend{class_code}, kPixel};
 }
 
 const lcc::MaterialTable& materials() {

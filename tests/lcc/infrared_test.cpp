@@ -80,9 +80,9 @@ TEST(InfraredTest, SunReflectionAndPathRadiance) {
   const double surface = lwir.surface_radiance(rock, 0.0, 0.0);
   const double tau = std::exp(-0.5e-3 * 4000.0);  // along the ground at sea level
   const double air = radiometry::band_radiance(8e-6, 12e-6, 288.15);
-  EXPECT_NEAR(lwir.sensor_radiance(rock, 4000.0, level, up, 0.0), tau * surface + (1 - tau) * air,
+  EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, 4000.0, level, up, 0.0), tau * surface + (1 - tau) * air,
               1e-9 * air);
-  EXPECT_EQ(lwir.sensor_radiance(rock, NAN, level, up, 0.0), lwir.sky_radiance());
+  EXPECT_EQ(lwir.sensor_radiance(SurfaceBlend{rock}, NAN, level, up, 0.0), lwir.sky_radiance());
 }
 
 // Switching LWIR -> MWIR -> LWIR many times gives the same radiances every time (the switch

@@ -1,0 +1,93 @@
+#include "render/land_cover_splat.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace littoral::render {
+namespace {
+
+int mip_count(int size) {
+  int count = 1;
+  while ((size >>= 1) > 0) ++count;
+  return count;
+}
+
+void set_repeating_trilinear(GLuint texture) {
+  glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  if (epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") ||
+      epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic")) {
+    glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, 8.0f);  // grazing views stay sharp
+  }
+}
+
+}  // namespace
+
+LandCoverSplat::LandCoverSplat(const lcc::MaterialTable& table, const SplatOptions& options,
+                               bool with_visual)
+    : options_(options) {
+  const std::vector<lcc::RegionImage> regions = lcc::build_regions(table, options.regions, options.images);
+  const int size = options.regions.size;
+  const int channels = with_visual ? 4 : 1;
+  regions_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
+  glTextureStorage3D(regions_.name(), mip_count(size), with_visual ? GL_RGBA16F : GL_R16F, size, size,
+                     kLayers);
+  const std::size_t texels = static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+  std::vector<float> layer(texels * static_cast<std::size_t>(channels));
+  for (int code = 0; code < kLayers; ++code) {
+    const bool known = static_cast<std::size_t>(code) < regions.size() && regions[static_cast<std::size_t>(code)].size == size;
+    for (std::size_t t = 0; t < texels; ++t) {
+      for (int c = 0; c < channels; ++c) {
+        const int source = with_visual ? c : 3;  // without the visual pass: the variation alone
+        layer[t * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)] =
+            known ? regions[static_cast<std::size_t>(code)].rgba[4 * t + static_cast<std::size_t>(source)]
+                  : (source == 3 ? 0.0f : 1.0f);
+      }
+    }
+    glTextureSubImage3D(regions_.name(), 0, 0, 0, code, size, size, 1, with_visual ? GL_RGBA : GL_RED,
+                        GL_FLOAT, layer.data());
+  }
+  glGenerateTextureMipmap(regions_.name());
+  set_repeating_trilinear(regions_.name());
+  bytes_ = texels * kLayers * static_cast<std::size_t>(channels) * 2 * 4 / 3;
+
+  // Boundary noise: two independent periodic fields over kNoiseCells cells, 2 texels a cell,
+  // features of about one and two cells; stored in [0, 1].
+  const int noise_px = 2 * kNoiseCells;
+  std::vector<float> noise(static_cast<std::size_t>(noise_px) * noise_px * 2);
+  for (int y = 0; y < noise_px; ++y) {
+    for (int x = 0; x < noise_px; ++x) {
+      for (int c = 0; c < 2; ++c) {
+        const double u = (x + 0.5) / noise_px, v = (y + 0.5) / noise_px;
+        const auto seed = options.regions.seed * 7 + static_cast<std::uint64_t>(c) * 2;
+        const double value = 0.67 * lcc::periodic_noise(u * kNoiseCells / 2, v * kNoiseCells / 2, kNoiseCells / 2, seed) +
+                             0.33 * lcc::periodic_noise(u * kNoiseCells, v * kNoiseCells, kNoiseCells, seed + 1);
+        noise[2 * static_cast<std::size_t>(y * noise_px + x) + static_cast<std::size_t>(c)] =
+            static_cast<float>(std::clamp(0.5 + 0.5 * value, 0.0, 1.0));
+      }
+    }
+  }
+  noise_ = gl::Texture::create(GL_TEXTURE_2D);
+  glTextureStorage2D(noise_.name(), mip_count(noise_px), GL_RG16F, noise_px, noise_px);
+  glTextureSubImage2D(noise_.name(), 0, 0, 0, noise_px, noise_px, GL_RG, GL_FLOAT, noise.data());
+  glGenerateTextureMipmap(noise_.name());
+  set_repeating_trilinear(noise_.name());
+  bytes_ += noise.size() * 2 * 4 / 3;
+}
+
+void LandCoverSplat::bind(GLuint program, const glm::dvec3& camera_enu) const {
+  glBindTextureUnit(kRegionUnit, regions_.name());
+  glBindTextureUnit(kNoiseUnit, noise_.name());
+  const double tile = options_.regions.tile_m;
+  const auto wrapped = [tile](double v) { return static_cast<float>(v - tile * std::floor(v / tile)); };
+  glProgramUniform2f(program, glGetUniformLocation(program, "region_origin_m"), wrapped(camera_enu.x),
+                     wrapped(camera_enu.y));
+  glProgramUniform1f(program, glGetUniformLocation(program, "tile_m"), static_cast<float>(tile));
+  glProgramUniform1f(program, glGetUniformLocation(program, "splat_amplitude"),
+                     static_cast<float>(options_.boundary_noise_cells));
+}
+
+}  // namespace littoral::render
