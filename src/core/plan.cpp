@@ -15,6 +15,13 @@ bool Plan::has_subsystem(const std::string& name) const {
                      [&name](const PlannedSubsystem& s) { return s.name == name; });
 }
 
+std::string Plan::subsystem(const std::string& name) const {
+  for (const PlannedSubsystem& s : subsystems) {
+    if (s.name == name) return s.reason;
+  }
+  return {};
+}
+
 std::string frame_file_name(const std::string& sensor, int frame, const std::string& suffix) {
   char digits[16];
   std::snprintf(digits, sizeof digits, "%06d", frame);
@@ -96,6 +103,15 @@ Plan make_plan(const Scene& scene) {
                                                      to_string(scene.render.clipmap_level_drop)});
   } else {
     plan.subsystems.push_back({"render.reference-mesh", "full-resolution triangle mesh"});
+  }
+  // Splatting: with land cover (a DEM's lcc, or a package that may hold a class layer); the
+  // visual attribute set only for a visual image.
+  if (clipmap && scene.land_cover.splat && (terrain.lcc || terrain.package)) {
+    const bool visual = output.wants(ImageKind::kVisual);
+    plan.subsystems.push_back(
+        {"lcc.regions", std::string("tileable regions per class, splatted across boundaries: ") +
+                            (visual ? "visual albedo and variation" : "variation only (no visual set)") +
+                            (terrain.package ? "; if the package has land cover" : "")});
   }
   plan.subsystems.push_back({"gl.headless-egl", "renders off-screen"});
   plan.subsystems.push_back({"pass.range", "ideal range, camera-relative"});

@@ -35,6 +35,8 @@ struct Plan {
   std::vector<PlannedSensor> sensors;
 
   bool has_subsystem(const std::string& name) const;
+  // The reason given for subsystem `name`; empty when the plan has none.
+  std::string subsystem(const std::string& name) const;
 };
 
 Plan make_plan(const Scene& scene);

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -15,6 +16,20 @@ namespace {
 
 constexpr double kSunTemperatureK = 5772.0;
 constexpr double kSunAngularRadius = 6.957e8 / 1.495978707e11;
+
+// The quartic through values at x = -1, -1/2, 0, 1/2, 1, at x.
+double lagrange5(const std::array<double, 5>& value, double x) {
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const double xi = -1.0 + 0.5 * i;
+    double term = value[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 5; ++j) {
+      if (j != i) term *= (x - (-1.0 + 0.5 * j)) / (xi - (-1.0 + 0.5 * j));
+    }
+    sum += term;
+  }
+  return sum;
+}
 
 }  // namespace
 
@@ -47,12 +62,17 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     if (classes_.size() <= code) classes_.resize(code + 1);
     const bool water = package::material_info(m.material).water;
     const double emissivity = 1.0 - attributes.reflectance[i];
-    const double t = m.temperature(sun_elevation);
-    const double warmer = radiometry::band_radiance(band.lo_m, band.hi_m, t + 1.0);
-    const double cooler = radiometry::band_radiance(band.lo_m, band.hi_m, t - 1.0);
     const double planck = emissivity > 0.0 ? attributes.emitted_radiance[i] / emissivity : 0.0;
-    classes_[code] = {attributes.emitted_radiance[i], emissivity, planck, 0.5 * (warmer - cooler),
-                      warmer - 2.0 * planck + cooler, m.temperature_contrast_k, water};
+    ClassRadiance& c = classes_[code];
+    c = {attributes.emitted_radiance[i], emissivity, planck, {}, m.temperature_contrast_k, water};
+    // B at T + temperature_contrast_k v for the five nodes v = -1, -1/2, 0, 1/2, 1.
+    const double t = m.temperature(sun_elevation);
+    for (std::size_t k = 0; k < c.varied_planck.size(); ++k) {
+      const double v = -1.0 + 0.5 * static_cast<double>(k);
+      c.varied_planck[k] = k == 2 ? planck
+                                  : radiometry::band_radiance(band.lo_m, band.hi_m,
+                                                              t + m.temperature_contrast_k * v);
+    }
     if (m.material == package::Material::kBareSoil) default_ = classes_[code];
   }
   sky_ = conditions.sky_emissivity * air_.air_radiance;
@@ -75,9 +95,8 @@ double InfraredBand::surface_radiance(int class_code, double cos_view, double co
   if (c.water) {  // Kirchhoff with the Fresnel reflectance at the viewing angle
     emissivity = water_.emissivity(std::clamp(cos_view, 0.0, 1.0));
     emitted = emissivity * c.planck;
-  } else if (variation != 0.0) {  // B(T + dT) to second order in dT
-    const double dt = c.temperature_contrast_k * variation;
-    emitted = emissivity * (c.planck + dt * (c.d_planck + 0.5 * dt * c.d2_planck));
+  } else if (variation != 0.0 && c.temperature_contrast_k > 0.0) {  // B(T + c v)
+    emitted = emissivity * lagrange5(c.varied_planck, std::clamp(variation, -1.0, 1.0));
   }
   double reflected = sky_;
   const glm::dvec3& s = conditions_.sun_direction_enu;

@@ -9,9 +9,10 @@
 // L_path = (1 - tau) B(T_air) Beer-Lambert along the slant path (extinction falling off with a
 // 1.2 km scale height). Terrain without a class radiates as bare soil. Where the land cover is
 // splatted (lcc/surface_blend.hpp), a pixel radiates the weighted sum of its two classes, each
-// at T + temperature_contrast_k v for its region variation v, with B(T + dT) from the band
-// radiance and its first two temperature derivatives at T, found once per switch (relative error
-// of order (dT/T)^3 n^3/6 for B ~ T^n: under 1e-4 for |dT| < 10 K). Plain C++.
+// at T + temperature_contrast_k v for its region variation v, B(T + c v) interpolated by the
+// quartic through the band radiance at v = 0, +-1/2, +-1, computed once per switch (within
+// 1.1e-9 relative of the band integral for the table's contrasts, tests/lcc/infrared_test.cpp).
+// Plain C++.
 
 #include "core/scene.hpp"
 #include "lcc/material_table.hpp"
@@ -22,6 +23,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -65,8 +67,7 @@ class InfraredBand {
     double emitted = 0.0;     // eps B(T)
     double emissivity = 0.0;
     double planck = 0.0;      // B(T)
-    double d_planck = 0.0;    // dB/dT (per K)
-    double d2_planck = 0.0;   // d2B/dT2
+    std::array<double, 5> varied_planck{};  // B(T + c v) at v = -1, -1/2, 0, 1/2, 1
     double temperature_contrast_k = 0.0;
     bool water = false;
   };

@@ -14,6 +14,7 @@ namespace littoral {
 namespace {
 
 using ::testing::ElementsAre;
+using ::testing::HasSubstr;
 
 Scene demo_scene() { return read_scene(test::data_dir() / "demo/lanjaron.toml"); }
 
@@ -43,6 +44,10 @@ TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoidThroughTheClipmap) {
   EXPECT_EQ(plan.data[2].path, *demo_scene().terrain.lcc);
   EXPECT_EQ(plan.data[3].path, prepared_package_dir(demo_scene()).string());
   EXPECT_TRUE(plan.has_subsystem("lcc.classes"));
+  EXPECT_THAT(plan.subsystem("lcc.regions"), HasSubstr("visual albedo and variation"));
+  Scene hard = demo_scene();
+  hard.land_cover.splat = false;
+  EXPECT_FALSE(make_plan(hard).has_subsystem("lcc.regions"));
 }
 
 // No [ocean] table, no ocean; with one, the FFT ocean and the water pass on the clipmap (whether
@@ -92,6 +97,8 @@ TEST(PlanTest, LadarOnlySceneBuildsNoVisualOrInfraredPass) {
   const Plan plan = make_plan(scene);
   EXPECT_TRUE(plan.has_subsystem("pass.ladar"));
   for (const char* name : {"pass.visual", "pass.mwir", "pass.lwir"}) EXPECT_FALSE(plan.has_subsystem(name)) << name;
+  // The land cover's regions hold the variation the ladar needs, no visual attribute set.
+  EXPECT_THAT(plan.subsystem("lcc.regions"), HasSubstr("variation only (no visual set)"));
   scene.output.images = {ImageKind::kRange, ImageKind::kLwir};
   const Plan ir = make_plan(scene);
   EXPECT_TRUE(ir.has_subsystem("pass.lwir"));

@@ -115,6 +115,30 @@ TEST(SignalModelTest, WaterReturnsOnlyNearNormalIncidence) {
               1e-6);
 }
 
+// A splatted pixel: each class's diffuse reflectance scaled by 1 + texture_contrast v, the two
+// classes' BRDFs summed by weight (closed form for Lambertian land at nadir).
+TEST(SignalModelTest, SplattedPixelsBlendTheirClassesReflectances) {
+  const SignalModel model(sensor_with(noiseless()), materials());
+  const auto& table = materials();
+  const int forest = static_cast<int>(package::Material::kBroadleafForest);
+  const int crops = static_cast<int>(package::Material::kCropland);
+  const double rho_f = model.surfaces().material(forest).diffuse, rho_c = model.surfaces().material(crops).diffuse;
+  const double c_f = table[package::Material::kBroadleafForest].texture_contrast;
+  const double c_c = table[package::Material::kCropland].texture_contrast;
+  const lcc::SurfaceBlend blend{forest, crops, 0.25, 0.8, -0.6};
+  const double specular_f = model.surfaces().monostatic_brdf(forest, 1.0) - rho_f / kPi;
+  const double specular_c = model.surfaces().monostatic_brdf(crops, 1.0) - rho_c / kPi;
+  const double expected = 0.75 * (rho_f * (1 + c_f * 0.8) / kPi + specular_f) +
+                          0.25 * (rho_c * (1 - c_c * 0.6) / kPi + specular_c);
+  EXPECT_NEAR(model.surfaces().monostatic_brdf(blend, 1.0), expected, 1e-12);
+  EXPECT_EQ(model.surfaces().monostatic_brdf(lcc::SurfaceBlend{forest}, 0.7),
+            model.surfaces().monostatic_brdf(forest, 0.7));
+  const glm::dvec3 n(0.0, 0.0, 1.0), l = glm::normalize(glm::dvec3(0.3, 0.0, 1.0)), v(0.0, 0.0, 1.0);
+  EXPECT_NEAR(model.surfaces().brdf(lcc::SurfaceBlend{forest, crops, 0.5, 0.0, 0.0}, n, l, v),
+              0.5 * model.surfaces().brdf(forest, n, l, v) + 0.5 * model.surfaces().brdf(crops, n, l, v),
+              1e-12);
+}
+
 TEST(SignalModelTest, SunlitPlateGivesTheInBandSolarBackground) {
   const SignalModel model(sensor_with(noiseless()), materials());
   // The sun's in-band irradiance: a 5772 K blackbody at 1 au, about 0.64 W/m^2 per nm at 1064 nm.

@@ -48,6 +48,40 @@ TEST(InfraredTest, LandEmitsItsPlanckRadianceAndReflectsTheSky) {
   EXPECT_EQ(band.emitted(255), band.emitted(static_cast<int>(package::Material::kBareSoil)));
 }
 
+// A region's variation v heats or cools the class by temperature_contrast_k v: the quartic
+// through five band integrals against the band integral at T + dT, in both bands, for every
+// class's contrast, at nodes and between them (worst 1.1e-9 relative); a splatted pixel is the
+// weighted sum of its two classes.
+TEST(InfraredTest, RegionVariationShiftsTheTemperatureAndBlendsClasses) {
+  double worst = 0.0;
+  for (const radiometry::SpectralBand& b : {radiometry::lwir_band(), radiometry::mwir_band()}) {
+    const InfraredBand band(table(), b, night());
+    const double sky = band.sky_radiance();
+    for (const MaterialProperties& m : table().all()) {
+      if (package::material_info(m.material).water) continue;
+      const int code = static_cast<int>(m.material);
+      const double e = m.emissivity(b);
+      for (const double v : {-1.0, -0.4, 0.3, 1.0}) {
+        const double t = m.temperature(-10.0) + m.temperature_contrast_k * v;
+        const double expected = e * radiometry::band_radiance(b.lo_m, b.hi_m, t) + (1.0 - e) * sky;
+        const double got = band.surface_radiance(code, 1.0, 0.0, v);
+        EXPECT_NEAR(got, expected, 1e-7 * expected) << package::material_info(m.material).name << " v " << v;
+        worst = std::max(worst, std::abs(got / expected - 1.0));
+      }
+    }
+    const int rock = static_cast<int>(package::Material::kBareRock);
+    const int grass = static_cast<int>(package::Material::kGrassland);
+    const SurfaceBlend mix{rock, grass, 0.3, 0.5, -1.0};
+    EXPECT_NEAR(band.surface_radiance(mix, 1.0, 0.0),
+                0.7 * band.surface_radiance(rock, 1.0, 0.0, 0.5) +
+                    0.3 * band.surface_radiance(grass, 1.0, 0.0, -1.0),
+                1e-12);
+    EXPECT_EQ(band.surface_radiance(SurfaceBlend{rock}, 1.0, 0.0), band.surface_radiance(rock, 1.0, 0.0));
+    EXPECT_NE(band.surface_radiance(rock, 1.0, 0.0, 1.0), band.surface_radiance(rock, 1.0, 0.0));
+  }
+  std::printf("region variation: worst relative error of B(T + dT) %.2e\n", worst);
+}
+
 TEST(InfraredTest, WaterEmissivityFollowsFresnelWithTheViewingAngle) {
   const InfraredBand band(table(), radiometry::lwir_band(), night());
   const int sea = static_cast<int>(package::Material::kSeaWater);
