@@ -46,6 +46,8 @@ littoral_test(clipmap_extremes_gltest GL SOURCES render/clipmap_extremes_gltest.
               render/support/flat_package.cpp DEPENDS littoral::render littoral::dataprep)
 littoral_test(infrared_gltest GL LOCK dataprep SOURCES render/infrared_gltest.cpp
               DEPENDS littoral::render littoral::dataprep littoral::output)
+littoral_test(land_cover_gltest GL LOCK dataprep SOURCES render/land_cover_gltest.cpp
+              DEPENDS littoral::render littoral::dataprep littoral::output OpenImageIO::OpenImageIO)
 littoral_test(water_gltest GL LOCK dataprep SOURCES render/water_gltest.cpp render/support/flat_package.cpp
               DEPENDS littoral::render littoral::dataprep)
 littoral_test(ladar_gltest GL SOURCES render/ladar_gltest.cpp render/support/flat_package.cpp

@@ -1,6 +1,7 @@
 // The LWIR and MWIR images of the real Lanjaron DTM with its CORINE land cover (issue 5, "done
-// means"): over level ground (slopes under 10 degrees: the sierra has little flat land), each
-// class's mean LWIR radiance is within 2 % of the class table's
+// means"): over level ground (slopes under 10 degrees: the sierra has little flat land) away
+// from class boundaries, each class's mean LWIR radiance (its region's temperature variation
+// averaging out) is within 2 % of the class table's
 // Planck radiance (eps B(T) plus the reflected sky, computed here from the table); switching
 // bands in the running renderer gives what a renderer built for that band gives, without
 // reloading the terrain. Writes the visual and LWIR images for the docs (test-output).
@@ -75,6 +76,7 @@ TEST_F(InfraredGLTest, FlatGroundRadiatesItsClassPlanckRadiance) {
   std::map<int, std::pair<double, int>> by_class;  // sum, count over flat pixels
   for (std::size_t p = 0; p < f.images.pixel_count(); ++p) {
     if (std::isnan(f.images.range_m[p]) || f.images.surface[4 * p + 2] < 0.985f) continue;  // < 10 deg
+    if (f.images.blend[4 * p + 1] > 0.01f) continue;  // on a class boundary: two classes splatted
     const int code = static_cast<int>(std::lround(f.images.surface[4 * p + 3]));
     by_class[code].first += f.images.lwir[p];
     ++by_class[code].second;
