@@ -304,6 +304,15 @@ TEST(SceneReaderTest, DefaultsWhereKeysAreAbsent) {
   EXPECT_TRUE(scene.output.wants(ImageKind::kRange));
   EXPECT_TRUE(scene.output.wants(ImageKind::kVisual));
   EXPECT_DOUBLE_EQ(scene.sensors[0].attitude.pitch_deg, 0.0);
+  EXPECT_TRUE(scene.land_cover.splat);
+  EXPECT_TRUE(scene.land_cover.regions.empty());
+  // A [land_cover] table without regions.
+  const std::filesystem::path path =
+      edited_scene("land_cover_alone", "[[sensor]]", "[land_cover]\nsplat = false\n\n[[sensor]]");
+  const Scene hard = read_scene(path);
+  std::filesystem::remove(path);
+  EXPECT_FALSE(hard.land_cover.splat);
+  EXPECT_TRUE(hard.land_cover.regions.empty());
 }
 
 TEST(SceneReaderTest, DuplicateSensorNamesAreRefused) {
