@@ -65,6 +65,10 @@ struct InfraredConfig {
   double sky_emissivity_lwir = 0.75;
   double extinction_mwir_per_km = 0.25;  // Beer-Lambert at sea level
   double extinction_lwir_per_km = 0.15;
+  // Tables of transmission and path radiance over sensor altitude, target altitude and slant
+  // range (radiometry/atmosphere.hpp) that replace Beer-Lambert in a band; absolute paths.
+  std::optional<std::string> atmosphere_table_mwir;
+  std::optional<std::string> atmosphere_table_lwir;
 };
 
 // Land-cover splatting (lcc/region_texture.hpp, shaders/reference_terrain.frag): each class's

@@ -409,6 +409,13 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     c.sky_emissivity_lwir = ir->number_or("sky_emissivity_lwir", 0.75, {0.0, 1.0, ""});
     c.extinction_mwir_per_km = ir->number_or("extinction_mwir_per_km", 0.25, {0.0, 100.0, "per km"});
     c.extinction_lwir_per_km = ir->number_or("extinction_lwir_per_km", 0.15, {0.0, 100.0, "per km"});
+    for (auto [key, field] : {std::pair{"atmosphere_table_mwir", &c.atmosphere_table_mwir},
+                              std::pair{"atmosphere_table_lwir", &c.atmosphere_table_lwir}}) {
+      if (ir->has(key)) {
+        *field = existing_file(*ir, key, "a CSV atmosphere table (docs/scene-file.md)",
+                               absolute.parent_path());
+      }
+    }
     ir->finish();
   }
   if (auto land = root.optional_table("land_cover")) {

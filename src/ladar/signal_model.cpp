@@ -19,11 +19,11 @@ constexpr double kSunRadiusM = 6.957e8;
 constexpr double kAstronomicalUnitM = 1.495978707e11;
 constexpr std::size_t kMaxSamples = 64;  // subsamples <= 8
 
-LaserAtmosphere make_atmosphere(const LadarConfig& config) {
+radiometry::SlantPath make_atmosphere(const LadarConfig& config) {
   if (config.atmosphere_table) {
-    return LaserAtmosphere(radiometry::AtmosphereTable::read_csv(*config.atmosphere_table));
+    return radiometry::SlantPath(radiometry::AtmosphereTable::read_csv(*config.atmosphere_table));
   }
-  return LaserAtmosphere(
+  return radiometry::SlantPath(
       radiometry::BeerLambert{config.extinction_per_km / 1000.0, config.scale_height_m, 0.0});
 }
 
@@ -36,20 +36,6 @@ double sun_band_irradiance(double wavelength_m, double filter_width_m) {
 }
 
 }  // namespace
-
-radiometry::PathOptics LaserAtmosphere::path(double sensor_altitude_m, double target_altitude_m,
-                                             double slant_range_m) const {
-  if (table_) return table_->at(sensor_altitude_m, target_altitude_m, slant_range_m);
-  return radiometry::beer_lambert(model_, sensor_altitude_m, target_altitude_m, slant_range_m);
-}
-
-double LaserAtmosphere::sun_transmission(double altitude_m, double sun_elevation_rad) const {
-  if (sun_elevation_rad <= 0.0) return 0.0;
-  // Ten scale heights (or 100 km) up: the rest of the column is below e^-10 of it.
-  const double depth = table_ ? 1.0e5 : std::min(10.0 * model_.scale_height_m, 1.0e5);
-  const double slant = depth / std::sin(sun_elevation_rad);
-  return path(altitude_m + depth, altitude_m, slant).transmission;
-}
 
 SignalModel::SignalModel(const SensorConfig& sensor, const lcc::MaterialTable& materials)
     : config_(sensor.ladar.value()),

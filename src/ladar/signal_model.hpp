@@ -29,22 +29,6 @@
 
 namespace littoral::ladar {
 
-// The in-band path: Beer-Lambert with altitude scale height by default, or a table.
-class LaserAtmosphere {
- public:
-  explicit LaserAtmosphere(const radiometry::BeerLambert& model) : model_(model) {}
-  explicit LaserAtmosphere(radiometry::AtmosphereTable table) : table_(std::move(table)) {}
-
-  radiometry::PathOptics path(double sensor_altitude_m, double target_altitude_m,
-                              double slant_range_m) const;
-  // Transmission from the top of the atmosphere down to `altitude_m` along the sun's direction.
-  double sun_transmission(double altitude_m, double sun_elevation_rad) const;
-
- private:
-  radiometry::BeerLambert model_;
-  std::optional<radiometry::AtmosphereTable> table_;
-};
-
 // What the renderer's G-buffer gives for one sample.
 struct SurfaceSample {
   double range_m = NAN;       // NaN: nothing within the sensor's range
@@ -94,7 +78,7 @@ class SignalModel {
   double aperture_area_m2() const { return aperture_area_m2_; }
   double sun_band_irradiance_w_m2() const { return sun_w_m2_; }
   const LaserSurfaces& surfaces() const { return surfaces_; }
-  const LaserAtmosphere& atmosphere() const { return atmosphere_; }
+  const radiometry::SlantPath& atmosphere() const { return atmosphere_; }
 
   GaussianBeam beam(const glm::dvec3& axis_enu) const {
     return GaussianBeam(peak_power_w_, beam_sigma_rad_, axis_enu);
@@ -121,7 +105,7 @@ class SignalModel {
   double near_m_, max_range_m_;
   double peak_power_w_, beam_sigma_rad_, aperture_area_m2_, sun_w_m2_, photon_energy_j_;
   LaserSurfaces surfaces_;
-  LaserAtmosphere atmosphere_;
+  radiometry::SlantPath atmosphere_;
 };
 
 // A Poisson deviate of mean `mean` >= 0 from the counter-based stream `key` (draws from

@@ -41,6 +41,8 @@ InfraredConditions infrared_conditions(const InfraredConfig& ir, radiometry::Ban
   c.sky_emissivity = mwir ? ir.sky_emissivity_mwir : ir.sky_emissivity_lwir;
   c.extinction_per_km = mwir ? ir.extinction_mwir_per_km : ir.extinction_lwir_per_km;
   c.sun_direction_enu = sun_direction_enu;
+  const std::optional<std::string>& table = mwir ? ir.atmosphere_table_mwir : ir.atmosphere_table_lwir;
+  if (table) c.table = radiometry::AtmosphereTable::read_csv(*table);
   return c;
 }
 
@@ -49,8 +51,11 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     : band_(band),
       conditions_(conditions),
       water_(radiometry::water_refractive_index(band.centre_m())),
-      air_{conditions.extinction_per_km / 1000.0, conditions.scale_height_m,
-           radiometry::band_radiance(band.lo_m, band.hi_m, conditions.air_temperature_k)} {
+      air_radiance_(radiometry::band_radiance(band.lo_m, band.hi_m, conditions.air_temperature_k)),
+      path_(conditions.table ? radiometry::SlantPath(*conditions.table)
+                             : radiometry::SlantPath(radiometry::BeerLambert{
+                                   conditions.extinction_per_km / 1000.0,
+                                   conditions.scale_height_m, air_radiance_})) {
   LITTORAL_CHECK(band.kind == radiometry::BandKind::kMwir || band.kind == radiometry::BandKind::kLwir,
                  "an infrared band");
   const double sun_elevation =
@@ -75,9 +80,11 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     }
     if (m.material == package::Material::kBareSoil) default_ = classes_[code];
   }
-  sky_ = conditions.sky_emissivity * air_.air_radiance;
+  sky_ = conditions.sky_emissivity * air_radiance_;
   sun_ = std::numbers::pi * radiometry::band_radiance(band.lo_m, band.hi_m, kSunTemperatureK) *
          kSunAngularRadius * kSunAngularRadius;
+  const double elevation = std::asin(std::clamp(conditions.sun_direction_enu.z, -1.0, 1.0));
+  sun_at_ground_ = sun_ * path_.sun_transmission(0.0, elevation);
 }
 
 const InfraredBand::ClassRadiance& InfraredBand::of(int class_code) const {
@@ -99,12 +106,7 @@ double InfraredBand::surface_radiance(int class_code, double cos_view, double co
     emitted = emissivity * lagrange5(c.varied_planck, std::clamp(variation, -1.0, 1.0));
   }
   double reflected = sky_;
-  const glm::dvec3& s = conditions_.sun_direction_enu;
-  if (s.z > 0.0 && cos_sun > 0.0) {
-    const double slant = std::min(10.0 * conditions_.scale_height_m, 1.0e5);
-    const double tau_sun = radiometry::beer_lambert(air_, slant, 0.0, slant / s.z).transmission;
-    reflected += sun_ * tau_sun * cos_sun / std::numbers::pi;
-  }
+  if (cos_sun > 0.0) reflected += sun_at_ground_ * cos_sun / std::numbers::pi;
   return emitted + (1.0 - emissivity) * reflected;
 }
 
@@ -121,8 +123,7 @@ double InfraredBand::sensor_radiance(const SurfaceBlend& blend, double range_m,
                                      double sensor_altitude_m) const {
   if (std::isnan(range_m)) return sky_;  // the sky seen directly
   const double target_altitude = sensor_altitude_m + range_m * direction.z;
-  const radiometry::PathOptics path =
-      radiometry::beer_lambert(air_, sensor_altitude_m, target_altitude, range_m);
+  const radiometry::PathOptics path = path_.path(sensor_altitude_m, target_altitude, range_m);
   const double cos_view = -glm::dot(normal, direction);
   const double cos_sun = glm::dot(normal, conditions_.sun_direction_enu);
   return path.transmission * surface_radiance(blend, cos_view, cos_sun) + path.path_radiance;

@@ -7,7 +7,8 @@
 // band centre and the viewing angle), L_sky = eps_sky B(T_air) the downwelling sky, E_sun the
 // sun's in-band irradiance (5772 K blackbody at 1 au; clutter in the MWIR by day), and tau,
 // L_path = (1 - tau) B(T_air) Beer-Lambert along the slant path (extinction falling off with a
-// 1.2 km scale height). Terrain without a class radiates as bare soil. Where the land cover is
+// 1.2 km scale height) or, with a table (radiometry/atmosphere.hpp), the table's tau and L_path
+// (the sun's transmission down to sea level from the same model, once per switch). Terrain without a class radiates as bare soil. Where the land cover is
 // splatted (lcc/surface_blend.hpp), a pixel radiates the weighted sum of its two classes, each
 // at T + temperature_contrast_k v for its region variation v, B(T + c v) interpolated by the
 // quartic through the band radiance at v = 0, +-1/2, +-1, computed once per switch (within
@@ -23,6 +24,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
+
 #include <array>
 #include <span>
 #include <vector>
@@ -35,9 +38,12 @@ struct InfraredConditions {
   double extinction_per_km = 0.15;
   double scale_height_m = 1200.0;
   glm::dvec3 sun_direction_enu{0.0, 0.0, 1.0};
+  // A table of the band's transmission and path radiance (a MODTRAN run) instead of Beer-Lambert.
+  std::optional<radiometry::AtmosphereTable> table;
 };
 
-// The conditions a scene's [infrared] table sets for `band`, with the sun's unit direction.
+// The conditions a scene's [infrared] table sets for `band`, with the sun's unit direction
+// (its atmosphere table for the band, if any, read here: DataError naming the file if bad).
 InfraredConditions infrared_conditions(const InfraredConfig& config, radiometry::BandKind band,
                                        const glm::dvec3& sun_direction_enu);
 
@@ -78,8 +84,10 @@ class InfraredBand {
   std::vector<ClassRadiance> classes_;  // by class code
   ClassRadiance default_;
   radiometry::FresnelTable water_;
-  radiometry::BeerLambert air_;
+  double air_radiance_ = 0.0;  // B_band(T_air)
+  radiometry::SlantPath path_;
   double sky_ = 0.0, sun_ = 0.0;
+  double sun_at_ground_ = 0.0;  // sun_ through the column down to altitude 0, once per switch
 };
 
 // One band's image from a G-buffer at the sensor's resolution (rows from the top): range

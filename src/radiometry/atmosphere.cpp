@@ -138,4 +138,18 @@ PathOptics AtmosphereTable::at(double sensor_altitude_m, double target_altitude_
   return out;
 }
 
+PathOptics SlantPath::path(double sensor_altitude_m, double target_altitude_m,
+                           double slant_range_m) const {
+  if (table_) return table_->at(sensor_altitude_m, target_altitude_m, slant_range_m);
+  return beer_lambert(model_, sensor_altitude_m, target_altitude_m, slant_range_m);
+}
+
+double SlantPath::sun_transmission(double altitude_m, double sun_elevation_rad) const {
+  if (sun_elevation_rad <= 0.0) return 0.0;
+  // Ten scale heights (or 100 km) up: the rest of the column is below e^-10 of it.
+  const double depth = table_ ? 1.0e5 : std::min(10.0 * model_.scale_height_m, 1.0e5);
+  const double slant = depth / std::sin(sun_elevation_rad);
+  return path(altitude_m + depth, altitude_m, slant).transmission;
+}
+
 }  // namespace littoral::radiometry

@@ -10,6 +10,7 @@
 // few multiplications, so passes evaluate it per frame or per pixel. Plain C++.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,23 @@ class AtmosphereTable {
  private:
   std::vector<double> axes_[3];
   std::vector<PathOptics> values_;  // sensor-major, then target, then range
+};
+
+// One band's slant path: Beer-Lambert with an altitude scale height by default, or a table.
+class SlantPath {
+ public:
+  explicit SlantPath(const BeerLambert& model) : model_(model) {}
+  explicit SlantPath(AtmosphereTable table) : table_(std::move(table)) {}
+
+  PathOptics path(double sensor_altitude_m, double target_altitude_m, double slant_range_m) const;
+  // Transmission from the top of the atmosphere down to `altitude_m` along the sun's direction
+  // (0 with the sun at or below the horizon).
+  double sun_transmission(double altitude_m, double sun_elevation_rad) const;
+  bool tabulated() const { return table_.has_value(); }
+
+ private:
+  BeerLambert model_;
+  std::optional<AtmosphereTable> table_;
 };
 
 }  // namespace littoral::radiometry

@@ -338,11 +338,15 @@ double SceneRenderer::set_infrared(bool mwir, bool lwir) {
   std::vector<std::pair<ImageKind, lcc::InfraredBand>> bands;
   for (const auto& [kind, band, on] : {std::tuple{ImageKind::kMwir, radiometry::mwir_band(), mwir},
                                        std::tuple{ImageKind::kLwir, radiometry::lwir_band(), lwir}}) {
-    if (on) {
-      bands.emplace_back(kind, lcc::InfraredBand(materials, band,
-                                                 lcc::infrared_conditions(scene_->infrared, band.kind,
-                                                                          lighting_.sun_direction_enu)));
+    if (!on) continue;
+    auto conditions = ir_conditions_.find(kind);
+    if (conditions == ir_conditions_.end()) {
+      conditions = ir_conditions_
+                       .emplace(kind, lcc::infrared_conditions(scene_->infrared, band.kind,
+                                                               lighting_.sun_direction_enu))
+                       .first;
     }
+    bands.emplace_back(kind, lcc::InfraredBand(materials, band, conditions->second));
   }
   infrared_ = std::move(bands);
   const double ms = milliseconds_since(start);

@@ -105,6 +105,7 @@ class SceneRenderer {
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
   // The infrared bands the scene asks for, converted once (the "mode switch").
   std::vector<std::pair<ImageKind, lcc::InfraredBand>> infrared_;
+  std::map<ImageKind, lcc::InfraredConditions> ir_conditions_;  // read once (tables) per band
   bool keep_surface_ = false;
   std::optional<ocean::OceanConfig> ocean_;  // the drawn sea's configuration
   std::unique_ptr<vessel::Fleet> fleet_;

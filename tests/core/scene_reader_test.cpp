@@ -243,6 +243,8 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(ocean.spectrum, OceanSpectrum::kTma);
   EXPECT_DOUBLE_EQ(ocean.wind_speed_mps, 12.0);
   EXPECT_EQ(ocean.fft_size, 128);
+  EXPECT_TRUE(std::filesystem::path(*scene.infrared.atmosphere_table_lwir).is_absolute());
+  EXPECT_TRUE(scene.infrared.atmosphere_table_mwir.has_value());
   EXPECT_TRUE(scene.land_cover.splat);
   EXPECT_DOUBLE_EQ(scene.land_cover.tile_m, 32.0);
   EXPECT_EQ(scene.land_cover.region_px, 64);

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 namespace littoral::lcc {
@@ -117,6 +119,38 @@ TEST(InfraredTest, SunReflectionAndPathRadiance) {
   EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, 4000.0, level, up, 0.0), tau * surface + (1 - tau) * air,
               1e-9 * air);
   EXPECT_EQ(lwir.sensor_radiance(SurfaceBlend{rock}, NAN, level, up, 0.0), lwir.sky_radiance());
+}
+
+// A MODTRAN-style table replaces Beer-Lambert in a band: the path's transmission and radiance
+// are the table's (trilinear between its nodes), and so is the sun's transmission down to the
+// ground.
+TEST(InfraredTest, AtmosphereTableReplacesBeerLambert) {
+  const auto path = std::filesystem::temp_directory_path() / "littoral_ir_table.csv";
+  {
+    std::ofstream csv(path);
+    csv << "sensor_altitude_m,target_altitude_m,slant_range_m,transmission,path_radiance\n";
+    for (const int zs : {0, 200000}) {
+      for (const int zt : {0, 200000}) {
+        for (const int r : {0, 400000}) csv << zs << ',' << zt << ',' << r << ',' << (r == 0 ? 1.0 : 0.2) << ','
+                                            << (r == 0 ? 0.0 : 4.0) << '\n';
+      }
+    }
+  }
+  InfraredConditions day = night();
+  day.sun_direction_enu = {0.0, 0.0, 1.0};
+  day.table = radiometry::AtmosphereTable::read_csv(path);
+  std::filesystem::remove(path);
+  const InfraredBand lwir(table(), radiometry::lwir_band(), day);
+  const int rock = static_cast<int>(package::Material::kBareRock);
+  const glm::dvec3 level(0.0, 1.0, 0.0), up(0.0, 0.0, 1.0);
+  // 100 km along the ground: a quarter of the way to the 400 km node.
+  const double tau = 1.0 - 0.25 * 0.8, path_radiance = 0.25 * 4.0;
+  EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, 1.0e5, level, -level, 0.0),  // a wall, facing us
+              tau * lwir.surface_radiance(rock, 1.0, 0.0) + path_radiance, 1e-9);
+  // The sun's column: 100 km straight down, the same quarter.
+  const double e = table()[package::Material::kBareRock].emissivity_lwir;
+  EXPECT_NEAR(lwir.surface_radiance(rock, 1.0, 1.0) - lwir.surface_radiance(rock, 1.0, 0.0),
+              (1.0 - e) * lwir.sun_irradiance() * tau / std::numbers::pi, 1e-12);
 }
 
 // Switching LWIR -> MWIR -> LWIR many times gives the same radiances every time (the switch
