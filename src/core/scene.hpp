@@ -69,6 +69,10 @@ struct InfraredConfig {
   // range (radiometry/atmosphere.hpp) that replace Beer-Lambert in a band; absolute paths.
   std::optional<std::string> atmosphere_table_mwir;
   std::optional<std::string> atmosphere_table_lwir;
+  // Latitude-longitude images of the sky's in-band radiance (radiometry/sky_map.hpp) that
+  // replace the procedural clear sky (and sky_emissivity) in a band; absolute paths.
+  std::optional<std::string> sky_map_mwir;
+  std::optional<std::string> sky_map_lwir;
 };
 
 // Land-cover splatting (lcc/region_texture.hpp, shaders/reference_terrain.frag): each class's

@@ -11,6 +11,7 @@
 #include <limits>
 #include <array>
 #include <system_error>
+#include <tuple>
 
 namespace littoral {
 namespace {
@@ -409,12 +410,12 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     c.sky_emissivity_lwir = ir->number_or("sky_emissivity_lwir", 0.75, {0.0, 1.0, ""});
     c.extinction_mwir_per_km = ir->number_or("extinction_mwir_per_km", 0.25, {0.0, 100.0, "per km"});
     c.extinction_lwir_per_km = ir->number_or("extinction_lwir_per_km", 0.15, {0.0, 100.0, "per km"});
-    for (auto [key, field] : {std::pair{"atmosphere_table_mwir", &c.atmosphere_table_mwir},
-                              std::pair{"atmosphere_table_lwir", &c.atmosphere_table_lwir}}) {
-      if (ir->has(key)) {
-        *field = existing_file(*ir, key, "a CSV atmosphere table (docs/scene-file.md)",
-                               absolute.parent_path());
-      }
+    for (auto [key, field, expected] :
+         {std::tuple{"atmosphere_table_mwir", &c.atmosphere_table_mwir, "a CSV atmosphere table"},
+          std::tuple{"atmosphere_table_lwir", &c.atmosphere_table_lwir, "a CSV atmosphere table"},
+          std::tuple{"sky_map_mwir", &c.sky_map_mwir, "a latitude-longitude sky image"},
+          std::tuple{"sky_map_lwir", &c.sky_map_lwir, "a latitude-longitude sky image"}}) {
+      if (ir->has(key)) *field = existing_file(*ir, key, expected, absolute.parent_path());
     }
     ir->finish();
   }

@@ -15,6 +15,7 @@ namespace littoral::lcc {
 namespace {
 
 constexpr double kSunTemperatureK = 5772.0;
+constexpr int kSkyFace = 32;  // texels a side of the procedural sky's faces
 constexpr double kSunAngularRadius = 6.957e8 / 1.495978707e11;
 
 // The quartic through values at x = -1, -1/2, 0, 1/2, 1, at x.
@@ -43,6 +44,15 @@ InfraredConditions infrared_conditions(const InfraredConfig& ir, radiometry::Ban
   c.sun_direction_enu = sun_direction_enu;
   const std::optional<std::string>& table = mwir ? ir.atmosphere_table_mwir : ir.atmosphere_table_lwir;
   if (table) c.table = radiometry::AtmosphereTable::read_csv(*table);
+  const std::optional<std::string>& sky = mwir ? ir.sky_map_mwir : ir.sky_map_lwir;
+  if (sky) {
+    c.sky = std::make_shared<const radiometry::SkyMap>(radiometry::SkyMap::from_lat_long(*sky, 64, 1));
+    c.user_sky = true;
+  } else {  // built here, once per renderer, not at every band switch
+    const radiometry::SpectralBand b = mwir ? radiometry::mwir_band() : radiometry::lwir_band();
+    c.sky = std::make_shared<const radiometry::SkyMap>(radiometry::procedural_infrared_sky(
+        radiometry::band_radiance(b.lo_m, b.hi_m, c.air_temperature_k), c.sky_emissivity, kSkyFace));
+  }
   return c;
 }
 
@@ -80,7 +90,10 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     }
     if (m.material == package::Material::kBareSoil) default_ = classes_[code];
   }
-  sky_ = conditions.sky_emissivity * air_radiance_;
+  sky_map_ = conditions.sky ? conditions.sky
+                            : std::make_shared<const radiometry::SkyMap>(radiometry::procedural_infrared_sky(
+                                  air_radiance_, conditions.sky_emissivity, kSkyFace));
+  sky_ = conditions.user_sky ? sky_map_->hemispherical_mean() : conditions.sky_emissivity * air_radiance_;
   sun_ = std::numbers::pi * radiometry::band_radiance(band.lo_m, band.hi_m, kSunTemperatureK) *
          kSunAngularRadius * kSunAngularRadius;
   const double elevation = std::asin(std::clamp(conditions.sun_direction_enu.z, -1.0, 1.0));
@@ -96,7 +109,7 @@ const InfraredBand::ClassRadiance& InfraredBand::of(int class_code) const {
 double InfraredBand::emitted(int class_code) const { return of(class_code).emitted; }
 
 double InfraredBand::surface_radiance(int class_code, double cos_view, double cos_sun,
-                                      double variation) const {
+                                      double variation, std::optional<double> water_sky) const {
   const ClassRadiance& c = of(class_code);
   double emissivity = c.emissivity, emitted = c.emitted;
   if (c.water) {  // Kirchhoff with the Fresnel reflectance at the viewing angle
@@ -105,28 +118,32 @@ double InfraredBand::surface_radiance(int class_code, double cos_view, double co
   } else if (variation != 0.0 && c.temperature_contrast_k > 0.0) {  // B(T + c v)
     emitted = emissivity * lagrange5(c.varied_planck, std::clamp(variation, -1.0, 1.0));
   }
-  double reflected = sky_;
+  double reflected = c.water && water_sky ? *water_sky : sky_;
   if (cos_sun > 0.0) reflected += sun_at_ground_ * cos_sun / std::numbers::pi;
   return emitted + (1.0 - emissivity) * reflected;
 }
 
-double InfraredBand::surface_radiance(const SurfaceBlend& blend, double cos_view,
-                                      double cos_sun) const {
-  const double first = surface_radiance(blend.primary, cos_view, cos_sun, blend.variation);
+double InfraredBand::surface_radiance(const SurfaceBlend& blend, double cos_view, double cos_sun,
+                                      std::optional<double> water_sky) const {
+  const double first = surface_radiance(blend.primary, cos_view, cos_sun, blend.variation, water_sky);
   if (blend.weight <= 0.0) return first;
   return (1.0 - blend.weight) * first +
-         blend.weight * surface_radiance(blend.second, cos_view, cos_sun, blend.second_variation);
+         blend.weight * surface_radiance(blend.second, cos_view, cos_sun, blend.second_variation, water_sky);
 }
 
 double InfraredBand::sensor_radiance(const SurfaceBlend& blend, double range_m,
                                      const glm::dvec3& direction, const glm::dvec3& normal,
                                      double sensor_altitude_m) const {
-  if (std::isnan(range_m)) return sky_;  // the sky seen directly
+  if (std::isnan(range_m)) return sky_map_->at(direction);  // the sky seen directly
   const double target_altitude = sensor_altitude_m + range_m * direction.z;
   const radiometry::PathOptics path = path_.path(sensor_altitude_m, target_altitude, range_m);
   const double cos_view = -glm::dot(normal, direction);
   const double cos_sun = glm::dot(normal, conditions_.sun_direction_enu);
-  return path.transmission * surface_radiance(blend, cos_view, cos_sun) + path.path_radiance;
+  // Water mirrors the sky (rays that would meet the sea again see the low sky, as in the visual).
+  glm::dvec3 mirror = direction + 2.0 * cos_view * normal;
+  mirror.z = std::abs(mirror.z);
+  return path.transmission * surface_radiance(blend, cos_view, cos_sun, sky_map_->at(mirror)) +
+         path.path_radiance;
 }
 
 std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,

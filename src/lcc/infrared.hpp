@@ -21,9 +21,11 @@
 #include "radiometry/atmosphere.hpp"
 #include "radiometry/band.hpp"
 #include "radiometry/fresnel.hpp"
+#include "radiometry/sky_map.hpp"
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <optional>
 
 #include <array>
@@ -40,6 +42,11 @@ struct InfraredConditions {
   glm::dvec3 sun_direction_enu{0.0, 0.0, 1.0};
   // A table of the band's transmission and path radiance (a MODTRAN run) instead of Beer-Lambert.
   std::optional<radiometry::AtmosphereTable> table;
+  // The band's sky radiance by direction: a user's map (user_sky: its cosine-weighted mean is
+  // the sky land reflects), or the procedural clear sky of radiometry/sky_map.hpp with
+  // sky_emissivity as that mean (infrared_conditions() builds it; none: the band builds it).
+  std::shared_ptr<const radiometry::SkyMap> sky;
+  bool user_sky = false;
 };
 
 // The conditions a scene's [infrared] table sets for `band`, with the sun's unit direction
@@ -54,16 +61,21 @@ class InfraredBand {
                const InfraredConditions& conditions);
 
   const radiometry::SpectralBand& band() const { return band_; }
+  // The downwelling sky a Lambertian surface reflects (the map's cosine-weighted mean), and the
+  // sky's radiance in one direction (what the sensor sees of it, what water reflects).
   double sky_radiance() const { return sky_; }
+  double sky_radiance(const glm::dvec3& direction) const { return sky_map_->at(direction); }
   double sun_irradiance() const { return sun_; }
   // Emitted in-band radiance eps B(T) of a class (package code; 255 or unknown: bare soil).
   double emitted(int class_code) const;
 
   // Radiance leaving the surface towards the sensor: cos_view = n . (to sensor), cos_sun = n . s;
   // `variation`: the class's region variation in [-1, 1] at the point (0: the class's mean).
+  // `water_sky`: the sky radiance water reflects specularly (default: sky_radiance()).
   double surface_radiance(int class_code, double cos_view, double cos_sun,
-                          double variation = 0.0) const;
-  double surface_radiance(const SurfaceBlend& blend, double cos_view, double cos_sun) const;
+                          double variation = 0.0, std::optional<double> water_sky = {}) const;
+  double surface_radiance(const SurfaceBlend& blend, double cos_view, double cos_sun,
+                          std::optional<double> water_sky = {}) const;
   // Radiance at the sensor from a surface at `range_m` along `direction` (NaN range: the sky).
   double sensor_radiance(const SurfaceBlend& blend, double range_m, const glm::dvec3& direction,
                          const glm::dvec3& normal, double sensor_altitude_m) const;
@@ -86,6 +98,7 @@ class InfraredBand {
   radiometry::FresnelTable water_;
   double air_radiance_ = 0.0;  // B_band(T_air)
   radiometry::SlantPath path_;
+  std::shared_ptr<const radiometry::SkyMap> sky_map_;
   double sky_ = 0.0, sun_ = 0.0;
   double sun_at_ground_ = 0.0;  // sun_ through the column down to altitude 0, once per switch
 };

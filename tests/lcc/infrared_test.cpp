@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 
 namespace littoral::lcc {
@@ -118,7 +119,9 @@ TEST(InfraredTest, SunReflectionAndPathRadiance) {
   const double air = radiometry::band_radiance(8e-6, 12e-6, 288.15);
   EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, 4000.0, level, up, 0.0), tau * surface + (1 - tau) * air,
               1e-9 * air);
-  EXPECT_EQ(lwir.sensor_radiance(SurfaceBlend{rock}, NAN, level, up, 0.0), lwir.sky_radiance());
+  // The sky seen directly: the procedural map's, B(T_air) at the horizon, less towards the zenith.
+  EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, NAN, level, up, 0.0), air, 1e-4 * air);
+  EXPECT_LT(lwir.sensor_radiance(SurfaceBlend{rock}, NAN, up, up, 0.0), lwir.sky_radiance());
 }
 
 // A MODTRAN-style table replaces Beer-Lambert in a band: the path's transmission and radiance
@@ -153,17 +156,41 @@ TEST(InfraredTest, AtmosphereTableReplacesBeerLambert) {
               (1.0 - e) * lwir.sun_irradiance() * tau / std::numbers::pi, 1e-12);
 }
 
+// A user's sky map: the sky seen directly is the map's, water mirrors the map in the mirror
+// direction, and land reflects the map's cosine-weighted mean.
+TEST(InfraredTest, SkyMapIsSeenDirectlyAndMirroredByWater) {
+  InfraredConditions c = night();
+  c.user_sky = true;
+  c.sky = std::make_shared<const radiometry::SkyMap>(radiometry::SkyMap::from_function(
+      16, 1, [](const glm::dvec3& d, float* out) { out[0] = static_cast<float>(20.0 + 10.0 * std::max(d.z, 0.0)); }));
+  const InfraredBand lwir(table(), radiometry::lwir_band(), c);
+  EXPECT_NEAR(lwir.sky_radiance(), c.sky->hemispherical_mean(), 1e-12);
+  EXPECT_NEAR(lwir.sky_radiance(), 20.0 + 10.0 * 2.0 / 3.0, 0.05);  // mean of cos over cos
+  const glm::dvec3 up(0.0, 0.0, 1.0), down(0.0, 0.0, -1.0);
+  EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{}, NAN, up, up, 0.0), 30.0, 0.05);  // texel centres
+  const int sea = static_cast<int>(package::Material::kSeaWater);
+  const double nadir = lwir.sensor_radiance(SurfaceBlend{sea}, 10.0, down, up, 10.0);
+  EXPECT_NEAR(nadir, lwir.surface_radiance(sea, 1.0, 0.0, 0.0, c.sky->at(up)), 1e-9);
+  EXPECT_GT(nadir, lwir.surface_radiance(sea, 1.0, 0.0));  // the zenith is brighter than the mean
+  const int rock = static_cast<int>(package::Material::kBareRock);
+  EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, 10.0, down, up, 10.0), lwir.surface_radiance(rock, 1.0, 0.0), 1e-9);
+}
+
 // Switching LWIR -> MWIR -> LWIR many times gives the same radiances every time (the switch
 // holds no state); its cost is printed, not asserted (performance lives in the benchmarks).
 TEST(InfraredTest, ModeSwitchingIsRepeatable) {
   constexpr int kSwitches = 200;
-  const InfraredBand first_lwir(table(), radiometry::lwir_band(), night());
-  const InfraredBand first_mwir(table(), radiometry::mwir_band(), night());
+  // Each band's conditions as the renderer keeps them (its sky map built once).
+  InfraredConditions lwir_night = infrared_conditions(InfraredConfig{}, radiometry::BandKind::kLwir, night().sun_direction_enu);
+  InfraredConditions mwir_night = infrared_conditions(InfraredConfig{}, radiometry::BandKind::kMwir, night().sun_direction_enu);
+  const InfraredBand first_lwir(table(), radiometry::lwir_band(), lwir_night);
+  const InfraredBand first_mwir(table(), radiometry::mwir_band(), mwir_night);
   EXPECT_NE(first_lwir.emitted(11), first_mwir.emitted(11));
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < kSwitches; ++i) {
     const bool mwir = i % 2 == 1;
-    const InfraredBand band(table(), mwir ? radiometry::mwir_band() : radiometry::lwir_band(), night());
+    const InfraredBand band(table(), mwir ? radiometry::mwir_band() : radiometry::lwir_band(),
+                            mwir ? mwir_night : lwir_night);
     const InfraredBand& reference = mwir ? first_mwir : first_lwir;
     for (const MaterialProperties& m : table().all()) {
       const int code = static_cast<int>(m.material);
