@@ -27,6 +27,8 @@ uniform float max_range_m;
 uniform vec3 sun_direction_enu;
 uniform vec3 horizon_radiance;
 uniform vec3 zenith_radiance;
+uniform bool use_sky_map;  // a user's sky (render/terrain_pass.hpp kSkyMapUnit)
+layout(binding = 7) uniform samplerCube sky_map;
 uniform float visibility_m;
 uniform float fresnel[33];          // R at cos(incidence) = i / 32
 uniform float glint_variance;       // unresolved mean square slope
@@ -70,6 +72,7 @@ float fresnel_reflectance(float cos_incidence) {
 }
 
 vec3 sky(vec3 direction) {
+  if (use_sky_map) return texture(sky_map, direction).rgb;
   return mix(horizon_radiance, zenith_radiance, pow(clamp(direction.z, 0.0, 1.0), 0.5));
 }
 

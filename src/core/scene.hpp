@@ -75,6 +75,13 @@ struct InfraredConfig {
   std::optional<std::string> sky_map_lwir;
 };
 
+// The visual sky: a user's latitude-longitude image of its linear RGB radiance (relative units,
+// 1 = a white Lambertian surface under a zenith sun) instead of the horizon-to-zenith gradient;
+// the IR bands' skies are [infrared] keys.
+struct SkyConfig {
+  std::optional<std::string> visual_map;  // absolute path
+};
+
 // Land-cover splatting (lcc/region_texture.hpp, shaders/reference_terrain.frag): each class's
 // tileable region, tiled every tile_m metres in world space and blended across class boundaries
 // displaced by up to boundary_noise_cells cells. A region is synthesized from the material
@@ -244,6 +251,7 @@ struct Scene {
   SunConfig sun;
   InfraredConfig infrared;
   LandCoverConfig land_cover;
+  SkyConfig sky;
   std::optional<OceanSceneConfig> ocean;
   std::vector<SensorConfig> sensors;
   std::vector<BoatConfig> boats;

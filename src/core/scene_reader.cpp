@@ -419,6 +419,13 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     }
     ir->finish();
   }
+  if (auto sky = root.optional_table("sky")) {
+    if (sky->has("visual_map")) {
+      scene.sky.visual_map = existing_file(*sky, "visual_map", "a latitude-longitude sky image",
+                                           absolute.parent_path());
+    }
+    sky->finish();
+  }
   if (auto land = root.optional_table("land_cover")) {
     scene.land_cover = read_land_cover(*land, absolute.parent_path());
   }

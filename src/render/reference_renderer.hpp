@@ -34,6 +34,9 @@ struct Lighting {
   glm::vec3 horizon_radiance{0.55f, 0.62f, 0.75f};
   glm::vec3 zenith_radiance{0.18f, 0.30f, 0.60f};
   double visibility_m = 80000.0;  // meteorological range of the haze (clear air)
+  // A cubemap of the visual sky (radiometry/sky_map.hpp faces, RGB linear, not owned): the sky
+  // behind the terrain and what water reflects; 0: the gradient from horizon to zenith.
+  GLuint sky_map = 0;
 };
 
 // Towards the sun in the anchor's ENU frame: (sin az cos el, cos az cos el, sin el).

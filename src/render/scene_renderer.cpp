@@ -9,6 +9,7 @@
 #include "ladar/ladar_record.hpp"
 #include "render/clipmap_renderer.hpp"
 #include "render/land_cover_splat.hpp"
+#include "render/sky_map_texture.hpp"
 #include "ocean/scene_ocean.hpp"
 #include "render/terrain_pass.hpp"
 
@@ -150,6 +151,10 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     record_template_.triangles = reference_->triangle_count();
   }
   lighting_.sun_direction_enu = sun_direction_enu(scene.sun);
+  if (scene.sky.visual_map && visual) {
+    sky_map_ = upload_sky_map(radiometry::SkyMap::from_lat_long(*scene.sky.visual_map, 128, 3));
+    lighting_.sky_map = sky_map_.name();
+  }
   set_infrared(scene.output.wants(ImageKind::kMwir), scene.output.wants(ImageKind::kLwir));
   const gl::GlInfo info = gl::query_gl_info();
   record_template_.gl_vendor = info.vendor;

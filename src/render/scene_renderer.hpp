@@ -101,6 +101,7 @@ class SceneRenderer {
   std::unique_ptr<ReferenceRenderer> reference_;
   std::unique_ptr<ClipmapRenderer> clipmap_;
   Lighting lighting_;
+  gl::Texture sky_map_;  // the visual sky map, when the scene has one
   output::RenderRecord record_template_;
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
   // The infrared bands the scene asks for, converted once (the "mode switch").

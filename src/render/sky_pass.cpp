@@ -3,6 +3,7 @@
 #include "gl/shader_program.hpp"
 #include "render/frame_targets.hpp"
 #include "render/reference_renderer.hpp"
+#include "render/terrain_pass.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -45,6 +46,7 @@ void SkyPass::draw(GLuint framebuffer, const geo::PinholeIntrinsics& intrinsics,
   const double dip = std::acos(6.371e6 / (6.371e6 + height));
   glUniform1f(location("horizon_dip_sin"), static_cast<float>(std::sin(dip)));
   glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
+  bind_sky_map(program_.name(), lighting);
   glUniform3fv(location("zenith_radiance"), 1, glm::value_ptr(lighting.zenith_radiance));
   glBindVertexArray(empty_vertex_array_.name());
   glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -29,6 +29,12 @@ void use_view_program(GLuint program, const SensorView& view, const Lighting& li
   glUniform3fv(location("horizon_radiance"), 1, glm::value_ptr(lighting.horizon_radiance));
   glUniform3fv(location("zenith_radiance"), 1, glm::value_ptr(lighting.zenith_radiance));
   glUniform1f(location("visibility_m"), static_cast<float>(lighting.visibility_m));
+  bind_sky_map(program, lighting);
+}
+
+void bind_sky_map(GLuint program, const Lighting& lighting) {
+  glUniform1i(glGetUniformLocation(program, "use_sky_map"), lighting.sky_map != 0);
+  if (lighting.sky_map != 0) glBindTextureUnit(kSkyMapUnit, lighting.sky_map);
 }
 
 output::FrameImages end_terrain_pass(FrameTargets& targets, bool with_visual, bool with_surface,

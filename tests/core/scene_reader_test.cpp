@@ -247,6 +247,7 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_TRUE(scene.infrared.atmosphere_table_mwir.has_value());
   EXPECT_TRUE(std::filesystem::path(*scene.infrared.sky_map_lwir).is_absolute());
   EXPECT_TRUE(scene.infrared.sky_map_mwir.has_value());
+  EXPECT_TRUE(std::filesystem::path(*scene.sky.visual_map).is_absolute());
   EXPECT_TRUE(scene.land_cover.splat);
   EXPECT_DOUBLE_EQ(scene.land_cover.tile_m, 32.0);
   EXPECT_EQ(scene.land_cover.region_px, 64);

@@ -286,5 +286,48 @@ TEST_F(LandCoverGLTest, UserRegionImagesAreDrawnAndUnknownClassesRefused) {
   }
 }
 
+// A user's visual sky map: the sky pixels show it instead of the gradient.
+TEST_F(LandCoverGLTest, UserSkyMapIsSeenAboveTheHorizon) {
+  const std::filesystem::path path = test::output_dir("land_cover_images") / "red_sky.exr";
+  {
+    const int w = 64, h = 32;
+    std::vector<float> pixels(static_cast<std::size_t>(w) * h * 3);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const bool above = y < h / 2;
+        float* p = &pixels[3 * (static_cast<std::size_t>(y) * w + x)];
+        p[0] = above ? 0.9f : 0.0f, p[1] = 0.1f, p[2] = above ? 0.1f : 0.9f;
+      }
+    }
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out && out->open(path.string(), OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+    out->close();
+  }
+  Scene s = scene(true);
+  s.sensors[0].attitude.pitch_deg = 10.0;  // over the sierra
+  const SensorFrame gradient = render(s);
+  s.sky.visual_map = path.string();
+  const SensorFrame red = render(s);
+  int sky = 0;
+  for (std::size_t p = 0; p < static_cast<std::size_t>(red.images.width); ++p) {  // the top row
+    if (!std::isnan(red.images.range_m[p])) continue;
+    ++sky;
+    EXPECT_NEAR(red.images.visual_rgb[3 * p], 0.9f, 0.01f);
+    EXPECT_NEAR(red.images.visual_rgb[3 * p + 2], 0.1f, 0.01f);
+    EXPECT_GT(gradient.images.visual_rgb[3 * p + 2], gradient.images.visual_rgb[3 * p]);  // blue
+  }
+  EXPECT_GT(sky, red.images.width / 2);
+  // The land is unchanged.
+  std::size_t land = 0, land_changed = 0;
+  for (std::size_t p = 0; p < red.images.pixel_count(); ++p) {
+    if (std::isnan(red.images.range_m[p])) continue;
+    ++land;
+    land_changed += red.images.visual_rgb[3 * p] != gradient.images.visual_rgb[3 * p];
+  }
+  EXPECT_GT(land, red.images.pixel_count() / 4);
+  EXPECT_EQ(land_changed, 0u);
+}
+
 }  // namespace
 }  // namespace littoral::render
