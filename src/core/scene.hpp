@@ -96,7 +96,7 @@ struct LandCoverConfig {
   bool splat = true;  // false: hard class edges, class means (the untextured baseline)
   double tile_m = 64.0;
   int region_px = 128;
-  double boundary_noise_cells = 0.5;
+  double boundary_noise_cells = 0.75;
   std::vector<LandCoverRegion> regions;
 };
 

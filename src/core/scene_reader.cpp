@@ -298,7 +298,7 @@ LandCoverConfig read_land_cover(TomlTableReader& table, const std::filesystem::p
   const std::int64_t px = table.integer_or("region_px", 128, 8, 1024);
   if ((px & (px - 1)) != 0) table.fail_value("region_px", "a power of two in [8, 1024]");
   c.region_px = static_cast<int>(px);
-  c.boundary_noise_cells = table.number_or("boundary_noise_cells", 0.5, {0.0, 2.0, "cells"});
+  c.boundary_noise_cells = table.number_or("boundary_noise_cells", 0.75, {0.0, 2.0, "cells"});
   if (!table.has("region")) {
     table.finish();
     return c;

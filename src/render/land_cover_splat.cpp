@@ -55,19 +55,25 @@ LandCoverSplat::LandCoverSplat(const lcc::MaterialTable& table, const SplatOptio
   bytes_ = texels * kLayers * static_cast<std::size_t>(channels) * 2 * 4 / 3;
 
   // Boundary noise: two independent periodic fields over kNoiseCells cells, 2 texels a cell,
-  // features of about one and two cells; stored in [0, 1].
+  // features of about one and two cells, each scaled to [-1, 1] and stored in [0, 1] (the
+  // displacement reaches boundary_noise_cells).
   const int noise_px = 2 * kNoiseCells;
   std::vector<float> noise(static_cast<std::size_t>(noise_px) * noise_px * 2);
-  for (int y = 0; y < noise_px; ++y) {
-    for (int x = 0; x < noise_px; ++x) {
-      for (int c = 0; c < 2; ++c) {
-        const double u = (x + 0.5) / noise_px, v = (y + 0.5) / noise_px;
-        const auto seed = options.regions.seed * 7 + static_cast<std::uint64_t>(c) * 2;
-        const double value = 0.67 * lcc::periodic_noise(u * kNoiseCells / 2, v * kNoiseCells / 2, kNoiseCells / 2, seed) +
-                             0.33 * lcc::periodic_noise(u * kNoiseCells, v * kNoiseCells, kNoiseCells, seed + 1);
-        noise[2 * static_cast<std::size_t>(y * noise_px + x) + static_cast<std::size_t>(c)] =
-            static_cast<float>(std::clamp(0.5 + 0.5 * value, 0.0, 1.0));
+  for (std::size_t c = 0; c < 2; ++c) {
+    std::vector<double> field(static_cast<std::size_t>(noise_px) * noise_px);
+    double largest = 1e-12;
+    for (int y = 0; y < noise_px; ++y) {
+      for (int x = 0; x < noise_px; ++x) {
+        const double u = (x + 0.5) / noise_px * kNoiseCells, v = (y + 0.5) / noise_px * kNoiseCells;
+        const auto seed = options.regions.seed * 7 + c * 2;
+        const double value = 0.67 * lcc::periodic_noise(u / 2, v / 2, kNoiseCells / 2, seed) +
+                             0.33 * lcc::periodic_noise(u, v, kNoiseCells, seed + 1);
+        field[static_cast<std::size_t>(y * noise_px + x)] = value;
+        largest = std::max(largest, std::abs(value));
       }
+    }
+    for (std::size_t p = 0; p < field.size(); ++p) {
+      noise[2 * p + c] = static_cast<float>(0.5 + 0.5 * field[p] / largest);
     }
   }
   noise_ = gl::Texture::create(GL_TEXTURE_2D);

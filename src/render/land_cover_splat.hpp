@@ -20,7 +20,7 @@ namespace littoral::render {
 struct SplatOptions {
   lcc::RegionOptions regions;
   std::map<package::Material, std::filesystem::path> images;  // user regions by class
-  double boundary_noise_cells = 0.5;  // amplitude of the boundary displacement
+  double boundary_noise_cells = 0.75;  // the largest displacement of a boundary
 };
 
 class LandCoverSplat {
