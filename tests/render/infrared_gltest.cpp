@@ -50,8 +50,8 @@ class InfraredGLTest : public ::testing::Test {
     s.infrared.extinction_lwir_per_km = 0.0;
     s.infrared.extinction_mwir_per_km = 0.0;
     SensorConfig nadir = s.sensors[1];  // 4.5 km over the anchor, looking down
-    nadir.width_px = 160;
-    nadir.height_px = 120;
+    nadir.width_px = 240;  // enough flat, unblended pixels of three classes
+    nadir.height_px = 180;
     s.sensors = {nadir};
     s.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kLwir};
     return s;
