@@ -44,9 +44,10 @@ littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltes
               DEPENDS littoral::gl)
 littoral_test(clipmap_extremes_gltest GL SOURCES render/clipmap_extremes_gltest.cpp
               render/support/flat_package.cpp DEPENDS littoral::render littoral::dataprep)
-littoral_test(infrared_gltest GL LOCK dataprep SOURCES render/infrared_gltest.cpp
+littoral_test(infrared_gltest GL LOCK dataprep SOURCES render/infrared_gltest.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::render littoral::dataprep littoral::output)
 littoral_test(land_cover_gltest GL LOCK dataprep SOURCES render/land_cover_gltest.cpp
+              data-prep/prep_fixtures.cpp
               DEPENDS littoral::render littoral::dataprep littoral::output OpenImageIO::OpenImageIO)
 littoral_test(water_gltest GL LOCK dataprep SOURCES render/water_gltest.cpp render/support/flat_package.cpp
               DEPENDS littoral::render littoral::dataprep)

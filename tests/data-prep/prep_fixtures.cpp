@@ -21,6 +21,14 @@ PrepReport run_quietly(const PrepOptions& options) {
   return run_prep(options, progress);
 }
 
+std::string prepare_lanjaron_with_land_cover(const std::string& test_name) {
+  PrepOptions options = options_for(test_name, {lanjaron_dem()}, lanjaron_anchor());
+  options.lcc = lanjaron_clc();
+  options.legend = "corine";
+  run_quietly(options);
+  return options.out.string();
+}
+
 template <class T>
 Raster<T> read_raster(const std::string& path, GDALDataType type, int overview) {
   auto dataset = terrain::detail::open_raster(path);

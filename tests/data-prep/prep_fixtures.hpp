@@ -25,6 +25,10 @@ PrepOptions options_for(const std::string& test_name, std::vector<std::string> d
 
 PrepReport run_quietly(const PrepOptions& options);
 
+// The Lanjaron DTM with its CORINE land cover, prepared into a fresh package for `test_name`;
+// returns the package directory.
+std::string prepare_lanjaron_with_land_cover(const std::string& test_name);
+
 template <class T>
 struct Raster {
   int width = 0;

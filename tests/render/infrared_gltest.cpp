@@ -7,7 +7,7 @@
 // reloading the terrain. Writes the visual and LWIR images for the docs (test-output).
 
 #include "core/scene_reader.hpp"
-#include "data-prep/prep.hpp"
+#include "data-prep/prep_fixtures.hpp"
 #include "gl/context.hpp"
 #include "output/frame_writer.hpp"
 #include "radiometry/planck.hpp"
@@ -27,17 +27,7 @@ namespace {
 class InfraredGLTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::filesystem::path dir = test::fresh_output_dir("infrared_package");
-    prep::PrepOptions options;
-    const std::filesystem::path data = test::data_dir() / "lanjaron";
-    options.dems = {(data / "cnig_mdt_lanjaron_25m.tif").string()};
-    options.lcc = (data / "clc2018_lanjaron_25m.tif").string();
-    options.legend = "corine";
-    options.anchor = {36.958, -3.459, 0.0};
-    options.out = dir / "package";
-    prep::Progress quiet(false);
-    prep::run_prep(options, quiet);
-    package_ = new std::string(options.out.string());
+    package_ = new std::string(prep::test::prepare_lanjaron_with_land_cover("infrared_package"));
   }
   static void TearDownTestSuite() { delete package_; }
 

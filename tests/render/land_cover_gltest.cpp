@@ -6,7 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/scene_reader.hpp"
-#include "data-prep/prep.hpp"
+#include "data-prep/prep_fixtures.hpp"
 #include "gl/context.hpp"
 #include "output/frame_writer.hpp"
 #include "render/scene_renderer.hpp"
@@ -45,17 +45,7 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 class LandCoverGLTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::filesystem::path dir = test::fresh_output_dir("land_cover_package");
-    prep::PrepOptions options;
-    const std::filesystem::path data = test::data_dir() / "lanjaron";
-    options.dems = {(data / "cnig_mdt_lanjaron_25m.tif").string()};
-    options.lcc = (data / "clc2018_lanjaron_25m.tif").string();
-    options.legend = "corine";
-    options.anchor = {36.958, -3.459, 0.0};
-    options.out = dir / "package";
-    prep::Progress quiet(false);
-    prep::run_prep(options, quiet);
-    package_ = new std::string(options.out.string());
+    package_ = new std::string(prep::test::prepare_lanjaron_with_land_cover("land_cover_package"));
   }
   static void TearDownTestSuite() { delete package_; }
 
