@@ -32,6 +32,13 @@ double lagrange5(const std::array<double, 5>& value, double x) {
   return sum;
 }
 
+// The band's procedural clear sky (radiometry/sky_map.hpp).
+std::shared_ptr<const radiometry::SkyMap> procedural_sky(const radiometry::SpectralBand& band,
+                                                         double air_temperature_k, double emissivity) {
+  return std::make_shared<const radiometry::SkyMap>(radiometry::procedural_infrared_sky(
+      radiometry::band_radiance(band.lo_m, band.hi_m, air_temperature_k), emissivity, kSkyFace));
+}
+
 }  // namespace
 
 InfraredConditions infrared_conditions(const InfraredConfig& ir, radiometry::BandKind band,
@@ -49,9 +56,8 @@ InfraredConditions infrared_conditions(const InfraredConfig& ir, radiometry::Ban
     c.sky = std::make_shared<const radiometry::SkyMap>(radiometry::SkyMap::from_lat_long(*sky, 64, 1));
     c.user_sky = true;
   } else {  // built here, once per renderer, not at every band switch
-    const radiometry::SpectralBand b = mwir ? radiometry::mwir_band() : radiometry::lwir_band();
-    c.sky = std::make_shared<const radiometry::SkyMap>(radiometry::procedural_infrared_sky(
-        radiometry::band_radiance(b.lo_m, b.hi_m, c.air_temperature_k), c.sky_emissivity, kSkyFace));
+    c.sky = procedural_sky(mwir ? radiometry::mwir_band() : radiometry::lwir_band(),
+                           c.air_temperature_k, c.sky_emissivity);
   }
   return c;
 }
@@ -91,8 +97,7 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     if (m.material == package::Material::kBareSoil) default_ = classes_[code];
   }
   sky_map_ = conditions.sky ? conditions.sky
-                            : std::make_shared<const radiometry::SkyMap>(radiometry::procedural_infrared_sky(
-                                  air_radiance_, conditions.sky_emissivity, kSkyFace));
+                            : procedural_sky(band, conditions.air_temperature_k, conditions.sky_emissivity);
   sky_ = conditions.user_sky ? sky_map_->hemispherical_mean() : conditions.sky_emissivity * air_radiance_;
   sun_ = std::numbers::pi * radiometry::band_radiance(band.lo_m, band.hi_m, kSunTemperatureK) *
          kSunAngularRadius * kSunAngularRadius;
@@ -139,11 +144,15 @@ double InfraredBand::sensor_radiance(const SurfaceBlend& blend, double range_m,
   const radiometry::PathOptics path = path_.path(sensor_altitude_m, target_altitude, range_m);
   const double cos_view = -glm::dot(normal, direction);
   const double cos_sun = glm::dot(normal, conditions_.sun_direction_enu);
-  // Water mirrors the sky (rays that would meet the sea again see the low sky, as in the visual).
-  glm::dvec3 mirror = direction + 2.0 * cos_view * normal;
-  mirror.z = std::abs(mirror.z);
-  return path.transmission * surface_radiance(blend, cos_view, cos_sun, sky_map_->at(mirror)) +
-         path.path_radiance;
+  // Water mirrors the sky (rays that would meet the sea again see the low sky, as in the visual);
+  // land reflects the hemispherical mean, so the map is looked up for water only.
+  std::optional<double> water_sky;
+  if (of(blend.primary).water || (blend.weight > 0.0 && of(blend.second).water)) {
+    glm::dvec3 mirror = direction + 2.0 * cos_view * normal;
+    mirror.z = std::abs(mirror.z);
+    water_sky = sky_map_->at(mirror);
+  }
+  return path.transmission * surface_radiance(blend, cos_view, cos_sun, water_sky) + path.path_radiance;
 }
 
 std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
