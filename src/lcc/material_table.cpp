@@ -139,6 +139,31 @@ const MaterialProperties& MaterialTable::operator[](package::Material material) 
   return rows_.at(static_cast<std::size_t>(material) - 1);
 }
 
+int MaterialTable::add_extra(MaterialProperties row) {
+  const int code = kFirstExtraMaterial + static_cast<int>(extra_count());
+  if (code > kLastExtraMaterial) {
+    throw InputError("a scene may define at most " +
+                      std::to_string(kLastExtraMaterial - kFirstExtraMaterial + 1) +
+                      " materials beyond the land cover (boats' parts); this one has more");
+  }
+  row.material = static_cast<package::Material>(code);
+  rows_.push_back(row);
+  return code;
+}
+
+const MaterialProperties* MaterialTable::find(int code) const {
+  const auto classes = static_cast<int>(package::materials().size());
+  std::size_t slot = 0;
+  if (code >= 1 && code <= classes) {
+    slot = static_cast<std::size_t>(code - 1);
+  } else if (code >= kFirstExtraMaterial && code < kFirstExtraMaterial + static_cast<int>(extra_count())) {
+    slot = static_cast<std::size_t>(classes + code - kFirstExtraMaterial);
+  } else {
+    return nullptr;
+  }
+  return &rows_[slot];
+}
+
 BandAttributes band_attributes(const MaterialTable& table, const radiometry::SpectralBand& band,
                                double sun_elevation_deg) {
   BandAttributes out{band, {}, {}};

@@ -41,6 +41,11 @@ struct MaterialProperties {
   double laser_reflectance(double wavelength_m) const;
 };
 
+// Codes of the materials a table holds beyond the land-cover classes (boats' parts, issue 8):
+// from here to 254 (255 is "no class"), in the order they were added.
+inline constexpr int kFirstExtraMaterial = 128;
+inline constexpr int kLastExtraMaterial = 254;
+
 class MaterialTable {
  public:
   static MaterialTable builtin();
@@ -49,10 +54,18 @@ class MaterialTable {
   static MaterialTable read_csv(const std::filesystem::path& path);
 
   const MaterialProperties& operator[](package::Material material) const;
+  // The land-cover classes in Material order, then the extra materials in code order.
   const std::vector<MaterialProperties>& all() const { return rows_; }
 
+  // Adds a material no legend maps to (its `material` field is set to the new code) and returns
+  // its code; throws InputError when all the extra codes are taken.
+  int add_extra(MaterialProperties row);
+  std::size_t extra_count() const { return rows_.size() - package::materials().size(); }
+  // A land-cover class or an extra material by its code; null for codes it does not hold.
+  const MaterialProperties* find(int code) const;
+
  private:
-  std::vector<MaterialProperties> rows_;  // in Material order
+  std::vector<MaterialProperties> rows_;
 };
 
 // What a band needs per class, computed once when the band is switched to: emitted in-band

@@ -213,6 +213,7 @@ std::vector<RegionImage> build_regions(const MaterialTable& table, const RegionO
   std::vector<RegionImage> regions;
   for (const MaterialProperties& m : table.all()) {
     const auto code = static_cast<std::size_t>(m.material);
+    if (code >= static_cast<std::size_t>(kFirstExtraMaterial)) continue;  // no land cover draws it
     if (regions.size() <= code) regions.resize(code + 1);
     const auto image = images.find(m.material);
     regions[code] = image == images.end() ? synthesize_region(m, options)

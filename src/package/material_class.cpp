@@ -54,4 +54,10 @@ const MaterialInfo& material_info(Material material) {
   return *it;
 }
 
+bool is_water(Material material) {
+  const auto it = std::find_if(kMaterials.begin(), kMaterials.end(),
+                               [&](const MaterialInfo& info) { return info.material == material; });
+  return it != kMaterials.end() && it->water;
+}
+
 }  // namespace littoral::package

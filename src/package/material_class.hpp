@@ -48,5 +48,7 @@ struct MaterialInfo {
 std::span<const MaterialInfo> materials();
 std::optional<Material> material_from_name(std::string_view name);
 const MaterialInfo& material_info(Material material);
+// Whether the ocean may draw on the class; false for codes without an entry (boats' parts, lcc).
+bool is_water(Material material);
 
 }  // namespace littoral::package

@@ -139,6 +139,21 @@ TEST(SignalModelTest, SplattedPixelsBlendTheirClassesReflectances) {
               1e-12);
 }
 
+// A boat part's row (an extra code of the table, vessel/appearance.hpp) reflects with its own
+// laser reflectance and Blinn-Phong lobe.
+TEST(SignalModelTest, ExtraMaterialsReflectWithTheirOwnRows) {
+  lcc::MaterialTable boats = materials();
+  lcc::MaterialProperties deck = boats[package::Material::kVesselHull];
+  deck.reflectance_1064 = 0.8;
+  deck.specular = 0.0;
+  const int code = boats.add_extra(deck);
+  const SignalModel model(sensor_with(noiseless()), boats);
+  EXPECT_DOUBLE_EQ(model.surfaces().material(code).diffuse, 0.8);
+  EXPECT_FALSE(model.surfaces().material(code).water);
+  EXPECT_NEAR(model.surfaces().monostatic_brdf(lcc::SurfaceBlend{code}, 0.6), 0.8 / kPi, 1e-15);
+  EXPECT_EQ(model.surfaces().material(code + 1).diffuse, model.surfaces().material(255).diffuse);
+}
+
 TEST(SignalModelTest, SunlitPlateGivesTheInBandSolarBackground) {
   const SignalModel model(sensor_with(noiseless()), materials());
   // The sun's in-band irradiance: a 5772 K blackbody at 1 au, about 0.64 W/m^2 per nm at 1064 nm.
