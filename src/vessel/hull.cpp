@@ -20,6 +20,20 @@ void add_quad(HullMesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c,
 
 }  // namespace
 
+void tag_deck(HullMesh& hull) {
+  if (hull.vertices.empty()) return;
+  double top = hull.vertices.front().z;
+  for (const glm::dvec3& v : hull.vertices) top = std::max(top, v.z);
+  hull.parts = {HullPart{"hull", {}, {}, {}}, HullPart{"deck", {}, {}, {}}};
+  hull.triangle_parts.assign(hull.triangles.size(), 0);
+  for (std::size_t t = 0; t < hull.triangles.size(); ++t) {
+    const auto& corners = hull.triangles[t];
+    const bool deck = std::all_of(corners.begin(), corners.end(),
+                                  [&](std::uint32_t v) { return hull.vertices[v].z >= top - 1e-9; });
+    if (deck) hull.triangle_parts[t] = 1;
+  }
+}
+
 HullMesh box_hull(double length_m, double beam_m, double depth_m) {
   const double x = 0.5 * length_m, y = 0.5 * beam_m;
   HullMesh mesh;
@@ -31,6 +45,7 @@ HullMesh box_hull(double length_m, double beam_m, double depth_m) {
   add_quad(mesh, 2, 3, 7, 6);  // port
   add_quad(mesh, 1, 2, 6, 5);  // bow
   add_quad(mesh, 3, 0, 4, 7);  // stern
+  tag_deck(mesh);
   return mesh;
 }
 
@@ -96,6 +111,7 @@ HullMesh wigley_hull(double length_m, double beam_m, double draft_m, double free
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh.triangles.push_back(t);
     }
   }
+  tag_deck(mesh);
   return mesh;
 }
 
@@ -136,6 +152,7 @@ HullMesh planing_hull(double length_m, double beam_m, double draft_m, double fre
   if (volume < 0.0) {
     for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
   }
+  tag_deck(mesh);
   return mesh;
 }
 

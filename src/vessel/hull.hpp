@@ -11,14 +11,31 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace littoral::vessel {
 
+// A named part of a hull's surface, so each can have its own radiometric material
+// (vessel/appearance.hpp): the parametric hulls' "hull" (bottom and sides) and "deck", or an OBJ
+// file's `usemtl` materials with the Blinn-Phong colours its .mtl gives them.
+struct HullPart {
+  std::string name;
+  std::optional<std::array<double, 3>> diffuse;  // MTL Kd (linear)
+  std::optional<double> specular;                // MTL Ks, its mean
+  std::optional<double> shininess;               // MTL Ns
+};
+
 struct HullMesh {
   std::vector<glm::dvec3> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+  std::vector<HullPart> parts{HullPart{"hull", {}, {}, {}}};
+  std::vector<std::uint16_t> triangle_parts;  // per triangle, into parts; missing: the first
+
+  std::size_t part_of(std::size_t triangle) const {
+    return triangle < triangle_parts.size() ? triangle_parts[triangle] : 0;
+  }
 };
 
 struct SolidProperties {
@@ -26,6 +43,10 @@ struct SolidProperties {
   glm::dvec3 centroid{0.0};
   glm::dmat3 inertia_per_density{0.0};  // about the centroid, for density 1 (kg/m^3)
 };
+
+// The parametric hulls' parts: "hull", and "deck" for the facets whose corners are all at the
+// mesh's top (the deck at the freeboard).
+void tag_deck(HullMesh& hull);
 
 // Length along x, beam along y, depth along z; keel at z = 0, centred in x and y.
 HullMesh box_hull(double length_m, double beam_m, double depth_m);
