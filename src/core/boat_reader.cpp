@@ -33,6 +33,43 @@ std::variant<GeodeticPosition, LocalPosition> read_start(TomlTableReader& boat) 
   return read_place(table, boat, "position");
 }
 
+// [[boat.part]]: a part's material, the base class's values replaced where given (the material
+// table's ranges; temperatures up to 1500 K, for engine covers and exhausts).
+BoatPartConfig read_part(TomlTableReader& table) {
+  BoatPartConfig part;
+  part.line = table.line();
+  part.part = table.string("name", "a hull part: \"hull\", \"deck\" or an OBJ usemtl material");
+  if (auto base = table.optional_string("base", "a material class name")) part.base = *base;
+  if (auto albedo = table.optional_number_array("albedo", {0.0, 1.0, ""}, 3)) {
+    if (albedo->size() != 3) table.fail_value("albedo", "three numbers in [0, 1]: red, green, blue");
+    part.albedo = std::array<double, 3>{(*albedo)[0], (*albedo)[1], (*albedo)[2]};
+  }
+  const NumberRange fraction{0.0, 1.0, ""};
+  const NumberRange emissivity{0.0, 1.0, "", true, false};
+  part.temperature_k = table.optional_number("temperature_k", {150.0, 1500.0, "kelvin", true, false});
+  part.sun_heating_k = table.optional_number("sun_heating_k", {0.0, 60.0, "kelvin"});
+  part.emissivity_mwir = table.optional_number("emissivity_mwir", emissivity);
+  part.emissivity_lwir = table.optional_number("emissivity_lwir", emissivity);
+  part.reflectance_1064 = table.optional_number("reflectance_1064", fraction);
+  part.reflectance_1550 = table.optional_number("reflectance_1550", fraction);
+  part.specular = table.optional_number("specular", fraction);
+  part.shininess = table.optional_number("shininess", {1.0, 10000.0, ""});
+  table.finish();
+  return part;
+}
+
+HotSpotConfig read_hot_spot(TomlTableReader& table) {
+  HotSpotConfig spot;
+  const NumberRange body{-1000.0, 1000.0, "metres (body frame)"};
+  spot.x_m = table.number("x_m", body);
+  spot.y_m = table.number("y_m", body);
+  spot.z_m = table.number("z_m", body);
+  spot.radius_m = table.number("radius_m", {0.0, 100.0, "metres", true, false});
+  spot.temperature_k = table.number("temperature_k", {150.0, 2000.0, "kelvin", true, false});
+  table.finish();
+  return spot;
+}
+
 BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_dir) {
   BoatConfig boat;
   boat.name = table.string("name", "a boat name");
@@ -75,6 +112,20 @@ BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_
     if (boat.max_thrust_n <= 0.0) {
       table.fail_value("waypoint", "waypoints together with max_thrust_n above 0 (the autopilot "
                                    "steers and drives with the stern thruster)");
+    }
+  }
+  if (table.has("part")) {
+    std::set<std::string> parts;
+    for (TomlTableReader& part : table.array_of_tables("part", "an array of [[boat.part]] tables")) {
+      boat.parts.push_back(read_part(part));
+      if (!parts.insert(boat.parts.back().part).second) {
+        part.fail("name", "part '" + boat.parts.back().part + "' has two [[boat.part]] tables");
+      }
+    }
+  }
+  if (table.has("hot_spot")) {
+    for (TomlTableReader& spot : table.array_of_tables("hot_spot", "an array of [[boat.hot_spot]] tables")) {
+      boat.hot_spots.push_back(read_hot_spot(spot));
     }
   }
   table.finish();

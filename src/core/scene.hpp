@@ -4,6 +4,7 @@
 
 #include "core/positions.hpp"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -128,6 +129,28 @@ struct OceanSceneConfig {
 // in every pass. Body frame: x to the bow, y to port, z up, z = 0 the design waterline.
 enum class HullShape { kBox, kWigley, kPlaning, kObj };
 
+// A boat part's material for every sensor (issue 8, item 1): the row of the material class
+// `base` (data/materials/materials.csv; default vessel_hull) with any of these replaced; an OBJ
+// part's visual albedo, specular and shininess default to its .mtl's Kd, Ks and Ns. Checked
+// against the hull's parts (and `base` against the classes) when the fleet is built.
+struct BoatPartConfig {
+  std::string part;                    // "hull", "deck" or an OBJ usemtl material
+  std::string base = "vessel_hull";
+  std::optional<std::array<double, 3>> albedo;
+  std::optional<double> temperature_k, sun_heating_k, emissivity_mwir, emissivity_lwir,
+      reflectance_1064, reflectance_1550, specular, shininess;
+  int line = 0;                        // of the table in the scene file, for errors
+};
+
+// A hot spot on a boat (engine, exhaust): the surface near the body-frame point is heated
+// towards temperature_k, T = T_part + (T_hot - T_part) exp(-d^2 / r^2) at distance d (the
+// hottest spot where several overlap).
+struct HotSpotConfig {
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;  // body frame: x to the bow, y to port, z up
+  double radius_m = 0.5;
+  double temperature_k = 350.0;
+};
+
 struct BoatConfig {
   std::string name;                       // unique among the boats
   HullShape hull = HullShape::kWigley;
@@ -150,6 +173,8 @@ struct BoatConfig {
   std::vector<std::variant<GeodeticPosition, LocalPosition>> waypoints;
   double cruise_speed_mps = 5.0;
   double arrival_radius_m = 20.0;
+  std::vector<BoatPartConfig> parts;      // [[boat.part]]: materials other than vessel_hull
+  std::vector<HotSpotConfig> hot_spots;   // [[boat.hot_spot]]
 };
 
 struct SunConfig {

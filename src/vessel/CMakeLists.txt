@@ -3,6 +3,6 @@
 # rigid body and its sub-stepped integration.
 find_package(tinyobjloader CONFIG REQUIRED)
 littoral_module(vessel
-  SOURCES hull.cpp hull_forces.cpp obj_hull.cpp vessel.cpp fleet.cpp autopilot.cpp
-  DEPENDS littoral::core littoral::geo littoral::ocean glm::glm
+  SOURCES hull.cpp hull_forces.cpp obj_hull.cpp vessel.cpp fleet.cpp autopilot.cpp appearance.cpp
+  DEPENDS littoral::core littoral::geo littoral::ocean littoral::lcc glm::glm
   PRIVATE_DEPENDS tinyobjloader::tinyobjloader_double)

@@ -176,6 +176,15 @@ const BadCase kBadCases[] = {
     {"boat_waypoints_without_thrust", "[[sensor]]",
      "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.waypoint]]\nx_m = 10.0\ny_m = 0.0\n\n[[sensor]]",
      "boat[0].waypoint", "[[boat.waypoint]]", {"max_thrust_n above 0"}},
+    {"boat_part_albedo", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.part]]\nname = \"deck\"\nalbedo = [0.5, 0.5]\n\n[[sensor]]",
+     "boat[0].part[0].albedo", "albedo", {"three numbers in [0, 1]"}},
+    {"boat_part_twice", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.part]]\nname = \"deck\"\n[[boat.part]]\nname = 'deck'\n\n[[sensor]]",
+     "boat[0].part[1].name", "name = 'deck'", {"two [[boat.part]] tables"}},
+    {"boat_hot_spot_temperature", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.hot_spot]]\nx_m = 0.0\ny_m = 0.0\nz_m = 1.0\nradius_m = 0.5\ntemperature_k = 3000.0\n\n[[sensor]]",
+     "boat[0].hot_spot[0].temperature_k", "temperature_k", {"= 3000.0", "(150, 2000] kelvin"}},
     {"follow_unknown_boat", "name = \"camera\"\nposition = { lat_deg = 36.958, lon_deg = -3.459, height_m = 4000.0 }",
      "name = \"camera\"\nfollow = { boat = \"ghost\" }", "sensor[0].follow.boat", "follow =",
      {"= \"ghost\"", "the name of a [[boat]]"}},
@@ -273,6 +282,26 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[0].waypoints[1]));
   EXPECT_DOUBLE_EQ(scene.boats[0].cruise_speed_mps, 4.0);
   EXPECT_DOUBLE_EQ(scene.boats[0].arrival_radius_m, 30.0);
+  ASSERT_EQ(scene.boats[0].parts.size(), 1u);
+  const BoatPartConfig& deck = scene.boats[0].parts[0];
+  EXPECT_EQ(deck.part, "deck");
+  EXPECT_EQ(deck.base, "bare_rock");
+  EXPECT_EQ(*deck.albedo, (std::array<double, 3>{0.6, 0.55, 0.5}));
+  EXPECT_DOUBLE_EQ(*deck.temperature_k, 305.0);
+  EXPECT_DOUBLE_EQ(*deck.sun_heating_k, 12.0);
+  EXPECT_DOUBLE_EQ(*deck.emissivity_mwir, 0.88);
+  EXPECT_DOUBLE_EQ(*deck.emissivity_lwir, 0.93);
+  EXPECT_DOUBLE_EQ(*deck.reflectance_1064, 0.4);
+  EXPECT_DOUBLE_EQ(*deck.reflectance_1550, 0.35);
+  EXPECT_DOUBLE_EQ(*deck.specular, 0.1);
+  EXPECT_DOUBLE_EQ(*deck.shininess, 20.0);
+  EXPECT_GT(deck.line, 0);
+  ASSERT_EQ(scene.boats[0].hot_spots.size(), 1u);
+  EXPECT_DOUBLE_EQ(scene.boats[0].hot_spots[0].x_m, -6.0);
+  EXPECT_DOUBLE_EQ(scene.boats[0].hot_spots[0].z_m, 2.5);
+  EXPECT_DOUBLE_EQ(scene.boats[0].hot_spots[0].radius_m, 1.2);
+  EXPECT_DOUBLE_EQ(scene.boats[0].hot_spots[0].temperature_k, 380.0);
+  EXPECT_TRUE(scene.boats[1].parts.empty());
   EXPECT_EQ(scene.boats[2].hull, HullShape::kObj);
   EXPECT_TRUE(scene.boats[2].obj.is_absolute());
   EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[2].position));
