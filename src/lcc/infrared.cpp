@@ -81,7 +81,7 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     const MaterialProperties& m = table.all()[i];
     const auto code = static_cast<std::size_t>(m.material);
     if (classes_.size() <= code) classes_.resize(code + 1);
-    const bool water = package::material_info(m.material).water;
+    const bool water = package::is_water(m.material);
     const double emissivity = 1.0 - attributes.reflectance[i];
     const double planck = emissivity > 0.0 ? attributes.emitted_radiance[i] / emissivity : 0.0;
     ClassRadiance& c = classes_[code];
@@ -130,6 +130,13 @@ double InfraredBand::surface_radiance(int class_code, double cos_view, double co
 
 double InfraredBand::surface_radiance(const SurfaceBlend& blend, double cos_view, double cos_sun,
                                       std::optional<double> water_sky) const {
+  if (blend.temperature_k > 0.0) {  // a surface at its own temperature: eps B(T) exactly
+    const ClassRadiance& c = of(blend.primary);
+    double reflected = sky_;
+    if (cos_sun > 0.0) reflected += sun_at_ground_ * cos_sun / std::numbers::pi;
+    return c.emissivity * radiometry::band_radiance(band_.lo_m, band_.hi_m, blend.temperature_k) +
+           (1.0 - c.emissivity) * reflected;
+  }
   const double first = surface_radiance(blend.primary, cos_view, cos_sun, blend.variation, water_sky);
   if (blend.weight <= 0.0) return first;
   return (1.0 - blend.weight) * first +

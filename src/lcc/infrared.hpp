@@ -13,7 +13,8 @@
 // at T + temperature_contrast_k v for its region variation v, B(T + c v) interpolated by the
 // quartic through the band radiance at v = 0, +-1/2, +-1, computed once per switch (within
 // 1.1e-9 relative of the band integral for the table's contrasts, tests/lcc/infrared_test.cpp).
-// Plain C++.
+// A pixel with its own temperature (boats' parts, vessel/appearance.hpp) radiates its class's
+// emissivity times the band integral at that temperature, evaluated there. Plain C++.
 
 #include "core/scene.hpp"
 #include "lcc/material_table.hpp"

@@ -244,7 +244,12 @@ void SceneRenderer::build_boats() {
     starts.push_back(std::move(start));
   }
   fleet_ = std::make_unique<vessel::Fleet>(std::move(starts), ocean_, scene_->time_s, *frame_);
-  boat_pass_ = std::make_unique<BoatPass>(*fleet_, *frame_, scene_->output.wants(ImageKind::kVisual));
+  std::vector<const vessel::HullMesh*> hulls;
+  for (std::size_t i = 0; i < fleet_->size(); ++i) hulls.push_back(&fleet_->vessel(i).config().hull);
+  appearance_ = vessel::fleet_appearance(scene_->boats, hulls, lcc::MaterialTable::builtin(),
+                                         scene_->source_file);
+  boat_pass_ = std::make_unique<BoatPass>(*fleet_, appearance_, *frame_,
+                                          scene_->output.wants(ImageKind::kVisual));
   clipmap_->set_boats(boat_pass_.get());
   log::info("boats: {} on {}", fleet_->size(), ocean_ ? "the FFT ocean" : "calm water");
 }
@@ -269,7 +274,18 @@ SensorConfig SceneRenderer::on_boat(const SensorConfig& sensor) const {
   return posed;
 }
 
-// Ground truth for the frame: each boat's position, attitude and velocity.
+namespace {
+
+// Each hull part's material code in the G-buffer's class channel, by part name.
+nlohmann::json part_codes(const vessel::HullMesh& hull, const vessel::BoatAppearance& look) {
+  nlohmann::json codes = nlohmann::json::object();
+  for (std::size_t p = 0; p < hull.parts.size(); ++p) codes[hull.parts[p].name] = look.part_codes.at(p);
+  return codes;
+}
+
+}  // namespace
+
+// Ground truth for the frame: each boat's position, attitude, velocity and parts' codes.
 nlohmann::json SceneRenderer::boats_record() const {
   nlohmann::json boats = nlohmann::json::array();
   for (std::size_t i = 0; i < fleet_->size(); ++i) {
@@ -287,7 +303,9 @@ nlohmann::json SceneRenderer::boats_record() const {
                      {"heading_deg", heading},
                      {"pitch_deg", std::asin(std::clamp(bow.z, -1.0, 1.0)) * kDeg},
                      {"roll_deg", std::asin(std::clamp(port.z, -1.0, 1.0)) * kDeg},
-                     {"velocity_mps", {s.velocity.x, s.velocity.y, s.velocity.z}}});
+                     {"velocity_mps", {s.velocity.x, s.velocity.y, s.velocity.z}},
+                     {"part_material_codes", part_codes(fleet_->vessel(i).config().hull,
+                                                        appearance_.boats.at(i))}});
   }
   return boats;
 }
@@ -295,8 +313,7 @@ nlohmann::json SceneRenderer::boats_record() const {
 const ladar::SignalModel& SceneRenderer::ladar_model(const SensorConfig& sensor) {
   auto found = ladars_.find(sensor.name);
   if (found == ladars_.end()) {
-    static const lcc::MaterialTable materials = lcc::MaterialTable::builtin();
-    found = ladars_.emplace(sensor.name, ladar::SignalModel(sensor, materials)).first;
+    found = ladars_.emplace(sensor.name, ladar::SignalModel(sensor, appearance_.materials)).first;
   }
   return found->second;
 }
@@ -338,7 +355,6 @@ void SceneRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
 }
 
 double SceneRenderer::set_infrared(bool mwir, bool lwir) {
-  static const lcc::MaterialTable materials = lcc::MaterialTable::builtin();
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::pair<ImageKind, lcc::InfraredBand>> bands;
   for (const auto& [kind, band, on] : {std::tuple{ImageKind::kMwir, radiometry::mwir_band(), mwir},
@@ -351,7 +367,7 @@ double SceneRenderer::set_infrared(bool mwir, bool lwir) {
                                                                lighting_.sun_direction_enu))
                        .first;
     }
-    bands.emplace_back(kind, lcc::InfraredBand(materials, band, conditions->second));
+    bands.emplace_back(kind, lcc::InfraredBand(appearance_.materials, band, conditions->second));
   }
   infrared_ = std::move(bands);
   const double ms = milliseconds_since(start);

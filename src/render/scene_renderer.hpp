@@ -82,6 +82,8 @@ class SceneRenderer {
   const WaterPass* water() const;
   // The scene's boats (null without [[boat]] tables, or with the reference renderer).
   const vessel::Fleet* fleet() const { return fleet_.get(); }
+  // The boats' parts' materials and hot spots; null without boats.
+  const vessel::FleetAppearance* appearance() const { return fleet_ ? &appearance_ : nullptr; }
   // Keep the G-buffer's surface attachment (normal, class) in the frame's images (tests).
   void keep_surface(bool keep) { keep_surface_ = keep; }
   std::vector<SensorFrame> render_all(int frame_index = 0);
@@ -110,6 +112,8 @@ class SceneRenderer {
   bool keep_surface_ = false;
   std::optional<ocean::OceanConfig> ocean_;  // the drawn sea's configuration
   std::unique_ptr<vessel::Fleet> fleet_;
+  // The material table every sensor uses: the built-in classes and the boats' parts.
+  vessel::FleetAppearance appearance_{lcc::MaterialTable::builtin(), {}};
   std::unique_ptr<BoatPass> boat_pass_;
 };
 

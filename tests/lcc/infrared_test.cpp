@@ -51,6 +51,44 @@ TEST(InfraredTest, LandEmitsItsPlanckRadianceAndReflectsTheSky) {
   EXPECT_EQ(band.emitted(255), band.emitted(static_cast<int>(package::Material::kBareSoil)));
 }
 
+// A boat part (an extra code, vessel/appearance.hpp) radiates its row's emissivity times the
+// band integral at the temperature its pixel carries (a hot spot), in both bands; the G-buffer
+// decoding reads that temperature from the blend attachment for extra codes only.
+TEST(InfraredTest, SurfacesAtTheirOwnTemperatureRadiateItsPlanckIntegral) {
+  MaterialTable boats = table();
+  MaterialProperties hatch = boats[package::Material::kVesselHull];
+  hatch.emissivity_mwir = 0.6;
+  hatch.emissivity_lwir = 0.85;
+  const int code = boats.add_extra(hatch);
+  ASSERT_EQ(code, kFirstExtraMaterial);
+  EXPECT_EQ(boats.find(code)->emissivity_lwir, 0.85);
+  for (const radiometry::SpectralBand& b : {radiometry::lwir_band(), radiometry::mwir_band()}) {
+    const InfraredBand band(boats, b, night());
+    const double e = b.kind == radiometry::BandKind::kLwir ? 0.85 : 0.6;
+    for (const double t : {250.0, 293.0, 420.0, 800.0}) {
+      SurfaceBlend pixel{code};
+      pixel.temperature_k = t;
+      const double expected = e * radiometry::band_radiance(b.lo_m, b.hi_m, t) + (1.0 - e) * band.sky_radiance();
+      EXPECT_NEAR(band.surface_radiance(pixel, 0.8, -0.1), expected, 1e-12 * expected) << t;
+    }
+    // Without a temperature of its own, the part's row's model, as for any class (night: T_k).
+    const double planck = radiometry::band_radiance(b.lo_m, b.hi_m, hatch.temperature_k);
+    const double expected = e * planck + (1.0 - e) * band.sky_radiance();
+    EXPECT_NEAR(band.surface_radiance(SurfaceBlend{code}, 0.8, -0.1), expected, 1e-9 * expected);
+  }
+  // The blend attachment: (second class, weight, variation, variation) for land, the
+  // temperature in channel 2 for an extra code.
+  const std::vector<float> surface{0.0f, 0.0f, 1.0f, static_cast<float>(code), 0.0f, 0.0f, 1.0f, 14.0f};
+  const std::vector<float> blend{255.0f, 0.0f, 415.5f, 0.0f, 12.0f, 0.25f, 0.5f, -0.5f};
+  const SurfaceBlend boat = surface_blend(surface, blend, 0), land = surface_blend(surface, blend, 1);
+  EXPECT_EQ(boat.primary, code);
+  EXPECT_FLOAT_EQ(static_cast<float>(boat.temperature_k), 415.5f);
+  EXPECT_EQ(boat.variation, 0.0);
+  EXPECT_EQ(land.temperature_k, 0.0);
+  EXPECT_EQ(land.second, 12);
+  EXPECT_DOUBLE_EQ(land.variation, 0.5);
+}
+
 // A region's variation v heats or cools the class by temperature_contrast_k v: the quartic
 // through five band integrals against the band integral at T + dT, in both bands, for every
 // class's contrast, at nodes and between them (worst 1.1e-9 relative); a splatted pixel is the

@@ -7,6 +7,7 @@
 
 #include "data-prep/prep.hpp"
 #include "gl/context.hpp"
+#include "lcc/material_table.hpp"
 #include "package/material_class.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/support/flat_package.hpp"
@@ -249,8 +250,10 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   const double sea_level = renderer.water()->store().sea_level_m(9500.0, -5200.0);
   const double camera_above_sea = first.pose.geodetic.height_m - sea_level;
   EXPECT_NEAR(first.images.range_m[centre], camera_above_sea - 2.0, 0.05);
+  // The deck's own material code (the vessel_hull row, as no [[boat.part]] replaces it).
   EXPECT_EQ(std::lround(first.images.surface[4 * centre + 3]),
-            static_cast<long>(package::Material::kVesselHull));
+            first.record.boats[0]["part_material_codes"]["deck"].get<long>());
+  EXPECT_EQ(first.record.boats[0]["part_material_codes"]["hull"].get<int>(), lcc::kFirstExtraMaterial);
   EXPECT_EQ(std::lround(first.images.surface[3]), static_cast<long>(package::Material::kSeaWater));
   EXPECT_NE(first.images.lwir[centre], first.images.lwir[0]);
   ASSERT_TRUE(first.record.boats.is_array());
@@ -263,6 +266,67 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   EXPECT_GT(x, 9500.0 - 13.0);
   EXPECT_LT(std::abs(later.record.boats[0]["local_m"][1].get<double>() + 5200.0), 0.5);
   EXPECT_NE(later.images.range_m[centre], first.images.range_m[centre]);
+}
+
+// Boats' parts and hot spots (issue 8, item 1): the patrol boat's deck painted red with its own
+// laser reflectance and LWIR emissivity, and an engine hot spot of 420 K and 1.5 m on the deck
+// amidships, under a nadir camera 80 m up (0.66 m pixels): deck pixels carry the deck's code
+// and, away from the spot, exactly its row's temperature at the sun's elevation; the hottest
+// pixel sits over the spot and reads the closed form's temperature for its distance; the LWIR
+// sees it hotter by the Planck integral; the visual deck is red.
+TEST_F(WaterGLTest, BoatPartsAndHotSpotsReachEverySensor) {
+  Scene s = scene(9500.0, -5200.0, 80.0, -90.0, 64, 30.0);
+  s.sensors.front().attitude = {0.0, -90.0, 0.0};
+  s.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kLwir};
+  BoatConfig boat = patrol_boat();
+  BoatPartConfig deck;
+  deck.part = "deck";
+  deck.albedo = std::array<double, 3>{0.6, 0.05, 0.05};
+  deck.emissivity_lwir = 0.8;
+  deck.reflectance_1064 = 0.7;
+  boat.parts = {deck};
+  boat.hot_spots = {HotSpotConfig{0.0, 0.0, 2.0, 1.5, 420.0}};
+  s.boats = {boat};
+  const geo::SceneFrame frame(s.anchor);
+  const TerrainScene terrain = load_terrain(s, frame);
+  SceneRenderer renderer(s, frame, terrain);
+  renderer.keep_surface(true);
+  const SensorFrame f = renderer.render(s.sensors.front(), 0);
+  const long deck_code = f.record.boats[0]["part_material_codes"]["deck"].get<long>();
+  const lcc::MaterialProperties vessel = lcc::MaterialTable::builtin()[package::Material::kVesselHull];
+  const double part_t = vessel.temperature(s.sun.elevation_deg);
+  std::size_t deck_pixels = 0, hottest = 0, cool = 0;
+  double hottest_t = 0.0;
+  for (std::size_t p = 0; p < f.images.pixel_count(); ++p) {
+    if (std::lround(f.images.surface[4 * p + 3]) != deck_code) continue;
+    ++deck_pixels;
+    const double t = f.images.blend[4 * p + 2];
+    EXPECT_GE(t, part_t - 1e-3);
+    EXPECT_LE(t, 420.0 + 1e-3);
+    if (t > hottest_t) hottest_t = t, hottest = p;
+    const long dx = static_cast<long>(p % 64) - 32, dy = static_cast<long>(p / 64) - 32;
+    if (dx * dx + dy * dy > 12 * 12) {  // more than 7.9 m from the spot: the part's temperature
+      EXPECT_NEAR(t, part_t, 1e-3) << p;
+      cool = p;
+    }
+  }
+  ASSERT_GT(deck_pixels, 150u);
+  ASSERT_GT(cool, 0u);
+  // The hottest pixel is within two pixels of the image centre (the spot under the camera) and
+  // as hot as the closed form at its distance from the spot allows (at most 1.4 m off centre).
+  const long hx = static_cast<long>(hottest % 64) - 32, hy = static_cast<long>(hottest / 64) - 32;
+  EXPECT_LE(hx * hx + hy * hy, 8);
+  EXPECT_GT(hottest_t, part_t + (420.0 - part_t) * std::exp(-1.4 * 1.4 / 2.25));
+  EXPECT_GT(f.images.lwir[hottest], 1.5 * f.images.lwir[cool]);
+  // The red deck in the visual.
+  const std::size_t c = cool * 3;
+  EXPECT_GT(f.images.visual_rgb[c], 4.0f * f.images.visual_rgb[c + 1]);
+  // The deck's row has the scene's values and the rest of vessel_hull's (the ladar's and IR's).
+  const vessel::FleetAppearance& look = *renderer.appearance();
+  const lcc::MaterialProperties& row = *look.materials.find(static_cast<int>(deck_code));
+  EXPECT_EQ(row.reflectance_1064, 0.7);
+  EXPECT_EQ(row.emissivity_lwir, 0.8);
+  EXPECT_EQ(row.emissivity_mwir, vessel.emissivity_mwir);
 }
 
 // A sensor on the boat's mount, 30 m astern and 12 m up, looking ahead and down: the boat stays
@@ -282,7 +346,7 @@ TEST_F(WaterGLTest, ASensorFollowsItsBoat) {
   auto boat_pixels = [](const SensorFrame& f) {
     std::vector<std::size_t> pixels;
     for (std::size_t p = 0; p < f.images.pixel_count(); ++p) {
-      if (std::lround(f.images.surface[4 * p + 3]) == static_cast<long>(package::Material::kVesselHull)) {
+      if (std::lround(f.images.surface[4 * p + 3]) >= lcc::kFirstExtraMaterial) {
         pixels.push_back(p);
       }
     }
