@@ -84,6 +84,7 @@ OceanSurface::OceanSurface(const OceanConfig& config) : config_(config) {
     }
     foam_lattice_.resize(specs_.size());
   }
+  band_time_.assign(band_depths_.size(), time_);
 }
 
 WaveCascade& OceanSurface::cascade(int band, int index) {
@@ -131,6 +132,18 @@ void OceanSurface::update(double t) {
     }
   });
   time_ = t;
+  band_time_.assign(band_depths_.size(), t);
+}
+
+void OceanSurface::update(double t, std::span<const int> bands) {
+  std::vector<std::size_t> chosen;
+  for (std::size_t b = 0; b < band_depths_.size(); ++b) {
+    if (b != 0 && std::find(bands.begin(), bands.end(), static_cast<int>(b)) == bands.end()) continue;
+    for (std::size_t c = 0; c < specs_.size(); ++c) chosen.push_back(b * specs_.size() + c);
+  }
+  parallel_for(chosen.size(), [&](std::size_t i) { cascades_[chosen[i]]->evaluate(t); });
+  time_ = t;
+  for (std::size_t i = 0; i < chosen.size(); i += specs_.size()) band_time_[chosen[i] / specs_.size()] = t;
 }
 
 FoamHistory::Lattice OceanSurface::foam_lattice(int index) const {
@@ -161,19 +174,32 @@ int OceanSurface::transforms_per_update() const {
 
 namespace {
 
-PointFields fields_at(const OceanSurface& surface, const BandWeights& w, double x, double y) {
-  PointFields out;
-  const int fields = surface.config().velocities ? kFieldCount : kRenderFieldCount;
+// The fields Newton's inversion needs (the displacement and its derivatives), and the others.
+constexpr std::array kInversionFields{Field::kDispX, Field::kDispY, Field::kDxx, Field::kDyy, Field::kDxy};
+constexpr std::array kSurfaceFields{Field::kHeight, Field::kSlopeX, Field::kSlopeY,
+                                    Field::kVelX,   Field::kVelY,   Field::kVelZ};
+
+// `fields` at an undisplaced point, summed over cascades and blended over bands, added to `out`
+// (velocities only when the cascades have them).
+void add_fields(const OceanSurface& surface, const BandWeights& w, double x, double y,
+                std::span<const Field> fields, PointFields& out) {
+  const bool velocities = surface.config().velocities;
   for (int k = 0; k < 2; ++k) {
     if (w.weight[k] == 0.0) continue;
     for (int c = 0; c < static_cast<int>(surface.specs().size()); ++c) {
       const WaveCascade& cascade = surface.cascade(w.band[k], c);
       const Tap t = tap(cascade.spec(), x, y);
-      for (int f = 0; f < fields; ++f) {
-        out.v[f] += w.weight[k] * lerp_field(cascade.field(static_cast<Field>(f)), t);
+      for (const Field f : fields) {
+        if (static_cast<int>(f) >= kRenderFieldCount && !velocities) continue;
+        out.v[static_cast<std::size_t>(f)] += w.weight[k] * lerp_field(cascade.field(f), t);
       }
     }
   }
+}
+
+PointFields inversion_fields_at(const OceanSurface& surface, const BandWeights& w, double x, double y) {
+  PointFields out;
+  add_fields(surface, w, x, y, kInversionFields, out);
   return out;
 }
 
@@ -184,12 +210,16 @@ double field(const PointFields& p, Field f) { return p.v[static_cast<int>(f)]; }
 SurfaceSample OceanSurface::sample(const WaterPoint& point) const {
   SurfaceSample s;
   const BandWeights w = band_weights(point.depth_m);
+  for (int k = 0; k < 2; ++k) {
+    LITTORAL_CHECK(w.weight[k] == 0.0 || band_time_[static_cast<std::size_t>(w.band[k])] == time_,
+                   "the depth band sampled was evaluated at the surface's time");
+  }
   double px = point.x_m, py = point.y_m;
-  PointFields f = fields_at(*this, w, px, py);
+  PointFields f = inversion_fields_at(*this, w, px, py);
   for (; s.iterations < kNewtonIterations; ++s.iterations) {
     const double rx = px + field(f, Field::kDispX) - point.x_m;
     const double ry = py + field(f, Field::kDispY) - point.y_m;
-    if (std::hypot(rx, ry) < kNewtonTolerance_m) break;
+    if (rx * rx + ry * ry < kNewtonTolerance_m * kNewtonTolerance_m) break;
     const double a = 1.0 + field(f, Field::kDxx), d = 1.0 + field(f, Field::kDyy);
     const double b = field(f, Field::kDxy), det = a * d - b * b;
     if (det > 0.05) {  // Newton on the choppy map; near a fold, a damped fixed-point step
@@ -199,8 +229,9 @@ SurfaceSample OceanSurface::sample(const WaterPoint& point) const {
       px -= 0.5 * rx;
       py -= 0.5 * ry;
     }
-    f = fields_at(*this, w, px, py);
+    f = inversion_fields_at(*this, w, px, py);
   }
+  add_fields(*this, w, px, py, kSurfaceFields, f);  // the rest, once, where the inversion ended
   s.undisplaced = {px, py};
   s.height_m = field(f, Field::kHeight);
   const double a = 1.0 + field(f, Field::kDxx), d = 1.0 + field(f, Field::kDyy);

@@ -78,6 +78,10 @@ class OceanSurface {
   // Evaluates every cascade at time t, cascades in parallel, and brings the deep-water foam
   // lattice up to t (the per-texel foam is left to the consumer: foam() or the GPU).
   void update(double t);
+  // Evaluates deep water and the depth bands listed (indices into bands()) only, for a consumer
+  // that samples a few depths (vessel/fleet.hpp: the water under its boats); sampling a depth
+  // whose bands were not evaluated at this time is a contract error. No foam.
+  void update(double t, std::span<const int> bands);
   double time() const { return time_; }
   // The foam lattice of deep-water cascade `index` around time().
   FoamHistory::Lattice foam_lattice(int index) const;
@@ -97,6 +101,7 @@ class OceanSurface {
   std::vector<double> band_depths_;
   std::vector<double> band_hs_;
   std::vector<std::unique_ptr<WaveCascade>> cascades_;  // band-major
+  std::vector<double> band_time_;                       // when each band was last evaluated
   std::vector<std::unique_ptr<FoamHistory>> foam_history_;
   std::vector<FoamHistory::Lattice> foam_lattice_;
   double time_ = 0.0;

@@ -3,6 +3,8 @@
 
 #include "ocean/ocean_surface.hpp"
 
+#include "core/check.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -133,6 +135,31 @@ TEST(OceanSurfaceTest, DepthBandsBlendAndFadeToTheShore) {
   EXPECT_LE(surface.band_significant_height(3), 0.55 * 2.0 + 1e-12);
   surface.update(2.0);
   EXPECT_EQ(surface.sample({10.0, 10.0, 0.0}).height_m, 0.0);  // the shoreline is still
+}
+
+// Evaluating some bands only (the fleet's): they sample exactly as after a full update; a band
+// left out cannot be sampled at the new time.
+TEST(OceanSurfaceTest, SomeBandsOnlySampleAsAFullUpdateAndTheRestAreRefused) {
+  OceanConfig config = small_config();
+  config.sea.wind_speed_mps = 12.0;
+  config.foam = false;
+  config.depth_bands_m = {20.0, 6.0, 2.0};
+  OceanSurface full(config), some(config);
+  full.update(4.0);
+  const std::vector<int> bands{2};  // 6 m; deep water always
+  some.update(4.0, bands);
+  for (const double depth : {kDeep, 10.0, 6.0}) {  // deep, then between 20 and 6 m, then 6 m
+    const WaterPoint p{13.0, -7.0, depth};
+    if (some.band_weights(depth).weight[0] > 0.0 && some.band_weights(depth).band[0] == 1) {
+      EXPECT_THROW(some.sample(p), ContractError) << depth;  // the 20 m band was left out
+      continue;
+    }
+    EXPECT_EQ(some.sample(p).height_m, full.sample(p).height_m) << depth;
+  }
+  EXPECT_THROW(some.sample({13.0, -7.0, 4.0}), ContractError);  // blends 6 m with 2 m
+  EXPECT_THROW(some.sample({13.0, -7.0, 1.0}), ContractError);  // the 2 m band fading out
+  some.update(5.0);  // a full update makes every band current again
+  EXPECT_NO_THROW(some.sample({13.0, -7.0, 1.0}));
 }
 
 TEST(OceanSurfaceTest, SameSeedSameBytesWhateverTheFrameOrder) {
