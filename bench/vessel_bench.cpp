@@ -4,7 +4,9 @@
 //   the frame step dt (1/15 ... 1/1000 s; the body sub-steps inside as it needs), against a
 //   reference at dt = 1/2000 s, with the 1,088-facet hull; and
 //   the hull's facet count (288 ... 4,224) at dt = 1/250 s, against a 12,768-facet hull;
-// then the target, a ~5,000-facet hull (4,224) at 1 kHz physics for 2 s.
+// then the target, a ~5,000-facet hull (4,224) at 1 kHz physics for 2 s, in waves also
+// with the water sampled once a step on a grid under the hull (vessel/gridded_water.hpp) of
+// 1 ... 0.125 m, against the per-vertex query.
 // Error: distance between the final positions and difference of the final headings; cost: CPU
 // time of the dynamics per simulated second on one thread (the ocean's own update excluded).
 // CSV on stdout. Run through scripts/bench-vessel.sh.
@@ -75,17 +77,17 @@ Run simulate(const VesselConfig& config, double dt, bool waves, double duration 
 }
 
 void row(const char* sweep, bool waves, std::size_t facets, double dt, const Run& run,
-         const Run& reference) {
+         const Run& reference, double water_grid_m = 0.0) {
   double dh = std::remainder(run.heading_rad - reference.heading_rad, 2.0 * std::numbers::pi);
-  std::printf("%s,%s,%zu,%.6f,%.0f,%.4f,%.5f,%.4f\n", sweep, waves ? "waves" : "calm", facets, dt,
-              run.substeps_per_s, run.cpu_s * 1e3, glm::length(run.position - reference.position),
-              std::abs(dh) * 180.0 / std::numbers::pi);
+  std::printf("%s,%s,%zu,%.6f,%.0f,%.4f,%.5f,%.4f,%.3f\n", sweep, waves ? "waves" : "calm", facets,
+              dt, run.substeps_per_s, run.cpu_s * 1e3, glm::length(run.position - reference.position),
+              std::abs(dh) * 180.0 / std::numbers::pi, water_grid_m);
   std::fflush(stdout);
 }
 
 int run() {
   std::printf("sweep,water,facets,dt_s,substeps_per_s,cpu_ms_per_simulated_s,position_error_m,"
-              "heading_error_deg\n");
+              "heading_error_deg,water_grid_m\n");
   for (const bool waves : {false, true}) {
     const VesselConfig hull = wigley(32);
     const Run reference = simulate(hull, 1.0 / 2000.0, waves);
@@ -98,9 +100,17 @@ int run() {
       const VesselConfig c = wigley(stations);
       row("facets", waves, c.hull.triangles.size(), 1.0 / 250.0, simulate(c, 1.0 / 250.0, waves), fine);
     }
-    const VesselConfig target = wigley(64);
+    VesselConfig target = wigley(64);
     const Run kilohertz = simulate(target, 1.0 / 1000.0, waves, 2.0);
     row("target_1khz", waves, target.hull.triangles.size(), 1.0 / 1000.0, kilohertz, kilohertz);
+    if (!waves) continue;  // calm water is the same everywhere: no grid to sample
+    // The same run with the water sampled once a step on a grid under the hull (error against
+    // the per-vertex query above).
+    for (const double spacing : {1.0, 0.5, 0.25, 0.125}) {
+      target.water_grid_m = spacing;
+      const Run gridded = simulate(target, 1.0 / 1000.0, waves, 2.0);
+      row("water_grid_1khz", waves, target.hull.triangles.size(), 1.0 / 1000.0, gridded, kilohertz, spacing);
+    }
   }
   return 0;
 }

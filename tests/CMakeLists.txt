@@ -36,7 +36,7 @@ littoral_test(terrain_test SOURCES terrain/dem_reader_test.cpp terrain/geoid_tes
 littoral_test(ladar_test SOURCES ladar/beam_test.cpp ladar/signal_model_test.cpp
               ladar/ladar_frame_test.cpp DEPENDS littoral::ladar)
 littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp vessel/fleet_test.cpp vessel/autopilot_test.cpp
-              vessel/appearance_test.cpp
+              vessel/appearance_test.cpp vessel/gridded_water_test.cpp
               DEPENDS littoral::vessel)
 littoral_test(output_test SOURCES output/frame_writer_test.cpp DEPENDS littoral::output
               OpenImageIO::OpenImageIO)

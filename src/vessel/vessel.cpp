@@ -1,6 +1,7 @@
 #include "vessel/vessel.hpp"
 
 #include "core/error.hpp"
+#include "vessel/gridded_water.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -117,6 +118,45 @@ void Vessel::kick(double h, const Acceleration& a) {
 
 void Vessel::step(double dt_s, const WaterSurface& water) {
   if (!(dt_s > 0.0)) return;
+  if (config_.water_grid_m > 0.0) {
+    // A grid with more nodes than the hull has vertices (a large step, a fast boat) saves
+    // nothing: then the vertices ask the water themselves.
+    const glm::dvec4 box = reach(dt_s);
+    const double nodes = (std::floor((box.z - box.x) / config_.water_grid_m) + 2.0) *
+                         (std::floor((box.w - box.y) / config_.water_grid_m) + 2.0);
+    if (nodes < static_cast<double>(config_.hull.vertices.size())) {
+      advance(dt_s, GriddedWater(water, box.x, box.y, box.z, box.w, config_.water_grid_m));
+      return;
+    }
+  }
+  advance(dt_s, water);
+}
+
+// The corners of the hull's body-frame bounding box placed by the pose, grown by the distance
+// any hull point can travel in dt at the present velocities (twice, for the accelerations
+// within the step) and a grid cell.
+glm::dvec4 Vessel::reach(double dt_s) const {
+  const HullPose p = pose();
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (const glm::dvec3& v : config_.hull.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  glm::dvec2 box_lo(std::numeric_limits<double>::max()), box_hi(-std::numeric_limits<double>::max());
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+    const glm::dvec3 at = p.origin + p.orientation * corner;
+    box_lo = glm::min(box_lo, glm::dvec2(at));
+    box_hi = glm::max(box_hi, glm::dvec2(at));
+  }
+  const double radius = 0.5 * glm::length(hi - lo) + glm::length(config_.cog_body);
+  const double travel =
+      2.0 * dt_s * (glm::length(state_.velocity) + glm::length(state_.angular_velocity) * radius);
+  const double margin = travel + config_.water_grid_m;
+  return {box_lo.x - margin, box_lo.y - margin, box_hi.x + margin, box_hi.y + margin};
+}
+
+void Vessel::advance(double dt_s, const WaterSurface& water) {
   const double h_stiff = 0.2 / std::max({omega_.x, omega_.y, omega_.z});
   Acceleration a = accelerate(water);  // afresh: the water and the thruster may have changed
   int steps = 0;

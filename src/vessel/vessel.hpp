@@ -11,7 +11,8 @@
 //        (and its rotational counterpart) at the last evaluation;
 // and a drag kick never exceeds the velocity it damps (it can stop the body, not throw it
 // back), so an impact from a 5 m drop stays bounded. Each step() starts with a fresh evaluation
-// (the water and the thruster may have changed since the last). A 2 kg, 0.5 m box and a 100 m
+// (the water and the thruster may have changed since the last); with water_grid_m the step's
+// water is sampled once on a grid and interpolated (gridded_water.hpp). A 2 kg, 0.5 m box and a 100 m
 // ship are both stable at a 1/30 s frame step. Added mass is a constant addition to the inertia
 // in the body frame (never a force proportional to the acceleration, which is what blows up for
 // light hulls). Deterministic: the same inputs give the same trajectory, bit for bit.
@@ -21,6 +22,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/vec4.hpp>
 
 namespace littoral::vessel {
 
@@ -43,6 +45,10 @@ struct VesselConfig {
   bool damping = true;                 // false: no drag (energy conservation checks)
   Thruster thruster;
   WaterProperties water;
+  // > 0: each step samples the water once on a grid of this spacing over the footprint the hull
+  // can reach in the step and interpolates it per vertex (gridded_water.hpp); 0: the water is
+  // queried at every vertex for every force evaluation.
+  double water_grid_m = 0.0;
 };
 
 struct VesselState {
@@ -87,6 +93,9 @@ class Vessel {
     glm::dvec3 drag_angular{0.0};
     double drag_rate = 0.0;        // 1/s
   };
+  void advance(double dt_s, const WaterSurface& water);
+  // The scene-frame box (x0, y0, x1, y1) the hull can reach within dt.
+  glm::dvec4 reach(double dt_s) const;
   Wrench total_wrench(const WaterSurface& water);
   Acceleration accelerate(const WaterSurface& water);
   void kick(double h, const Acceleration& a);
