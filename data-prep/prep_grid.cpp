@@ -1,6 +1,7 @@
 #include "data-prep/prep_grid.hpp"
 
 #include "core/error.hpp"
+#include "terrain/dem_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,12 +12,7 @@ namespace littoral::prep::detail {
 Input open_input(const std::string& path, const std::string& role, const PrepOptions& options,
                  const geo::SceneFrame& frame) {
   // --src-srs only stands in for a missing CRS; a file's own CRS always wins.
-  std::optional<std::string> src_srs;
-  if (options.src_srs) {
-    terrain::detail::DatasetPtr probe = terrain::detail::open_raster(path);
-    const OGRSpatialReference* srs = probe->GetSpatialRef();
-    if (!srs || srs->IsEmpty()) src_srs = options.src_srs;
-  }
+  const std::optional<std::string> src_srs = terrain::prep_src_srs(path, options.src_srs);
   const auto kind = role == "dem" || role == "bathymetry" ? terrain::detail::ValueKind::kHeight
                                                           : terrain::detail::ValueKind::kClass;
   Input input{role, terrain::detail::open_raster_source(path, 1, src_srs, frame, kind),

@@ -102,7 +102,11 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
   if (scene.terrain.package) {
     print_package(package::TerrainPackage::open(*scene.terrain.package), out);
   } else {
-    print_dem(terrain::probe_dem(scene.terrain, frame), out);
+    // The clipmap renders a package that prep makes, which gives src_srs only to a DEM without
+    // a CRS of its own; the reference renderer reads the DEM with src_srs as given.
+    TerrainConfig dem = scene.terrain;
+    if (scene.render.terrain == TerrainRenderer::kClipmap) dem.src_srs = terrain::prep_src_srs(dem.dem, dem.src_srs);
+    print_dem(terrain::probe_dem(dem, frame), out);
   }
   print_sea(scene, out);
   const FramesConfig& frames = scene.frames;

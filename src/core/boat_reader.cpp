@@ -104,6 +104,7 @@ BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_
   boat.rudder_deg = table.number_or("rudder_deg", 0.0, {-45.0, 45.0, "degrees"});
   boat.cruise_speed_mps = table.number_or("cruise_speed_mps", 5.0, {0.0, 60.0, "m/s"});
   boat.arrival_radius_m = table.number_or("arrival_radius_m", 20.0, {0.1, 1.0e5, "metres"});
+  boat.water_grid_m = table.optional_number("water_grid_m", {0.0, 100.0, "metres"});
   if (table.has("waypoint")) {
     for (TomlTableReader& waypoint :
          table.array_of_tables("waypoint", "an array of [[boat.waypoint]] tables")) {

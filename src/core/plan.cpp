@@ -145,9 +145,13 @@ Plan make_plan(const Scene& scene) {
     plan.subsystems.push_back(
         {"vessel.dynamics", std::to_string(scene.boats.size()) +
                                 " boat(s): 6-DOF per-facet hydrodynamics on a fixed 1/30 s step, on " +
-                                (scene.ocean ? "the FFT ocean's deep water" : "calm water")});
-    plan.subsystems.push_back({"pass.boats", "hull facets in every image, vessel_hull class in the "
-                                             "G-buffer, poses in the sidecar"});
+                                (scene.ocean ? "the FFT ocean at the depth under each boat"
+                                             : "calm water")});
+    std::size_t spots = 0;
+    for (const BoatConfig& boat : scene.boats) spots += boat.hot_spots.size();
+    plan.subsystems.push_back({"pass.boats", "hull facets in every image, each part's material (" +
+                                             std::to_string(spots) +
+                                             " hot spot(s)) in the G-buffer, poses in the sidecar"});
   }
   std::string ladars;
   for (const SensorConfig& sensor : scene.sensors) {

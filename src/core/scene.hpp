@@ -173,6 +173,9 @@ struct BoatConfig {
   std::vector<std::variant<GeodeticPosition, LocalPosition>> waypoints;
   double cruise_speed_mps = 5.0;
   double arrival_radius_m = 20.0;
+  // The physics samples the water under the hull on a grid of this spacing once a step
+  // (vessel/gridded_water.hpp); 0: at every vertex. Default: the hull's length / 20.
+  std::optional<double> water_grid_m;
   std::vector<BoatPartConfig> parts;      // [[boat.part]]: materials other than vessel_hull
   std::vector<HotSpotConfig> hot_spots;   // [[boat.hot_spot]]
 };

@@ -64,6 +64,7 @@ class ClipmapRenderer {
   // Draws the sea (water_pass.hpp) after the land from now on.
   void enable_water(const ocean::OceanConfig& ocean, const WaterOptions& options);
   const WaterPass* water() const { return water_.get(); }
+  WaterPass* water() { return water_.get(); }
   // Draws the boats (boat_pass.hpp) after the land and the sea; null: none. Not owned.
   void set_boats(BoatPass* boats) { boats_ = boats; }
   // The sea level (height above the ellipsoid) at a scene-frame point: the package's datum zero.

@@ -243,7 +243,13 @@ void SceneRenderer::build_boats() {
     start.sea_level_m = clipmap_->sea_level_m(at.x_m, at.y_m);
     starts.push_back(std::move(start));
   }
-  fleet_ = std::make_unique<vessel::Fleet>(std::move(starts), ocean_, scene_->time_s, *frame_);
+  // Boats feel the depth of the sea the water pass draws (none drawn: deep water).
+  vessel::Fleet::DepthAt depth;
+  if (WaterPass* water = clipmap_->water()) {
+    depth = [water](double x_m, double y_m) { return water->depth_m(x_m, y_m); };
+  }
+  fleet_ = std::make_unique<vessel::Fleet>(std::move(starts), ocean_, scene_->time_s, *frame_,
+                                           std::move(depth));
   std::vector<const vessel::HullMesh*> hulls;
   for (std::size_t i = 0; i < fleet_->size(); ++i) hulls.push_back(&fleet_->vessel(i).config().hull);
   appearance_ = vessel::fleet_appearance(scene_->boats, hulls, lcc::MaterialTable::builtin(),
@@ -304,6 +310,11 @@ nlohmann::json SceneRenderer::boats_record() const {
                      {"pitch_deg", std::asin(std::clamp(bow.z, -1.0, 1.0)) * kDeg},
                      {"roll_deg", std::asin(std::clamp(port.z, -1.0, 1.0)) * kDeg},
                      {"velocity_mps", {s.velocity.x, s.velocity.y, s.velocity.z}},
+                     // The still water's depth the boat felt (null: deep water or no package data).
+                     {"water_depth_m", std::isfinite(fleet_->water_depth_m(i)) &&
+                                               fleet_->water_depth_m(i) < clipmap::kDeepWater_m
+                                           ? nlohmann::json(fleet_->water_depth_m(i))
+                                           : nlohmann::json(nullptr)},
                      {"part_material_codes", part_codes(fleet_->vessel(i).config().hull,
                                                         appearance_.boats.at(i))}});
   }

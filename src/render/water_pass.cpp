@@ -82,6 +82,7 @@ WaterPass::WaterPass(const package::TerrainPackage& package, const geo::SceneFra
       layout_(n, water_level_count(package, n, land_levels, options)),
       store_(package, frame, layout_, clipmap::StoreLayer::kWater,
              -water_levels_finer(package, options.finest_cell_m)),
+      package_level_(water_levels_finer(package, options.finest_cell_m)),
       ocean_(ocean), with_visual_(with_visual), geometry_(n) {
   store_.set_sea_beyond_data(options.sea_beyond_data);
   LITTORAL_CHECK(ocean.cascades <= kMaxCascades, "at most 4 ocean cascades");
@@ -135,6 +136,20 @@ std::size_t WaterPass::gpu_bytes() const {
   const std::size_t field_texels = fft * fft * layers * 4 / 3;  // with mipmaps
   return n * n * static_cast<std::size_t>(layout_.level_count()) * 16 + field_texels * (16 + 8) +
          geometry_.index_bytes();
+}
+
+double WaterPass::depth_m(double x_m, double y_m) {
+  const int level = std::min(package_level_, layout_.level_count() - 1);
+  const double cell = store_.cell_size_m(level);
+  const auto node_x = static_cast<std::int64_t>(std::llround((x_m - store_.lattice_offset_m()) / cell));
+  const auto node_y = static_cast<std::int64_t>(std::llround((y_m - store_.lattice_offset_m()) / cell));
+  const std::uint64_t key = (static_cast<std::uint64_t>(node_x) << 32) ^ static_cast<std::uint32_t>(node_y);
+  auto found = depths_.find(key);
+  if (found == depths_.end()) {
+    const float depth = store_.texel_at(level, node_x, node_y)[3];
+    found = depths_.emplace(key, std::isnan(depth) ? 0.0f : depth).first;
+  }
+  return found->second;
 }
 
 void WaterPass::update_levels(const SensorView& view) {

@@ -16,6 +16,7 @@
 #include "render/reference_renderer.hpp"
 
 #include <optional>
+#include <unordered_map>
 
 namespace littoral::render {
 
@@ -68,6 +69,10 @@ class WaterPass {
   const WaterTimings& last_timings() const { return timings_; }
   const ocean::OceanSurface& ocean() const { return ocean_; }
   const clipmap::LevelStore& store() const { return store_; }
+  // The still water's depth (m) at a map-frame point as the drawn sea has it: that of the
+  // nearest water-layer vertex at the package's resolution (clipmap/level_store.hpp: 1e4 m
+  // beyond the terrain, 0 where it is not sea), read from the package once per vertex and kept.
+  double depth_m(double x_m, double y_m);
   const clipmap::ClipmapLayout& layout() const { return layout_; }
   // Level and field textures, and index buffers.
   std::size_t gpu_bytes() const;
@@ -80,6 +85,8 @@ class WaterPass {
   const geo::SceneFrame* frame_;
   clipmap::ClipmapLayout layout_;
   clipmap::LevelStore store_;
+  int package_level_ = 0;  // the water level whose cells are the package's
+  std::unordered_map<std::uint64_t, float> depths_;  // by vertex of that level, for depth_m
   ocean::OceanSurface ocean_;
   bool with_visual_;
   bool culling_ = true;

@@ -103,6 +103,13 @@ DatasetPtr warp(GDALDataset& dataset, const DemInfo& info, const TerrainConfig& 
 
 }  // namespace
 
+std::optional<std::string> prep_src_srs(const std::string& path, const std::optional<std::string>& src_srs) {
+  if (!src_srs) return std::nullopt;
+  const detail::DatasetPtr probe = detail::open_raster(path);
+  const OGRSpatialReference* srs = probe->GetSpatialRef();
+  return !srs || srs->IsEmpty() ? src_srs : std::nullopt;
+}
+
 DemInfo probe_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame) {
   detail::RasterSource source = open_source(terrain, frame);
   return probe(source, terrain);

@@ -42,6 +42,11 @@ struct DemInfo {
 // Opens the DEM and works out everything read_dem() will do, without reading pixels.
 DemInfo probe_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame);
 
+// The CRS littoral prep gives the raster at `path`: `src_srs` only where the file has none of
+// its own (a file's own CRS wins there, unlike in probe_dem and read_dem, where src_srs
+// overrides it). Throws DataError when the file cannot be opened.
+std::optional<std::string> prep_src_srs(const std::string& path, const std::optional<std::string>& src_srs);
+
 DemGrid read_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame);
 
 }  // namespace littoral::terrain

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -62,19 +63,22 @@ VesselConfig vessel_config(const BoatConfig& boat) {
   c.added_mass_kg = {0.05 * c.mass_kg, 0.5 * c.mass_kg, 0.5 * c.mass_kg};
   c.thruster = {{-0.5 * boat.length_m, 0.0, -0.4 * boat.draft_m}, boat.max_thrust_n, boat.throttle,
                 boat.rudder_deg * kDegree, 0.0};
+  double x_lo = 0.0, x_hi = 0.0;
+  for (const glm::dvec3& v : c.hull.vertices) x_lo = std::min(x_lo, v.x), x_hi = std::max(x_hi, v.x);
+  c.water_grid_m = boat.water_grid_m.value_or((x_hi - x_lo) / 20.0);
   return c;
 }
 
 Fleet::Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfig>& ocean,
-             double start_time_s, const geo::SceneFrame& frame)
-    : starts_(std::move(boats)), frame_(&frame), start_s_(start_time_s) {
+             double start_time_s, const geo::SceneFrame& frame, DepthAt depth)
+    : starts_(std::move(boats)), frame_(&frame), depth_(std::move(depth)), start_s_(start_time_s) {
   if (ocean) {
     ocean::OceanConfig config = *ocean;
     config.velocities = true;  // the drag uses the water's orbital velocity
     config.foam = false;
-    // Boats query deep water (no depth under them yet): the deep band alone, the same cascades
-    // (seed, spectra) as the drawn sea's deep water.
-    config.depth_bands_m.clear();
+    // The same cascades (seed, spectra, depth bands) as the drawn sea; without depths, deep
+    // water alone.
+    if (!depth_) config.depth_bands_m.clear();
     ocean_ = std::make_unique<ocean::OceanSurface>(config);
   }
   reset();
@@ -105,6 +109,8 @@ void Fleet::reset() {
     }
     autopilots_.push_back(std::move(pilot));
   }
+  depths_.clear();
+  for (const BoatStart& start : starts_) depths_.push_back(depth_ ? depth_(start.x_m, start.y_m) : ocean::kDeep);
   steps_ = 0;
 }
 
@@ -113,17 +119,33 @@ void Fleet::advance_to(double t_s) {
   if (target < steps_) reset();
   for (; steps_ < target; ++steps_) {
     const double t = start_s_ + static_cast<double>(steps_) * kFleetStep_s;
-    if (ocean_) ocean_->update(t);
+    if (ocean_) update_ocean(t);
     for (std::size_t i = 0; i < vessels_.size(); ++i) {
       if (autopilots_[i]) autopilots_[i]->steer(vessels_[i], kFleetStep_s);
       const double level = starts_[i].sea_level_m;
       if (ocean_) {
-        vessels_[i].step(kFleetStep_s, OceanWater(*ocean_, level));
+        const double depth = depths_[i];
+        vessels_[i].step(kFleetStep_s, OceanWater(*ocean_, level, [depth](double, double) { return depth; }));
       } else {
         vessels_[i].step(kFleetStep_s, CalmWater(level));
       }
     }
   }
+}
+
+// The depth under each boat now, and the ocean at t: deep water and the bands those depths
+// blend (only they are evaluated).
+void Fleet::update_ocean(double t) {
+  std::vector<int> bands;
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    const glm::dvec3& at = vessels_[i].state().position;
+    depths_[i] = depth_ ? depth_(at.x, at.y) : ocean::kDeep;
+    const ocean::BandWeights w = ocean_->band_weights(depths_[i]);
+    for (int k = 0; k < 2; ++k) {
+      if (w.weight[static_cast<std::size_t>(k)] > 0.0) bands.push_back(w.band[static_cast<std::size_t>(k)]);
+    }
+  }
+  ocean_->update(t, bands);
 }
 
 std::vector<glm::dvec3> Fleet::hull_vertices(std::size_t i) const {

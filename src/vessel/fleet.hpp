@@ -1,10 +1,12 @@
 #pragma once
 // The boats of a scene (issue 8, item 4): each [[boat]] table made a Vessel (hull, mass from the
 // design draft, radii of gyration 0.35 B, 0.25 L, 0.25 L, added mass 5 % / 50 % / 50 % of the
-// mass in surge / sway / heave, a stern thruster) and moved together from the scene's start time
-// on the sea the renderer draws: the FFT ocean when the scene has one (its own copy of the deep
-// water's cascades with the orbital velocities, advanced to each physics step; boats do not yet
-// feel the depth under them), else calm water at the sea level.
+// mass in surge / sway / heave, a stern thruster, the water sampled under the hull on a grid of
+// L / 20 once a step unless the boat says otherwise) and moved together from the scene's start time
+// on the sea the renderer draws: the FFT ocean when the scene has one (its own copy of the
+// cascades with the orbital velocities, advanced to each physics step: deep water, and the depth
+// bands of the water under some boat, each boat feeling the depth at its centre of gravity), else
+// calm water at the sea level.
 // Physics runs on a fixed 1/30 s step from the start, whatever the frames asked for, so a frame
 // gets the same boats in any order, shard or rerun (going back in time restarts from the start).
 // Plain C++.
@@ -15,6 +17,7 @@
 #include "vessel/autopilot.hpp"
 #include "vessel/vessel.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -36,10 +39,14 @@ VesselConfig vessel_config(const BoatConfig& boat);
 
 class Fleet {
  public:
-  // `ocean`: the scene's sea (its config is copied, with velocities); none: calm water. Boats with
-  // waypoints get an autopilot that steers them along geodesics (`frame` must outlive the fleet).
+  // The still water's depth (m) at a scene-frame point (ocean::kDeep where unknown).
+  using DepthAt = std::function<double(double x_m, double y_m)>;
+
+  // `ocean`: the scene's sea (its config is copied, with velocities); none: calm water.
+  // `depth`: the depth under the boats (none: deep water everywhere). Boats with waypoints get
+  // an autopilot that steers them along geodesics (`frame` must outlive the fleet).
   Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfig>& ocean,
-        double start_time_s, const geo::SceneFrame& frame);
+        double start_time_s, const geo::SceneFrame& frame, DepthAt depth = {});
 
   // Brings every boat to time t (to the nearest physics step at or before it).
   void advance_to(double t_s);
@@ -54,15 +61,20 @@ class Fleet {
   }
   // The hull's vertices at the present pose, scene frame (x east, y north, z above the ellipsoid).
   std::vector<glm::dvec3> hull_vertices(std::size_t i) const;
+  // The depth of the water the boat felt at its last physics step (ocean::kDeep: deep water).
+  double water_depth_m(std::size_t i) const { return depths_.at(i); }
 
  private:
   void reset();
+  void update_ocean(double t);
 
   std::vector<BoatStart> starts_;
   std::vector<Vessel> vessels_;
   std::vector<std::optional<Autopilot>> autopilots_;
   const geo::SceneFrame* frame_;
   std::unique_ptr<ocean::OceanSurface> ocean_;
+  DepthAt depth_;
+  std::vector<double> depths_;  // per boat, at its last step
   double start_s_ = 0.0;
   long long steps_ = 0;
 };

@@ -43,6 +43,17 @@ TEST(CliTest, PlanOfTheDemo) {
   }
 }
 
+// The coastal demo: its src_srs stands in for the ETOPO grid's missing CRS only (prep's rule);
+// the Kilauea DEM keeps its own UTM CRS, so the plan's probe of it succeeds.
+TEST(CliTest, PlanOfTheCoastalDemo) {
+  const Result result = run_cli({"plan", (test::data_dir() / "demo/kilauea_coast.toml").string()});
+  EXPECT_EQ(result.code, kExitSuccess) << result.err;
+  for (const char* part : {"vessel.dynamics", "the FFT ocean at the depth under each boat",
+                           "1 hot spot(s)", "waves_000000_lwir.png"}) {
+    EXPECT_THAT(result.out, HasSubstr(part));
+  }
+}
+
 TEST(CliTest, InfoPrintsRendererAndLimits) {
   const Result result = run_cli({"info"});
   EXPECT_EQ(result.code, kExitSuccess) << result.err;

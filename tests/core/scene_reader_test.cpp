@@ -282,6 +282,8 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_TRUE(std::holds_alternative<LocalPosition>(scene.boats[0].waypoints[1]));
   EXPECT_DOUBLE_EQ(scene.boats[0].cruise_speed_mps, 4.0);
   EXPECT_DOUBLE_EQ(scene.boats[0].arrival_radius_m, 30.0);
+  EXPECT_DOUBLE_EQ(*scene.boats[0].water_grid_m, 0.5);
+  EXPECT_FALSE(scene.boats[1].water_grid_m);
   ASSERT_EQ(scene.boats[0].parts.size(), 1u);
   const BoatPartConfig& deck = scene.boats[0].parts[0];
   EXPECT_EQ(deck.part, "deck");

@@ -258,6 +258,13 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   EXPECT_NE(first.images.lwir[centre], first.images.lwir[0]);
   ASSERT_TRUE(first.record.boats.is_array());
   EXPECT_EQ(first.record.boats[0]["name"], "patrol");
+  // The depth it feels, from the package's ETOPO5 bathymetry 5 km off the coast: about 690 m,
+  // deep water for the waves.
+  const nlohmann::json& depth = first.record.boats[0]["water_depth_m"];
+  ASSERT_TRUE(depth.is_number()) << depth;
+  EXPECT_GT(depth.get<double>(), 500.0);
+  EXPECT_LT(depth.get<double>(), 2000.0);
+  EXPECT_EQ(renderer.fleet()->water_depth_m(0), depth.get<double>());
   // Two seconds later it has gone west about 12 m (slowed a little by drag) and the centre pixel
   // sees the sea behind it or its stern.
   const SensorFrame later = renderer.render(s.sensors.front(), 2);

@@ -86,6 +86,38 @@ TEST(FleetTest, FramesInAnyOrderGetTheSameBoats) {
   EXPECT_TRUE(std::isfinite(a.velocity.x + a.velocity.y + a.velocity.z));
 }
 
+// Boats feel the depth under them: the same sea, one box over deep water and one where the
+// depth function says 0.2 m (a tenth of the shallowest band's waves, fading to the shore): the
+// shallow box barely heaves, the deep one rides the waves; each reports the depth it felt.
+TEST(FleetTest, BoatsFeelTheDepthUnderThem) {
+  ocean::OceanConfig sea;
+  sea.sea.wind_speed_mps = 10.0;
+  sea.n = 64;
+  sea.cascades = 1;
+  sea.seed = 4;
+  sea.depth_bands_m = {8.0, 2.0};
+  BoatStart deep = box_start(0.0, 0.0), shallow = box_start(0.0, 0.0);
+  shallow.x_m = -100.0;
+  const auto depth = [](double x_m, double) { return x_m < 0.0 ? 0.2 : ocean::kDeep; };
+  Fleet fleet({deep, shallow}, sea, 0.0, kFrame, depth);
+  double deep2 = 0.0, shallow2 = 0.0;
+  int count = 0;
+  for (double t = 3.0; t <= 15.0; t += 0.2, ++count) {
+    fleet.advance_to(t);
+    deep2 += std::pow(fleet.vessel(0).state().position.z - 30.0, 2);
+    shallow2 += std::pow(fleet.vessel(1).state().position.z - 30.0, 2);
+  }
+  EXPECT_EQ(fleet.water_depth_m(0), ocean::kDeep);
+  EXPECT_EQ(fleet.water_depth_m(1), 0.2);
+  const double deep_rms = std::sqrt(deep2 / count), shallow_rms = std::sqrt(shallow2 / count);
+  EXPECT_GT(deep_rms, 0.1);
+  EXPECT_LT(shallow_rms, 0.25 * deep_rms);
+  // Without a depth function both float on deep water alike (the same sea at both places).
+  Fleet deep_only({deep, shallow}, sea, 0.0, kFrame);
+  deep_only.advance_to(15.0);
+  EXPECT_EQ(deep_only.water_depth_m(1), ocean::kDeep);
+}
+
 // A planing hull without a mass floats at its design waterline (its displacement is computed
 // from the mesh).
 TEST(FleetTest, APlaningHullFloatsAtItsDesignWaterline) {
