@@ -29,6 +29,8 @@ lcc::MaterialProperties part_material(const HullPart& part, const BoatPartConfig
                      "(data/materials/materials.csv, e.g. vessel_hull)");
   }
   lcc::MaterialProperties m = base[*base_class];
+  m.texture_contrast = 0.0;  // boats have no land-cover region
+  m.temperature_contrast_k = 0.0;
   if (part.diffuse) m.albedo = *part.diffuse;
   if (part.specular) m.specular = *part.specular;
   if (part.shininess) m.shininess = *part.shininess;
@@ -45,8 +47,6 @@ lcc::MaterialProperties part_material(const HullPart& part, const BoatPartConfig
         std::pair{config->shininess, &lcc::MaterialProperties::shininess}}) {
     if (value) m.*field = *value;
   }
-  m.texture_contrast = 0.0;  // boats have no land-cover region
-  m.temperature_contrast_k = 0.0;
   return m;
 }
 

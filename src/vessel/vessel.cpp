@@ -15,15 +15,6 @@ namespace {
 
 constexpr int kMaxSubsteps = 100000;
 
-glm::dvec3 extent(const HullMesh& hull) {
-  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const glm::dvec3& v : hull.vertices) {
-    lo = glm::min(lo, v);
-    hi = glm::max(hi, v);
-  }
-  return hi - lo;
-}
-
 }  // namespace
 
 glm::dmat3 uniform_inertia(const HullMesh& hull, double mass_kg) {
@@ -48,7 +39,13 @@ Vessel::Vessel(VesselConfig config, const VesselState& initial)
     throw DataError("the hull", "a positive-definite inertia tensor");
   }
   inertia_inv_ = glm::inverse(inertia_eff_);
-  const glm::dvec3 size = extent(config_.hull);
+  body_lo_ = glm::dvec3(std::numeric_limits<double>::max());
+  body_hi_ = glm::dvec3(-std::numeric_limits<double>::max());
+  for (const glm::dvec3& v : config_.hull.vertices) {
+    body_lo_ = glm::min(body_lo_, v);
+    body_hi_ = glm::max(body_hi_, v);
+  }
+  const glm::dvec3 size = body_hi_ - body_lo_;
   const double rg = config_.water.density_kg_m3 * config_.water.gravity_m_s2;
   const double l = size.x, b = size.y;
   omega_ = {std::sqrt(rg * l * b / mass_body_.z),
@@ -137,11 +134,7 @@ void Vessel::step(double dt_s, const WaterSurface& water) {
 // within the step) and a grid cell.
 glm::dvec4 Vessel::reach(double dt_s) const {
   const HullPose p = pose();
-  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const glm::dvec3& v : config_.hull.vertices) {
-    lo = glm::min(lo, v);
-    hi = glm::max(hi, v);
-  }
+  const glm::dvec3 &lo = body_lo_, &hi = body_hi_;
   glm::dvec2 box_lo(std::numeric_limits<double>::max()), box_hi(-std::numeric_limits<double>::max());
   for (int k = 0; k < 8; ++k) {
     const glm::dvec3 corner((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);

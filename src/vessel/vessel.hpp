@@ -103,6 +103,7 @@ class Vessel {
   VesselConfig config_;
   VesselState state_;
   glm::dvec3 omega_{0.0};
+  glm::dvec3 body_lo_{0.0}, body_hi_{0.0};  // the hull's bounding box, body frame
   glm::dvec3 mass_body_{0.0};     // m + added mass, body axes
   glm::dmat3 inertia_eff_{0.0};   // inertia + added inertia
   glm::dmat3 inertia_inv_{0.0};
