@@ -116,6 +116,16 @@ class LevelStore {
     return bounds_.at(static_cast<std::size_t>(level));
   }
 
+  // The texels (and classes) of a rectangle of a level's vertices, row-major from its south-west
+  // corner, read from the package now: the reader behind update(), and the streamer's I/O.
+  struct Samples {
+    std::vector<Texel> texels;
+    std::vector<std::uint8_t> classes;  // empty without a class layer
+  };
+  Samples read_samples(int level, const SampleRect& rect);
+  // Grows a level's delta bounds by texels that reached its texture another way (the streamer).
+  void extend_bounds(int level, const Texel& t) { bounds_.at(static_cast<std::size_t>(level)).add(t); }
+
   // The texel of vertex (X, Y) of a level, computed directly (for tests and for the CPU mirror).
   Texel texel_at(int level, std::int64_t x, std::int64_t y);
   // The material class of vertex (X, Y): the package's class cell nearest to it at the level's
@@ -126,11 +136,6 @@ class LevelStore {
   }
 
  private:
-  struct Samples {
-    std::vector<Texel> texels;
-    std::vector<std::uint8_t> classes;
-  };
-  Samples read_samples(int level, const SampleRect& rect);
   // What the cells around a vertex say: the bilinear height over the valid ones (NaN: none),
   // the nearest cell's height and code (class or water), and whether any of the four is sea.
   struct CellSample {

@@ -1,0 +1,179 @@
+// Asynchronous level streaming from the real Lanjarón package: the wrapped textures the
+// streamer's uploads build equal direct reads at every current level after any walk (jumps and
+// negative coordinates included); slow I/O lowers the detail, never leaves a level without data;
+// the byte budget holds per update; counters add up.
+
+#include "clipmap/streamer.hpp"
+#include "data-prep/prep_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace littoral::clipmap {
+namespace {
+
+using namespace std::chrono_literals;
+
+class StreamerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto options = prep::test::options_for("clipmap_streamer", {prep::test::lanjaron_dem()},
+                                           prep::test::lanjaron_anchor());
+    options.lcc = prep::test::lanjaron_clc();
+    options.legend = "corine";
+    prep::test::run_quietly(options);
+    package_ = new package::TerrainPackage(package::TerrainPackage::open(options.out.string()));
+  }
+  static void TearDownTestSuite() { delete package_; }
+
+  // The renderer's textures, kept on the CPU: every upload applied.
+  struct Mirror {
+    Mirror(int n, int levels)
+        : texels(static_cast<std::size_t>(levels), ToroidalBuffer<Texel>(n)),
+          classes(static_cast<std::size_t>(levels), ToroidalBuffer<std::uint8_t>(n)) {}
+    void apply(const StreamUpdate& update) {
+      for (const TexelUpload& upload : update.uploads) {
+        const auto level = static_cast<std::size_t>(upload.level);
+        ASSERT_EQ(upload.classes.size(), upload.texels.size());
+        for (int j = 0; j < upload.rect.height; ++j) {
+          for (int i = 0; i < upload.rect.width; ++i) {
+            const auto k = static_cast<std::size_t>(j) * upload.rect.width + i;
+            texels[level].at(upload.rect.sample_x + i, upload.rect.sample_y + j) = upload.texels[k];
+            classes[level].at(upload.rect.sample_x + i, upload.rect.sample_y + j) = upload.classes[k];
+          }
+        }
+      }
+    }
+    std::vector<ToroidalBuffer<Texel>> texels;
+    std::vector<ToroidalBuffer<std::uint8_t>> classes;
+  };
+
+  // Every level from `first` on holds, over its whole window at the viewer, what a direct read
+  // gives (sampled: 40 random vertices a level, and the four corners).
+  void expect_current(const ClipmapLayout& layout, LevelStore& direct, const Mirror& mirror,
+                      double x, double y, int first, const std::string& where) {
+    const std::vector<Int2> origins =
+        layout.origins_around(direct.viewer_cells(x), direct.viewer_cells(y));
+    std::uniform_int_distribution<int> pick(0, layout.n() - 1);
+    for (int level = first; level < layout.level_count(); ++level) {
+      const Int2 o = origins[static_cast<std::size_t>(level)];
+      std::vector<std::pair<int, int>> at = {{0, 0}, {layout.n() - 1, 0}, {0, layout.n() - 1},
+                                             {layout.n() - 1, layout.n() - 1}};
+      for (int k = 0; k < 40; ++k) at.emplace_back(pick(random_), pick(random_));
+      for (const auto& [i, j] : at) {
+        const Texel expected = direct.texel_at(level, o.x + i, o.y + j);
+        const Texel got = mirror.texels[static_cast<std::size_t>(level)].at(o.x + i, o.y + j);
+        for (std::size_t c = 0; c < 4; ++c) {
+          ASSERT_TRUE(got[c] == expected[c] || (std::isnan(got[c]) && std::isnan(expected[c])))
+              << where << " level " << level << " vertex " << o.x + i << "," << o.y + j;
+        }
+        ASSERT_EQ(mirror.classes[static_cast<std::size_t>(level)].at(o.x + i, o.y + j),
+                  direct.class_at(level, o.x + i, o.y + j));
+      }
+    }
+  }
+
+  static package::TerrainPackage* package_;
+  const geo::SceneFrame frame_{prep::test::lanjaron_anchor()};
+  std::mt19937 random_{11};
+};
+package::TerrainPackage* StreamerTest::package_ = nullptr;
+
+TEST_F(StreamerTest, CurrentLevelsEqualDirectReadsAfterAnyWalk) {
+  const ClipmapLayout layout(63, 4);
+  LevelStore render_store(*package_, frame_, layout), direct(*package_, frame_, layout);
+  LevelStreamer streamer(*package_, frame_, layout, render_store, StreamOptions{});
+  Mirror mirror(63, 4);
+  std::uniform_real_distribution<double> step(-120.0, 120.0);
+  double x = -2000.0, y = -5000.0;  // south-west of the anchor: negative lattice coordinates
+  for (int frame = 0; frame < 60; ++frame) {
+    if (frame == 20) x += 9000.0;   // a teleport across the package, beyond every level
+    if (frame == 40) y += 1000.0;   // a jump past the finer levels' caches, not the coarsest's
+    x += step(random_);
+    y += step(random_);
+    const StreamUpdate update = streamer.update(x, y, 0);
+    mirror.apply(update);
+    ASSERT_LT(update.first_current, layout.level_count()) << "frame " << frame;
+    expect_current(layout, direct, mirror, x, y, update.first_current, "frame " + std::to_string(frame));
+    ASSERT_TRUE(streamer.wait_idle(30s));
+    // With the caches filled and room in the budget, one more update makes every level current.
+    const StreamUpdate settled = streamer.update(x, y, 0);
+    mirror.apply(settled);
+    ASSERT_EQ(settled.first_current, 0) << "frame " << frame;
+    expect_current(layout, direct, mirror, x, y, 0, "settled frame " + std::to_string(frame));
+  }
+  const StreamCounters c = streamer.counters();
+  EXPECT_EQ(c.strips_requested, c.strips_served);
+  EXPECT_GT(c.bytes_read, 0u);
+  EXPECT_EQ(c.blocking_fills, 2u);   // the first frame and the teleport: the coarsest level only
+}
+
+// With I/O slower than the flight, the render thread never waits: updates report coarser first
+// levels, the coarsest level always has data, and what is reported current is right.
+TEST_F(StreamerTest, SlowReadsLowerDetailWithoutHoles) {
+  const ClipmapLayout layout(63, 4);
+  LevelStore render_store(*package_, frame_, layout), direct(*package_, frame_, layout);
+  StreamOptions options;
+  options.io_threads = 1;
+  options.read_delay_ms = 40.0;
+  LevelStreamer streamer(*package_, frame_, layout, render_store, options);
+  Mirror mirror(63, 4);
+  double y = 0.0;
+  int lowered = 0;
+  for (int frame = 0; frame < 40; ++frame) {
+    y += 200.0;   // 8 finest cells a frame: level 0's guard lasts a frame or two
+    const StreamUpdate update = streamer.update(0.0, y, 0);
+    mirror.apply(update);
+    ASSERT_LE(update.first_current, layout.level_count() - 1);
+    lowered += update.first_current > 0;
+    expect_current(layout, direct, mirror, 0.0, y, update.first_current, "frame " + std::to_string(frame));
+  }
+  EXPECT_GE(lowered, 1);   // at least the first frame: only the coarsest level is there
+  const StreamCounters c = streamer.counters();
+  EXPECT_GE(c.blocking_fills, 1u);
+  EXPECT_GT(c.levels_waiting, 0u);
+  ASSERT_TRUE(streamer.wait_idle(60s));
+  EXPECT_GT(streamer.counters().latency_count, 0u);
+  EXPECT_GE(streamer.counters().latency_ms_max, 40.0);
+  const StreamUpdate settled = streamer.update(0.0, y, 0);
+  mirror.apply(settled);
+  EXPECT_EQ(settled.first_current, 0);
+  expect_current(layout, direct, mirror, 0.0, y, 0, "settled");
+}
+
+TEST_F(StreamerTest, EachUpdateKeepsToTheByteBudget) {
+  const int n = 63, levels = 4;
+  const ClipmapLayout layout(n, levels);
+  LevelStore render_store(*package_, frame_, layout), direct(*package_, frame_, layout);
+  StreamOptions options;
+  const std::size_t level_bytes = std::size_t{n} * n * (sizeof(Texel) + 1);
+  options.budget_bytes = level_bytes + level_bytes / 2;   // one whole level an update
+  LevelStreamer streamer(*package_, frame_, layout, render_store, options);
+  Mirror mirror(n, levels);
+  const StreamUpdate start = streamer.update(0.0, 0.0, 0);   // the coarsest, a blocking fill
+  mirror.apply(start);
+  EXPECT_EQ(start.first_current, levels - 1);
+  EXPECT_EQ(start.bytes, level_bytes);
+  ASSERT_TRUE(streamer.wait_idle(30s));
+  std::vector<int> firsts;
+  std::uint64_t total = 0;
+  for (int k = 0; k < levels; ++k) {
+    const StreamUpdate update = streamer.update(0.0, 0.0, 0);
+    mirror.apply(update);
+    EXPECT_LE(update.bytes, options.budget_bytes);
+    total += update.bytes;
+    firsts.push_back(update.first_current);
+  }
+  // The three finer levels arrive one an update, coarse to fine; then nothing is left to do.
+  EXPECT_EQ(firsts, (std::vector<int>{2, 1, 0, 0}));
+  expect_current(layout, direct, mirror, 0.0, 0.0, 0, "filled");
+  const StreamCounters c = streamer.counters();
+  EXPECT_EQ(c.levels_deferred, 2u);
+  EXPECT_EQ(c.bytes_uploaded, total + level_bytes);   // the blocking fill of the coarsest
+  EXPECT_EQ(c.texels_uploaded, std::uint64_t{levels} * n * n);
+  EXPECT_EQ(streamer.cache_bytes_per_level(), std::size_t{n + 32} * (n + 32) * (sizeof(Texel) + 1));
+}
+
+}  // namespace
+}  // namespace littoral::clipmap
