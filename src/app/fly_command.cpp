@@ -33,6 +33,7 @@ Scene flight_scene(Scene scene, const std::string& sensor_name) {
   if (!chosen->ladar) chosen->ladar = LadarConfig{};
   scene.sensors = {*chosen};
   scene.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kMwir, ImageKind::kLwir};
+  scene.render.clipmap_streaming = true;   // a flythrough never waits on the terrain's I/O
   return scene;
 }
 
@@ -78,9 +79,10 @@ std::vector<std::string> hud(const FlightControls& controls, const render::Senso
   std::snprintf(line[0], sizeof line[0], "%s   frame %.1f ms (terrain %.1f, ladar %.1f)",
                 std::string(to_string(controls.mode())).c_str(), frame_ms, f.timings.total_ms(),
                 f.ladar_timings.total_ms);
-  const double upload_kb = static_cast<double>(f.clipmap.texels_uploaded) * 16.0 / 1024.0;
-  std::snprintf(line[1], sizeof line[1], "clipmap: levels %d-%d of %d, upload %.1f kB (%.0f kB/s)",
-                f.clipmap.first_level, levels - 1, levels, upload_kb,
+  const double upload_kb = static_cast<double>(f.clipmap.upload_bytes) / 1024.0;
+  std::snprintf(line[1], sizeof line[1], "clipmap: levels %d-%d of %d%s, upload %.1f kB (%.0f kB/s)",
+                f.clipmap.first_level, levels - 1, levels,
+                f.clipmap.detail_lowered ? " (streaming)" : "", upload_kb,
                 dt_s > 0.0 ? upload_kb / dt_s : 0.0);
   std::snprintf(line[2], sizeof line[2], "%.5f N %.5f E %.0f m   heading %.0f pitch %.0f",
                 pose.geodetic.lat_deg, pose.geodetic.lon_deg, pose.geodetic.height_m,

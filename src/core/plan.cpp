@@ -100,7 +100,14 @@ Plan make_plan(const Scene& scene) {
                              : "levels to cover the terrain from each sensor";
     plan.subsystems.push_back({"render.clipmap", "n = " + std::to_string(scene.render.clipmap_n) +
                                                      ", " + levels + ", level drop rule " +
-                                                     to_string(scene.render.clipmap_level_drop)});
+                                                     to_string(scene.render.clipmap_level_drop) +
+                                                     (scene.render.clipmap_streaming
+                                                          ? ", streamed by " +
+                                                                std::to_string(scene.render.clipmap_io_threads) +
+                                                                " I/O threads within " +
+                                                                std::to_string(scene.render.clipmap_upload_budget_kib) +
+                                                                " KiB a frame"
+                                                          : ", complete before each frame")});
   } else {
     plan.subsystems.push_back({"render.reference-mesh", "full-resolution triangle mesh"});
   }

@@ -57,6 +57,11 @@ struct RenderConfig {
   int clipmap_n = 255;                  // samples a level side, 2^k - 1 in [63, 1023]
   std::optional<int> clipmap_levels;    // default: enough to cover the terrain from each sensor
   LevelDrop clipmap_level_drop = LevelDrop::kPixel;
+  // Land levels from I/O threads within an upload budget per frame (clipmap/streamer.hpp)
+  // instead of complete before each frame; `littoral fly` always streams.
+  bool clipmap_streaming = false;
+  int clipmap_upload_budget_kib = 2048;
+  int clipmap_io_threads = 2;
 };
 
 // The infrared passes' atmosphere (lcc/infrared.hpp).

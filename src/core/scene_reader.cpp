@@ -330,6 +330,10 @@ RenderConfig read_render(TomlTableReader& root) {
   if (table->has("clipmap_levels")) {
     render.clipmap_levels = static_cast<int>(table->integer_or("clipmap_levels", 1, 1, 20));
   }
+  render.clipmap_streaming = table->boolean_or("clipmap_streaming", false);
+  render.clipmap_upload_budget_kib =
+      static_cast<int>(table->integer_or("clipmap_upload_budget_kib", 2048, 16, 1 << 20));
+  render.clipmap_io_threads = static_cast<int>(table->integer_or("clipmap_io_threads", 2, 1, 16));
   table->finish();
   return render;
 }

@@ -63,11 +63,16 @@ void ClipmapRenderer::enable_water(const ocean::OceanConfig& ocean, const WaterO
   water_->set_culling(culling_);
 }
 
+void ClipmapRenderer::enable_streaming(const clipmap::StreamOptions& options) {
+  streamer_ = std::make_unique<clipmap::LevelStreamer>(store_.package(), *frame_, layout_, store_,
+                                                       options);
+}
+
 ClipmapRenderer::GpuMemory ClipmapRenderer::gpu_memory() const {
-  const auto texels = static_cast<std::size_t>(layout_.n()) * layout_.n() *
-                      static_cast<std::size_t>(layout_.level_count());
+  const auto level_texels = static_cast<std::size_t>(layout_.n()) * layout_.n();
   GpuMemory memory;
-  memory.texture_bytes = texels * 4 * sizeof(float) + (classes_ ? texels : 0) +
+  memory.level_texture_bytes = level_texels * (4 * sizeof(float) + (classes_ ? 1 : 0));
+  memory.texture_bytes = memory.level_texture_bytes * static_cast<std::size_t>(layout_.level_count()) +
                          (splat_ ? splat_->gpu_bytes() : 0);
   memory.index_bytes = geometry_.index_bytes();
   if (water_) memory.texture_bytes += water_->gpu_bytes();
@@ -110,10 +115,21 @@ int ClipmapRenderer::first_level(const SensorView& view) {
 void ClipmapRenderer::update_levels(const SensorView& view) {
   const LocalPosition map = frame_->to_local(frame_->enu_to_geodetic(view.pose.position_enu));
   viewer_map_ = {map.x_m, map.y_m};
-  timings_.first_level = first_level(view);
-  const std::uint64_t before = store_.counters().texels_uploaded;
-  for (const clipmap::TexelUpload& upload :
-       store_.update(map.x_m, map.y_m, toroidal_, timings_.first_level)) {
+  const int by_height = first_level(view);
+  std::vector<clipmap::TexelUpload> uploads;
+  if (streamer_) {
+    clipmap::StreamUpdate update = streamer_->update(map.x_m, map.y_m, by_height);
+    timings_.first_level = update.first_current;
+    timings_.upload_bytes = update.bytes;
+    uploads = std::move(update.uploads);
+  } else {
+    timings_.first_level = by_height;
+    uploads = store_.update(map.x_m, map.y_m, toroidal_, by_height);
+  }
+  timings_.detail_lowered = timings_.first_level > by_height;
+  std::uint64_t texels = 0;
+  for (const clipmap::TexelUpload& upload : uploads) {
+    texels += upload.texels.size();
     glTextureSubImage3D(levels_.name(), 0, upload.rect.x, upload.rect.y, upload.level,
                         upload.rect.width, upload.rect.height, 1, GL_RGBA, GL_FLOAT,
                         upload.texels.data());
@@ -125,7 +141,8 @@ void ClipmapRenderer::update_levels(const SensorView& view) {
       glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     }
   }
-  timings_.texels_uploaded = store_.counters().texels_uploaded - before;
+  timings_.texels_uploaded = texels;
+  if (!streamer_) timings_.upload_bytes = texels * (sizeof(clipmap::Texel) + (classes_ ? 1 : 0));
 }
 
 void ClipmapRenderer::draw_levels(const SensorView& view) {

@@ -3,11 +3,14 @@
 // toroidal level data of src/clipmap drawn with one attribute-less draw per region, the vertex
 // shader fetching each vertex from its level's wrapped texture (shaders/clipmap_terrain.vert),
 // into the same targets and outputs as the reference renderer so the two compare pixel by pixel.
-// Level data is brought up to date synchronously before each frame (batch rendering wants every
-// frame complete and deterministic). Needs a current OpenGL 4.5 context.
+// Level data is brought up to date synchronously before each frame by default (batch rendering
+// wants every frame complete and deterministic); with enable_streaming() it comes from I/O
+// threads (clipmap/streamer.hpp) and a level not there yet lowers the detail instead of stalling
+// the frame (the interactive flythrough). Needs a current OpenGL 4.5 context.
 
 #include "clipmap/layout.hpp"
 #include "clipmap/level_store.hpp"
+#include "clipmap/streamer.hpp"
 #include "render/clipmap_draw.hpp"
 #include "render/reference_renderer.hpp"
 #include "render/water_pass.hpp"
@@ -37,10 +40,12 @@ struct ClipmapTimings {
   double draw_ms = 0.0;       // sky and terrain, finished (glFinish)
   double read_back_ms = 0.0;
   std::uint64_t texels_uploaded = 0;  // land levels (the water pass counts its own)
+  std::size_t upload_bytes = 0;       // land levels' texture bytes
+  bool detail_lowered = false;        // streaming: a level's data had not arrived
   std::size_t triangles = 0;  // drawn, degenerate ones included
   std::size_t regions_drawn = 0;
   std::size_t regions_culled = 0;  // outside the view frustum
-  int first_level = 0;             // finer levels dropped for the viewer's height
+  int first_level = 0;             // the finest level drawn (height rule, then streaming)
   WaterTimings water;              // the water pass's part (in update_ms, draw_ms, triangles)
   double total_ms() const { return update_ms + draw_ms + read_back_ms; }
 };
@@ -61,6 +66,10 @@ class ClipmapRenderer {
   // package without a class layer has nothing to splat: no change.
   void enable_splatting(const SplatOptions& options);
   bool splatting() const { return splat_ != nullptr; }
+  // Streams the land levels from I/O threads from now on (clipmap/streamer.hpp); the water
+  // pass's levels stay synchronous.
+  void enable_streaming(const clipmap::StreamOptions& options);
+  const clipmap::LevelStreamer* streamer() const { return streamer_.get(); }
   // Draws the sea (water_pass.hpp) after the land from now on.
   void enable_water(const ocean::OceanConfig& ocean, const WaterOptions& options);
   const WaterPass* water() const { return water_.get(); }
@@ -85,6 +94,7 @@ class ClipmapRenderer {
   struct GpuMemory {
     std::size_t texture_bytes = 0;
     std::size_t index_bytes = 0;
+    std::size_t level_texture_bytes = 0;  // one land level's textures (elevation, classes)
     std::size_t total() const { return texture_bytes + index_bytes; }
   };
   GpuMemory gpu_memory() const;
@@ -116,6 +126,7 @@ class ClipmapRenderer {
   std::unique_ptr<SkyPass> sky_;
   std::unique_ptr<WaterPass> water_;
   std::unique_ptr<LandCoverSplat> splat_;
+  std::unique_ptr<clipmap::LevelStreamer> streamer_;
   BoatPass* boats_ = nullptr;
   FrameTargets targets_;
   ClipmapTimings timings_;

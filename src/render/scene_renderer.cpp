@@ -136,6 +136,12 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     clipmap_ = std::make_unique<ClipmapRenderer>(*terrain.package, frame, terrain.clipmap_n,
                                                  terrain.clipmap_levels, visual);
     clipmap_->set_level_drop(scene.render.clipmap_level_drop);
+    if (scene.render.clipmap_streaming) {
+      clipmap::StreamOptions streaming;
+      streaming.budget_bytes = static_cast<std::size_t>(scene.render.clipmap_upload_budget_kib) * 1024;
+      streaming.io_threads = scene.render.clipmap_io_threads;
+      clipmap_->enable_streaming(streaming);
+    }
     if (scene.land_cover.splat) clipmap_->enable_splatting(splat_options(scene));
     record_template_.renderer = "clipmap n=" + std::to_string(terrain.clipmap_n) +
                                 " levels=" + std::to_string(terrain.clipmap_levels);

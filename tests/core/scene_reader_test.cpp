@@ -234,6 +234,9 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.render.clipmap_n, 511);
   EXPECT_EQ(scene.render.clipmap_levels, 7);
   EXPECT_EQ(scene.render.clipmap_level_drop, LevelDrop::kExtent);
+  EXPECT_TRUE(scene.render.clipmap_streaming);
+  EXPECT_EQ(scene.render.clipmap_upload_budget_kib, 512);
+  EXPECT_EQ(scene.render.clipmap_io_threads, 3);
   EXPECT_EQ(scene.terrain.legend, "corine");
   EXPECT_TRUE(std::filesystem::path(*scene.terrain.lcc).is_absolute());
   ASSERT_TRUE(scene.sensors[0].ladar.has_value());

@@ -167,6 +167,45 @@ TEST_F(ClipmapRendererGLTest, ToroidalUpdatesDrawTheSameAsAFreshFill) {
                            moved.range_m.size() * sizeof(float)));
 }
 
+// Streamed levels: the first frame has only the coarsest level (read in place) and no hole
+// where the complete render has terrain; once the I/O threads have caught up, the streamed
+// renderer draws the complete image bit for bit, after a move too.
+TEST_F(ClipmapRendererGLTest, StreamingLowersDetailFirstThenDrawsTheCompleteImage) {
+  SensorConfig sensor = scene_.sensors.at(1);
+  SceneRenderer reference(scene_, *frame_, terrain_);
+  const SensorFrame before = reference.render(sensor);
+  auto& position = std::get<GeodeticPosition>(sensor.position);
+  position.lat_deg += 0.004;
+  const SensorFrame after = reference.render(sensor);
+  const auto view_of = [&](const SensorFrame& f) {
+    return SensorView{geo::intrinsics_of(sensor), f.pose, sensor.near_m, sensor.max_range_m};
+  };
+  ClipmapRenderer complete(*package_, *frame_, 63, 4, false);
+  complete.set_level_drop(LevelDrop::kNone);
+  ClipmapRenderer streamed(*package_, *frame_, 63, 4, false);
+  streamed.set_level_drop(LevelDrop::kNone);
+  clipmap::StreamOptions options;
+  options.read_delay_ms = 30.0;   // the first frame cannot have the finer levels
+  streamed.enable_streaming(options);
+  const output::FrameImages first = streamed.render(view_of(before), Lighting{});
+  EXPECT_EQ(streamed.last_timings().first_level, 3);
+  EXPECT_TRUE(streamed.last_timings().detail_lowered);
+  const output::FrameImages truth = complete.render(view_of(before), Lighting{});
+  EXPECT_EQ(compare(truth, first).holes, 0u);
+  for (const SensorFrame* f : {&before, &after}) {
+    const output::FrameImages expected = complete.render(view_of(*f), Lighting{});
+    streamed.render(view_of(*f), Lighting{});   // posts the targets
+    ASSERT_TRUE(streamed.streamer()->wait_idle(std::chrono::seconds(30)));
+    const output::FrameImages got = streamed.render(view_of(*f), Lighting{});
+    EXPECT_EQ(streamed.last_timings().first_level, 0);
+    EXPECT_FALSE(streamed.last_timings().detail_lowered);
+    ASSERT_EQ(got.range_m.size(), expected.range_m.size());
+    EXPECT_EQ(0, std::memcmp(got.range_m.data(), expected.range_m.data(),
+                             got.range_m.size() * sizeof(float)));
+  }
+  EXPECT_EQ(streamed.streamer()->counters().blocking_fills, 1u);
+}
+
 // High above the terrain finer levels are dropped. Losasso & Hoppe's extent rule drops the
 // 25 m level at nadir ~3 km above the DTM (2.5 h ~ 7.5 km > its 6.35 km): a coarser, hole-free
 // surface. The pixel rule keeps it (a pixel of these 160-pixel test images is 13 m there) and
