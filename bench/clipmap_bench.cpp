@@ -4,8 +4,8 @@
 // error against the reference (RMS, worst, share of pixels off by more than 1 m, pixels without
 // range where the reference has one). Medians of 5 frames after one warm-up frame. CSV on stdout.
 // The reference meshes the package's full-resolution grid, so the error is the clipmap's level
-// of detail alone. Then a steady flight at 100 m/s with toroidal updates and with full refreshes
-// (see flight()). Run through scripts/bench-clipmap.sh.
+// of detail alone. Flights, streaming, the bare-draw floor and the large package are
+// `littoral bench clipmap` (src/app/bench_clipmap.cpp). Run through scripts/bench-clipmap.sh.
 
 #include "core/log.hpp"
 #include "core/scene_reader.hpp"
@@ -55,45 +55,6 @@ Error range_error(const output::FrameImages& reference, const output::FrameImage
   return e;
 }
 
-double percentile(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(p * static_cast<double>(values.size() - 1))];
-}
-
-// A steady flight north at 100 m/s, 30 frames a second, 4 s, from the oblique sensor's pose at
-// 320 x 240 with n = 255 and 5 levels: per-frame level update (CPU work and upload) and frame
-// time, with toroidal updates and with every moved level re-uploaded whole.
-void flight(const package::TerrainPackage& package, const geo::SceneFrame& frame,
-            const Scene& scene) {
-  std::printf("\nflight,mode,frames,update_median_ms,update_p99_ms,frame_median_ms,frame_p99_ms,"
-              "texels_per_frame,upload_bytes_per_frame\n");
-  SensorConfig sensor = scene.sensors.at(0);
-  sensor.width_px = 320;
-  sensor.height_px = 240;
-  const geo::SensorPose start = geo::make_sensor_pose(frame, sensor);
-  for (const bool toroidal : {true, false}) {
-    render::ClipmapRenderer clipmap(package, frame, 255, 5, false, toroidal);
-    std::vector<double> update, total;
-    std::uint64_t texels = 0;
-    constexpr int kFrames = 120;
-    for (int i = 0; i <= kFrames; ++i) {
-      geo::SensorPose pose = start;
-      pose.position_enu.y += 100.0 / 30.0 * i;
-      const render::SensorView view{geo::intrinsics_of(sensor), pose, sensor.near_m,
-                                    sensor.max_range_m};
-      clipmap.render(view, render::Lighting{});
-      if (i == 0) continue;   // the first fill
-      update.push_back(clipmap.last_timings().update_ms);
-      total.push_back(clipmap.last_timings().total_ms());
-      texels += clipmap.last_timings().texels_uploaded;
-    }
-    std::printf("flight,%s,%d,%.3f,%.3f,%.2f,%.2f,%.0f,%.0f\n", toroidal ? "toroidal" : "full",
-                kFrames, median(update), percentile(update, 0.99), median(total),
-                percentile(total, 0.99), static_cast<double>(texels) / kFrames,
-                16.0 * static_cast<double>(texels) / kFrames);
-    std::fflush(stdout);
-  }
-}
 
 int run(const std::filesystem::path& package_dir) {
   log::set_level("warn");
@@ -157,7 +118,6 @@ int run(const std::filesystem::path& package_dir) {
       }
     }
   }
-  flight(package, frame, scene);
   return 0;
 }
 

@@ -1,19 +1,23 @@
 #!/usr/bin/env bash
-# Clipmap error against run time on the demo scene (bench/clipmap_bench.cpp): CSV to
-# out/bench/clipmap.csv, a plot of range error against frame time to out/bench/clipmap.png, and
-# a 100 m/s flight with toroidal and full-refresh updates to out/bench/clipmap_flight.csv.
+# Clipmap benchmarks (release build):
+#  1. the demo scene's own sensors at 640 x 480 (bench/clipmap_bench.cpp): clipmap range error
+#     against the reference renderer, culling on and off -> out/bench/clipmap.csv, clipmap.png;
+#  2. `littoral bench clipmap` (src/app/bench_clipmap.cpp): the n x L x altitude matrix on the
+#     demo DTM and on the DTM refined x8 with fractal detail, the bare-draw floor, and flights at
+#     10, 100, 300 m/s with toroidal, full-refresh and streamed updates ->
+#     out/bench/clipmap_error.csv, clipmap_static.csv, clipmap_flight.csv, clipmap_matrix.png.
+# Pass --quick to run only part 2's smoke matrix.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cmake --preset release
-cmake --build --preset release --target bench_clipmap
+cmake --build --preset release --target bench_clipmap littoral
 mkdir -p out/bench
+export LITTORAL_SHADER_DIR="$PWD/shaders"
+build/release/src/app/littoral -q bench clipmap --out out/bench "$@"
+[ "${1:-}" = "--quick" ] && exit 0
 rm -rf out/bench/clipmap-package
-LITTORAL_SHADER_DIR="$PWD/shaders" build/release/bench/bench_clipmap out/bench/clipmap-package \
-  | tee out/bench/clipmap_all.csv
-# The error table (first block) and the flight table (after the blank line).
-sed '/^$/,$d' out/bench/clipmap_all.csv > out/bench/clipmap.csv
-sed '1,/^$/d' out/bench/clipmap_all.csv > out/bench/clipmap_flight.csv
+build/release/bench/bench_clipmap out/bench/clipmap-package | tee out/bench/clipmap.csv
 gnuplot <<'GNUPLOT'
 set terminal pngcairo size 800,480 noenhanced
 set output "out/bench/clipmap.png"
@@ -33,4 +37,4 @@ plot for [s in "oblique nadir"] "out/bench/clipmap.csv" \
   using (strcol(1) eq s && strcol(2) eq "reference" ? $7 : NaN):12 with points pt 5 ps 2 \
   title s." reference"
 GNUPLOT
-echo "plot: out/bench/clipmap.png"
+echo "plots: out/bench/clipmap.png out/bench/clipmap_matrix.png"

@@ -108,6 +108,22 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* prep = app.add_subcommand("prep", "build a terrain package from DEM and land-cover rasters");
   add_prep_options(*prep, prep_request);
 
+  BenchOptions bench_options;
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks (CSV and a PNG plot)");
+  bench->require_subcommand(1);
+  CLI::App* bench_clipmap = bench->add_subcommand(
+      "clipmap", "clipmap error against run time, and streaming in flight, on the demo DTM and a "
+                 "refined large package");
+  bench_clipmap->add_option("--out", bench_options.out, "output directory (default out/bench)");
+  bench_clipmap->add_option("--dem", bench_options.dem, "the DTM (default the bundled Lanjaron DTM)");
+  bench_clipmap->add_option("--factor", bench_options.factor, "large package: refinement factor")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+  bench_clipmap->add_option("--seed", bench_options.seed, "large package: fractal detail seed");
+  bench_clipmap->add_option("--frames", bench_options.frames, "frames per flight (default 90)")
+      ->check(CLI::Range(2, 10000));
+  bench_clipmap->add_flag("--quick", bench_options.quick,
+                          "demo package, cruise altitude, n 63 and 127, 100 m/s only");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -128,6 +144,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       fly_request.quiet = quiet;
       fly_command(fly_request, out);
     }
+    if (bench_clipmap->parsed()) bench_clipmap_command(bench_options, out);
     if (prep->parsed()) {
       prep_request.quiet = prep_request.quiet || quiet;
       prep_command(prep_request, out);

@@ -4,6 +4,7 @@
 
 #include "data-prep/prep.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -55,5 +56,18 @@ struct PrepRequest {
 
 // `littoral prep --dem A ... --out PACKAGE`: builds a terrain package (data-prep/prep.hpp).
 void prep_command(PrepRequest request, std::ostream& out);
+
+struct BenchOptions {
+  std::filesystem::path out = "out/bench";
+  std::filesystem::path dem = "data/lanjaron/cnig_mdt_lanjaron_25m.tif";  // the real DTM
+  int factor = 8;             // the large package: the DTM refined by this, with fractal detail
+  std::uint64_t seed = 7;     // ... seeded with this
+  int frames = 90;            // per flight and static run (3 s at 30 Hz)
+  bool quick = false;         // the demo package, cruise altitude, n 63 and 127, 100 m/s only
+};
+
+// `littoral bench clipmap`: the clipmap's error against run time and its streaming in flight
+// (app/bench_clipmap.cpp for the tables); prints the files written.
+void bench_clipmap_command(const BenchOptions& options, std::ostream& out);
 
 }  // namespace littoral::app

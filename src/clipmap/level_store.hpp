@@ -69,6 +69,11 @@ struct DeltaBounds {
   void add(const Texel& t);
 };
 
+// GPU bytes of one level's textures: RGBA32F texels, plus an R8UI class layer when there is one.
+inline std::size_t level_texture_bytes(int n, bool classes) {
+  return static_cast<std::size_t>(n) * static_cast<std::size_t>(n) * (sizeof(Texel) + (classes ? 1 : 0));
+}
+
 enum class StoreLayer { kTerrain, kWater };
 inline constexpr float kDeepWater_m = 1.0e4f;
 inline constexpr double kSeaTolerance_m = 1.0;

@@ -234,8 +234,7 @@ bool LevelStreamer::wait_idle(std::chrono::milliseconds timeout) const {
 }
 
 std::size_t LevelStreamer::cache_bytes_per_level() const {
-  const auto texels = static_cast<std::size_t>(cache_n_) * static_cast<std::size_t>(cache_n_);
-  return texels * texel_bytes_;
+  return stream_cache_bytes(layout_.n(), options_.guard_cells, render_store_->has_classes());
 }
 
 std::size_t LevelStreamer::cache_bytes() const {

@@ -69,9 +69,8 @@ void ClipmapRenderer::enable_streaming(const clipmap::StreamOptions& options) {
 }
 
 ClipmapRenderer::GpuMemory ClipmapRenderer::gpu_memory() const {
-  const auto level_texels = static_cast<std::size_t>(layout_.n()) * layout_.n();
   GpuMemory memory;
-  memory.level_texture_bytes = level_texels * (4 * sizeof(float) + (classes_ ? 1 : 0));
+  memory.level_texture_bytes = clipmap::level_texture_bytes(layout_.n(), static_cast<bool>(classes_));
   memory.texture_bytes = memory.level_texture_bytes * static_cast<std::size_t>(layout_.level_count()) +
                          (splat_ ? splat_->gpu_bytes() : 0);
   memory.index_bytes = geometry_.index_bytes();

@@ -21,10 +21,7 @@
 #include <tuple>
 
 namespace littoral::render {
-namespace {
 
-// The package's elevation layer as a DEM for the reference renderer: already on the scene
-// frame's grid, heights above the datum the manifest records.
 TerrainConfig package_as_dem(const package::TerrainPackage& package) {
   TerrainConfig dem;
   dem.dem = package.location() + "/" + package::layer_file(package::Layer::kElevation);
@@ -34,6 +31,8 @@ TerrainConfig package_as_dem(const package::TerrainPackage& package) {
   dem.resampling = Resampling::kNearest;  // the grids coincide: no resampling at all
   return dem;
 }
+
+namespace {
 
 // The scene's [land_cover] table as the splat's options; a region's class name is checked here.
 SplatOptions splat_options(const Scene& scene) {

@@ -41,6 +41,10 @@ struct TerrainScene {
   int clipmap_levels = 0;
 };
 
+// The package's elevation layer as a DEM for the reference renderer: already on the scene
+// frame's grid (read nearest, no resampling), heights above the datum the manifest records.
+TerrainConfig package_as_dem(const package::TerrainPackage& package);
+
 // Needs scene.terrain.package for the clipmap (the app prepares one from a DEM beforehand).
 // Throws InputError when the package was prepared for another anchor.
 TerrainScene load_terrain(const Scene& scene, const geo::SceneFrame& frame);

@@ -21,12 +21,10 @@ using ::testing::Not;
 TEST(CliTest, HelpListsOnlyWorkingCommands) {
   const Result result = run_cli({"--help"});
   EXPECT_EQ(result.code, kExitSuccess);
-  for (const char* command : {"info", "plan", "render", "fly", "prep"}) {
+  for (const char* command : {"info", "plan", "render", "fly", "prep", "bench"}) {
     EXPECT_THAT(result.out, HasSubstr(command));
   }
-  for (const char* later : {"bench", "not implemented"}) {
-    EXPECT_THAT(result.out, Not(HasSubstr(later)));
-  }
+  EXPECT_THAT(result.out, Not(HasSubstr("not implemented")));
 }
 
 TEST(CliTest, UnknownCommandIsBadInput) {
@@ -59,6 +57,54 @@ TEST(CliTest, InfoPrintsRendererAndLimits) {
   EXPECT_EQ(result.code, kExitSuccess) << result.err;
   EXPECT_THAT(result.out, HasSubstr("GL renderer:"));
   EXPECT_THAT(result.out, HasSubstr("max texture size"));
+  // 255^2 RGBA32F texels a level: 0.99 MiB; its streaming cache (255 + 32)^2: 1.26 MiB.
+  EXPECT_THAT(result.out, HasSubstr("n =  255: GPU 0.99 MiB, streaming CPU cache 1.26 MiB"));
+}
+
+// The clipmap benchmark's smoke run on the real DTM: its three tables, with a reference row
+// whose surface lies on the DEM, a finer n that sees the DEM more closely, and flights in each
+// mode; a missing DTM is bad input and writes nothing.
+TEST(CliTest, BenchClipmapQuickWritesItsTables) {
+  const std::filesystem::path out = test::fresh_output_dir("cli_bench_clipmap") / "bench";
+  const std::string dem = (test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").string();
+  const Result result = run_cli({"-q", "bench", "clipmap", "--quick", "--frames", "6", "--out",
+                                 out.string(), "--dem", dem});
+  ASSERT_EQ(result.code, kExitSuccess) << result.err;
+  const auto rows = [&](const char* name) {
+    std::ifstream file(out / name);
+    std::vector<std::vector<std::string>> table;
+    for (std::string line; std::getline(file, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      std::vector<std::string> cells;
+      std::stringstream cells_of(line);
+      for (std::string cell; std::getline(cells_of, cell, ',');) cells.push_back(cell);
+      table.push_back(cells);
+    }
+    return table;
+  };
+  const auto error = rows("clipmap_error.csv");
+  ASSERT_EQ(error.size(), 6u);   // header, reference, n 63 and 127 with two level counts each
+  EXPECT_EQ(error[1][2], "reference");
+  EXPECT_LT(std::stod(error[1][13]), 1.0);   // the reference's surface: the DEM's own triangles
+  const double coarse = std::stod(error[2][13]), fine = std::stod(error[4][13]);
+  EXPECT_EQ(error[2][3], "63");
+  EXPECT_EQ(error[4][3], "127");
+  EXPECT_LT(fine, coarse);
+  EXPECT_GT(std::stod(error[2][9]), 0.0);
+  const auto statics = rows("clipmap_static.csv");
+  ASSERT_EQ(statics.size(), 3u);
+  EXPECT_GT(std::stod(statics[1][8]), 0.0);   // a bare draw was timed
+  const auto flights = rows("clipmap_flight.csv");
+  ASSERT_EQ(flights.size(), 7u);   // 2 n x toroidal, full, streaming
+  EXPECT_EQ(flights[3][5], "streaming");
+  EXPECT_EQ(flights[3][17], "1");   // the first frame's blocking fill of the coarsest level
+
+  const std::filesystem::path none = test::fresh_output_dir("cli_bench_missing") / "bench";
+  const Result missing = run_cli({"-q", "bench", "clipmap", "--quick", "--out", none.string(),
+                                  "--dem", (none.parent_path() / "absent.tif").string()});
+  EXPECT_EQ(missing.code, kExitBadInput);
+  EXPECT_THAT(missing.err, HasSubstr("absent.tif"));
+  EXPECT_FALSE(std::filesystem::exists(none));
 }
 
 TEST(CliTest, RenderWritesExrPngAndSidecar) {

@@ -1,0 +1,356 @@
+// `littoral bench clipmap`: error against run time of the clipmap renderer, and its streaming
+// under flight, on two packages: the demo's real 25 m Lanjarón DTM and the same DTM refined x8
+// with seeded fractal detail (data-prep/fractal_detail.hpp). Views at three altitudes above the
+// ground (low 150 m grazing, cruise 1 km, high 5 km steep) over the package's south-centre,
+// 320 x 240 range images, OpenGL through the process's context. Tables (CSV, in --out):
+//   clipmap_error.csv   per package, altitude, n and level count: frame time and the range
+//                       error against the reference renderer (which meshes the package's full
+//                       resolution), height RMS of the seen surface against the DEM, memory;
+//   clipmap_static.csv  per package, altitude, n: a static camera's frame time (median, p99),
+//                       the draw with and without culling, and the bare-draw floor (the same
+//                       triangles as a static mesh through the reference renderer);
+//   clipmap_flight.csv  flights north at 10, 100, 300 m/s with toroidal updates, full refreshes
+//                       (n = 255) and streaming: upload bytes per frame against the exposed-strip
+//                       minimum, update and frame time (median, p99), detail lowered.
+// and clipmap_matrix.png (gnuplot, when it is on PATH).
+
+#include "app/bench_support.hpp"
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "data-prep/fractal_detail.hpp"
+#include "geo/sensor_pose.hpp"
+#include "gl/context.hpp"
+#include "gl/gl_info.hpp"
+#include "render/clipmap_renderer.hpp"
+#include "render/scene_renderer.hpp"
+#include "terrain/dem_reader.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace littoral::app {
+namespace {
+
+constexpr GeodeticPosition kAnchor{36.958, -3.459, 0.0};
+
+struct Altitude {
+  const char* name;
+  double above_ground_m;
+  double pitch_deg;
+};
+constexpr Altitude kAltitudes[] = {{"low", 150.0, -8.0}, {"cruise", 1000.0, -20.0}, {"high", 5000.0, -60.0}};
+
+struct BenchPackage {
+  std::string name;
+  package::TerrainPackage package;
+};
+
+std::filesystem::path make_package(const std::filesystem::path& dir, const std::string& dem) {
+  if (std::filesystem::exists(dir / "manifest.json")) return dir;
+  std::filesystem::remove_all(dir);
+  prep::PrepOptions options;
+  options.dems = {dem};
+  options.anchor = kAnchor;
+  options.out = dir;
+  prep::Progress quiet(false);
+  prep::run_prep(options, quiet);
+  return dir;
+}
+
+// A table written whole at the end, or not at all.
+void write_table(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path partial = path.string() + ".partial";
+  {
+    std::ofstream file(partial);
+    file << text;
+    if (!file) throw RuntimeFailure(path.string() + ": cannot write");
+  }
+  std::filesystem::rename(partial, path);
+}
+
+// The bench's sensor at an altitude over the package's south-centre, looking north.
+struct Pose {
+  double x_m, y_m, z_m;
+  const Altitude* altitude;
+};
+
+render::SensorView view_at(const geo::SceneFrame& frame, const Pose& p, SensorConfig& sensor) {
+  sensor.position = LocalPosition{p.x_m, p.y_m, p.z_m};
+  sensor.attitude = {0.0, p.altitude->pitch_deg, 0.0};
+  return {geo::intrinsics_of(sensor), geo::make_sensor_pose(frame, sensor), sensor.near_m, sensor.max_range_m};
+}
+
+// Enough levels for the coarsest to reach `range_m` from the viewer.
+int covering_levels(const clipmap::LevelStore& store, int n, double range_m) {
+  int levels = 1;
+  while (levels < 14 && 0.5 * (n - 1) * store.cell_size_m(levels - 1) < range_m) ++levels;
+  return levels;
+}
+
+class ClipmapBench {
+ public:
+  ClipmapBench(const BenchOptions& options, const geo::SceneFrame& frame)
+      : options_(options), frame_(&frame) {
+    sensor_.name = "bench";
+    sensor_.width_px = 320;
+    sensor_.height_px = 240;
+    sensor_.fov_x_deg = 60.0;
+    sensor_.max_range_m = 30000.0;
+    if (options.quick) ns_ = {63, 127};
+  }
+
+  void run(const BenchPackage& package) {
+    const clipmap::ClipmapLayout probe_layout(63, 1);
+    clipmap::LevelStore store(package.package, *frame_, probe_layout);
+    const auto& extent = package.package.manifest().document.at("grid").at("extent_local_m");
+    const double x = 0.5 * (extent.at("x_min").get<double>() + extent.at("x_max").get<double>());
+    const double y = extent.at("y_min").get<double>() +
+                     0.25 * (extent.at("y_max").get<double>() - extent.at("y_min").get<double>());
+    const auto node = [&](double m) { return static_cast<std::int64_t>(std::llround(store.viewer_cells(m))); };
+    const double ground = store.texel_at(0, node(x), node(y))[3];
+    if (std::isnan(ground)) throw RuntimeFailure(package.name + ": no terrain under the bench's start");
+    log::info("bench {}: reference mesh of the full-resolution DEM", package.name);
+    const terrain::DemGrid dem = terrain::read_dem(render::package_as_dem(package.package), *frame_);
+    const terrain::TerrainMesh mesh = terrain::build_terrain_mesh(dem, *frame_);
+    render::ReferenceRenderer reference(mesh, false);
+    for (const Altitude& altitude : kAltitudes) {
+      if (options_.quick && std::string(altitude.name) != "cruise") continue;
+      const Pose pose{x, y, ground + altitude.above_ground_m, &altitude};
+      errors(package, pose, reference, mesh.triangle_count(), dem, store);
+      for (const int n : ns_) {
+        const int levels = covering_levels(store, n, sensor_.max_range_m);
+        statics(package, pose, n, levels);
+        for (const double speed : {10.0, 100.0, 300.0}) {
+          if (options_.quick && speed != 100.0) continue;
+          for (const char* mode : {"toroidal", "full", "streaming"}) {
+            if (std::string(mode) == "full" && n != 255 && !options_.quick) continue;
+            flight(package, pose, n, levels, speed, mode, store);
+          }
+        }
+      }
+    }
+  }
+
+  void finish(const std::filesystem::path& out, const gl::GlInfo& info) const {
+    const std::string header = "# renderer: " + info.renderer + "; " + info.version + "\n";
+    write_table(out / "clipmap_error.csv", header + kErrorColumns + error_.str());
+    write_table(out / "clipmap_static.csv", header + kStaticColumns + static_.str());
+    write_table(out / "clipmap_flight.csv", header + kFlightColumns + flight_.str());
+  }
+
+ private:
+  static constexpr const char* kErrorColumns =
+      "package,altitude,renderer,n,levels,first_level,triangles,frame_ms,draw_ms,range_rms_m,"
+      "range_max_m,over_1m_share,holes,height_rms_m,gpu_bytes,gpu_bytes_per_level\n";
+  static constexpr const char* kStaticColumns =
+      "package,altitude,n,levels,frame_median_ms,frame_p99_ms,draw_ms,draw_unculled_ms,"
+      "bare_draw_ms,bare_triangles,unculled_over_bare,frame_over_bare\n";
+  static constexpr const char* kFlightColumns =
+      "package,altitude,speed_m_s,n,levels,mode,frames,upload_bytes_per_frame,"
+      "minimum_bytes_per_frame,upload_over_minimum,update_median_ms,update_p99_ms,"
+      "frame_median_ms,frame_p99_ms,p99_over_static,triangles_median,lowered_frames,"
+      "blocking_fills,latency_mean_ms,cpu_cache_bytes\n";
+
+  void errors(const BenchPackage& package, const Pose& pose, render::ReferenceRenderer& reference,
+              std::size_t triangles, const terrain::DemGrid& dem, clipmap::LevelStore& store) {
+    const render::SensorView view = view_at(*frame_, pose, sensor_);
+    output::FrameImages truth;
+    std::vector<double> frame_ms, draw_ms;
+    for (int i = 0; i < 4; ++i) {
+      truth = reference.render(view, render::Lighting{});
+      if (i == 0) continue;
+      frame_ms.push_back(reference.last_timings().total_ms());
+      draw_ms.push_back(reference.last_timings().draw_ms);
+    }
+    char line[512];
+    std::snprintf(line, sizeof line, "%s,%s,reference,,,,%zu,%.2f,%.2f,0,0,0,0,%.4f,,\n",
+                  package.name.c_str(), pose.altitude->name, triangles, median(frame_ms),
+                  median(draw_ms), height_rms_m(truth, view, *frame_, dem));
+    error_ << line;
+    for (const int n : ns_) {
+      const int cover = covering_levels(store, n, sensor_.max_range_m);
+      for (const int levels : {std::max(1, cover - 2), cover}) {
+        render::ClipmapRenderer clipmap(package.package, *frame_, n, levels, false);
+        output::FrameImages images;
+        frame_ms.clear();
+        draw_ms.clear();
+        for (int i = 0; i < 5; ++i) {
+          images = clipmap.render(view, render::Lighting{});
+          if (i == 0) continue;
+          frame_ms.push_back(clipmap.last_timings().total_ms());
+          draw_ms.push_back(clipmap.last_timings().draw_ms);
+        }
+        const RangeError e = range_error(truth, images);
+        const render::ClipmapRenderer::GpuMemory memory = clipmap.gpu_memory();
+        std::snprintf(line, sizeof line, "%s,%s,clipmap,%d,%d,%d,%zu,%.2f,%.2f,%.4f,%.3f,%.5f,%zu,%.4f,%zu,%zu\n",
+                      package.name.c_str(), pose.altitude->name, n, levels,
+                      clipmap.last_timings().first_level, clipmap.last_timings().triangles,
+                      median(frame_ms), median(draw_ms), e.rms_m, e.max_m, e.over_1m_share, e.holes,
+                      height_rms_m(images, view, *frame_, dem), memory.total(), memory.level_texture_bytes);
+        error_ << line;
+        log::info("bench {} {} n={} L={}: {:.2f} ms, range RMS {:.3f} m", package.name,
+                  pose.altitude->name, n, levels, median(frame_ms), e.rms_m);
+      }
+    }
+  }
+
+  void statics(const BenchPackage& package, const Pose& pose, int n, int levels) {
+    const render::SensorView view = view_at(*frame_, pose, sensor_);
+    render::ClipmapRenderer clipmap(package.package, *frame_, n, levels, false);
+    std::vector<double> frame_ms, draw_ms, unculled_ms, bare_ms;
+    for (int i = 0; i <= options_.frames; ++i) {
+      clipmap.render(view, render::Lighting{});
+      if (i == 0) continue;
+      frame_ms.push_back(clipmap.last_timings().total_ms());
+      draw_ms.push_back(clipmap.last_timings().draw_ms);
+    }
+    const int first = clipmap.last_timings().first_level;
+    clipmap.set_culling(false);
+    for (int i = 0; i < 6; ++i) {
+      clipmap.render(view, render::Lighting{});
+      if (i > 0) unculled_ms.push_back(clipmap.last_timings().draw_ms);
+    }
+    // The floor: the same levels' triangles from a static vertex buffer.
+    clipmap::ClipmapLayout layout(n, levels);
+    clipmap::LevelStore store(package.package, *frame_, layout);
+    const LocalPosition map = frame_->to_local(frame_->enu_to_geodetic(view.pose.position_enu));
+    const terrain::TerrainMesh mesh = clipmap_mesh(
+        layout.levels_around(store.viewer_cells(map.x_m), store.viewer_cells(map.y_m), first), n, store);
+    render::ReferenceRenderer bare(mesh, false);
+    for (int i = 0; i < 6; ++i) {
+      bare.render(view, render::Lighting{});
+      if (i > 0) bare_ms.push_back(bare.last_timings().draw_ms);
+    }
+    char line[512];
+    std::snprintf(line, sizeof line, "%s,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%zu,%.3f,%.3f\n",
+                  package.name.c_str(), pose.altitude->name, n, levels, median(frame_ms),
+                  percentile(frame_ms, 0.99), median(draw_ms), median(unculled_ms), median(bare_ms),
+                  mesh.triangle_count(), median(unculled_ms) / median(bare_ms),
+                  median(frame_ms) / median(bare_ms));
+    static_ << line;
+    static_p99_ms_ = percentile(frame_ms, 0.99);
+  }
+
+  void flight(const BenchPackage& package, Pose pose, int n, int levels, double speed,
+              const std::string& mode, const clipmap::LevelStore& store) {
+    render::ClipmapRenderer clipmap(package.package, *frame_, n, levels, false, mode != "full");
+    if (mode == "streaming") clipmap.enable_streaming(clipmap::StreamOptions{});
+    const clipmap::ClipmapLayout layout(n, levels);
+    const std::size_t texel_bytes = sizeof(clipmap::Texel) + (package.package.manifest().has_classes ? 1 : 0);
+    clipmap.render(view_at(*frame_, pose, sensor_), render::Lighting{});   // the first fill
+    if (clipmap.streamer()) {
+      clipmap.streamer()->wait_idle(std::chrono::seconds(60));
+      clipmap.render(view_at(*frame_, pose, sensor_), render::Lighting{});
+    }
+    const auto targets = [&](const Pose& p) {
+      return layout.origins_around(store.viewer_cells(p.x_m), store.viewer_cells(p.y_m));
+    };
+    std::vector<clipmap::Int2> before = targets(pose);
+    std::vector<double> update_ms, frame_ms, triangles;
+    double uploaded = 0.0, minimum = 0.0;
+    int lowered = 0;
+    for (int k = 1; k <= options_.frames; ++k) {
+      pose.y_m += speed / 30.0;
+      clipmap.render(view_at(*frame_, pose, sensor_), render::Lighting{});
+      const render::ClipmapTimings& t = clipmap.last_timings();
+      const std::vector<clipmap::Int2> after = targets(pose);
+      for (int l = t.first_level; l < levels; ++l) {
+        const auto index = static_cast<std::size_t>(l);
+        for (const clipmap::SampleRect& s : clipmap::exposed_samples(before[index], after[index], n)) {
+          minimum += static_cast<double>(s.area()) * static_cast<double>(texel_bytes);
+        }
+      }
+      before = after;
+      uploaded += static_cast<double>(t.upload_bytes);
+      update_ms.push_back(t.update_ms);
+      frame_ms.push_back(t.total_ms());
+      triangles.push_back(static_cast<double>(t.triangles));
+      lowered += t.detail_lowered;
+    }
+    const clipmap::StreamCounters c = clipmap.streamer() ? clipmap.streamer()->counters() : clipmap::StreamCounters{};
+    const double frames = options_.frames;
+    // No level moved (a slow flight over coarse cells): no ratio.
+    char ratio[32] = "";
+    if (minimum > 0.0) std::snprintf(ratio, sizeof ratio, "%.3f", uploaded / minimum);
+    char line[640];
+    std::snprintf(line, sizeof line,
+                  "%s,%s,%.0f,%d,%d,%s,%d,%.0f,%.0f,%s,%.3f,%.3f,%.2f,%.2f,%.3f,%.0f,%d,%llu,%.2f,%zu\n",
+                  package.name.c_str(), pose.altitude->name, speed, n, levels, mode.c_str(),
+                  options_.frames, uploaded / frames, minimum / frames, ratio, median(update_ms),
+                  percentile(update_ms, 0.99), median(frame_ms), percentile(frame_ms, 0.99),
+                  percentile(frame_ms, 0.99) / static_p99_ms_, median(triangles), lowered,
+                  static_cast<unsigned long long>(c.blocking_fills),
+                  c.latency_ms_mean(), clipmap.streamer() ? clipmap.streamer()->cache_bytes() : 0);
+    flight_ << line;
+  }
+
+  BenchOptions options_;
+  const geo::SceneFrame* frame_;
+  SensorConfig sensor_;
+  std::vector<int> ns_ = {63, 127, 255, 511};
+  std::ostringstream error_, static_, flight_;
+  double static_p99_ms_ = 0.0;  // statics() of the (package, altitude, n) the flights fly
+};
+
+// clipmap_matrix.png: range error against frame time (one point per configuration, reference too) and
+// the flights' p99 frame time by speed.
+void plot(const std::filesystem::path& out) {
+  FILE* gnuplot = popen("gnuplot 2>/dev/null", "w");
+  if (!gnuplot) {
+    log::warn("bench clipmap: no gnuplot: CSV tables only");
+    return;
+  }
+  const std::string dir = out.string();
+  std::fprintf(gnuplot,
+               "set terminal pngcairo size 1100,480 noenhanced\nset output '%s/clipmap_matrix.png'\n"
+               "set datafile separator ','\nset multiplot layout 1,2\n"
+               "set title 'range RMS against the reference (320 x 240)'\nset logscale xy\n"
+               "set xlabel 'frame time (ms, median)'\nset ylabel 'range RMS (m)'\nset key bottom left\n"
+               "plot for [p in 'demo large'] for [a in 'low cruise high'] '%s/clipmap_error.csv' "
+               "using (strcol(1) eq p && strcol(2) eq a ? $8 : NaN):($10 > 0 ? $10 : 1e-4) "
+               "with points title p.' '.a\n"
+               "unset logscale\nset logscale x\nset title 'flight at 100 m/s: upload over exposed minimum'\n"
+               "set xlabel 'n'\nset ylabel 'upload bytes / exposed-strip bytes'\nset key top left\n"
+               "plot for [m in 'toroidal streaming'] '%s/clipmap_flight.csv' "
+               "using (strcol(6) eq m && $3 == 100 ? $4 : NaN):10 with points title m\n"
+               "unset multiplot\n",
+               dir.c_str(), dir.c_str(), dir.c_str());
+  if (pclose(gnuplot) != 0) log::warn("bench clipmap: gnuplot failed: no clipmap_matrix.png");
+}
+
+}  // namespace
+
+void bench_clipmap_command(const BenchOptions& options, std::ostream& out) {
+  if (!std::filesystem::exists(options.dem)) {
+    throw InputError(options.dem.string() + ": no such DEM (the bench reads the Lanjarón DTM)");
+  }
+  std::filesystem::create_directories(options.out / "packages");
+  std::vector<BenchPackage> packages;
+  packages.push_back({"demo", package::TerrainPackage::open(
+                                  make_package(options.out / "packages/demo", options.dem.string()).string())});
+  if (!options.quick) {
+    const std::filesystem::path refined = options.out / "packages" /
+                                          ("lanjaron_x" + std::to_string(options.factor) + ".tif");
+    if (!std::filesystem::exists(refined)) {
+      log::info("bench clipmap: refining the DTM x{} (seed {})", options.factor, options.seed);
+      prep::write_refined_dem(options.dem, refined, prep::DetailOptions{options.factor, options.seed, 0.8});
+    }
+    packages.push_back({"large", package::TerrainPackage::open(
+                                     make_package(options.out / "packages/large", refined.string()).string())});
+  }
+  const auto context = gl::create_headless_context();
+  const gl::GlInfo info = gl::query_gl_info();
+  const geo::SceneFrame frame(kAnchor);
+  ClipmapBench bench(options, frame);
+  for (const BenchPackage& package : packages) bench.run(package);
+  bench.finish(options.out, info);
+  plot(options.out);
+  for (const char* name : {"clipmap_error.csv", "clipmap_static.csv", "clipmap_flight.csv", "clipmap_matrix.png"}) {
+    if (std::filesystem::exists(options.out / name)) out << (options.out / name).string() << '\n';
+  }
+}
+
+}  // namespace littoral::app

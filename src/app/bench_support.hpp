@@ -1,0 +1,37 @@
+#pragma once
+// What `littoral bench clipmap` measures besides time: the range error of a clipmap image
+// against the reference renderer's, the height of the surface each pixel sees above the
+// full-resolution DEM, the clipmap's own triangles as a static mesh (the bare-draw floor: the
+// same triangles rasterised from a vertex buffer by the reference renderer), order statistics.
+
+#include "clipmap/layout.hpp"
+#include "clipmap/level_store.hpp"
+#include "output/frame_images.hpp"
+#include "render/reference_renderer.hpp"
+#include "terrain/dem_grid.hpp"
+#include "terrain/terrain_mesh.hpp"
+
+#include <vector>
+
+namespace littoral::app {
+
+double median(std::vector<double> values);
+double percentile(std::vector<double> values, double p);  // p in [0, 1], nearest rank below
+
+struct RangeError {
+  double rms_m = 0.0, max_m = 0.0, over_1m_share = 0.0;
+  std::size_t holes = 0;  // pixels with a reference range and none in the test image
+};
+RangeError range_error(const output::FrameImages& reference, const output::FrameImages& test);
+
+// RMS over the pixels with a range of (height of the seen point - the DEM's bilinear height at
+// its map position), metres; pixels outside the grid or over its no-data are left out.
+double height_rms_m(const output::FrameImages& images, const render::SensorView& view,
+                    const geo::SceneFrame& frame, const terrain::DemGrid& dem);
+
+// The triangles of `levels` (all their regions, camera-relative ENU from the store's texels) as
+// a mesh the reference renderer draws; triangles touching a no-data vertex are left out.
+terrain::TerrainMesh clipmap_mesh(const std::vector<clipmap::LevelLayout>& levels, int n,
+                                  clipmap::LevelStore& store);
+
+}  // namespace littoral::app
