@@ -6,7 +6,7 @@ target_compile_definitions(bench_reference_renderer PRIVATE
 littoral_apply_warnings(bench_reference_renderer)
 
 add_executable(bench_clipmap clipmap_bench.cpp)
-target_link_libraries(bench_clipmap PRIVATE littoral::render littoral::dataprep)
+target_link_libraries(bench_clipmap PRIVATE littoral::app littoral::render littoral::dataprep)
 target_compile_definitions(bench_clipmap PRIVATE LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 littoral_apply_warnings(bench_clipmap)
 

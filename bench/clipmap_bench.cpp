@@ -7,6 +7,7 @@
 // of detail alone. Flights, streaming, the bare-draw floor and the large package are
 // `littoral bench clipmap` (src/app/bench_clipmap.cpp). Run through scripts/bench-clipmap.sh.
 
+#include "app/bench_support.hpp"
 #include "core/log.hpp"
 #include "core/scene_reader.hpp"
 #include "data-prep/prep.hpp"
@@ -24,37 +25,7 @@
 namespace littoral {
 namespace {
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
-
-struct Error {
-  double rms = 0.0, max = 0.0, over_1m = 0.0;
-  std::size_t holes = 0;
-};
-
-Error range_error(const output::FrameImages& reference, const output::FrameImages& test) {
-  Error e;
-  double sum = 0.0;
-  std::size_t both = 0, over = 0;
-  for (std::size_t k = 0; k < reference.range_m.size(); ++k) {
-    if (std::isnan(reference.range_m[k])) continue;
-    if (std::isnan(test.range_m[k])) {
-      ++e.holes;
-      continue;
-    }
-    const double d = std::abs(double{test.range_m[k]} - reference.range_m[k]);
-    sum += d * d;
-    e.max = std::max(e.max, d);
-    over += d > 1.0;
-    ++both;
-  }
-  e.rms = both ? std::sqrt(sum / static_cast<double>(both)) : 0.0;
-  e.over_1m = both ? static_cast<double>(over) / static_cast<double>(both) : 0.0;
-  return e;
-}
-
+using app::median;
 
 int run(const std::filesystem::path& package_dir) {
   log::set_level("warn");
@@ -109,11 +80,11 @@ int run(const std::filesystem::path& package_dir) {
           draw_ms.push_back(clipmap.last_timings().draw_ms);
           update_ms.push_back(clipmap.last_timings().update_ms);
         }
-        const Error e = range_error(truth.images, images);
+        const app::RangeError e = app::range_error(truth.images, images);
         std::printf("%s,clipmap,%d,%d,%d,%zu,%.2f,%.2f,%.3f,%.4f,%.3f,%.5f,%zu\n",
                     sensor.name.c_str(), n, levels, culling ? 1 : 0,
                     clipmap.last_timings().triangles, median(frame_ms), median(draw_ms),
-                    median(update_ms), e.rms, e.max, e.over_1m, e.holes);
+                    median(update_ms), e.rms_m, e.max_m, e.over_1m_share, e.holes);
         std::fflush(stdout);
       }
     }

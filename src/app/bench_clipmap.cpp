@@ -1,7 +1,8 @@
 // `littoral bench clipmap`: error against run time of the clipmap renderer, and its streaming
 // under flight, on two packages: the demo's real 25 m Lanjarón DTM and the same DTM refined x8
 // with seeded fractal detail (data-prep/fractal_detail.hpp). Views at three altitudes above the
-// ground (low 150 m grazing, cruise 1 km, high 5 km steep) over the package's south-centre,
+// ground (low 150 m at 8 degrees down, cruise 1 km at 20, high 5 km at 60, nadir 500 m) over the
+// package's south-centre,
 // 320 x 240 range images, OpenGL through the process's context. Tables (CSV, in --out):
 //   clipmap_error.csv   per package, altitude, n and level count: frame time and the range
 //                       error against the reference renderer (which meshes the package's full
@@ -12,7 +13,8 @@
 //   clipmap_flight.csv  flights north at 10, 100, 300 m/s with toroidal updates, full refreshes
 //                       (n = 255) and streaming: upload bytes per frame against the exposed-strip
 //                       minimum, update and frame time (median, p99), detail lowered.
-// and clipmap_matrix.png (gnuplot, when it is on PATH).
+// and clipmap_matrix.png (its gnuplot script clipmap_matrix.gp beside it, run when gnuplot is on
+// PATH).
 
 #include "app/bench_support.hpp"
 #include "app/commands.hpp"
@@ -26,8 +28,10 @@
 #include "render/scene_renderer.hpp"
 #include "terrain/dem_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -41,7 +45,10 @@ struct Altitude {
   double above_ground_m;
   double pitch_deg;
 };
-constexpr Altitude kAltitudes[] = {{"low", 150.0, -8.0}, {"cruise", 1000.0, -20.0}, {"high", 5000.0, -60.0}};
+constexpr Altitude kAltitudes[] = {{"low", 150.0, -8.0},
+                                   {"cruise", 1000.0, -20.0},
+                                   {"high", 5000.0, -60.0},
+                                   {"nadir", 500.0, -90.0}};
 
 struct BenchPackage {
   std::string name;
@@ -90,6 +97,26 @@ int covering_levels(const clipmap::LevelStore& store, int n, double range_m) {
   return levels;
 }
 
+// The package at full resolution for the reference renderer: whole, or, where that is over the
+// reference renderer's node limit (the refined package), a window of whole package cells from
+// 1.5 km south of the views' start northwards, as far as the limit allows.
+TerrainConfig reference_dem(const package::TerrainPackage& package, double start_y_m) {
+  TerrainConfig dem = render::package_as_dem(package);
+  const auto& extent = package.manifest().document.at("grid").at("extent_local_m");
+  const double s = package.manifest().geotransform[1];
+  const double x_min = extent.at("x_min").get<double>(), x_max = extent.at("x_max").get<double>();
+  const double y_min = extent.at("y_min").get<double>(), y_max = extent.at("y_max").get<double>();
+  const double columns = std::ceil((x_max - x_min) / s - 1e-9);
+  const double rows = std::floor(static_cast<double>(terrain::kMaxGridNodes) / columns) - 1.0;
+  if (rows * s >= y_max - y_min) return dem;
+  // Whole cells down from the package's north edge, so the grids coincide.
+  const double south = std::max(y_min, start_y_m - 1500.0);
+  const double north = y_max - std::ceil((y_max - std::min(y_max, south + rows * s)) / s) * s;
+  dem.window = LocalWindow{x_min, north - (rows - 1.0) * s, x_max, north};
+  log::info("bench: the reference meshes {:.0f} x {:.0f} cells of the package (its node limit)", columns, rows - 1.0);
+  return dem;
+}
+
 class ClipmapBench {
  public:
   ClipmapBench(const BenchOptions& options, const geo::SceneFrame& frame)
@@ -113,11 +140,11 @@ class ClipmapBench {
     const double ground = store.texel_at(0, node(x), node(y))[3];
     if (std::isnan(ground)) throw RuntimeFailure(package.name + ": no terrain under the bench's start");
     log::info("bench {}: reference mesh of the full-resolution DEM", package.name);
-    const terrain::DemGrid dem = terrain::read_dem(render::package_as_dem(package.package), *frame_);
+    const terrain::DemGrid dem = terrain::read_dem(reference_dem(package.package, y), *frame_);
     const terrain::TerrainMesh mesh = terrain::build_terrain_mesh(dem, *frame_);
     render::ReferenceRenderer reference(mesh, false);
     for (const Altitude& altitude : kAltitudes) {
-      if (options_.quick && std::string(altitude.name) != "cruise") continue;
+      if (!wanted(altitude.name)) continue;
       const Pose pose{x, y, ground + altitude.above_ground_m, &altitude};
       errors(package, pose, reference, mesh.triangle_count(), dem, store);
       for (const int n : ns_) {
@@ -146,8 +173,8 @@ class ClipmapBench {
       "package,altitude,renderer,n,levels,first_level,triangles,frame_ms,draw_ms,range_rms_m,"
       "range_max_m,over_1m_share,holes,height_rms_m,gpu_bytes,gpu_bytes_per_level\n";
   static constexpr const char* kStaticColumns =
-      "package,altitude,n,levels,frame_median_ms,frame_p99_ms,draw_ms,draw_unculled_ms,"
-      "bare_draw_ms,bare_triangles,unculled_over_bare,frame_over_bare\n";
+      "package,altitude,n,levels,frame_median_ms,frame_p99_ms,draw_ms,triangles,draw_unculled_ms,"
+      "triangles_unculled,bare_draw_ms,bare_triangles,unculled_over_bare,frame_over_bare\n";
   static constexpr const char* kFlightColumns =
       "package,altitude,speed_m_s,n,levels,mode,frames,upload_bytes_per_frame,"
       "minimum_bytes_per_frame,upload_over_minimum,update_median_ms,update_p99_ms,"
@@ -208,11 +235,13 @@ class ClipmapBench {
       draw_ms.push_back(clipmap.last_timings().draw_ms);
     }
     const int first = clipmap.last_timings().first_level;
+    const std::size_t triangles = clipmap.last_timings().triangles;
     clipmap.set_culling(false);
     for (int i = 0; i < 6; ++i) {
       clipmap.render(view, render::Lighting{});
       if (i > 0) unculled_ms.push_back(clipmap.last_timings().draw_ms);
     }
+    const std::size_t unculled = clipmap.last_timings().triangles;
     // The floor: the same levels' triangles from a static vertex buffer.
     clipmap::ClipmapLayout layout(n, levels);
     clipmap::LevelStore store(package.package, *frame_, layout);
@@ -225,10 +254,10 @@ class ClipmapBench {
       if (i > 0) bare_ms.push_back(bare.last_timings().draw_ms);
     }
     char line[512];
-    std::snprintf(line, sizeof line, "%s,%s,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f,%zu,%.3f,%.3f\n",
+    std::snprintf(line, sizeof line, "%s,%s,%d,%d,%.2f,%.2f,%.2f,%zu,%.2f,%zu,%.2f,%zu,%.3f,%.3f\n",
                   package.name.c_str(), pose.altitude->name, n, levels, median(frame_ms),
-                  percentile(frame_ms, 0.99), median(draw_ms), median(unculled_ms), median(bare_ms),
-                  mesh.triangle_count(), median(unculled_ms) / median(bare_ms),
+                  percentile(frame_ms, 0.99), median(draw_ms), triangles, median(unculled_ms),
+                  unculled, median(bare_ms), mesh.triangle_count(), median(unculled_ms) / median(bare_ms),
                   median(frame_ms) / median(bare_ms));
     static_ << line;
     static_p99_ms_ = percentile(frame_ms, 0.99);
@@ -241,9 +270,11 @@ class ClipmapBench {
     const clipmap::ClipmapLayout layout(n, levels);
     const std::size_t texel_bytes = sizeof(clipmap::Texel) + (package.package.manifest().has_classes ? 1 : 0);
     clipmap.render(view_at(*frame_, pose, sensor_), render::Lighting{});   // the first fill
-    if (clipmap.streamer()) {
+    // Streaming: the flight starts complete (the budget may take several frames to fill).
+    for (int k = 0; clipmap.streamer() && k < 4 * levels; ++k) {
       clipmap.streamer()->wait_idle(std::chrono::seconds(60));
       clipmap.render(view_at(*frame_, pose, sensor_), render::Lighting{});
+      if (!clipmap.last_timings().detail_lowered) break;
     }
     const auto targets = [&](const Pose& p) {
       return layout.origins_around(store.viewer_cells(p.x_m), store.viewer_cells(p.y_m));
@@ -287,6 +318,11 @@ class ClipmapBench {
     flight_ << line;
   }
 
+  bool wanted(const std::string& view) const {
+    if (options_.quick) return view == "cruise";
+    return std::find(options_.views.begin(), options_.views.end(), view) != options_.views.end();
+  }
+
   BenchOptions options_;
   const geo::SceneFrame* frame_;
   SensorConfig sensor_;
@@ -295,30 +331,37 @@ class ClipmapBench {
   double static_p99_ms_ = 0.0;  // statics() of the (package, altitude, n) the flights fly
 };
 
-// clipmap_matrix.png: range error against frame time (one point per configuration, reference too) and
-// the flights' p99 frame time by speed.
+// clipmap_matrix.png: range RMS against frame time (one point per configuration; the reference's
+// frame times on the axis floor) and the n = 255 flights' p99 frame time over the static
+// camera's, by mode and speed. The gnuplot script is written beside the tables (clipmap_matrix.gp)
+// and run when gnuplot is on PATH.
 void plot(const std::filesystem::path& out) {
-  FILE* gnuplot = popen("gnuplot 2>/dev/null", "w");
-  if (!gnuplot) {
-    log::warn("bench clipmap: no gnuplot: CSV tables only");
-    return;
-  }
   const std::string dir = out.string();
-  std::fprintf(gnuplot,
-               "set terminal pngcairo size 1100,480 noenhanced\nset output '%s/clipmap_matrix.png'\n"
-               "set datafile separator ','\nset multiplot layout 1,2\n"
-               "set title 'range RMS against the reference (320 x 240)'\nset logscale xy\n"
-               "set xlabel 'frame time (ms, median)'\nset ylabel 'range RMS (m)'\nset key bottom left\n"
-               "plot for [p in 'demo large'] for [a in 'low cruise high'] '%s/clipmap_error.csv' "
-               "using (strcol(1) eq p && strcol(2) eq a ? $8 : NaN):($10 > 0 ? $10 : 1e-4) "
-               "with points title p.' '.a\n"
-               "unset logscale\nset logscale x\nset title 'flight at 100 m/s: upload over exposed minimum'\n"
-               "set xlabel 'n'\nset ylabel 'upload bytes / exposed-strip bytes'\nset key top left\n"
-               "plot for [m in 'toroidal streaming'] '%s/clipmap_flight.csv' "
-               "using (strcol(6) eq m && $3 == 100 ? $4 : NaN):10 with points title m\n"
-               "unset multiplot\n",
-               dir.c_str(), dir.c_str(), dir.c_str());
-  if (pclose(gnuplot) != 0) log::warn("bench clipmap: gnuplot failed: no clipmap_matrix.png");
+  std::ostringstream script;
+  script << "set terminal pngcairo size 1100,480 noenhanced\n"
+         << "set output '" << dir << "/clipmap_matrix.png'\n"
+         << "set datafile separator ','\nset multiplot layout 1,2\n"
+         << "set title 'range RMS against the reference renderer (320 x 240)'\nset logscale xy\n"
+         << "set xlabel 'frame time (ms, median)'\nset ylabel 'range RMS (m)'\nset key bottom left\n"
+         << "set yrange [1e-4:1000]\n"
+         << "plot for [p in 'demo large'] for [a in 'low cruise high nadir'] '" << dir
+         << "/clipmap_error.csv' using (strcol(1) eq p && strcol(2) eq a && strcol(3) eq 'clipmap'"
+         << " ? $8 : NaN):($10 > 1e-4 ? $10 : 1e-4) with points title p.' '.a, \\\n"
+         << "  '" << dir << "/clipmap_error.csv' using (strcol(3) eq 'reference' ? $8 : NaN):(1e-4)"
+         << " with points pt 5 ps 1.5 lc 'black' title 'reference frame times'\n"
+         << "set title 'flights, n = 255: p99 frame time over the static camera'\n"
+         << "set xlabel 'speed (m/s)'\nset ylabel 'p99 frame / static p99'\nset key top left\n"
+         << "set yrange [0.5:50]\nset xrange [5:500]\n"
+         << "plot for [m in 'toroidal streaming full'] '" << dir << "/clipmap_flight.csv' "
+         << "using (strcol(6) eq m && $4 == 255 ? $3 : NaN):15 with points title m\n"
+         << "unset multiplot\n";
+  write_table(out / "clipmap_matrix.gp", script.str());
+  const std::string command = "gnuplot '" + (out / "clipmap_matrix.gp").string() + "' 2>/dev/null";
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    log::warn("bench clipmap: no gnuplot: CSV tables and the plot's script only");
+  } else if (std::system(command.c_str()) != 0) {
+    log::warn("bench clipmap: gnuplot failed on {}: no clipmap_matrix.png", dir);
+  }
 }
 
 }  // namespace
@@ -345,8 +388,10 @@ void bench_clipmap_command(const BenchOptions& options, std::ostream& out) {
   const gl::GlInfo info = gl::query_gl_info();
   const geo::SceneFrame frame(kAnchor);
   ClipmapBench bench(options, frame);
-  for (const BenchPackage& package : packages) bench.run(package);
-  bench.finish(options.out, info);
+  for (const BenchPackage& package : packages) {
+    bench.run(package);
+    bench.finish(options.out, info);   // each package's rows kept as soon as they are measured
+  }
   plot(options.out);
   for (const char* name : {"clipmap_error.csv", "clipmap_static.csv", "clipmap_flight.csv", "clipmap_matrix.png"}) {
     if (std::filesystem::exists(options.out / name)) out << (options.out / name).string() << '\n';

@@ -91,7 +91,10 @@ terrain::TerrainMesh clipmap_mesh(const std::vector<clipmap::LevelLayout>& level
         const clipmap::Texel& t = samples.texels[static_cast<std::size_t>(j) * n + i];
         const double x = static_cast<double>(level.origin.x + i) * s;
         const double y = static_cast<double>(level.origin.y + j) * s;
-        mesh.positions_enu.emplace_back(x + t[0], y + t[1], t[2]);
+        // A vertex without data: NaN, which the reference renderer puts at the camera, so its
+        // triangles are degenerate, as the clipmap's are (it moves them out of view).
+        mesh.positions_enu.push_back(std::isnan(t[3]) ? glm::dvec3(std::nan(""))
+                                                      : glm::dvec3(x + t[0], y + t[1], t[2]));
         mesh.normals_enu.emplace_back(0.0f, 0.0f, 1.0f);
         mesh.heights_m.push_back(t[3]);
         mesh.slopes_deg.push_back(0.0f);
@@ -105,10 +108,6 @@ terrain::TerrainMesh clipmap_mesh(const std::vector<clipmap::LevelLayout>& level
         for (int i = r.x; i < r.x + r.width; ++i) {
           const std::uint32_t a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1),
                               d = vertex(i, j + 1);
-          if (std::isnan(mesh.heights_m[a]) || std::isnan(mesh.heights_m[b]) ||
-              std::isnan(mesh.heights_m[c]) || std::isnan(mesh.heights_m[d])) {
-            continue;
-          }
           mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
         }
       }

@@ -29,8 +29,9 @@ RangeError range_error(const output::FrameImages& reference, const output::Frame
 double height_rms_m(const output::FrameImages& images, const render::SensorView& view,
                     const geo::SceneFrame& frame, const terrain::DemGrid& dem);
 
-// The triangles of `levels` (all their regions, camera-relative ENU from the store's texels) as
-// a mesh the reference renderer draws; triangles touching a no-data vertex are left out.
+// The triangles of `levels` (all their regions; ENU from the store's texels) as a mesh the
+// reference renderer draws: the clipmap's own triangles, less the degenerate ring ones; those
+// with a no-data vertex are degenerate here, as in the clipmap.
 terrain::TerrainMesh clipmap_mesh(const std::vector<clipmap::LevelLayout>& levels, int n,
                                   clipmap::LevelStore& store);
 

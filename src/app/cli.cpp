@@ -121,6 +121,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   bench_clipmap->add_option("--seed", bench_options.seed, "large package: fractal detail seed");
   bench_clipmap->add_option("--frames", bench_options.frames, "frames per flight (default 90)")
       ->check(CLI::Range(2, 10000));
+  bench_clipmap->add_option("--views", bench_options.views,
+                            "views to measure: low, cruise, high, nadir (default all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"low", "cruise", "high", "nadir"}));
   bench_clipmap->add_flag("--quick", bench_options.quick,
                           "demo package, cruise altitude, n 63 and 127, 100 m/s only");
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace littoral::app {
 
@@ -64,6 +65,7 @@ struct BenchOptions {
   std::uint64_t seed = 7;     // ... seeded with this
   int frames = 90;            // per flight and static run (3 s at 30 Hz)
   bool quick = false;         // the demo package, cruise altitude, n 63 and 127, 100 m/s only
+  std::vector<std::string> views = {"low", "cruise", "high", "nadir"};
 };
 
 // `littoral bench clipmap`: the clipmap's error against run time and its streaming in flight

@@ -220,6 +220,16 @@ StreamUpdate LevelStreamer::update(double x_m, double y_m, int first) {
   return out;
 }
 
+std::optional<Texel> LevelStreamer::cached_texel(int level, std::int64_t x, std::int64_t y) const {
+  const std::lock_guard lock(mutex_);
+  const Cache& cache = *caches_.at(static_cast<std::size_t>(level));
+  if (!cache.valid || x < cache.origin.x || y < cache.origin.y || x >= cache.origin.x + cache_n_ ||
+      y >= cache.origin.y + cache_n_) {
+    return std::nullopt;
+  }
+  return cache.texels.at(x, y);
+}
+
 StreamCounters LevelStreamer::counters() const {
   const std::lock_guard lock(mutex_);
   return counters_;

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -76,6 +77,9 @@ class LevelStreamer {
 
   // The viewer's map-frame position; levels finer than `first` are neither requested nor updated.
   StreamUpdate update(double x_m, double y_m, int first);
+
+  // The cached texel of vertex (X, Y) of a level, if its cache holds it (no I/O).
+  std::optional<Texel> cached_texel(int level, std::int64_t x, std::int64_t y) const;
 
   StreamCounters counters() const;
   // Blocks until every requested cache holds its target's window with room to spare (tests and

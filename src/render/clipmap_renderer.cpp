@@ -104,7 +104,10 @@ int ClipmapRenderer::first_level(const SensorView& view) {
   // The ground under the viewer is read once per coarsest node the viewer is over, not per frame.
   const std::pair<std::int64_t, std::int64_t> at{node(viewer_map_.x), node(viewer_map_.y)};
   if (!ground_node_ || *ground_node_ != at) {
-    const clipmap::Texel ground = store_.texel_at(coarsest, at.first, at.second);
+    // Streaming: from the coarsest level's cache when it holds the node (no I/O on this thread).
+    std::optional<clipmap::Texel> cached;
+    if (streamer_) cached = streamer_->cached_texel(coarsest, at.first, at.second);
+    const clipmap::Texel ground = cached ? *cached : store_.texel_at(coarsest, at.first, at.second);
     ground_m_ = std::isnan(ground[3]) ? 0.0 : ground[3];
     ground_node_ = at;
   }
