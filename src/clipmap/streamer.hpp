@@ -1,5 +1,5 @@
 #pragma once
-// Asynchronous streaming of the clipmap's level data (Losasso & Hoppe 2004, sec. 4.2-4.3; the
+// Asynchronous streaming of the clipmap's level data (Losasso & Hoppe 2004, sec. 4; the
 // design card's "streaming never stalls a frame"). I/O threads, each with its own LevelStore and
 // so its own GDAL handles, keep a CPU cache per level: the level's n x n window plus a guard of
 // g cells on every side (n + 2g a side, wrapped toroidally), recentred, coarse levels first, when
