@@ -119,7 +119,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   bench_clipmap->add_option("--factor", bench_options.factor, "large package: refinement factor")
       ->check(CLI::IsMember({1, 2, 4, 8, 16}));
   bench_clipmap->add_option("--seed", bench_options.seed, "large package: fractal detail seed");
-  bench_clipmap->add_option("--frames", bench_options.frames, "frames per flight (default 90)")
+  bench_clipmap->add_option("--frames", bench_options.frames,
+                            "frames per flight and static camera (default 60)")
       ->check(CLI::Range(2, 10000));
   bench_clipmap->add_option("--views", bench_options.views,
                             "views to measure: low, cruise, high, nadir (default all)")

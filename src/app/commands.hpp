@@ -63,7 +63,7 @@ struct BenchOptions {
   std::filesystem::path dem = "data/lanjaron/cnig_mdt_lanjaron_25m.tif";  // the real DTM
   int factor = 8;             // the large package: the DTM refined by this, with fractal detail
   std::uint64_t seed = 7;     // ... seeded with this
-  int frames = 90;            // per flight and static run (3 s at 30 Hz)
+  int frames = 60;            // per flight and static run (2 s at 30 Hz)
   bool quick = false;         // the demo package, cruise altitude, n 63 and 127, 100 m/s only
   std::vector<std::string> views = {"low", "cruise", "high", "nadir"};
 };
