@@ -46,7 +46,7 @@ std::string trim(std::string text) {
 
 std::string material_names() {
   std::string names;
-  for (const auto& info : package::materials()) names += std::string(info.name) + ", ";
+  for (const auto& info : lcc::materials()) names += std::string(info.name) + ", ";
   return names + "none";
 }
 
@@ -85,9 +85,9 @@ Legend parse_legend(std::string_view text, const std::string& source) {
       fail("code '" + code_text + "' is not an integer");
     }
     const std::string material = trim(fields[2]);
-    LegendEntry entry{trim(fields[1]), package::kNoMaterial};
+    LegendEntry entry{trim(fields[1]), lcc::kNoMaterial};
     if (material != "none") {
-      const auto found = package::material_from_name(material);
+      const auto found = lcc::material_from_name(material);
       if (!found) fail("material '" + material + "' is not one of: " + material_names());
       entry.material = static_cast<std::uint8_t>(*found);
     }

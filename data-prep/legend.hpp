@@ -1,6 +1,6 @@
 #pragma once
 // Land-cover legends: how a classification's codes map onto the project's material classes
-// (package/material_class.hpp). Legends ship for CORINE, ESA WorldCover, NLCD, GlobCover 2009,
+// (lcc/material_class.hpp). Legends ship for CORINE, ESA WorldCover, NLCD, GlobCover 2009,
 // IGBP (USGS GLCC, MODIS), GLC2000 and UMD (data/legends/*.csv, compiled in); any other comes as
 // a CSV file of the same format (docs/terrain-package.md):
 //   # comment
@@ -8,7 +8,7 @@
 //   111,Continuous urban fabric,urban_dense
 // `material` is a material class name, or `none` for codes that mean "no class".
 
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 
 #include <cstdint>
 #include <map>
@@ -20,7 +20,7 @@ namespace littoral::prep {
 
 struct LegendEntry {
   std::string name;
-  std::uint8_t material = package::kNoMaterial;
+  std::uint8_t material = lcc::kNoMaterial;
 };
 
 struct Legend {

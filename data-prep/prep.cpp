@@ -229,7 +229,7 @@ PrepReport make_report(const PrepOptions& options, const Grid& grid, const geo::
     nlohmann::json code_px = nlohmann::json::object();
     for (const auto& [code, px] : counts.code_px) code_px[std::to_string(code)] = px;
     doc["layers"]["classes"] = {{"file", package::layer_file(package::Layer::kClasses)},
-                                {"type", "Byte"}, {"nodata", package::kNoMaterial},
+                                {"type", "Byte"}, {"nodata", lcc::kNoMaterial},
                                 {"code_px", code_px}, {"overviews", "mode"},
                                 {"resampling", options.class_resampling == ClassResampling::kMode
                                                    ? "mode" : "nearest"}};
@@ -310,7 +310,7 @@ PrepReport run_prep(const PrepOptions& options, Progress& progress) {
   NodataComponents components = find_components(*dem, dems, grid, progress);
   DatasetPtr water = create_byte_raster(staging.work("water.tif"), grid, crs, package::kWaterNoData);
   DatasetPtr classes;
-  if (lcc) classes = create_byte_raster(staging.work("classes.tif"), grid, crs, package::kNoMaterial);
+  if (lcc) classes = create_byte_raster(staging.work("classes.tif"), grid, crs, lcc::kNoMaterial);
   const ClassifyCounts counts =
       classify(*dem, dems, grid, components,
                {lcc_codes.get(), legend ? &*legend : nullptr, mask.get(), options.fill_max_px},

@@ -1,7 +1,7 @@
 #pragma once
 // Internal to prep: the inputs as raster sources and the package grid they are warped onto.
 
-#include "data-prep/prep.hpp"
+#include "data-prep/prep_options.hpp"
 #include "geo/scene_frame.hpp"
 #include "terrain/detail/raster_source.hpp"
 

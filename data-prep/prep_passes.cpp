@@ -160,7 +160,7 @@ ClassifyCounts classify(GDALDataset& dem, std::span<const Input> dems, const Gri
     if (in.lcc) rows_io(*in.lcc, GF_Read, row0, rows, codes, GDT_Float64);
     if (in.user_mask) rows_io(*in.user_mask, GF_Read, row0, rows, mask, GDT_Byte);
     water_out.assign(heights.size(), kOutside);
-    class_out.assign(heights.size(), package::kNoMaterial);
+    class_out.assign(heights.size(), lcc::kNoMaterial);
     for (int r = 0; r < rows; ++r) {
       const std::size_t base = static_cast<std::size_t>(r) * grid.width;
       footprint_row(dems, grid, row0 + r, inside);
@@ -177,9 +177,9 @@ ClassifyCounts classify(GDALDataset& dem, std::span<const Input> dems, const Gri
             ++counts.unknown_px[code];
           } else {
             class_out[k] = entry->second.material;
-            if (entry->second.material != package::kNoMaterial) {
+            if (entry->second.material != lcc::kNoMaterial) {
               class_water =
-                  package::material_info(package::Material{entry->second.material}).water;
+                  lcc::material_info(lcc::Material{entry->second.material}).water;
             }
           }
         }

@@ -5,6 +5,7 @@
 #include "data-prep/components.hpp"
 #include "data-prep/legend.hpp"
 #include "data-prep/prep_grid.hpp"
+#include "data-prep/progress.hpp"
 #include "package/manifest.hpp"
 
 #include <map>

@@ -97,3 +97,13 @@ littoral_test(radiometry_test SOURCES radiometry/planck_test.cpp radiometry/fres
               DEPENDS littoral::radiometry OpenImageIO::OpenImageIO)
 littoral_test(lcc_test SOURCES lcc/material_table_test.cpp lcc/infrared_test.cpp lcc/region_texture_test.cpp
               DEPENDS littoral::lcc littoral::dataprep OpenImageIO::OpenImageIO)
+
+# The include structure: no module includes one above it, no components include each other in a
+# cycle (scripts/check-layers.py; its self-test proves it catches both).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME LittoralLayers.NoUpwardIncludesAndNoCycles
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME LittoralLayers.CheckerCatchesEachOffence
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers.py --self-test)
+set_tests_properties(LittoralLayers.NoUpwardIncludesAndNoCycles LittoralLayers.CheckerCatchesEachOffence
+                     PROPERTIES LABELS unit)

@@ -7,7 +7,7 @@
 #include "clipmap/layout.hpp"
 #include "clipmap/level_store.hpp"
 #include "output/frame_images.hpp"
-#include "render/reference_renderer.hpp"
+#include "render/view.hpp"
 #include "terrain/dem_grid.hpp"
 #include "terrain/terrain_mesh.hpp"
 

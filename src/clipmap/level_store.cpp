@@ -111,7 +111,7 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
   reader_.read_elevation(source_level, window, cells);
   // The nearest-cell layer: classes for the terrain, the water mask for the water layer.
   const bool with_codes = has_classes() || layer_ == StoreLayer::kWater;
-  std::vector<std::uint8_t> codes(with_codes ? cells.size() : 0, package::kNoMaterial);
+  std::vector<std::uint8_t> codes(with_codes ? cells.size() : 0, lcc::kNoMaterial);
   if (with_codes) {
     if (layer_ == StoreLayer::kWater) {
       reader_.read_water(source_level, window, codes);
@@ -146,7 +146,7 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
           }
         }
       }
-      sample.nearest_code = codes.empty() ? package::kNoMaterial : codes[nearest];
+      sample.nearest_code = codes.empty() ? lcc::kNoMaterial : codes[nearest];
       const std::size_t out = static_cast<std::size_t>(j) * rect.width + i;
       if (has_classes()) samples.classes[out] = sample.nearest_code;
       const double x = static_cast<double>(rect.x + i) * s, y = static_cast<double>(rect.y + j) * s;
@@ -233,7 +233,7 @@ NormalQuad LevelStore::normals_at(int level, std::int64_t x, std::int64_t y) {
 }
 
 std::uint8_t LevelStore::class_at(int level, std::int64_t x, std::int64_t y) {
-  if (!has_classes()) return package::kNoMaterial;
+  if (!has_classes()) return lcc::kNoMaterial;
   return read_samples(level, {x, y, 1, 1}).classes.front();
 }
 

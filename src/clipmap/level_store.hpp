@@ -45,7 +45,7 @@
 #include "clipmap/normal_map.hpp"
 #include "clipmap/toroidal.hpp"
 #include "geo/scene_frame.hpp"
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 #include "package/package_reader.hpp"
 #include "terrain/geoid.hpp"
 
@@ -152,7 +152,7 @@ class LevelStore {
   // The texel of vertex (X, Y) of a level, computed directly (for tests and for the CPU mirror).
   Texel texel_at(int level, std::int64_t x, std::int64_t y);
   // The material class of vertex (X, Y): the package's class cell nearest to it at the level's
-  // source resolution (its MODE overview); package::kNoMaterial without a class layer.
+  // source resolution (its MODE overview); lcc::kNoMaterial without a class layer.
   std::uint8_t class_at(int level, std::int64_t x, std::int64_t y);
   // The four normal-map texels of vertex (X, Y), computed directly.
   NormalQuad normals_at(int level, std::int64_t x, std::int64_t y);

@@ -30,7 +30,7 @@ RandomKey frame_key(std::uint64_t seed, std::string_view sensor_name, std::uint6
   return RandomKey{seed, stream, frame, 0, 0};
 }
 
-output::LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
+LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
                                          const geo::PinholeIntrinsics& detector,
                                          const geo::SensorPose& pose, const FrameGeometry& frame,
                                          const RandomKey& key) {
@@ -48,7 +48,7 @@ output::LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer
   const glm::dvec3 forward = pose.forward();
   const GaussianBeam beam = model.beam(frame.beam_axis_enu);
 
-  output::LadarImages images;
+  LadarImages images;
   images.subsamples = n;
   const std::size_t detectors = static_cast<std::size_t>(detector.width_px) * detector.height_px;
   for (auto* image : {&images.range_m, &images.intensity, &images.passive, &images.valid}) {

@@ -9,7 +9,7 @@
 
 #include "geo/sensor_pose.hpp"
 #include "ladar/signal_model.hpp"
-#include "output/frame_images.hpp"
+#include "ladar/ladar_images.hpp"
 
 #include <span>
 #include <string_view>
@@ -32,7 +32,7 @@ FrameGeometry frame_geometry(const SignalModel& model, const geo::SensorPose& po
 RandomKey frame_key(std::uint64_t seed, std::string_view sensor_name, std::uint64_t frame);
 
 // `detector`: the sensor's intrinsics; the G-buffer must be subsamples times its size.
-output::LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
+LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
                                          const geo::PinholeIntrinsics& detector,
                                          const geo::SensorPose& pose, const FrameGeometry& frame,
                                          const RandomKey& key);

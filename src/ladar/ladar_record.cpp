@@ -56,7 +56,7 @@ std::optional<double> reference_detection_range_m(const SignalModel& model,
 }
 
 nlohmann::json ladar_record(const SignalModel& model, const geo::PinholeIntrinsics& detector,
-                            const FrameGeometry& frame, const output::LadarImages& images) {
+                            const FrameGeometry& frame, const LadarImages& images) {
   std::size_t detected = 0;
   double intensity = 0.0, passive = 0.0;
   for (std::size_t p = 0; p < images.valid.size(); ++p) {

@@ -6,7 +6,7 @@
 
 #include "geo/sensor_pose.hpp"
 #include "ladar/signal_model.hpp"
-#include "output/frame_images.hpp"
+#include "ladar/ladar_images.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +28,6 @@ std::optional<double> reference_detection_range_m(const SignalModel& model,
                                                   double reflectance = 0.3);
 
 nlohmann::json ladar_record(const SignalModel& model, const geo::PinholeIntrinsics& detector,
-                            const FrameGeometry& frame, const output::LadarImages& images);
+                            const FrameGeometry& frame, const LadarImages& images);
 
 }  // namespace littoral::ladar

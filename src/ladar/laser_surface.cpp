@@ -20,7 +20,7 @@ LaserSurfaces::LaserSurfaces(const lcc::MaterialTable& table, double wavelength_
     const auto code = static_cast<std::size_t>(row.material);
     if (by_code_.size() <= code) by_code_.resize(code + 1, default_);
     by_code_[code] = {row.laser_reflectance(wavelength_m), row.specular, row.shininess,
-                      package::is_water(row.material), row.texture_contrast};
+                      lcc::is_water(row.material), row.texture_contrast};
   }
 }
 

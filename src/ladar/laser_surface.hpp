@@ -33,7 +33,7 @@ class LaserSurfaces {
  public:
   LaserSurfaces(const lcc::MaterialTable& table, double wavelength_m, double default_reflectance);
 
-  // Class code as the package stores it (package::Material; 255 or unknown: the default).
+  // Class code as the package stores it (lcc::Material; 255 or unknown: the default).
   const LaserMaterial& material(int class_code) const;
 
   // f (1/sr) for unit normal n, unit direction to the light l and to the viewer v.

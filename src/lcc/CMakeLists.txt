@@ -6,7 +6,7 @@ configure_file(builtin_materials.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/builtin_mat
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              "${PROJECT_SOURCE_DIR}/data/materials/materials.csv")
 littoral_module(lcc
-  SOURCES material_table.cpp infrared.cpp region_texture.cpp
+  SOURCES material_class.cpp material_table.cpp infrared.cpp region_texture.cpp
           "${CMAKE_CURRENT_BINARY_DIR}/builtin_materials.cpp"
-  DEPENDS littoral::core littoral::package littoral::radiometry glm::glm
+  DEPENDS littoral::core littoral::radiometry glm::glm
   PRIVATE_DEPENDS OpenImageIO::OpenImageIO)

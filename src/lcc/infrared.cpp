@@ -81,7 +81,7 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
     const MaterialProperties& m = table.all()[i];
     const auto code = static_cast<std::size_t>(m.material);
     if (classes_.size() <= code) classes_.resize(code + 1);
-    const bool water = package::is_water(m.material);
+    const bool water = is_water(m.material);
     const double emissivity = 1.0 - attributes.reflectance[i];
     const double planck = emissivity > 0.0 ? attributes.emitted_radiance[i] / emissivity : 0.0;
     ClassRadiance& c = classes_[code];
@@ -94,7 +94,7 @@ InfraredBand::InfraredBand(const MaterialTable& table, const radiometry::Spectra
                                   : radiometry::band_radiance(band.lo_m, band.hi_m,
                                                               t + m.temperature_contrast_k * v);
     }
-    if (m.material == package::Material::kBareSoil) default_ = classes_[code];
+    if (m.material == Material::kBareSoil) default_ = classes_[code];
   }
   sky_map_ = conditions.sky ? conditions.sky
                             : procedural_sky(band, conditions.air_temperature_k, conditions.sky_emissivity);

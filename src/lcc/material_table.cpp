@@ -78,13 +78,13 @@ MaterialTable MaterialTable::parse(std::string_view csv, const std::string& sour
     return static_cast<std::size_t>(found - header.begin());
   };
   const std::size_t name_column = index_of("name");
-  std::vector<bool> seen(package::materials().size(), false);
-  std::vector<MaterialProperties> rows(package::materials().size());
+  std::vector<bool> seen(materials().size(), false);
+  std::vector<MaterialProperties> rows(materials().size());
   for (int number = 2; std::getline(text, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::vector<std::string> cells = csv_cells(line);
     const std::string name = name_column < cells.size() ? cells[name_column] : "";
-    const auto material = package::material_from_name(name);
+    const auto material = material_from_name(name);
     if (!material) fail(number, "'" + name + "' is not a material class");
     const auto slot = static_cast<std::size_t>(*material) - 1;
     if (seen[slot]) fail(number, "material '" + name + "' appears twice");
@@ -116,7 +116,7 @@ MaterialTable MaterialTable::parse(std::string_view csv, const std::string& sour
   for (std::size_t k = 0; k < seen.size(); ++k) {
     if (!seen[k]) {
       throw DataError(source, "no row for material '" +
-                                  std::string(package::materials()[k].name) +
+                                  std::string(materials()[k].name) +
                                   "': every material class needs one");
     }
   }
@@ -135,7 +135,7 @@ MaterialTable MaterialTable::read_csv(const std::filesystem::path& path) {
   return parse(text.str(), path.string());
 }
 
-const MaterialProperties& MaterialTable::operator[](package::Material material) const {
+const MaterialProperties& MaterialTable::operator[](Material material) const {
   return rows_.at(static_cast<std::size_t>(material) - 1);
 }
 
@@ -146,13 +146,13 @@ int MaterialTable::add_extra(MaterialProperties row) {
                       std::to_string(kLastExtraMaterial - kFirstExtraMaterial + 1) +
                       " materials beyond the land cover (boats' parts); this one has more");
   }
-  row.material = static_cast<package::Material>(code);
+  row.material = static_cast<Material>(code);
   rows_.push_back(row);
   return code;
 }
 
 const MaterialProperties* MaterialTable::find(int code) const {
-  const auto classes = static_cast<int>(package::materials().size());
+  const auto classes = static_cast<int>(materials().size());
   std::size_t slot = 0;
   if (code >= 1 && code <= classes) {
     slot = static_cast<std::size_t>(code - 1);

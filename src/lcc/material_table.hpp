@@ -1,12 +1,12 @@
 #pragma once
 // Material properties per sensor mode (issue: land cover, item 1): for every material class of
-// package/material_class.hpp its visual albedo and roughness, an apparent-temperature model,
+// lcc/material_class.hpp its visual albedo and roughness, an apparent-temperature model,
 // emissivity per IR band, reflectance at the laser line and Blinn-Phong parameters, read from a
 // CSV table (data/materials/materials.csv is built in; its README documents every column and
 // where the values come from), and the in-band radiance each class emits, converted with the
 // Planck integral once per band switch (band_attributes()), never per frame. Plain C++.
 
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 #include "radiometry/band.hpp"
 
 #include <array>
@@ -18,7 +18,7 @@
 namespace littoral::lcc {
 
 struct MaterialProperties {
-  package::Material material{};
+  Material material{};
   std::array<double, 3> albedo{};   // visual, linear
   double roughness = 0.0;
   double temperature_k = 0.0;       // sun at or below the horizon
@@ -53,14 +53,14 @@ class MaterialTable {
   static MaterialTable parse(std::string_view csv, const std::string& source);
   static MaterialTable read_csv(const std::filesystem::path& path);
 
-  const MaterialProperties& operator[](package::Material material) const;
+  const MaterialProperties& operator[](Material material) const;
   // The land-cover classes in Material order, then the extra materials in code order.
   const std::vector<MaterialProperties>& all() const { return rows_; }
 
   // Adds a material no legend maps to (its `material` field is set to the new code) and returns
   // its code; throws InputError when all the extra codes are taken.
   int add_extra(MaterialProperties row);
-  std::size_t extra_count() const { return rows_.size() - package::materials().size(); }
+  std::size_t extra_count() const { return rows_.size() - materials().size(); }
   // A land-cover class or an extra material by its code; null for codes it does not hold.
   const MaterialProperties* find(int code) const;
 

@@ -207,7 +207,7 @@ RegionImage region_from_image(const std::filesystem::path& path, const RegionOpt
 }
 
 std::vector<RegionImage> build_regions(const MaterialTable& table, const RegionOptions& options,
-                                       const std::map<package::Material, std::filesystem::path>& images) {
+                                       const std::map<Material, std::filesystem::path>& images) {
   LITTORAL_CHECK(options.size >= 8 && options.size <= 1024 && (options.size & (options.size - 1)) == 0,
                  "a power-of-two region size in [8, 1024]");
   std::vector<RegionImage> regions;

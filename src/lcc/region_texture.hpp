@@ -53,6 +53,6 @@ RegionImage region_from_image(const std::filesystem::path& path, const RegionOpt
 // Every class's region, by material code (index 0, no class, stays empty): synthesized unless
 // `images` names a file for the class.
 std::vector<RegionImage> build_regions(const MaterialTable& table, const RegionOptions& options,
-                                       const std::map<package::Material, std::filesystem::path>& images);
+                                       const std::map<Material, std::filesystem::path>& images);
 
 }  // namespace littoral::lcc

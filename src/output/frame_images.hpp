@@ -1,25 +1,12 @@
 #pragma once
 // The images of one sensor frame, as the renderer reads them back: row 0 is the top row.
 
+#include "ladar/ladar_images.hpp"
+
 #include <cstddef>
 #include <vector>
 
 namespace littoral::output {
-
-// The flash ladar's images (ladar/ladar_frame.hpp), at the detector resolution.
-struct LadarImages {
-  int subsamples = 1;
-  std::vector<float> range_m;       // measured range of the chosen return; NaN: no detection
-  std::vector<float> intensity;     // measured irradiance at the aperture, W/m^2
-  std::vector<float> passive;       // noise-free passive background in the laser band, W/m^2
-  std::vector<float> valid;         // 1 where a range was detected, else 0
-  std::vector<float> first_m;       // with subsamples > 1: first, strongest, last returns
-  std::vector<float> strongest_m;
-  std::vector<float> last_m;
-
-  bool empty() const { return range_m.empty(); }
-  bool has_returns() const { return !first_m.empty(); }
-};
 
 struct FrameImages {
   int width = 0;
@@ -32,7 +19,7 @@ struct FrameImages {
   std::vector<float> blend;       // with surface, 4 per pixel: second class code (255: none),
                                   // its weight, the two classes' region variations
                                   // (lcc/surface_blend.hpp)
-  LadarImages ladar;              // empty for a passive sensor
+  ladar::LadarImages ladar;       // empty for a passive sensor
   std::vector<float> mwir;        // in-band radiance, W m^-2 sr^-1 (3-5 um); when asked
   std::vector<float> lwir;        // (8-12 um)
 
@@ -42,13 +29,6 @@ struct FrameImages {
   bool has_ladar() const { return !ladar.empty(); }
   bool has_mwir() const { return !mwir.empty(); }
   bool has_lwir() const { return !lwir.empty(); }
-};
-
-struct RangeStatistics {
-  std::size_t valid_pixels = 0;
-  double min_m = 0.0;
-  double max_m = 0.0;
-  double mean_m = 0.0;
 };
 
 }  // namespace littoral::output

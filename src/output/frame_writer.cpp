@@ -70,7 +70,7 @@ std::vector<std::pair<std::string, const std::vector<float>*>> scalar_channels(
   if (images.has_mwir()) channels.emplace_back("mwir", &images.mwir);
   if (images.has_lwir()) channels.emplace_back("lwir", &images.lwir);
   if (images.has_ladar()) {
-    const LadarImages& ladar = images.ladar;
+    const ladar::LadarImages& ladar = images.ladar;
     channels.emplace_back("ladar.range", &ladar.range_m);
     channels.emplace_back("ladar.intensity", &ladar.intensity);
     channels.emplace_back("ladar.passive", &ladar.passive);
@@ -85,30 +85,6 @@ std::vector<std::pair<std::string, const std::vector<float>*>> scalar_channels(
 }
 
 }  // namespace
-
-RangeStatistics range_statistics(std::span<const float> range_m) {
-  RangeStatistics statistics;
-  double sum = 0.0;
-  statistics.min_m = std::numeric_limits<double>::max();
-  statistics.max_m = 0.0;
-  for (const float range : range_m) {
-    if (std::isnan(range)) continue;
-    ++statistics.valid_pixels;
-    sum += range;
-    statistics.min_m = std::min(statistics.min_m, static_cast<double>(range));
-    statistics.max_m = std::max(statistics.max_m, static_cast<double>(range));
-  }
-  if (statistics.valid_pixels == 0) {
-    statistics.min_m = 0.0;
-  } else {
-    statistics.mean_m = sum / static_cast<double>(statistics.valid_pixels);
-  }
-  return statistics;
-}
-
-RangeStatistics range_statistics(const FrameImages& images) {
-  return range_statistics(images.range_m);
-}
 
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
                const std::string& description) {
@@ -260,7 +236,7 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
   if (output.png && images.has_mwir()) write_radiance_png(stage(kMwirPngSuffix), images, images.mwir);
   if (output.png && images.has_lwir()) write_radiance_png(stage(kLwirPngSuffix), images, images.lwir);
   if (output.png && images.has_ladar()) {
-    const LadarImages& ladar = images.ladar;
+    const ladar::LadarImages& ladar = images.ladar;
     const auto [min_m, max_m] = range_preview_scale(output, range_statistics(ladar.range_m));
     write_range_png(stage(kLadarRangePngSuffix), images.width, images.height, ladar.range_m,
                     min_m, max_m);

@@ -9,6 +9,7 @@
 #include "core/scene.hpp"
 #include "output/atomic_files.hpp"
 #include "output/frame_images.hpp"
+#include "output/range_statistics.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,9 +20,6 @@
 #include <vector>
 
 namespace littoral::output {
-
-RangeStatistics range_statistics(const FrameImages& images);
-RangeStatistics range_statistics(std::span<const float> range_m);  // NaN: no return
 
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
                const std::string& description);

@@ -1,3 +1,3 @@
 littoral_module(package
-  SOURCES material_class.cpp manifest.cpp package_reader.cpp
-  DEPENDS littoral::core littoral::terrain GDAL::GDAL nlohmann_json::nlohmann_json)
+  SOURCES manifest.cpp package_reader.cpp
+  DEPENDS littoral::core littoral::terrain littoral::lcc GDAL::GDAL nlohmann_json::nlohmann_json)

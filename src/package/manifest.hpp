@@ -4,7 +4,7 @@
 // overviews that halve the resolution level by level down to a single tile, and manifest.json.
 // Layers:
 //   elevation.tif  Float32 metres, NaN = no data (vertical datum recorded in the manifest)
-//   classes.tif    UInt8 material class (package/material_class.hpp), 255 = no class
+//   classes.tif    UInt8 material class (lcc/material_class.hpp), 255 = no class
 //   water.tif      UInt8 water mask: 0 land, 1 water, 255 no data
 // The manifest also records provenance, the nodata policy and how the water mask was decided;
 // the reader needs only the part parsed into PackageManifest.

@@ -9,7 +9,7 @@
 
 #include "geo/scene_frame.hpp"
 #include "gl/objects.hpp"
-#include "render/reference_renderer.hpp"
+#include "render/view.hpp"
 #include "vessel/appearance.hpp"
 #include "vessel/fleet.hpp"
 

@@ -9,7 +9,7 @@
 #include "clipmap/layout.hpp"
 #include "clipmap/level_store.hpp"
 #include "gl/objects.hpp"
-#include "render/reference_renderer.hpp"
+#include "render/view.hpp"
 
 #include <glm/vec2.hpp>
 

@@ -8,7 +8,7 @@
 
 #include "gl/objects.hpp"
 #include "lcc/region_texture.hpp"
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -19,13 +19,13 @@ namespace littoral::render {
 
 struct SplatOptions {
   lcc::RegionOptions regions;
-  std::map<package::Material, std::filesystem::path> images;  // user regions by class
+  std::map<lcc::Material, std::filesystem::path> images;  // user regions by class
   double boundary_noise_cells = 0.75;  // the largest displacement of a boundary
 };
 
 class LandCoverSplat {
  public:
-  static constexpr int kLayers = 32;         // class codes 0..31 (package::Material)
+  static constexpr int kLayers = 32;         // class codes 0..31 (lcc::Material)
   static constexpr int kNoiseCells = 64;     // the boundary noise repeats every 64 level cells
   static constexpr int kRegionUnit = 2;      // texture units (unit 0: levels, 1: classes)
   static constexpr int kNoiseUnit = 3;

@@ -5,8 +5,6 @@
 #include "gl/shader_program.hpp"
 #include "render/terrain_pass.hpp"
 
-#include <GeographicLib/Math.hpp>
-
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -23,13 +21,6 @@ struct StaticAttributes {
 };
 
 }  // namespace
-
-glm::dvec3 sun_direction_enu(const SunConfig& sun) {
-  using GeographicLib::Math;
-  return {Math::sind(sun.azimuth_deg) * Math::cosd(sun.elevation_deg),
-          Math::cosd(sun.azimuth_deg) * Math::cosd(sun.elevation_deg),
-          Math::sind(sun.elevation_deg)};
-}
 
 ReferenceRenderer::ReferenceRenderer(const terrain::TerrainMesh& mesh, bool with_visual)
     : mesh_(&mesh), with_visual_(with_visual), index_count_(mesh.indices.size()) {

@@ -40,10 +40,10 @@ SplatOptions splat_options(const Scene& scene) {
   options.regions = {scene.land_cover.region_px, scene.land_cover.tile_m, scene.seed + 1};
   options.boundary_noise_cells = scene.land_cover.boundary_noise_cells;
   for (const LandCoverRegion& region : scene.land_cover.regions) {
-    const auto material = package::material_from_name(region.material);
+    const auto material = lcc::material_from_name(region.material);
     if (!material) {
       std::string names;
-      for (const package::MaterialInfo& info : package::materials()) {
+      for (const lcc::MaterialInfo& info : lcc::materials()) {
         names += (names.empty() ? "" : ", ") + std::string(info.name);
       }
       throw SceneError(scene.source_file, region.line, "land_cover.region.class",
@@ -155,7 +155,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const geo::SceneFrame& frame,
     record_template_.renderer = "reference mesh";
     record_template_.triangles = reference_->triangle_count();
   }
-  lighting_.sun_direction_enu = sun_direction_enu(scene.sun);
+  lighting_.sun_direction_enu = sun_direction_enu(scene.sun.azimuth_deg, scene.sun.elevation_deg);
   if (scene.sky.visual_map && visual) {
     sky_map_ = upload_sky_map(radiometry::SkyMap::from_lat_long(*scene.sky.visual_map, 128, 3));
     lighting_.sky_map = sky_map_.name();

@@ -2,8 +2,8 @@
 
 #include "gl/shader_program.hpp"
 #include "render/frame_targets.hpp"
-#include "render/reference_renderer.hpp"
-#include "render/terrain_pass.hpp"
+#include "render/view.hpp"
+#include "render/view_uniforms.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 

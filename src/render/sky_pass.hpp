@@ -10,7 +10,7 @@
 
 namespace littoral::render {
 
-struct Lighting;
+struct Lighting;  // render/view.hpp
 
 class SkyPass {
  public:

@@ -5,7 +5,8 @@
 // sets its own uniforms and draws.
 
 #include "render/frame_targets.hpp"
-#include "render/reference_renderer.hpp"
+#include "render/view.hpp"
+#include "render/view_uniforms.hpp"
 #include "render/sky_pass.hpp"
 
 #include <chrono>
@@ -14,18 +15,6 @@ namespace littoral::render {
 
 void begin_terrain_pass(FrameTargets& targets, const SkyPass* sky, const gl::Program& program,
                         const SensorView& view, const Lighting& lighting);
-
-// Binds `program` and sets the view and lighting uniforms every pass's shaders share (those a
-// shader lacks are ignored): view-projection, maximum range, sun, horizon and zenith, haze.
-void use_view_program(GLuint program, const SensorView& view, const Lighting& lighting);
-// The visual sky map (Lighting::sky_map) for a current `program` with a samplerCube sky_map at
-// kSkyMapUnit and a bool use_sky_map (shaders/sky.frag, water.frag).
-constexpr int kSkyMapUnit = 7;
-void bind_sky_map(GLuint program, const Lighting& lighting);
-
-inline double milliseconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The end of both renderers' frames: waits for the draws (their time, from `draw_start`, goes
 // into timings.draw_ms), reads the attachments back (timings.read_back_ms) and unbinds.

@@ -16,7 +16,7 @@
 #include "gl/objects.hpp"
 #include "ocean/ocean_surface.hpp"
 #include "render/clipmap_draw.hpp"
-#include "render/reference_renderer.hpp"
+#include "render/view.hpp"
 
 #include <memory>
 #include <optional>

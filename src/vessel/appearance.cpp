@@ -1,7 +1,7 @@
 #include "vessel/appearance.hpp"
 
 #include "core/error.hpp"
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -22,7 +22,7 @@ lcc::MaterialProperties part_material(const HullPart& part, const BoatPartConfig
                                       const lcc::MaterialTable& base,
                                       const std::filesystem::path& scene_file) {
   const std::string base_name = config ? config->base : "vessel_hull";
-  const auto base_class = package::material_from_name(base_name);
+  const auto base_class = lcc::material_from_name(base_name);
   if (!base_class) {
     throw SceneError(scene_file, config ? config->line : 0, "boat.part.base",
                      "key 'boat.part.base' = '" + base_name + "': expected a material class name "

@@ -120,7 +120,7 @@ TEST_F(LevelStoreTest, ClassLayerIsTheNearestPackageCell) {
     const int row = static_cast<int>(std::lround((gt[3] - Y * s) / s)) - 1;
     const auto expected = static_cast<std::uint8_t>(cells.at(column, row));
     EXPECT_EQ(store.class_at(0, X, Y), expected) << X << "," << Y;
-    with_class += expected != package::kNoMaterial;
+    with_class += expected != lcc::kNoMaterial;
   }
   EXPECT_GE(with_class, 3);
   const auto half = prep::test::read_float(package_->layer_path(package::Layer::kClasses), 0);

@@ -19,8 +19,8 @@ TEST(LegendTest, EveryBuiltInLegendLoads) {
     EXPECT_GE(legend.entries.size(), 11u) << name;
     bool any_water = false;
     for (const auto& [code, entry] : legend.entries) {
-      if (entry.material == package::kNoMaterial) continue;
-      any_water = any_water || package::material_info(package::Material{entry.material}).water;
+      if (entry.material == lcc::kNoMaterial) continue;
+      any_water = any_water || lcc::material_info(lcc::Material{entry.material}).water;
     }
     EXPECT_TRUE(any_water) << name << " has a water class";
   }
@@ -31,8 +31,8 @@ TEST(LegendTest, CorineHasAllFortyFourLevelThreeCodes) {
   int level_three = 0;
   for (const auto& [code, entry] : corine.entries) level_three += code >= 111 && code <= 523;
   EXPECT_EQ(level_three, 44);
-  EXPECT_EQ(corine.entries.at(512).material, std::uint8_t(package::Material::kInlandWater));
-  EXPECT_EQ(corine.entries.at(523).material, std::uint8_t(package::Material::kSeaWater));
+  EXPECT_EQ(corine.entries.at(512).material, std::uint8_t(lcc::Material::kInlandWater));
+  EXPECT_EQ(corine.entries.at(523).material, std::uint8_t(lcc::Material::kSeaWater));
 }
 
 TEST(LegendTest, QuotedNamesWithCommasParse) {

@@ -3,7 +3,7 @@
 
 #include "data-prep/prep_fixtures.hpp"
 #include "package/manifest.hpp"
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 #include "geo/scene_frame.hpp"
 
 #include <gtest/gtest.h>
@@ -122,8 +122,8 @@ TEST(PrepSourcesTest, UserWaterMaskOverridesEverythingElse) {
   const auto classes = read_float(layer(options, package::Layer::kClasses));
   std::size_t water_px = 0;
   for (std::size_t k = 0; k < water.values.size(); ++k) {
-    if (classes.values[k] == package::kNoMaterial) continue;  // outside the land-cover raster
-    const bool sea = classes.values[k] == float(package::Material::kSeaWater);
+    if (classes.values[k] == lcc::kNoMaterial) continue;  // outside the land-cover raster
+    const bool sea = classes.values[k] == float(lcc::Material::kSeaWater);
     ASSERT_EQ(water.values[k] == package::kWaterWater, sea) << "pixel " << k;
     water_px += sea;
   }

@@ -87,7 +87,7 @@ TEST_F(LanjaronPrepTest, WaterMaskIsTheCorineWaterClassAndNothingElse) {
   const auto water = read_float(layer(*options_, package::Layer::kWater));
   const auto classes = read_float(layer(*options_, package::Layer::kClasses));
   for (std::size_t k = 0; k < water.values.size(); ++k) {
-    const bool inland_water = classes.values[k] == float(package::Material::kInlandWater);
+    const bool inland_water = classes.values[k] == float(lcc::Material::kInlandWater);
     if (water.values[k] == package::kWaterNoData) continue;
     ASSERT_EQ(water.values[k] == package::kWaterWater, inland_water) << "pixel " << k;
   }
@@ -197,10 +197,10 @@ TEST(PrepTest, MadagascarInParisGradsLandsAtItsLongitudeAndItsSeaIsGlobcoverWate
   const auto classes = read_float(layer(options, package::Layer::kClasses));
   double agree = 0, both = 0;
   for (std::size_t k = 0; k < sea.values.size(); ++k) {
-    if (sea.values[k] == package::kWaterNoData || classes.values[k] == package::kNoMaterial) continue;
+    if (sea.values[k] == package::kWaterNoData || classes.values[k] == lcc::kNoMaterial) continue;
     both += 1;
     agree += (sea.values[k] == package::kWaterWater) ==
-             (classes.values[k] == float(package::Material::kSeaWater));
+             (classes.values[k] == float(lcc::Material::kSeaWater));
   }
   EXPECT_GT(both, 100000);
   EXPECT_GT(agree / both, 0.95);

@@ -63,7 +63,7 @@ Scene wall(int subsamples, double distance, double step = 0.0) {
   return s;
 }
 
-output::LadarImages simulate(const Scene& s, const SignalModel& model) {
+ladar::LadarImages simulate(const Scene& s, const SignalModel& model) {
   const GBuffer gbuffer{s.detector.width_px * s.sensor.ladar->subsamples,
                         s.detector.height_px * s.sensor.ladar->subsamples, s.range, s.surface, {}};
   const FrameGeometry frame = frame_geometry(model, s.pose, glm::dvec3(0.0, 0.0, -1.0));
@@ -73,7 +73,7 @@ output::LadarImages simulate(const Scene& s, const SignalModel& model) {
 TEST(LadarFrameTest, BeamProfileIsRecoveredFromAWallImage) {
   const Scene s = wall(1, 200.0);
   const SignalModel model(s.sensor, lcc::MaterialTable::builtin());
-  const output::LadarImages images = simulate(s, model);
+  const ladar::LadarImages images = simulate(s, model);
   // For each detector: intensity R^2 / (cos(incidence) Omega rho / pi) is I(phi); fit
   // ln I = ln I0 - phi^2 / (2 sigma^2) by least squares over the image.
   const double focal = s.detector.focal_length_px();
@@ -125,7 +125,7 @@ TEST(LadarFrameTest, SolidAnglesSumToTheFieldOfView) {
 TEST(LadarFrameTest, MixedPixelsAtAnEdgeReportFirstAndLastReturns) {
   const Scene s = wall(4, 200.0, 30.0);
   const SignalModel model(s.sensor, lcc::MaterialTable::builtin());
-  const output::LadarImages images = simulate(s, model);
+  const ladar::LadarImages images = simulate(s, model);
   ASSERT_TRUE(images.has_returns());
   const int w = s.detector.width_px, y = s.detector.height_px / 2;
   // The edge (x = 0) falls between columns w/2 - 1 and w/2: wholly one wall on either side.
@@ -142,7 +142,7 @@ TEST(LadarFrameTest, MixedPixelsAtAnEdgeReportFirstAndLastReturns) {
     }
     return t;
   }();
-  const output::LadarImages mixed = simulate(shifted, model);
+  const ladar::LadarImages mixed = simulate(shifted, model);
   const std::size_t straddle = static_cast<std::size_t>(y) * w + w / 2;
   EXPECT_NEAR(mixed.first_m[straddle], 200.0, 0.1);
   EXPECT_NEAR(mixed.last_m[straddle], 230.0, 0.1);
@@ -157,7 +157,7 @@ TEST(LadarFrameTest, FrameEqualsDetectorsEvaluatedOneByOne) {
   s.sensor.ladar->range_sigma_m = 0.2;
   s.sensor.ladar->threshold_w_m2 = 2e-7;
   const SignalModel model(s.sensor, lcc::MaterialTable::builtin());
-  const output::LadarImages images = simulate(s, model);
+  const ladar::LadarImages images = simulate(s, model);
   const FrameGeometry frame = frame_geometry(model, s.pose, glm::dvec3(0.0, 0.0, -1.0));
   const GaussianBeam beam = model.beam(frame.beam_axis_enu);
   const geo::PinholeIntrinsics grid{s.detector.width_px * 2, s.detector.height_px * 2, 12.0};

@@ -6,7 +6,7 @@
 
 #include "ladar/signal_model.hpp"
 
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 #include "radiometry/fresnel.hpp"
 #include "radiometry/planck.hpp"
 
@@ -102,7 +102,7 @@ TEST(SignalModelTest, TwoWayTransmissionAndTheCosineLaw) {
 
 TEST(SignalModelTest, WaterReturnsOnlyNearNormalIncidence) {
   const SignalModel model(sensor_with(noiseless()), materials());
-  const int water = static_cast<int>(package::Material::kSeaWater);
+  const int water = static_cast<int>(lcc::Material::kSeaWater);
   const LaserMaterial& m = model.surfaces().material(water);
   ASSERT_TRUE(m.water);
   const double f0 = radiometry::fresnel_reflectance(1.0, radiometry::water_refractive_index(1.064e-6))
@@ -120,11 +120,11 @@ TEST(SignalModelTest, WaterReturnsOnlyNearNormalIncidence) {
 TEST(SignalModelTest, SplattedPixelsBlendTheirClassesReflectances) {
   const SignalModel model(sensor_with(noiseless()), materials());
   const auto& table = materials();
-  const int forest = static_cast<int>(package::Material::kBroadleafForest);
-  const int crops = static_cast<int>(package::Material::kCropland);
+  const int forest = static_cast<int>(lcc::Material::kBroadleafForest);
+  const int crops = static_cast<int>(lcc::Material::kCropland);
   const double rho_f = model.surfaces().material(forest).diffuse, rho_c = model.surfaces().material(crops).diffuse;
-  const double c_f = table[package::Material::kBroadleafForest].texture_contrast;
-  const double c_c = table[package::Material::kCropland].texture_contrast;
+  const double c_f = table[lcc::Material::kBroadleafForest].texture_contrast;
+  const double c_c = table[lcc::Material::kCropland].texture_contrast;
   const lcc::SurfaceBlend blend{forest, crops, 0.25, 0.8, -0.6};
   const double specular_f = model.surfaces().monostatic_brdf(forest, 1.0) - rho_f / kPi;
   const double specular_c = model.surfaces().monostatic_brdf(crops, 1.0) - rho_c / kPi;
@@ -143,7 +143,7 @@ TEST(SignalModelTest, SplattedPixelsBlendTheirClassesReflectances) {
 // laser reflectance and Blinn-Phong lobe.
 TEST(SignalModelTest, ExtraMaterialsReflectWithTheirOwnRows) {
   lcc::MaterialTable boats = materials();
-  lcc::MaterialProperties deck = boats[package::Material::kVesselHull];
+  lcc::MaterialProperties deck = boats[lcc::Material::kVesselHull];
   deck.reflectance_1064 = 0.8;
   deck.specular = 0.0;
   const int code = boats.add_extra(deck);

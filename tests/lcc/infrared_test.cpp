@@ -38,17 +38,17 @@ TEST(InfraredTest, LandEmitsItsPlanckRadianceAndReflectsTheSky) {
   const double sky = 0.75 * radiometry::band_radiance(8e-6, 12e-6, 288.15);
   EXPECT_NEAR(band.sky_radiance(), sky, 1e-12 * sky);
   for (const MaterialProperties& m : table().all()) {
-    if (package::material_info(m.material).water) continue;
+    if (lcc::material_info(m.material).water) continue;
     const int code = static_cast<int>(m.material);
     const double e = m.emissivity_lwir;
     const double planck = radiometry::band_radiance(8e-6, 12e-6, m.temperature(-10.0));
-    EXPECT_NEAR(band.emitted(code), e * planck, 1e-9 * planck) << package::material_info(m.material).name;
+    EXPECT_NEAR(band.emitted(code), e * planck, 1e-9 * planck) << lcc::material_info(m.material).name;
     // Lambertian: the same from every direction.
     for (const double c : {1.0, 0.5, 0.1}) {
       EXPECT_NEAR(band.surface_radiance(code, c, 0.0), e * planck + (1.0 - e) * sky, 1e-9 * planck);
     }
   }
-  EXPECT_EQ(band.emitted(255), band.emitted(static_cast<int>(package::Material::kBareSoil)));
+  EXPECT_EQ(band.emitted(255), band.emitted(static_cast<int>(lcc::Material::kBareSoil)));
 }
 
 // A boat part (an extra code, vessel/appearance.hpp) radiates its row's emissivity times the
@@ -56,7 +56,7 @@ TEST(InfraredTest, LandEmitsItsPlanckRadianceAndReflectsTheSky) {
 // decoding reads that temperature from the blend attachment for extra codes only.
 TEST(InfraredTest, SurfacesAtTheirOwnTemperatureRadiateItsPlanckIntegral) {
   MaterialTable boats = table();
-  MaterialProperties hatch = boats[package::Material::kVesselHull];
+  MaterialProperties hatch = boats[lcc::Material::kVesselHull];
   hatch.emissivity_mwir = 0.6;
   hatch.emissivity_lwir = 0.85;
   const int code = boats.add_extra(hatch);
@@ -99,19 +99,19 @@ TEST(InfraredTest, RegionVariationShiftsTheTemperatureAndBlendsClasses) {
     const InfraredBand band(table(), b, night());
     const double sky = band.sky_radiance();
     for (const MaterialProperties& m : table().all()) {
-      if (package::material_info(m.material).water) continue;
+      if (lcc::material_info(m.material).water) continue;
       const int code = static_cast<int>(m.material);
       const double e = m.emissivity(b);
       for (const double v : {-1.0, -0.4, 0.3, 1.0}) {
         const double t = m.temperature(-10.0) + m.temperature_contrast_k * v;
         const double expected = e * radiometry::band_radiance(b.lo_m, b.hi_m, t) + (1.0 - e) * sky;
         const double got = band.surface_radiance(code, 1.0, 0.0, v);
-        EXPECT_NEAR(got, expected, 1e-7 * expected) << package::material_info(m.material).name << " v " << v;
+        EXPECT_NEAR(got, expected, 1e-7 * expected) << lcc::material_info(m.material).name << " v " << v;
         worst = std::max(worst, std::abs(got / expected - 1.0));
       }
     }
-    const int rock = static_cast<int>(package::Material::kBareRock);
-    const int grass = static_cast<int>(package::Material::kGrassland);
+    const int rock = static_cast<int>(lcc::Material::kBareRock);
+    const int grass = static_cast<int>(lcc::Material::kGrassland);
     const SurfaceBlend mix{rock, grass, 0.3, 0.5, -1.0};
     EXPECT_NEAR(band.surface_radiance(mix, 1.0, 0.0),
                 0.7 * band.surface_radiance(rock, 1.0, 0.0, 0.5) +
@@ -125,9 +125,9 @@ TEST(InfraredTest, RegionVariationShiftsTheTemperatureAndBlendsClasses) {
 
 TEST(InfraredTest, WaterEmissivityFollowsFresnelWithTheViewingAngle) {
   const InfraredBand band(table(), radiometry::lwir_band(), night());
-  const int sea = static_cast<int>(package::Material::kSeaWater);
+  const int sea = static_cast<int>(lcc::Material::kSeaWater);
   const radiometry::FresnelTable fresnel(radiometry::water_refractive_index(10e-6));
-  const double t = table()[package::Material::kSeaWater].temperature(-10.0);
+  const double t = table()[lcc::Material::kSeaWater].temperature(-10.0);
   const double planck = radiometry::band_radiance(8e-6, 12e-6, t);
   for (const double c : {1.0, 0.5, 0.2, 0.05}) {
     const double e = fresnel.emissivity(c);
@@ -142,8 +142,8 @@ TEST(InfraredTest, SunReflectionAndPathRadiance) {
   InfraredConditions day = night();
   day.sun_direction_enu = {0.0, 0.0, 1.0};
   const InfraredBand mwir(table(), radiometry::mwir_band(), day);
-  const int rock = static_cast<int>(package::Material::kBareRock);
-  const double e = table()[package::Material::kBareRock].emissivity_mwir;
+  const int rock = static_cast<int>(lcc::Material::kBareRock);
+  const double e = table()[lcc::Material::kBareRock].emissivity_mwir;
   const double expected_sun = (1.0 - e) * mwir.sun_irradiance() / std::numbers::pi;  // no extinction
   EXPECT_NEAR(mwir.surface_radiance(rock, 1.0, 1.0) - mwir.surface_radiance(rock, 1.0, 0.0),
               expected_sun, 1e-9 * expected_sun);
@@ -182,14 +182,14 @@ TEST(InfraredTest, AtmosphereTableReplacesBeerLambert) {
   day.table = radiometry::AtmosphereTable::read_csv(path);
   std::filesystem::remove(path);
   const InfraredBand lwir(table(), radiometry::lwir_band(), day);
-  const int rock = static_cast<int>(package::Material::kBareRock);
+  const int rock = static_cast<int>(lcc::Material::kBareRock);
   const glm::dvec3 level(0.0, 1.0, 0.0), up(0.0, 0.0, 1.0);
   // 100 km along the ground: a quarter of the way to the 400 km node.
   const double tau = 1.0 - 0.25 * 0.8, path_radiance = 0.25 * 4.0;
   EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, 1.0e5, level, -level, 0.0),  // a wall, facing us
               tau * lwir.surface_radiance(rock, 1.0, 0.0) + path_radiance, 1e-9);
   // The sun's column: 100 km straight down, the same quarter.
-  const double e = table()[package::Material::kBareRock].emissivity_lwir;
+  const double e = table()[lcc::Material::kBareRock].emissivity_lwir;
   EXPECT_NEAR(lwir.surface_radiance(rock, 1.0, 1.0) - lwir.surface_radiance(rock, 1.0, 0.0),
               (1.0 - e) * lwir.sun_irradiance() * tau / std::numbers::pi, 1e-12);
 }
@@ -206,11 +206,11 @@ TEST(InfraredTest, SkyMapIsSeenDirectlyAndMirroredByWater) {
   EXPECT_NEAR(lwir.sky_radiance(), 20.0 + 10.0 * 2.0 / 3.0, 0.05);  // mean of cos over cos
   const glm::dvec3 up(0.0, 0.0, 1.0), down(0.0, 0.0, -1.0);
   EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{}, NAN, up, up, 0.0), 30.0, 0.05);  // texel centres
-  const int sea = static_cast<int>(package::Material::kSeaWater);
+  const int sea = static_cast<int>(lcc::Material::kSeaWater);
   const double nadir = lwir.sensor_radiance(SurfaceBlend{sea}, 10.0, down, up, 10.0);
   EXPECT_NEAR(nadir, lwir.surface_radiance(sea, 1.0, 0.0, 0.0, c.sky->at(up)), 1e-9);
   EXPECT_GT(nadir, lwir.surface_radiance(sea, 1.0, 0.0));  // the zenith is brighter than the mean
-  const int rock = static_cast<int>(package::Material::kBareRock);
+  const int rock = static_cast<int>(lcc::Material::kBareRock);
   EXPECT_NEAR(lwir.sensor_radiance(SurfaceBlend{rock}, 10.0, down, up, 10.0), lwir.surface_radiance(rock, 1.0, 0.0), 1e-9);
 }
 

@@ -21,16 +21,16 @@ using ::testing::HasSubstr;
 
 TEST(MaterialTableTest, BuiltInTableHasEveryClass) {
   const MaterialTable table = MaterialTable::builtin();
-  ASSERT_EQ(table.all().size(), package::materials().size());
-  for (const package::MaterialInfo& info : package::materials()) {
+  ASSERT_EQ(table.all().size(), lcc::materials().size());
+  for (const lcc::MaterialInfo& info : lcc::materials()) {
     const MaterialProperties& m = table[info.material];
     EXPECT_EQ(m.material, info.material) << info.name;
     EXPECT_GT(m.emissivity_lwir, 0.8) << info.name;  // natural surfaces: 0.82 (sand) .. 0.99
   }
   // Snow: bright at 1.064 um, dark at 1.55 um; water dark in both.
-  EXPECT_GT(table[package::Material::kSnowIce].reflectance_1064, 0.5);
-  EXPECT_LT(table[package::Material::kSnowIce].reflectance_1550, 0.2);
-  EXPECT_LT(table[package::Material::kSeaWater].reflectance_1064, 0.05);
+  EXPECT_GT(table[lcc::Material::kSnowIce].reflectance_1064, 0.5);
+  EXPECT_LT(table[lcc::Material::kSnowIce].reflectance_1550, 0.2);
+  EXPECT_LT(table[lcc::Material::kSeaWater].reflectance_1064, 0.05);
 }
 
 TEST(MaterialTableTest, EveryBuiltInLegendMapsOntoTheTable) {
@@ -38,8 +38,8 @@ TEST(MaterialTableTest, EveryBuiltInLegendMapsOntoTheTable) {
   for (const std::string_view name : prep::builtin_legend_names()) {
     const prep::Legend legend = prep::load_legend(std::string(name));
     for (const auto& [code, entry] : legend.entries) {
-      if (entry.material == package::kNoMaterial) continue;  // codes with no class (no data)
-      const auto material = static_cast<package::Material>(entry.material);
+      if (entry.material == lcc::kNoMaterial) continue;  // codes with no class (no data)
+      const auto material = static_cast<lcc::Material>(entry.material);
       EXPECT_EQ(table[material].material, material) << name << " code " << code;
     }
   }
@@ -49,9 +49,9 @@ TEST(MaterialTableTest, BandAttributesArePlanckOfTheTemperatureModel) {
   const MaterialTable table = MaterialTable::builtin();
   const double sun = 35.0;
   const BandAttributes lwir = band_attributes(table, radiometry::lwir_band(), sun);
-  const MaterialProperties& rock = table[package::Material::kBareRock];
+  const MaterialProperties& rock = table[lcc::Material::kBareRock];
   const double t = rock.temperature_k + rock.sun_heating_k * std::sin(35.0 * std::numbers::pi / 180.0);
-  const std::size_t i = static_cast<std::size_t>(package::Material::kBareRock) - 1;
+  const std::size_t i = static_cast<std::size_t>(lcc::Material::kBareRock) - 1;
   EXPECT_NEAR(lwir.emitted_radiance[i],
               rock.emissivity_lwir * radiometry::band_radiance(8e-6, 12e-6, t), 1e-12);
   EXPECT_NEAR(lwir.reflectance[i], 1.0 - rock.emissivity_lwir, 1e-15);

@@ -50,7 +50,7 @@ TEST(RegionTextureTest, SynthesizedRegionsHaveTheTableMeansAndWrapSeamlessly) {
     for (std::size_t p = 0; p < r.rgba.size(); ++p) mean[p % 4] += r.rgba[p];
     for (std::size_t p = 3; p < r.rgba.size(); p += 4) largest = std::max(largest, double(std::abs(r.rgba[p])));
     for (double& v : mean) v /= 64.0 * 64.0;
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], 1.0, 1e-5) << package::material_info(m.material).name;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], 1.0, 1e-5) << lcc::material_info(m.material).name;
     EXPECT_NEAR(mean[3], 0.0, 1e-6);
     EXPECT_NEAR(largest, 1.0, 1e-6);
     for (std::size_t p = 0; p < r.rgba.size(); ++p) {
@@ -59,7 +59,7 @@ TEST(RegionTextureTest, SynthesizedRegionsHaveTheTableMeansAndWrapSeamlessly) {
         EXPECT_LE(r.rgba[p], 1.0 + m.texture_contrast + 1e-6);
       }
     }
-    EXPECT_LT(seam_ratio(64, 64, channel(r, 3)), 1.5) << package::material_info(m.material).name;
+    EXPECT_LT(seam_ratio(64, 64, channel(r, 3)), 1.5) << lcc::material_info(m.material).name;
   }
   const std::vector<RegionImage> again = build_regions(table, options, {});
   EXPECT_EQ(again[5].rgba, regions[5].rgba);
@@ -135,7 +135,7 @@ TEST(RegionTextureTest, OptionalTableColumnsDefaultAndAreRangeChecked) {
       "name,albedo_r,albedo_g,albedo_b,roughness,temperature_k,sun_heating_k,emissivity_mwir,"
       "emissivity_lwir,reflectance_1064,reflectance_1550,specular,shininess,texture_contrast\n";
   const MaterialTable builtin = MaterialTable::builtin();
-  EXPECT_NEAR(builtin[package::Material::kBroadleafForest].texture_feature_m, 8.0, 1e-12);
+  EXPECT_NEAR(builtin[lcc::Material::kBroadleafForest].texture_feature_m, 8.0, 1e-12);
   try {
     MaterialTable::parse(header + "sand,0.4,0.36,0.28,0.8,289,20,0.82,0.9,0.45,0.5,0.02,5,1.5\n", "t.csv");
     ADD_FAILURE();

@@ -330,7 +330,7 @@ TEST_F(ClipmapRendererGLTest, ClassLayerReachesTheGpuAndColoursTheVisualImage) {
     for (std::int64_t x = o.x; x < o.x + n; ++x) {
       const std::uint8_t expected = store.class_at(0, x, y);
       mismatches += gpu[static_cast<std::size_t>(wrap(y)) * n + wrap(x)] != expected;
-      classed += expected != package::kNoMaterial;
+      classed += expected != lcc::kNoMaterial;
     }
   }
   EXPECT_EQ(mismatches, 0);

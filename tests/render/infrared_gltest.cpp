@@ -74,14 +74,14 @@ TEST_F(InfraredGLTest, FlatGroundRadiatesItsClassPlanckRadiance) {
   int checked = 0;
   for (const auto& [code, sum_count] : by_class) {
     if (sum_count.second < 10 || code == 255) continue;
-    const lcc::MaterialProperties& m = table[static_cast<package::Material>(code)];
+    const lcc::MaterialProperties& m = table[static_cast<lcc::Material>(code)];
     const double e = m.emissivity_lwir;
     const double expected = e * radiometry::band_radiance(8e-6, 12e-6, m.temperature(s.sun.elevation_deg)) +
                             (1.0 - e) * sky;
     const double mean = sum_count.first / sum_count.second;
-    EXPECT_NEAR(mean / expected, 1.0, 0.02) << package::material_info(m.material).name;
+    EXPECT_NEAR(mean / expected, 1.0, 0.02) << lcc::material_info(m.material).name;
     std::printf("LWIR %-18s %5d flat pixels: %.3f W/m^2/sr, table %.3f (%+.3f %%)\n",
-                std::string(package::material_info(m.material).name).c_str(), sum_count.second, mean,
+                std::string(lcc::material_info(m.material).name).c_str(), sum_count.second, mean,
                 expected, 100.0 * (mean / expected - 1.0));
     ++checked;
   }

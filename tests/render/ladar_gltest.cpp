@@ -70,7 +70,7 @@ TEST_F(LadarGLTest, NadirOverFlatGroundRecoversRangeAndBeam) {
       "ladar_flat", kAnchor, 300, 400, std::vector<double>(300 * 400, kGround_m));
   const Scene scene = ladar_scene(package, noiseless());
   const SensorFrame frame = render(scene);
-  const output::LadarImages& ladar = frame.images.ladar;
+  const ladar::LadarImages& ladar = frame.images.ladar;
   const geo::PinholeIntrinsics detector = geo::intrinsics_of(scene.sensors.front());
   const double f = detector.focal_length_px(), sigma = 10.0 / 6.0 * std::numbers::pi / 180.0;
   double sx = 0, sy = 0, sxx = 0, sxy = 0, worst = 0;
@@ -122,7 +122,7 @@ TEST_F(LadarGLTest, CliffGivesFirstAndLastReturnsAndTheSameBytesTwice) {
   scene.sensors.front().position = GeodeticPosition{36.958, -3.440, 450.0};
   scene.sensors.front().attitude = {270.0, -3.0, 0.0};
   const SensorFrame a = render(scene);
-  const output::LadarImages& ladar = a.images.ladar;
+  const ladar::LadarImages& ladar = a.images.ladar;
   ASSERT_TRUE(ladar.has_returns());
   int split = 0;
   for (std::size_t p = 0; p < ladar.valid.size(); ++p) {
@@ -135,8 +135,8 @@ TEST_F(LadarGLTest, CliffGivesFirstAndLastReturnsAndTheSameBytesTwice) {
   EXPECT_GE(split, 40);  // the row of detectors that straddle the cliff's edge
   EXPECT_LE(split, 2 * 48);
   const SensorFrame b = render(scene);
-  for (const auto member : {&output::LadarImages::range_m, &output::LadarImages::intensity,
-                            &output::LadarImages::first_m, &output::LadarImages::last_m}) {
+  for (const auto member : {&ladar::LadarImages::range_m, &ladar::LadarImages::intensity,
+                            &ladar::LadarImages::first_m, &ladar::LadarImages::last_m}) {
     const std::vector<float>& x = a.images.ladar.*member;
     const std::vector<float>& y = b.images.ladar.*member;
     ASSERT_EQ(x.size(), y.size());

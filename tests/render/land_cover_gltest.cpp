@@ -185,7 +185,7 @@ TEST_F(LandCoverGLTest, InfraredAndVisualFollowTheRegionVariation) {
   const SensorFrame ir = render(s);
   s.output.images = {ImageKind::kRange, ImageKind::kVisual};
   const SensorFrame visual = render(s);
-  const glm::dvec3 sun = sun_direction_enu(s.sun);
+  const glm::dvec3 sun = sun_direction_enu(s.sun.azimuth_deg, s.sun.elevation_deg);
   std::map<int, std::vector<std::size_t>> flat;  // unblended, under 5 degrees, by class
   for (std::size_t p = 0; p < ir.images.pixel_count(); ++p) {
     if (std::isnan(ir.images.range_m[p]) || ir.images.blend[4 * p + 1] > 0.01f ||
@@ -215,7 +215,7 @@ TEST_F(LandCoverGLTest, InfraredAndVisualFollowTheRegionVariation) {
     for (const double x : v) spread.add(x);
     const double r_ir = correlation(v, lwir), r_visual = correlation(v_visual, luminance);
     std::printf("%-18s %4zu flat px: sd(v) %.3f, corr(v, LWIR) %.4f, corr(v, green albedo) %.3f\n",
-                std::string(package::material_info(static_cast<package::Material>(code)).name).c_str(),
+                std::string(lcc::material_info(static_cast<lcc::Material>(code)).name).c_str(),
                 pixels.size(), spread.stddev(), r_ir, r_visual);
     EXPECT_GT(r_ir, 0.99);  // LWIR: the variation is the temperature's, slopes under 5 deg
     // Visual: the albedo's, with the second (hue) field on top, which dominates where the
@@ -256,7 +256,7 @@ TEST_F(LandCoverGLTest, UserRegionImagesAreDrawnAndUnknownClassesRefused) {
   for (const auto& [code, count] : classes) {
     if (code == 255) continue;
     s.land_cover.regions.push_back(
-        {std::string(package::material_info(static_cast<package::Material>(code)).name), image.string(), 1});
+        {std::string(lcc::material_info(static_cast<lcc::Material>(code)).name), image.string(), 1});
   }
   const SensorFrame striped = render(s);
   std::size_t differ = 0;

@@ -8,7 +8,7 @@
 #include "data-prep/prep.hpp"
 #include "gl/context.hpp"
 #include "lcc/material_table.hpp"
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/support/flat_package.hpp"
 #include "support/test_paths.hpp"
@@ -160,7 +160,7 @@ TEST_F(WaterGLTest, TheGBufferSeesSeaWaterAndItsWaves) {
   const SensorFrame f = renderer.render(s.sensors.front());
   double tilt_sum = 0.0;
   for (std::size_t p = 0; p < f.images.pixel_count(); ++p) {
-    EXPECT_EQ(std::lround(f.images.surface[4 * p + 3]), static_cast<long>(package::Material::kSeaWater));
+    EXPECT_EQ(std::lround(f.images.surface[4 * p + 3]), static_cast<long>(lcc::Material::kSeaWater));
     const glm::dvec3 n(f.images.surface[4 * p], f.images.surface[4 * p + 1], f.images.surface[4 * p + 2]);
     EXPECT_NEAR(glm::length(n), 1.0, 1e-3);
     EXPECT_GT(n.z, 0.5);
@@ -280,7 +280,7 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   EXPECT_EQ(std::lround(first.images.surface[4 * centre + 3]),
             first.record.boats[0]["part_material_codes"]["deck"].get<long>());
   EXPECT_EQ(first.record.boats[0]["part_material_codes"]["hull"].get<int>(), lcc::kFirstExtraMaterial);
-  EXPECT_EQ(std::lround(first.images.surface[3]), static_cast<long>(package::Material::kSeaWater));
+  EXPECT_EQ(std::lround(first.images.surface[3]), static_cast<long>(lcc::Material::kSeaWater));
   EXPECT_NE(first.images.lwir[centre], first.images.lwir[0]);
   ASSERT_TRUE(first.record.boats.is_array());
   EXPECT_EQ(first.record.boats[0]["name"], "patrol");
@@ -326,7 +326,7 @@ TEST_F(WaterGLTest, BoatPartsAndHotSpotsReachEverySensor) {
   renderer.keep_surface(true);
   const SensorFrame f = renderer.render(s.sensors.front(), 0);
   const long deck_code = f.record.boats[0]["part_material_codes"]["deck"].get<long>();
-  const lcc::MaterialProperties vessel = lcc::MaterialTable::builtin()[package::Material::kVesselHull];
+  const lcc::MaterialProperties vessel = lcc::MaterialTable::builtin()[lcc::Material::kVesselHull];
   const double part_t = vessel.temperature(s.sun.elevation_deg);
   std::size_t deck_pixels = 0, hottest = 0, cool = 0;
   double hottest_t = 0.0;

@@ -107,11 +107,11 @@ TEST(AppearanceTest, EachPartGetsItsOwnRowInTheTable) {
   EXPECT_EQ(fleet.boats[1].part_codes, (std::vector<int>{130, 131}));
   EXPECT_EQ(fleet.materials.extra_count(), 4u);
   const lcc::MaterialProperties& hull_row = *fleet.materials.find(128);
-  const lcc::MaterialProperties& vessel = base[package::Material::kVesselHull];
+  const lcc::MaterialProperties& vessel = base[lcc::Material::kVesselHull];
   EXPECT_EQ(hull_row.temperature_k, vessel.temperature_k);
   EXPECT_EQ(hull_row.reflectance_1064, vessel.reflectance_1064);
   const lcc::MaterialProperties& deck = *fleet.materials.find(129);
-  const lcc::MaterialProperties& sand = base[package::Material::kSand];
+  const lcc::MaterialProperties& sand = base[lcc::Material::kSand];
   EXPECT_EQ(deck.temperature_k, 310.0);
   EXPECT_EQ(deck.emissivity_lwir, 0.8);
   EXPECT_EQ(deck.emissivity_mwir, sand.emissivity_mwir);  // not replaced: the base's
@@ -119,7 +119,7 @@ TEST(AppearanceTest, EachPartGetsItsOwnRowInTheTable) {
   EXPECT_EQ(deck.albedo[0], 0.7);
   EXPECT_EQ(deck.temperature_contrast_k, 0.0);
   EXPECT_EQ(fleet.materials.find(132), nullptr);
-  EXPECT_EQ(fleet.materials.find(int(package::Material::kSand))->temperature_k, sand.temperature_k);
+  EXPECT_EQ(fleet.materials.find(int(lcc::Material::kSand))->temperature_k, sand.temperature_k);
   ASSERT_EQ(fleet.boats[0].hot_spots.size(), 1u);
   EXPECT_EQ(fleet.boats[0].hot_spots[0].temperature_k, 420.0);
 }

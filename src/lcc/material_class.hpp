@@ -8,7 +8,7 @@
 #include <span>
 #include <string_view>
 
-namespace littoral::package {
+namespace littoral::lcc {
 
 enum class Material : std::uint8_t {
   kSeaWater = 1,          // sea, ocean, coastal lagoons, estuaries
@@ -51,4 +51,4 @@ const MaterialInfo& material_info(Material material);
 // Whether the ocean may draw on the class; false for codes without an entry (boats' parts, lcc).
 bool is_water(Material material);
 
-}  // namespace littoral::package
+}  // namespace littoral::lcc

@@ -1,11 +1,11 @@
-#include "package/material_class.hpp"
+#include "lcc/material_class.hpp"
 
 #include "core/check.hpp"
 
 #include <algorithm>
 #include <array>
 
-namespace littoral::package {
+namespace littoral::lcc {
 namespace {
 
 constexpr std::array kMaterials = {
@@ -60,4 +60,4 @@ bool is_water(Material material) {
   return it != kMaterials.end() && it->water;
 }
 
-}  // namespace littoral::package
+}  // namespace littoral::lcc
