@@ -1,6 +1,6 @@
 find_package(benchmark CONFIG REQUIRED)
 add_executable(bench_reference_renderer reference_renderer_bench.cpp)
-target_link_libraries(bench_reference_renderer PRIVATE littoral::render benchmark::benchmark)
+target_link_libraries(bench_reference_renderer PRIVATE littoral::app littoral::render benchmark::benchmark)
 target_compile_definitions(bench_reference_renderer PRIVATE
   LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 littoral_apply_warnings(bench_reference_renderer)
@@ -15,7 +15,7 @@ target_link_libraries(bench_ocean PRIVATE littoral::ocean)
 littoral_apply_warnings(bench_ocean)
 
 add_executable(bench_ladar ladar_bench.cpp)
-target_link_libraries(bench_ladar PRIVATE littoral::render littoral::dataprep)
+target_link_libraries(bench_ladar PRIVATE littoral::app littoral::render littoral::dataprep)
 target_compile_definitions(bench_ladar PRIVATE LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 littoral_apply_warnings(bench_ladar)
 

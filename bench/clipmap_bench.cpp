@@ -9,12 +9,13 @@
 
 #include "app/bench_support.hpp"
 #include "core/log.hpp"
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "data-prep/prep.hpp"
 #include "gl/context.hpp"
 #include "gl/gl_info.hpp"
 #include "render/clipmap_renderer.hpp"
-#include "render/scene_renderer.hpp"
+#include "app/session.hpp"
+#include "render/frame_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,14 +45,14 @@ int run(const std::filesystem::path& package_dir) {
   scene.terrain.window = LocalWindow{extent.at("x_min").get<double>(), extent.at("y_min").get<double>(),
                                      extent.at("x_max").get<double>(), extent.at("y_max").get<double>()};
   scene.terrain.resolution_m = package.manifest().geotransform[1];
-  const geo::SceneFrame frame(scene.anchor);
-  const render::TerrainScene terrain = render::load_terrain(scene, frame);
   const auto context = gl::create_headless_context();
+  app::Session session(scene, app::Session::ContextFactory{}, true);
+  const geo::SceneFrame& frame = session.world().frame();
   const gl::GlInfo info = gl::query_gl_info();
   std::printf("# renderer: %s; %s\n", info.renderer.c_str(), info.version.c_str());
   std::printf("sensor,renderer,n,levels,culling,triangles,frame_ms,draw_ms,update_ms,range_rms_m,"
               "range_max_m,over_1m_share,holes\n");
-  render::SceneRenderer reference(scene, frame, terrain);
+  render::FrameRenderer& reference = session.renderer();
   const std::vector<std::pair<int, int>> configs = {{127, 6}, {255, 5}, {511, 4}, {1023, 3}};
   for (const SensorConfig& sensor : scene.sensors) {
     std::vector<double> times, draws;
@@ -63,7 +64,7 @@ int run(const std::filesystem::path& package_dir) {
       draws.push_back(truth.timings.draw_ms);
     }
     std::printf("%s,reference,,,,%zu,%.2f,%.2f,%.2f,0,0,0,0\n", sensor.name.c_str(),
-                terrain.mesh.triangle_count(), median(times), median(draws),
+                session.world().reference_mesh()->triangle_count(), median(times), median(draws),
                 0.0);
     const render::SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m,
                                   sensor.max_range_m};

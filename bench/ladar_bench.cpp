@@ -10,15 +10,16 @@
 // Run through scripts/bench-ladar.sh.
 
 #include "core/log.hpp"
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "data-prep/prep.hpp"
 #include "gl/context.hpp"
 #include "gl/gl_info.hpp"
 #include "output/atomic_files.hpp"
 #include "output/frame_writer.hpp"
-#include "output/sidecar.hpp"
+#include "app/session.hpp"
 #include "render/clipmap_renderer.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
+#include "world/sidecar.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -40,8 +41,12 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void frames(const Scene& base, const geo::SceneFrame& frame, const render::TerrainScene& terrain,
-            const std::filesystem::path& out) {
+// A session of `scene` on the current GL context (the benchmark's own).
+std::unique_ptr<app::Session> session_of(const Scene& scene) {
+  return std::make_unique<app::Session>(scene, app::Session::ContextFactory{}, true);
+}
+
+void frames(const Scene& base, const std::filesystem::path& out) {
   std::printf("frames,size_px,subsamples,update_draw_ms,read_back_ms,signal_ms,write_ms,total_ms,"
               "fps,detected_fraction\n");
   for (const int size : {128, 256}) {
@@ -50,7 +55,8 @@ void frames(const Scene& base, const geo::SceneFrame& frame, const render::Terra
     sensor.width_px = sensor.height_px = size;
     sensor.ladar->subsamples = 1;
     scene.sensors = {sensor};
-    render::SceneRenderer renderer(scene, frame, terrain);
+    const auto session = session_of(scene);
+    render::FrameRenderer& renderer = session->renderer();
     std::vector<double> draw, read, signal, write, total;
     double detected = 0.0;
     for (int i = 0; i <= 10; ++i) {
@@ -59,9 +65,7 @@ void frames(const Scene& base, const geo::SceneFrame& frame, const render::Terra
       const double signal_ms = f.ladar_timings.signal_ms;
       const auto write_start = std::chrono::steady_clock::now();
       output::AtomicFileSet files;
-      nlohmann::json sidecar = output::make_sidecar(scene, scene.sensors.front(), i, scene.time_s,
-                                                    frame, f.pose, f.record, f.images);
-      sidecar["ladar"] = f.ladar_record;
+      const nlohmann::json sidecar = world::frame_sidecar(session->world(), renderer.frame_record(f));
       output::write_frame(files, out, "ladar", i, f.images, scene.output, sidecar);
       files.commit();
       const double write_ms = ms_since(write_start);
@@ -71,7 +75,7 @@ void frames(const Scene& base, const geo::SceneFrame& frame, const render::Terra
       signal.push_back(signal_ms);
       write.push_back(write_ms);
       total.push_back(ms_since(start));
-      detected = f.ladar_record["statistics"]["detected_fraction"].get<double>();
+      detected = f.ladar->detected_fraction;
     }
     const double t = median(total);
     std::printf("frames,%d,1,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.4f\n", size, median(draw), median(read),
@@ -85,11 +89,11 @@ struct Footprint {
   std::vector<float> nearest, span;
 };
 
-Footprint footprints(const render::TerrainScene& terrain, const geo::SceneFrame& frame,
-                     const SensorConfig& sensor) {
+Footprint footprints(app::Session& session, const SensorConfig& sensor) {
   constexpr int kFine = 16;
-  render::ClipmapRenderer clipmap(*terrain.package, frame, terrain.clipmap_n, terrain.clipmap_levels,
-                                  false);
+  const geo::SceneFrame& frame = session.world().frame();
+  render::ClipmapRenderer clipmap(*session.world().package(), frame, session.plan().levels.n,
+                                  session.plan().levels.land_levels.value(), false);
   render::SensorView view{geo::intrinsics_of(sensor), geo::make_sensor_pose(frame, sensor),
                           sensor.near_m, sensor.max_range_m};
   view.intrinsics.width_px *= kFine;
@@ -120,8 +124,7 @@ Footprint footprints(const render::TerrainScene& terrain, const geo::SceneFrame&
   return fp;
 }
 
-void subsamples(const Scene& base, const geo::SceneFrame& frame,
-                const render::TerrainScene& terrain) {
+void subsamples(const Scene& base) {
   std::printf("\nsubsamples,size_px,n,edge_detectors,first_error_mean_m,first_error_median_m,"
               "share_over_5m,frame_ms\n");
   Scene scene = base;
@@ -130,11 +133,13 @@ void subsamples(const Scene& base, const geo::SceneFrame& frame,
   sensor.ladar->noise_sigma_w_m2 = 0.0;
   sensor.ladar->range_sigma_m = 0.0;
   sensor.ladar->threshold_w_m2 = 1e-30;
-  const Footprint truth = footprints(terrain, frame, sensor);
+  scene.sensors = {sensor};
+  const Footprint truth = footprints(*session_of(scene), sensor);
   for (const int n : {1, 2, 4, 8}) {
     sensor.ladar->subsamples = n;
     scene.sensors = {sensor};
-    render::SceneRenderer renderer(scene, frame, terrain);
+    const auto session = session_of(scene);
+    render::FrameRenderer& renderer = session->renderer();
     std::vector<double> times;
     render::SensorFrame f;
     for (int i = 0; i <= 5; ++i) {
@@ -181,15 +186,13 @@ int run(const std::filesystem::path& work) {
   Scene scene = read_scene(std::filesystem::path(LITTORAL_SOURCE_DIR) / "data/demo/lanjaron.toml");
   scene.terrain = TerrainConfig{};
   scene.terrain.package = package_dir.string();
-  const geo::SceneFrame frame(scene.anchor);
-  const render::TerrainScene terrain = render::load_terrain(scene, frame);
   const auto context = gl::create_headless_context();
   const gl::GlInfo info = gl::query_gl_info();
   std::printf("# renderer: %s; %s\n", info.renderer.c_str(), info.version.c_str());
   const std::filesystem::path out = work / "frames";
   std::filesystem::create_directories(out);
-  frames(scene, frame, terrain, out);
-  subsamples(scene, frame, terrain);
+  frames(scene, out);
+  subsamples(scene);
   return 0;
 }
 

@@ -4,10 +4,11 @@
 // writes CSV and records the machine and renderer.
 
 #include "core/log.hpp"
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "gl/context.hpp"
 #include "gl/gl_info.hpp"
-#include "render/scene_renderer.hpp"
+#include "app/session.hpp"
+#include "render/frame_renderer.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -17,21 +18,16 @@ namespace littoral {
 namespace {
 
 struct Fixture {
-  Scene scene;
-  std::unique_ptr<geo::SceneFrame> frame;
-  render::TerrainScene terrain;
   std::unique_ptr<gl::Context> context;
-  std::unique_ptr<render::SceneRenderer> renderer;
+  std::unique_ptr<app::Session> session;
 
   static Fixture& get() {
     static Fixture fixture = [] {
       Fixture f;
-      f.scene = read_scene(std::filesystem::path(LITTORAL_SOURCE_DIR) / "data/demo/lanjaron.toml");
-      f.scene.render.terrain = TerrainRenderer::kReference;
-      f.frame = std::make_unique<geo::SceneFrame>(f.scene.anchor);
-      f.terrain = render::load_terrain(f.scene, *f.frame);
+      Scene scene = read_scene(std::filesystem::path(LITTORAL_SOURCE_DIR) / "data/demo/lanjaron.toml");
+      scene.render.terrain = TerrainRenderer::kReference;
       f.context = gl::create_headless_context();
-      f.renderer = std::make_unique<render::SceneRenderer>(f.scene, *f.frame, f.terrain);
+      f.session = std::make_unique<app::Session>(std::move(scene), app::Session::ContextFactory{}, true);
       const gl::GlInfo info = gl::query_gl_info();
       benchmark::AddCustomContext("gl_renderer", info.renderer);
       benchmark::AddCustomContext("gl_version", info.version);
@@ -44,14 +40,14 @@ struct Fixture {
 
 void reference_frame(benchmark::State& state) {
   Fixture& fixture = Fixture::get();
-  const SensorConfig& sensor = fixture.scene.sensors.at(static_cast<std::size_t>(state.range(0)));
+  const SensorConfig& sensor = fixture.session->scene().sensors.at(static_cast<std::size_t>(state.range(0)));
   render::FrameTimings timings;
   for (auto _ : state) {
-    const render::SensorFrame frame = fixture.renderer->render(sensor);
+    const render::SensorFrame frame = fixture.session->renderer().render(sensor);
     timings = frame.timings;
     state.SetIterationTime(timings.total_ms() / 1000.0);
   }
-  state.counters["triangles"] = static_cast<double>(fixture.terrain.mesh.triangle_count());
+  state.counters["triangles"] = static_cast<double>(fixture.session->world().reference_mesh()->triangle_count());
   state.counters["cpu_ms"] = timings.cpu_ms;
   state.counters["draw_ms"] = timings.draw_ms;
   state.counters["read_back_ms"] = timings.read_back_ms;

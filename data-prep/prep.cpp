@@ -281,7 +281,7 @@ PrepReport run_prep(const PrepOptions& options, Progress& progress) {
   log::info("prep: {} x {} cells at {:.3f} m", grid.width, grid.height, grid.spacing);
 
   Staging staging(options.out);
-  const char* elevation_r = options.elevation_resampling == Resampling::kCubic ? "cubic" : "bilinear";
+  const char* elevation_r = options.elevation_resampling == terrain::Resampling::kCubic ? "cubic" : "bilinear";
   warp_to_grid(dems, grid, frame, {"warping elevation", GDT_Float32, elevation_r, "nan", true},
                staging.work("dem.tif"), progress);
   DatasetPtr dem = open_update(staging.work("dem.tif"));

@@ -1,7 +1,8 @@
 #pragma once
 // What `littoral prep` is asked to do (prep.hpp) and what it reports having done.
 
-#include "core/scene.hpp"
+#include "core/positions.hpp"
+#include "terrain/dem_source.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,7 @@ struct PrepOptions {
   std::string licence;                         // licence note recorded for every source
   GeodeticPosition anchor;
   std::optional<double> resolution_m;          // default: finest DEM's native resolution
-  Resampling elevation_resampling = Resampling::kBilinear;
+  terrain::Resampling elevation_resampling = terrain::Resampling::kBilinear;
   ClassResampling class_resampling = ClassResampling::kNearest;
   std::string vertical_datum = "egm96";        // what the DEM heights are above
   std::uint64_t max_cells = 400'000'000;       // refuse larger packages

@@ -27,8 +27,9 @@ target_compile_definitions(littoral_test_support PRIVATE
   LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LITTORAL_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
-littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection_test.cpp core/scene_reader_test.cpp
-              core/plan_test.cpp core/scene_doc_test.cpp DEPENDS littoral::core)
+littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection_test.cpp DEPENDS littoral::core)
+littoral_test(scene_test SOURCES scene/scene_reader_test.cpp scene/plan_test.cpp scene/scene_doc_test.cpp
+              scene/sensors_test.cpp DEPENDS littoral::scene)
 littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp geo/trajectory_test.cpp
               DEPENDS littoral::geo GDAL::GDAL)
 littoral_test(terrain_test SOURCES terrain/dem_reader_test.cpp terrain/geoid_test.cpp
@@ -38,6 +39,7 @@ littoral_test(ladar_test SOURCES ladar/beam_test.cpp ladar/signal_model_test.cpp
 littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp vessel/fleet_test.cpp vessel/autopilot_test.cpp
               vessel/appearance_test.cpp vessel/gridded_water_test.cpp
               DEPENDS littoral::vessel)
+littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp DEPENDS littoral::world littoral::dataprep)
 littoral_test(output_test SOURCES output/frame_writer_test.cpp DEPENDS littoral::output
               OpenImageIO::OpenImageIO)
 littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS littoral::gl)
@@ -62,6 +64,7 @@ littoral_test(render_gltest GL SOURCES render/reference_renderer_gltest.cpp
               DEPENDS littoral::render OpenImageIO::OpenImageIO)
 # The command line renders, so its tests need GL.
 littoral_test(app_test GL SOURCES app/cli_test.cpp app/scenario_test.cpp app/fly_gltest.cpp
+              app/plan_passes_gltest.cpp
               DEPENDS littoral::app OpenImageIO::OpenImageIO)
 littoral_test(flight_controls_test SOURCES app/flight_controls_test.cpp DEPENDS littoral::app)
 

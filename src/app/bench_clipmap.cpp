@@ -25,7 +25,9 @@
 #include "gl/context.hpp"
 #include "gl/gl_info.hpp"
 #include "render/clipmap_renderer.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/clipmap_renderer.hpp"
+#include "render/reference_renderer.hpp"
+#include "world/world.hpp"
 #include "terrain/dem_reader.hpp"
 
 #include <algorithm>
@@ -100,8 +102,8 @@ int covering_levels(const clipmap::LevelStore& store, int n, double range_m) {
 // The package at full resolution for the reference renderer: whole, or, where that is over the
 // reference renderer's node limit (the refined package), a window of whole package cells from
 // 1.5 km south of the views' start northwards, as far as the limit allows.
-TerrainConfig reference_dem(const package::TerrainPackage& package, double start_y_m) {
-  TerrainConfig dem = render::package_as_dem(package);
+terrain::DemSource reference_dem(const package::TerrainPackage& package, double start_y_m) {
+  terrain::DemSource dem = world::package_as_dem(package);
   const auto& extent = package.manifest().document.at("grid").at("extent_local_m");
   const double s = package.manifest().geotransform[1];
   const double x_min = extent.at("x_min").get<double>(), x_max = extent.at("x_max").get<double>();

@@ -1,6 +1,7 @@
 #include "app/cli.hpp"
 
 #include "app/commands.hpp"
+#include "scene/scene.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/version.hpp"
@@ -83,6 +84,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   std::filesystem::path scene_file;
   CLI::App* plan = app.add_subcommand("plan", "print what a scene builds and reads");
   plan->add_option("scene", scene_file, "scene file (TOML)")->required();
+  bool plan_json = false;
+  plan->add_flag("--json", plan_json, "write the plan as JSON");
 
   RenderRequest render_request;
   CLI::App* render = app.add_subcommand("render", "render a scene's sensors to images");
@@ -139,7 +142,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     log::set_level(quiet ? "warn" : log_level);
     if (info->parsed()) info_command(platform, out);
-    if (plan->parsed()) plan_command(scene_file, out);
+    if (plan->parsed()) plan_command(scene_file, plan_json, out);
     if (render->parsed()) {
       render_request.platform = platform;
       render_request.quiet = quiet;

@@ -18,8 +18,9 @@ enum class Platform { kAuto, kDevice, kSurfaceless, kWindow };
 // `littoral info`: the GL context (vendor, renderer, version, limits) and library versions.
 void info_command(Platform platform, std::ostream& out);
 
-// `littoral plan SCENE`: which subsystems the scene builds and which data it reads.
-void plan_command(const std::filesystem::path& scene_file, std::ostream& out);
+// `littoral plan SCENE [--json]`: what the scene builds and why (and what it leaves out), the
+// data it reads, each sensor's passes and files (scene/plan.hpp); as JSON with --json.
+void plan_command(const std::filesystem::path& scene_file, bool json, std::ostream& out);
 
 struct RenderRequest {
   std::filesystem::path scene_file;

@@ -1,15 +1,14 @@
 #include "app/commands.hpp"
 #include "app/flight_controls.hpp"
 #include "app/fly_script.hpp"
-#include "app/terrain_package.hpp"
+#include "app/session.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "gl/glfw_window.hpp"
 #include "gl/objects.hpp"
 #include "output/display_image.hpp"
-#include "render/scene_renderer.hpp"
-#include "render/terrain_pass.hpp"
+#include "render/frame_renderer.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -119,17 +118,23 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
   (void)out;
   throw RuntimeFailure("littoral was built without GLFW (LITTORAL_WITH_GLFW=OFF): no window");
 #else
-  const Scene scene =
-      flight_scene(with_terrain_package(read_scene(request.scene_file), request.quiet), request.sensor);
   std::optional<FlyScript> script;
   if (request.script) script = FlyScript::read(*request.script);
+  Scene flown = flight_scene(read_scene(request.scene_file), request.sensor);
+  const int scale = std::max(1, 640 / flown.sensors.front().width_px);
+  const int width = flown.sensors.front().width_px * scale, height = flown.sensors.front().height_px * scale;
+  const std::string title = "littoral fly: " + flown.name;
+  gl::Window* window = nullptr;
+  Session session(std::move(flown), [&]() -> std::unique_ptr<gl::Context> {
+    std::unique_ptr<gl::Window> opened = gl::create_window(width, height, title, true);
+    window = opened.get();
+    return opened;
+  }, request.quiet);
+  const Scene& scene = session.scene();
   const SensorConfig& sensor = scene.sensors.front();
-  const geo::SceneFrame frame(scene.anchor);
-  const render::TerrainScene terrain = render::load_terrain(scene, frame);
-  const int scale = std::max(1, 640 / sensor.width_px);
-  const auto window = gl::create_window(sensor.width_px * scale, sensor.height_px * scale,
-                                        "littoral fly: " + scene.name, true);
-  render::SceneRenderer renderer(scene, frame, terrain);
+  const geo::SceneFrame& frame = session.world().frame();
+  render::FrameRenderer& renderer = session.renderer();
+  const int levels = session.plan().levels.land_levels.value_or(0);
   const LocalPosition start = frame.to_local(geo::make_sensor_pose(frame, sensor).geodetic);
   FlightControls controls(start, sensor.attitude);
   Presenter presenter;
@@ -168,7 +173,7 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
     const int w = window->framebuffer_width(), h = window->framebuffer_height();
     const output::Rgb8Image image = output::display_image(
         f.images, kind, w, h,
-        hud(controls, f, terrain.clipmap_levels, render::milliseconds_since(frame_start), dt, pose));
+        hud(controls, f, levels, render::milliseconds_since(frame_start), dt, pose));
     presenter.show(image, w, h);
     window->swap_buffers();
     if (screenshot) {

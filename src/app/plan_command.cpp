@@ -1,13 +1,13 @@
 #include "app/commands.hpp"
-#include "core/plan.hpp"
-#include "core/scene_reader.hpp"
+#include "app/session.hpp"
+#include "scene/plan.hpp"
+#include "scene/scene_reader.hpp"
 #include "geo/scene_frame.hpp"
 #include "geo/sensor_pose.hpp"
-#include "ladar/ladar_record.hpp"
+#include "ladar/ladar_summary.hpp"
 #include "lcc/material_table.hpp"
-#include "core/terrain_cache.hpp"
+#include "scene/terrain_cache.hpp"
 #include "package/package_reader.hpp"
-#include "render/water_pass.hpp"
 #include "terrain/dem_reader.hpp"
 
 #include <cstdio>
@@ -52,7 +52,7 @@ void print_package(const package::TerrainPackage& package, std::ostream& out) {
 
 // What the ladar model derives from the sensor's table, and the range it reaches.
 void print_ladar(const SensorConfig& sensor, const geo::SceneFrame& frame, std::ostream& out) {
-  const ladar::SignalModel model(sensor, lcc::MaterialTable::builtin());
+  const ladar::SignalModel model(sensor, *sensor.ladar, lcc::MaterialTable::builtin());
   const geo::SensorPose pose = geo::make_sensor_pose(frame, sensor);
   const auto range =
       ladar::reference_detection_range_m(model, geo::intrinsics_of(sensor), pose.geodetic.height_m);
@@ -65,19 +65,14 @@ void print_ladar(const SensorConfig& sensor, const geo::SceneFrame& frame, std::
       << (range ? "out to " + fixed(*range, 0) + " m" : std::string("nowhere in range")) << '\n';
 }
 
-// Whether the ocean will be built: the package's sea cells, where the package can be read now.
-void print_sea(const Scene& scene, std::ostream& out) {
-  if (!scene.ocean || scene.render.terrain != TerrainRenderer::kClipmap) return;
-  std::filesystem::path location;
-  if (scene.terrain.package) {
-    location = *scene.terrain.package;
-  } else if (std::filesystem::is_regular_file(prepared_package_dir(scene) / package::kManifestFile)) {
-    location = prepared_package_dir(scene);
-  } else {
+// Whether the ocean is built: the package's sea cells, where the package can be read now.
+void print_sea(const Scene& scene, const Plan& plan, std::ostream& out) {
+  if (!scene.ocean) return;
+  if (!plan.ocean.sea_cells) {
     out << "    sea: decided when the terrain package is prepared (no sea: no ocean)\n";
     return;
   }
-  const std::uint64_t sea = render::count_sea_cells(package::TerrainPackage::open(location.string()));
+  const std::uint64_t sea = *plan.ocean.sea_cells;
   out << "    sea: " << sea << " cells"
       << (sea > 0 ? ": the ocean and the water pass are built\n"
                   : ": the package holds no sea, no ocean will be built\n");
@@ -85,30 +80,38 @@ void print_sea(const Scene& scene, std::ostream& out) {
 
 }  // namespace
 
-void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
+void plan_command(const std::filesystem::path& scene_file, bool json, std::ostream& out) {
   const Scene scene = read_scene(scene_file);
-  const Plan plan = make_plan(scene);
+  const Plan plan = plan_of(scene);
+  if (json) {
+    out << plan_json(plan).dump(2) << '\n';
+    return;
+  }
   const geo::SceneFrame frame(scene.anchor);
-
   out << "plan for scene \"" << scene.name << "\" (" << scene.source_file.string() << ")\n"
       << "anchor: " << fixed(scene.anchor.lat_deg, 6) << " deg N, "
       << fixed(scene.anchor.lon_deg, 6) << " deg E, " << fixed(scene.anchor.height_m, 1)
       << " m\n\nsubsystems:\n";
-  for (const PlannedSubsystem& subsystem : plan.subsystems) {
-    out << "  " << std::left << std::setw(24) << subsystem.name << subsystem.reason << '\n';
+  const std::vector<Plan::Entry> entries = plan.entries();
+  for (const Plan::Entry& entry : entries) {
+    if (entry.decision.in) out << "  " << std::left << std::setw(24) << entry.name << entry.decision.reason << '\n';
+  }
+  out << "\nleft out:\n";
+  for (const Plan::Entry& entry : entries) {
+    if (!entry.decision.in) out << "  " << std::left << std::setw(24) << entry.name << entry.decision.reason << '\n';
   }
   out << "\ndata:\n";
-  for (const PlannedData& data : plan.data) out << "  " << data.role << ": " << data.path << '\n';
+  for (const PlannedData& data : plan.terrain.data) out << "  " << data.role << ": " << data.path << '\n';
   if (scene.terrain.package) {
     print_package(package::TerrainPackage::open(*scene.terrain.package), out);
   } else {
-    // The clipmap renders a package that prep makes, which gives src_srs only to a DEM without
-    // a CRS of its own; the reference renderer reads the DEM with src_srs as given.
+    // A package that prep makes gives src_srs only to a DEM without a CRS of its own; the
+    // reference renderer reads the DEM with src_srs as given.
     TerrainConfig dem = scene.terrain;
-    if (scene.render.terrain == TerrainRenderer::kClipmap) dem.src_srs = terrain::prep_src_srs(dem.dem, dem.src_srs);
+    if (plan.terrain.prepare_package) dem.src_srs = terrain::prep_src_srs(dem.dem, dem.src_srs);
     print_dem(terrain::probe_dem(dem, frame), out);
   }
-  print_sea(scene, out);
+  print_sea(scene, plan, out);
   const FramesConfig& frames = scene.frames;
   out << "\nframes: " << frames.count;
   if (frames.count > 1) {
@@ -119,10 +122,11 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
   }
   out << " (each frame writes the files listed for frame 0)\n";
   out << "\nsensors:\n";
-  for (const PlannedSensor& sensor : plan.sensors) {
-    out << "  " << sensor.name << ": " << sensor.width_px << " x " << sensor.height_px
-        << " px, passes:";
-    for (const ImageKind pass : sensor.passes) out << ' ' << to_string(pass);
+  for (const SensorPlan& sensor : plan.sensors) {
+    out << "  " << sensor.name << ": " << sensor.width_px << " x " << sensor.height_px << " px, passes:";
+    for (const PassKind pass : sensor.passes) out << ' ' << to_string(pass);
+    out << "; images:";
+    for (const ImageKind image : sensor.images) out << ' ' << to_string(image);
     if (sensor.ladar) out << " ladar";
     out << '\n';
     for (const SensorConfig& config : scene.sensors) {
@@ -132,6 +136,7 @@ void plan_command(const std::filesystem::path& scene_file, std::ostream& out) {
             << fixed(config.trajectory.front().time_s, 3) << " to "
             << fixed(config.trajectory.back().time_s, 3) << " s\n";
       }
+      if (config.follow) out << "    on boat " << config.follow->boat << "'s mount\n";
       if (config.ladar) print_ladar(config, frame, out);
     }
     out << "    writes:";

@@ -1,7 +1,7 @@
 #include "app/commands.hpp"
 
 #include "core/error.hpp"
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 
 #include <charconv>
 #include <cstdio>

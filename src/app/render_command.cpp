@@ -1,17 +1,15 @@
 #include "app/commands.hpp"
 #include "app/gl_platform.hpp"
-#include "app/terrain_package.hpp"
+#include "app/session.hpp"
 #include "core/error.hpp"
 #include "core/frame_selection.hpp"
 #include "core/log.hpp"
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "data-prep/progress.hpp"
-#include "geo/trajectory.hpp"
 #include "output/atomic_files.hpp"
 #include "output/frame_writer.hpp"
-#include "output/sidecar.hpp"
-#include "render/scene_renderer.hpp"
-#include "render/terrain_pass.hpp"
+#include "render/frame_renderer.hpp"
+#include "world/sidecar.hpp"
 
 #include <chrono>
 #include <fstream>
@@ -30,16 +28,19 @@ class TimingLog {
     if (!file_) throw RuntimeFailure("cannot write " + path->string());
     file_ << "frame,time_s,sensor,update_ms,draw_ms,read_back_ms,ladar_gbuffer_ms,"
              "ladar_signal_ms,write_ms,triangles,water_levels_ms,ocean_ms,ocean_upload_ms,"
-             "water_triangles\n";
+             "water_triangles,fleet_ms,regions_drawn,regions_culled,index_bytes\n";
   }
-  void add(int frame, double time_s, const render::SensorFrame& f, double write_ms) {
+  void add(int frame, double time_s, const render::SensorFrame& f, const render::FrameRenderer& renderer,
+           double write_ms) {
     if (!file_.is_open()) return;
     file_ << frame << ',' << time_s << ',' << f.sensor->name << ',' << f.timings.cpu_ms << ','
           << f.timings.draw_ms << ',' << f.timings.read_back_ms << ','
           << f.ladar_timings.gbuffer_ms << ',' << f.ladar_timings.signal_ms << ',' << write_ms
-          << ',' << f.record.triangles << ',' << f.clipmap.water.levels_ms << ','
-          << f.clipmap.water.ocean_ms << ',' << f.clipmap.water.fields_ms << ','
-          << f.clipmap.water.draw.triangles << '\n';
+          << ',' << f.triangles << ',' << f.clipmap.water.levels_ms << ',' << f.ocean_ms << ','
+          << f.clipmap.water.fields_ms << ',' << f.clipmap.water.draw.triangles << ','
+          << f.fleet_ms << ',' << f.clipmap.regions_drawn + f.clipmap.water.draw.regions_drawn << ','
+          << f.clipmap.regions_culled + f.clipmap.water.draw.regions_culled << ','
+          << renderer.index_bytes() << '\n';
     file_.flush();
   }
 
@@ -71,11 +72,9 @@ void create_output_directory(const std::filesystem::path& out_dir) {
 void render_command(const RenderRequest& request, std::ostream& out) {
   Scene scene = read_scene(request.scene_file);
   const FrameRange frames = frames_to_render(scene, request);  // before preparing any terrain
-  scene = with_terrain_package(std::move(scene), request.quiet);
-  const geo::SceneFrame frame(scene.anchor);
-  const render::TerrainScene terrain = render::load_terrain(scene, frame);
-  const auto context = make_context(request.platform);
-  render::SceneRenderer renderer(scene, frame, terrain);
+  Session session(std::move(scene), [&] { return make_context(request.platform); }, request.quiet);
+  const Scene& scene_read = session.scene();
+  render::FrameRenderer& renderer = session.renderer();
   create_output_directory(request.out_dir);
   TimingLog timings(request.timings);
   if (frames.size() == 0) log::info("this shard has no frames to render");
@@ -83,20 +82,16 @@ void render_command(const RenderRequest& request, std::ostream& out) {
   prep::Progress progress(!request.quiet && frames.size() > 1);
   progress.begin("render " + std::to_string(frames.size()) + " frames");
   for (int k = frames.begin; k < frames.end; ++k) {
-    const double time_s = scene.frames.time_of(scene.time_s, k);
     output::AtomicFileSet files;
     std::vector<std::filesystem::path> written;
-    for (const SensorConfig& sensor : scene.sensors) {
-      const SensorConfig posed = geo::sensor_at(frame, sensor, time_s);
-      const render::SensorFrame f = renderer.render(posed, k);
+    for (const SensorConfig& sensor : scene_read.sensors) {
+      const render::SensorFrame f = renderer.render(sensor, k);
       const auto write_start = std::chrono::steady_clock::now();
-      nlohmann::json sidecar = output::make_sidecar(scene, posed, k, time_s, frame, f.pose,
-                                                    f.record, f.images);
-      if (!f.ladar_record.is_null()) sidecar["ladar"] = f.ladar_record;
-      const auto paths =
-          output::write_frame(files, request.out_dir, sensor.name, k, f.images, scene.output, sidecar);
+      const nlohmann::json sidecar = world::frame_sidecar(session.world(), renderer.frame_record(f));
+      const auto paths = output::write_frame(files, request.out_dir, sensor.name, k, f.images,
+                                             scene_read.output, sidecar);
       written.insert(written.end(), paths.begin(), paths.end());
-      timings.add(k, time_s, f, render::milliseconds_since(write_start));
+      timings.add(k, session.world().time_s(), f, renderer, render::milliseconds_since(write_start));
     }
     files.commit();
     for (const auto& path : written) out << path.string() << '\n';

@@ -2,8 +2,8 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "core/scene_reader.hpp"
-#include "core/terrain_cache.hpp"
+#include "scene/scene_reader.hpp"
+#include "scene/terrain_cache.hpp"
 #include "data-prep/prep.hpp"
 
 #include <nlohmann/json.hpp>
@@ -68,8 +68,7 @@ prep::PrepOptions prep_options(const Scene& scene, const std::filesystem::path& 
 
 }  // namespace
 
-Scene with_terrain_package(Scene scene, bool quiet) {
-  if (scene.render.terrain != TerrainRenderer::kClipmap || scene.terrain.package) return scene;
+void prepare_terrain_package(const Scene& scene, bool quiet) {
   const std::filesystem::path dir = prepared_package_dir(scene);
   const nlohmann::json stamp = inputs_stamp(scene.terrain);
   if (!stamp_matches(dir, stamp)) {
@@ -93,8 +92,6 @@ Scene with_terrain_package(Scene scene, bool quiet) {
       }
     }
   }
-  scene.terrain.package = dir.string();
-  return scene;
 }
 
 }  // namespace littoral::app

@@ -1,13 +1,13 @@
 #pragma once
-// The terrain package a clipmap render streams: the scene's own (terrain.package), or the one
-// prepared from its DEM into the cache (core/terrain_cache.hpp), prepared now when it is
-// missing or its DEM has changed since.
+// The terrain package prepared from a scene's DEM (and its land cover, bathymetry and water
+// mask) into the cache (scene/terrain_cache.hpp), when the plan reads one: prepared now when it
+// is missing or its inputs have changed since.
 
-#include "core/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace littoral::app {
 
-// The scene with terrain.package set when it renders through the clipmap; unchanged otherwise.
-Scene with_terrain_package(Scene scene, bool quiet);
+// Prepares prepared_package_dir(scene) from the scene's DEM unless its cache stamp matches.
+void prepare_terrain_package(const Scene& scene, bool quiet);
 
 }  // namespace littoral::app

@@ -3,6 +3,7 @@
 #include "core/check.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 namespace littoral::clipmap {
 namespace {
@@ -11,24 +12,40 @@ bool is_even(std::int64_t value) { return (value & 1) == 0; }
 
 }  // namespace
 
-ClipmapLayout::ClipmapLayout(int n, int levels) : n_(n), m_((n + 1) / 4), levels_(levels) {
+ClipmapLayout::ClipmapLayout(int n, int levels, int centred)
+    : n_(n), m_((n + 1) / 4), levels_(levels), centred_(centred) {
   LITTORAL_CHECK(n >= 7 && n <= 1023 && ((n + 1) & n) == 0, "n is 2^k - 1 between 7 and 1023");
   LITTORAL_CHECK(levels >= 1 && levels <= 30, "between 1 and 30 levels");
+  LITTORAL_CHECK(centred >= 0 && centred < levels, "the centred level within the layout");
 }
 
 std::vector<Int2> ClipmapLayout::origins_around(double x, double y) const {
-  std::vector<Int2> origins;
-  origins.reserve(static_cast<std::size_t>(levels_));
-  // Finest level: centred on the viewer, origin even.
+  std::vector<Int2> origins(static_cast<std::size_t>(levels_));
+  // The centred level: centred on the viewer (in its own cells: exact, a power of two), origin
+  // even.
   const auto half = static_cast<double>(cells_per_side()) / 2.0;
-  origins.push_back({2 * static_cast<std::int64_t>(std::floor((x - half) / 2.0)),
-                     2 * static_cast<std::int64_t>(std::floor((y - half) / 2.0))});
-  for (int l = 1; l < levels_; ++l) {
+  const double scale = std::ldexp(1.0, -centred_);
+  const auto centred_origin = [&](double v, double s) {
+    return 2 * static_cast<std::int64_t>(std::floor((v * s - half) / 2.0));
+  };
+  origins[static_cast<std::size_t>(centred_)] = {centred_origin(x, scale), centred_origin(y, scale)};
+  for (int l = centred_ + 1; l < levels_; ++l) {
     // The finer origin in this level's cells; this origin is the even one of c - m, c - m + 1.
-    const Int2 finer = origins.back();
+    const Int2 finer = origins[static_cast<std::size_t>(l - 1)];
     const Int2 c{finer.x / 2, finer.y / 2};   // exact: finer origins are even
-    origins.push_back({is_even(c.x - m_) ? c.x - m_ : c.x - m_ + 1,
-                       is_even(c.y - m_) ? c.y - m_ : c.y - m_ + 1});
+    origins[static_cast<std::size_t>(l)] = {is_even(c.x - m_) ? c.x - m_ : c.x - m_ + 1,
+                                            is_even(c.y - m_) ? c.y - m_ : c.y - m_ + 1};
+  }
+  for (int l = centred_ - 1; l >= 0; --l) {
+    // Inside the coarser level O, the finer origin is 2 (O + m - 1) or 2 (O + m) (both nest by
+    // the rule above): the one nearer the viewer-centred origin.
+    const Int2 coarser = origins[static_cast<std::size_t>(l + 1)];
+    const double s = std::ldexp(1.0, -l);
+    const auto nearer = [&](std::int64_t o, double v) {
+      const std::int64_t ideal = centred_origin(v, s), a = 2 * (o + m_ - 1), b = 2 * (o + m_);
+      return std::abs(ideal - a) <= std::abs(ideal - b) ? a : b;
+    };
+    origins[static_cast<std::size_t>(l)] = {nearer(coarser.x, x), nearer(coarser.y, y)};
   }
   return origins;
 }

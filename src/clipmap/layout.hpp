@@ -43,12 +43,19 @@ struct LevelLayout {
 
 class ClipmapLayout {
  public:
-  // n = 2^k - 1 with 3 <= k <= 10 (7 ... 1023); levels >= 1.
-  ClipmapLayout(int n, int levels);
+  // n = 2^k - 1 with 3 <= k <= 10 (7 ... 1023); levels >= 1. Level `centred` (0 by default)
+  // is centred on the viewer and the coarser levels nest around it as Losasso & Hoppe's
+  // levels do around their finest; levels finer than it (a sea finer than the land's data)
+  // nest inside it, each as near the viewer's centre as the nesting allows (level l's centre
+  // within 2^(centred - l) + 1 of its cells of the viewer: a finer level has two places in its
+  // coarser one). A layout and the same one with its finer levels stripped (levels - centred,
+  // centred 0) give the coarser levels the same origins, so land and sea share one snap.
+  ClipmapLayout(int n, int levels, int centred = 0);
 
   int n() const { return n_; }
   int m() const { return m_; }
   int level_count() const { return levels_; }
+  int centred_level() const { return centred_; }
   int cells_per_side() const { return n_ - 1; }
 
   // The levels centred on a viewer at (x, y), in finest cells from the anchor. Every level's
@@ -70,6 +77,7 @@ class ClipmapLayout {
   int n_;
   int m_;
   int levels_;
+  int centred_;
 };
 
 // One triangle of the level mesh, in finest cells from the anchor; degenerate triangles (zero

@@ -26,4 +26,12 @@ struct Attitude {
   double roll_deg = 0.0;     // right side down positive, [-180, 180]
 };
 
+// A rectangle in the scene frame (metres, x east, y north).
+struct LocalWindow {
+  double x_min_m = 0.0;
+  double y_min_m = 0.0;
+  double x_max_m = 0.0;
+  double y_max_m = 0.0;
+};
+
 }  // namespace littoral

@@ -47,7 +47,7 @@ SensorPose make_sensor_pose(const SceneFrame& frame, const GeodeticPosition& pos
   return pose;
 }
 
-SensorPose make_sensor_pose(const SceneFrame& frame, const SensorConfig& sensor) {
+SensorPose make_sensor_pose(const SceneFrame& frame, const CameraConfig& sensor) {
   const GeodeticPosition position = std::visit(
       [&frame](const auto& given) -> GeodeticPosition {
         if constexpr (std::is_same_v<std::decay_t<decltype(given)>, LocalPosition>) {
@@ -60,7 +60,7 @@ SensorPose make_sensor_pose(const SceneFrame& frame, const SensorConfig& sensor)
   return make_sensor_pose(frame, position, sensor.attitude);
 }
 
-PinholeIntrinsics intrinsics_of(const SensorConfig& sensor) {
+PinholeIntrinsics intrinsics_of(const CameraConfig& sensor) {
   return {sensor.width_px, sensor.height_px, sensor.fov_x_deg};
 }
 

@@ -5,7 +5,7 @@
 // centre is (i + 0.5, j + 0.5).
 
 #include "core/positions.hpp"
-#include "core/scene.hpp"
+#include "geo/camera_config.hpp"
 #include "geo/scene_frame.hpp"
 
 #include <glm/mat3x3.hpp>
@@ -39,9 +39,9 @@ glm::dmat3 camera_axes_in_level_frame(const Attitude& attitude);
 SensorPose make_sensor_pose(const SceneFrame& frame, const GeodeticPosition& position,
                             const Attitude& attitude);
 
-// The pose and intrinsics a scene file gives a sensor (position geodetic or in the local frame).
-SensorPose make_sensor_pose(const SceneFrame& frame, const SensorConfig& sensor);
-PinholeIntrinsics intrinsics_of(const SensorConfig& sensor);
+// The pose and intrinsics of a camera as a scene gives it (position geodetic or in the local frame).
+SensorPose make_sensor_pose(const SceneFrame& frame, const CameraConfig& camera);
+PinholeIntrinsics intrinsics_of(const CameraConfig& camera);
 
 // Unit direction (ENU) through image point (u, v) in pixels from the top-left corner.
 glm::dvec3 pixel_ray(const PinholeIntrinsics& intrinsics, const SensorPose& pose, glm::dvec2 uv);

@@ -70,13 +70,4 @@ TrajectoryPoint interpolate_trajectory(const SceneFrame& frame, std::span<const 
   return point;
 }
 
-SensorConfig sensor_at(const SceneFrame& frame, const SensorConfig& sensor, double time_s) {
-  if (sensor.trajectory.empty()) return sensor;
-  SensorConfig posed = sensor;
-  const TrajectoryPoint point = interpolate_trajectory(frame, sensor.trajectory, time_s);
-  posed.position = point.position;
-  posed.attitude = point.attitude;
-  return posed;
-}
-
 }  // namespace littoral::geo

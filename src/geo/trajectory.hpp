@@ -7,12 +7,20 @@
 // turn between keys (350 -> 10 degrees passes through north). Before the first key and after
 // the last the pose holds. Positions stay in double throughout.
 
-#include "core/scene.hpp"
+#include "core/positions.hpp"
 #include "geo/scene_frame.hpp"
 
 #include <span>
+#include <variant>
 
 namespace littoral::geo {
+
+// A pose of a sensor's trajectory at a time (scene time, seconds).
+struct Keyframe {
+  double time_s = 0.0;
+  std::variant<GeodeticPosition, LocalPosition> position;
+  Attitude attitude;
+};
 
 struct TrajectoryPoint {
   LocalPosition position;
@@ -21,8 +29,5 @@ struct TrajectoryPoint {
 
 TrajectoryPoint interpolate_trajectory(const SceneFrame& frame, std::span<const Keyframe> keys,
                                        double time_s);
-
-// The sensor with its fixed pose at `time_s`: itself if it has no trajectory.
-SensorConfig sensor_at(const SceneFrame& frame, const SensorConfig& sensor, double time_s);
 
 }  // namespace littoral::geo

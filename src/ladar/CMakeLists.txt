@@ -1,5 +1,5 @@
 # The flash-ladar signal model (no GL): Gaussian beam, laser-band BRDF per material class,
 # in-band atmosphere, noise, detection and returns, and the frame from a G-buffer.
 littoral_module(ladar
-  SOURCES beam.cpp laser_surface.cpp signal_model.cpp ladar_frame.cpp ladar_record.cpp
-  DEPENDS littoral::core littoral::geo littoral::lcc littoral::radiometry nlohmann_json::nlohmann_json)
+  SOURCES beam.cpp laser_surface.cpp signal_model.cpp ladar_frame.cpp ladar_summary.cpp
+  DEPENDS littoral::core littoral::geo littoral::lcc littoral::radiometry)

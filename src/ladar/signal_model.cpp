@@ -37,8 +37,9 @@ double sun_band_irradiance(double wavelength_m, double filter_width_m) {
 
 }  // namespace
 
-SignalModel::SignalModel(const SensorConfig& sensor, const lcc::MaterialTable& materials)
-    : config_(sensor.ladar.value()),
+SignalModel::SignalModel(const geo::CameraConfig& sensor, const LadarConfig& config,
+                         const lcc::MaterialTable& materials)
+    : config_(config),
       near_m_(sensor.near_m),
       max_range_m_(sensor.max_range_m),
       peak_power_w_(config_.pulse_energy_mj * 1e-3 / (config_.pulse_width_ns * 1e-9)),

@@ -16,7 +16,8 @@
 // Every random number is counter-based, keyed by (seed, sensor, frame, pixel, return).
 
 #include "core/counter_rng.hpp"
-#include "core/scene.hpp"
+#include "geo/camera_config.hpp"
+#include "ladar/ladar_config.hpp"
 #include "ladar/beam.hpp"
 #include "ladar/laser_surface.hpp"
 #include "radiometry/atmosphere.hpp"
@@ -68,8 +69,10 @@ inline constexpr std::uint64_t kLadarNoiseStream = 0x6c616461722d6e6fULL;  // "l
 
 class SignalModel {
  public:
-  // Needs sensor.ladar. Throws DataError for a broken atmosphere table.
-  SignalModel(const SensorConfig& sensor, const lcc::MaterialTable& materials);
+  // The ladar `config` at a camera of `sensor`'s field of view and clip distances. Throws
+  // DataError for a broken atmosphere table.
+  SignalModel(const geo::CameraConfig& sensor, const LadarConfig& config,
+              const lcc::MaterialTable& materials);
 
   const LadarConfig& config() const { return config_; }
   double peak_power_w() const { return peak_power_w_; }

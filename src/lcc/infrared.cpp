@@ -177,4 +177,17 @@ std::vector<float> infrared_image(const InfraredBand& band, std::span<const floa
   return image;
 }
 
+std::vector<float> infrared_frame(const InfraredBand& band, std::span<const float> range_m,
+                                  std::span<const float> surface, std::span<const float> blend,
+                                  const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose) {
+  const int width = intrinsics.width_px, height = intrinsics.height_px;
+  std::vector<glm::dvec3> rays(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      rays[static_cast<std::size_t>(y) * width + x] = geo::pixel_ray(intrinsics, pose, glm::dvec2(x + 0.5, y + 0.5));
+    }
+  }
+  return infrared_image(band, range_m, surface, blend, rays, pose.geodetic.height_m);
+}
+
 }  // namespace littoral::lcc

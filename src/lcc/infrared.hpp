@@ -16,7 +16,8 @@
 // A pixel with its own temperature (boats' parts, vessel/appearance.hpp) radiates its class's
 // emissivity times the band integral at that temperature, evaluated there. Plain C++.
 
-#include "core/scene.hpp"
+#include "geo/sensor_pose.hpp"
+#include "lcc/infrared_config.hpp"
 #include "lcc/material_table.hpp"
 #include "lcc/surface_blend.hpp"
 #include "radiometry/atmosphere.hpp"
@@ -110,5 +111,11 @@ class InfraredBand {
 std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
                                   std::span<const float> surface, std::span<const float> blend,
                                   std::span<const glm::dvec3> directions, double sensor_altitude_m);
+
+// The same for a sensor's frame: each pixel's ray from the sensor's intrinsics and pose
+// (geo/sensor_pose.hpp, through the pixel's centre), the pose's altitude.
+std::vector<float> infrared_frame(const InfraredBand& band, std::span<const float> range_m,
+                                  std::span<const float> surface, std::span<const float> blend,
+                                  const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose);
 
 }  // namespace littoral::lcc

@@ -2,7 +2,7 @@
 # cascades (FFTW, single precision), foam and the physics query of the sea surface.
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 littoral_module(ocean
-  SOURCES dispersion.cpp spectrum.cpp sea_state.cpp cascade.cpp foam.cpp ocean_surface.cpp scene_ocean.cpp
+  SOURCES dispersion.cpp spectrum.cpp sea_state.cpp cascade.cpp foam.cpp ocean_surface.cpp slopes.cpp
           detail/fft.cpp
   DEPENDS littoral::core
   PRIVATE_DEPENDS PkgConfig::FFTW3F Threads::Threads)

@@ -133,6 +133,7 @@ void OceanSurface::update(double t) {
   });
   time_ = t;
   band_time_.assign(band_depths_.size(), t);
+  complete_ = true;
 }
 
 void OceanSurface::update(double t, std::span<const int> bands) {
@@ -143,6 +144,7 @@ void OceanSurface::update(double t, std::span<const int> bands) {
   }
   parallel_for(chosen.size(), [&](std::size_t i) { cascades_[chosen[i]]->evaluate(t); });
   time_ = t;
+  complete_ = false;
   for (std::size_t i = 0; i < chosen.size(); i += specs_.size()) band_time_[chosen[i] / specs_.size()] = t;
 }
 

@@ -83,6 +83,8 @@ class OceanSurface {
   // whose bands were not evaluated at this time is a contract error. No foam.
   void update(double t, std::span<const int> bands);
   double time() const { return time_; }
+  // Whether the last update was update(t): every band and the foam lattice at time().
+  bool complete() const { return complete_; }
   // The foam lattice of deep-water cascade `index` around time().
   FoamHistory::Lattice foam_lattice(int index) const;
   // Foam coverage of deep-water cascade `index` at time(), N x N in [0, 1] (computed on call).
@@ -105,6 +107,7 @@ class OceanSurface {
   std::vector<std::unique_ptr<FoamHistory>> foam_history_;
   std::vector<FoamHistory::Lattice> foam_lattice_;
   double time_ = 0.0;
+  bool complete_ = false;
 };
 
 }  // namespace littoral::ocean

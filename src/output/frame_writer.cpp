@@ -3,7 +3,7 @@
 #include "core/check.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "core/plan.hpp"
+#include "output/file_names.hpp"
 #include "output/colormap.hpp"
 #include "output/display_image.hpp"
 

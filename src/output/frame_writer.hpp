@@ -6,7 +6,7 @@
 // range and log intensity) and the JSON sidecar. A frame's
 // files are written all or nothing (atomic_files.hpp).
 
-#include "core/scene.hpp"
+#include "output/output_config.hpp"
 #include "output/atomic_files.hpp"
 #include "output/frame_images.hpp"
 #include "output/range_statistics.hpp"

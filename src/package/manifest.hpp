@@ -9,7 +9,7 @@
 // The manifest also records provenance, the nodata policy and how the water mask was decided;
 // the reader needs only the part parsed into PackageManifest.
 
-#include "core/scene.hpp"
+#include "core/positions.hpp"
 
 #include <nlohmann/json.hpp>
 

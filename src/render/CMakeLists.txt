@@ -1,6 +1,10 @@
+# The frame (GL): the passes a plan asks for — sky, land (the clipmap's on the level set, or the
+# reference mesh), water, boats — drawn into the frame's targets, and the frame renderer that
+# draws them from the world.
 littoral_module(render
-  SOURCES clipmap_draw.cpp frame_targets.cpp reference_renderer.cpp scene_renderer.cpp sky_pass.cpp
-          terrain_pass.cpp clipmap_renderer.cpp water_pass.cpp boat_pass.cpp land_cover_splat.cpp
-          sky_map_texture.cpp view.cpp view_uniforms.cpp
+  SOURCES view.cpp view_uniforms.cpp frame_targets.cpp pass.cpp sky_pass.cpp sky_map_texture.cpp
+          clipmap_draw.cpp clipmap_land_pass.cpp land_cover_splat.cpp reference_land_pass.cpp
+          water_pass.cpp boat_pass.cpp frame_renderer.cpp clipmap_renderer.cpp reference_renderer.cpp
   DEPENDS littoral::core littoral::geo littoral::terrain littoral::output littoral::gl
-          littoral::clipmap littoral::lcc littoral::ladar littoral::ocean littoral::radiometry littoral::vessel)
+          littoral::clipmap littoral::lcc littoral::ladar littoral::ocean littoral::radiometry
+          littoral::vessel littoral::scene littoral::world)

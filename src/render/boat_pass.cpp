@@ -1,7 +1,7 @@
 #include "render/boat_pass.hpp"
 
 #include "gl/shader_program.hpp"
-#include "render/terrain_pass.hpp"
+#include "render/view_uniforms.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>

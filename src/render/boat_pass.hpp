@@ -1,7 +1,7 @@
 #pragma once
-// The boats in every pass (issue 8, items 1 and 4): each boat's hull from vessel/fleet.hpp at
-// the frame's time, made camera-relative in double (scene frame -> ENU, exact) and drawn as
-// facets into the frame's targets after the terrain and the sea. Each vertex carries its part's
+// The boats in every image: each boat's hull from the world's fleet (vessel/fleet.hpp) at the
+// frame's time, made camera-relative in double (scene frame -> ENU, exact) and drawn as facets
+// into the frame's targets after the land and the sea. Each vertex carries its part's
 // material (vessel/appearance.hpp: code, albedo, Blinn-Phong, temperature at the sun's
 // elevation) and its body-frame position, from which the fragment shader adds the boat's hot
 // spots; the G-buffer gets the part's code and the fragment's temperature (shaders/boat.vert,
@@ -9,7 +9,7 @@
 
 #include "geo/scene_frame.hpp"
 #include "gl/objects.hpp"
-#include "render/view.hpp"
+#include "render/pass.hpp"
 #include "vessel/appearance.hpp"
 #include "vessel/fleet.hpp"
 
@@ -19,15 +19,16 @@
 
 namespace littoral::render {
 
-class BoatPass {
+class BoatPass final : public Pass {
  public:
   // `fleet`, `appearance` (its boats') and `frame` must outlive the pass.
   BoatPass(const vessel::Fleet& fleet, const vessel::FleetAppearance& appearance,
            const geo::SceneFrame& frame, bool with_visual);
 
+  PassKind kind() const override { return PassKind::kBoats; }
   // Draws the fleet as it is now into the bound targets (reversed-Z depth, after the terrain).
-  void draw(const SensorView& view, const Lighting& lighting);
-  std::size_t last_triangles() const { return triangles_; }
+  void draw(const SensorView& view, const Lighting& lighting) override;
+  std::size_t triangles() const override { return triangles_; }
 
  private:
   struct Vertex {

@@ -1,7 +1,5 @@
 #include "render/clipmap_draw.hpp"
 
-#include "clipmap/culling.hpp"
-
 #include <numbers>
 #include <vector>
 
@@ -13,30 +11,14 @@ int positive_mod(std::int64_t value, int modulus) {
   return r < 0 ? r + modulus : r;
 }
 
-clipmap::DeltaBounds widened(clipmap::DeltaBounds bounds, float reach_m) {
-  for (std::size_t k = 0; k < 3; ++k) {
-    bounds.lo[k] -= reach_m;
-    bounds.hi[k] += reach_m;
-  }
-  return bounds;
-}
-
 }  // namespace
 
-int first_drawn_level(LevelDrop rule, const clipmap::ClipmapLayout& layout,
-                      const clipmap::LevelStore& store, double height_m, const SensorView& view) {
-  if (rule == LevelDrop::kNone) return 0;
+clipmap::LevelSetUpdate update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
+                                      const SensorView& view) {
+  const LocalPosition map = frame.to_local(frame.enu_to_geodetic(view.pose.position_enu));
   const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
                            static_cast<double>(view.intrinsics.width_px);
-  auto dropped = [&](int level) {
-    const double cell = store.cell_size_m(level);
-    return rule == LevelDrop::kPixel ? cell < 0.5 * height_m * pixel_rad
-                                     : (layout.n() - 1) * cell < 2.5 * height_m;
-  };
-  const int coarsest = layout.level_count() - 1;
-  int first = 0;
-  while (first < coarsest && dropped(first)) ++first;
-  return first;
+  return levels.update(map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad);
 }
 
 ClipmapGeometry::ClipmapGeometry(int n) {
@@ -87,11 +69,9 @@ std::pair<GLuint, GLsizei> ClipmapGeometry::grid_indices(int width, int height) 
 ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLayout& layout,
                                        const clipmap::LevelStore& store,
                                        const glm::dvec2& viewer_map, int first_level,
-                                       const SensorView& view, bool culling, float reach_m,
+                                       const SensorView& view, const Culled& culled,
                                        const std::function<void(int level)>& per_level) {
   const glm::dvec3& camera_enu = view.pose.position_enu;
-  const glm::dmat4 view_projection =
-      geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
   const auto location = [&](const char* name) { return glGetUniformLocation(program, name); };
   const int n = layout.n();
   glUniform1i(location("n"), n);
@@ -120,14 +100,8 @@ ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLay
                 static_cast<float>((viewer_map.y - offset) / s - static_cast<double>(level.origin.y)));
     glUniform1i(location("boundary"), 0);
     if (per_level) per_level(level.level);
-    const clipmap::DeltaBounds bounds = widened(
-        blends ? clipmap::merged(store.delta_bounds(level.level), store.delta_bounds(level.level + 1))
-               : store.delta_bounds(level.level),
-        reach_m);
     for (const clipmap::Region& region : level.regions) {
-      if (culling && (!bounds.any ||
-                      clipmap::outside_frustum(view_projection, clipmap::region_box(level, region, s,
-                                                                                    camera_enu, bounds)))) {
+      if (culled && culled(level, region)) {
         ++stats.regions_culled;
         continue;
       }

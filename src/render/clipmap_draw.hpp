@@ -2,11 +2,13 @@
 // The draw loop both clipmap passes share (Asirvatham & Hoppe 2005, sec. 2.3-2.4): for each
 // level from the first drawn, the per-level uniforms of the clipmap vertex interface
 // (shaders/clipmap_terrain.vert and shaders/clipmap_water.vert: level, n, origin, viewer, cell
-// size, region), one attribute-less draw per region that survives frustum culling, and the
-// degenerate triangles of the level's outer ring. The land pass and the water pass each hold one
-// over their own layout and level store. Needs a current OpenGL 4.5 context.
+// size, region), one attribute-less draw per region that survives frustum culling (the level
+// set's one rule, clipmap/level_set.hpp), and the degenerate triangles of the level's outer
+// ring. The land and the water pass draw their layers of one level set through one geometry
+// (its index buffers, one per region shape). Needs a current OpenGL 4.5 context.
 
 #include "clipmap/layout.hpp"
+#include "clipmap/level_set.hpp"
 #include "clipmap/level_store.hpp"
 #include "gl/objects.hpp"
 #include "render/view.hpp"
@@ -25,20 +27,23 @@ struct ClipmapDrawStats {
   std::size_t regions_culled = 0;
 };
 
-// The finest level to draw for a sensor `height_m` above the surface under it, by the rule of
-// render.clipmap_level_drop (clipmap_renderer.hpp, LevelDrop).
-int first_drawn_level(LevelDrop rule, const clipmap::ClipmapLayout& layout,
-                      const clipmap::LevelStore& store, double height_m, const SensorView& view);
+// The level set's update for a view: the viewer's map position, its height and its pixels'
+// angle (the level decision's inputs).
+clipmap::LevelSetUpdate update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
+                                      const SensorView& view);
 
 class ClipmapGeometry {
  public:
   explicit ClipmapGeometry(int n);
 
-  // Draws with `program` (bound by the caller). `reach_m` widens every level's delta bounds for
-  // culling (the waves' displacement); `per_level` sets a pass's own uniforms for a level.
+  // Whether a level's region is culled (null: none is).
+  using Culled = std::function<bool(const clipmap::LevelLayout& level, const clipmap::Region& region)>;
+
+  // Draws `layout`'s levels from `first_level` on, their cells those of `store`, with `program`
+  // (bound by the caller); `per_level` sets a pass's own uniforms for a level.
   ClipmapDrawStats draw(GLuint program, const clipmap::ClipmapLayout& layout,
                         const clipmap::LevelStore& store, const glm::dvec2& viewer_map,
-                        int first_level, const SensorView& view, bool culling, float reach_m = 0.0f,
+                        int first_level, const SensorView& view, const Culled& culled,
                         const std::function<void(int level)>& per_level = {});
 
   // Bytes of the index buffers built so far (one per region shape, and the ring's).

@@ -14,15 +14,17 @@
 
 namespace littoral::render {
 
-SkyPass::SkyPass() {
+SkyPass::SkyPass(const FrameTargets& targets) : targets_(&targets) {
   const std::array<gl::ShaderStage, 2> stages{gl::ShaderStage{GL_VERTEX_SHADER, "sky.vert"},
                                               gl::ShaderStage{GL_FRAGMENT_SHADER, "sky.frag"}};
   program_ = gl::build_program(stages);
   empty_vertex_array_ = gl::VertexArray::create();
 }
 
-void SkyPass::draw(GLuint framebuffer, const geo::PinholeIntrinsics& intrinsics,
-                   const geo::SensorPose& pose, const Lighting& lighting) const {
+void SkyPass::draw(const SensorView& view, const Lighting& lighting) {
+  const GLuint framebuffer = targets_->framebuffer();
+  const geo::PinholeIntrinsics& intrinsics = view.intrinsics;
+  const geo::SensorPose& pose = view.pose;
   const GLenum visual_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE, GL_NONE};
   glNamedFramebufferDrawBuffers(framebuffer, 4, visual_only);
   glDisable(GL_DEPTH_TEST);

@@ -1,25 +1,25 @@
 #pragma once
 // The sky behind the terrain in the visual image: one full-screen triangle shaded from the
-// horizon to the zenith colour by view direction. Shared by the reference and clipmap renderers.
+// horizon to the zenith colour by view direction (or looked up in the scene's visual sky map),
+// drawn first, without depth, into the visual attachment only. Needs a current OpenGL 4.5 context.
 
-#include "geo/sensor_pose.hpp"
 #include "gl/objects.hpp"
-
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
+#include "render/frame_targets.hpp"
+#include "render/pass.hpp"
 
 namespace littoral::render {
 
-struct Lighting;  // render/view.hpp
-
-class SkyPass {
+class SkyPass final : public Pass {
  public:
-  SkyPass();
-  // Draws into attachment 0 of `framebuffer` only, without depth; restores both draw buffers.
-  void draw(GLuint framebuffer, const geo::PinholeIntrinsics& intrinsics,
-            const geo::SensorPose& pose, const Lighting& lighting) const;
+  // Draws into `targets` (which must outlive the pass).
+  explicit SkyPass(const FrameTargets& targets);
+  PassKind kind() const override { return PassKind::kSky; }
+  bool uses_depth() const override { return false; }
+  // Restores every draw buffer of the targets after drawing.
+  void draw(const SensorView& view, const Lighting& lighting) override;
 
  private:
+  const FrameTargets* targets_;
   gl::Program program_;
   gl::VertexArray empty_vertex_array_;
 };

@@ -2,7 +2,6 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "core/scene_reader.hpp"
 #include "terrain/detail/gdal_support.hpp"
 #include "terrain/detail/raster_source.hpp"
 #include "terrain/geoid.hpp"
@@ -21,7 +20,7 @@ namespace {
 using detail::DatasetPtr;
 using detail::GdalErrorCapture;
 
-void plan_grid(DemInfo& info, const TerrainConfig& terrain) {
+void plan_grid(DemInfo& info, const DemSource& terrain) {
   info.spacing_m = terrain.resolution_m.value_or(info.native_resolution_m);
   info.window = terrain.window.value_or(info.footprint);
   const double width_m = info.window.x_max_m - info.window.x_min_m;
@@ -43,7 +42,7 @@ void plan_grid(DemInfo& info, const TerrainConfig& terrain) {
   info.window.y_min_m = info.window.y_max_m - info.grid_height * info.spacing_m;
 }
 
-DemInfo probe(detail::RasterSource& source, const TerrainConfig& terrain) {
+DemInfo probe(detail::RasterSource& source, const DemSource& terrain) {
   DemInfo info;
   info.path = terrain.dem;
   info.width_px = source.width_px;
@@ -62,13 +61,13 @@ DemInfo probe(detail::RasterSource& source, const TerrainConfig& terrain) {
   return info;
 }
 
-detail::RasterSource open_source(const TerrainConfig& terrain, const geo::SceneFrame& frame) {
+detail::RasterSource open_source(const DemSource& terrain, const geo::SceneFrame& frame) {
   return detail::open_raster_source(terrain.dem, terrain.band, terrain.src_srs, frame,
                                     detail::ValueKind::kHeight);
 }
 
 // Warps the chosen band into the grid described by `info`, raw values, NaN for nodata.
-DatasetPtr warp(GDALDataset& dataset, const DemInfo& info, const TerrainConfig& terrain,
+DatasetPtr warp(GDALDataset& dataset, const DemInfo& info, const DemSource& terrain,
                 const geo::SceneFrame& frame) {
   GdalErrorCapture errors;
   // Select the band (and override the CRS) through a virtual dataset, then warp it.
@@ -110,12 +109,12 @@ std::optional<std::string> prep_src_srs(const std::string& path, const std::opti
   return !srs || srs->IsEmpty() ? src_srs : std::nullopt;
 }
 
-DemInfo probe_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame) {
+DemInfo probe_dem(const DemSource& terrain, const geo::SceneFrame& frame) {
   detail::RasterSource source = open_source(terrain, frame);
   return probe(source, terrain);
 }
 
-DemGrid read_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame) {
+DemGrid read_dem(const DemSource& terrain, const geo::SceneFrame& frame) {
   detail::RasterSource source = open_source(terrain, frame);
   const DemInfo info = probe(source, terrain);
   DatasetPtr warped = warp(*source.dataset, info, terrain, frame);

@@ -5,7 +5,7 @@
 // heights above the ellipsoid (EGM96 geoid added where the scene says so) plus the scene's
 // offset. Every failure is a DataError naming the file.
 
-#include "core/scene.hpp"
+#include "terrain/dem_source.hpp"
 #include "geo/scene_frame.hpp"
 #include "terrain/dem_grid.hpp"
 
@@ -40,13 +40,13 @@ struct DemInfo {
 };
 
 // Opens the DEM and works out everything read_dem() will do, without reading pixels.
-DemInfo probe_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame);
+DemInfo probe_dem(const DemSource& terrain, const geo::SceneFrame& frame);
 
 // The CRS littoral prep gives the raster at `path`: `src_srs` only where the file has none of
 // its own (a file's own CRS wins there, unlike in probe_dem and read_dem, where src_srs
 // overrides it). Throws DataError when the file cannot be opened.
 std::optional<std::string> prep_src_srs(const std::string& path, const std::optional<std::string>& src_srs);
 
-DemGrid read_dem(const TerrainConfig& terrain, const geo::SceneFrame& frame);
+DemGrid read_dem(const DemSource& terrain, const geo::SceneFrame& frame);
 
 }  // namespace littoral::terrain

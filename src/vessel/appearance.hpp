@@ -10,7 +10,7 @@
 // G-buffer (lcc/surface_blend.hpp): the IR radiates eps B(T(p)), the ladar reflects the part's
 // BRDF, the visual shows its albedo with its Blinn-Phong highlight. Plain C++.
 
-#include "core/scene.hpp"
+#include "vessel/boat_config.hpp"
 #include "lcc/material_table.hpp"
 #include "vessel/hull.hpp"
 

@@ -1,5 +1,7 @@
 #include "vessel/fleet.hpp"
 
+#include "core/check.hpp"
+
 #include "vessel/obj_hull.hpp"
 #include "vessel/ocean_water.hpp"
 #include "vessel/water_surface.hpp"
@@ -14,21 +16,6 @@ namespace littoral::vessel {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
-
-HullMesh hull_of(const BoatConfig& boat) {
-  switch (boat.hull) {
-    case HullShape::kBox: {
-      HullMesh box = box_hull(boat.length_m, boat.beam_m, boat.draft_m + boat.freeboard_m);
-      for (glm::dvec3& v : box.vertices) v.z -= boat.draft_m;  // z = 0 at the design waterline
-      return box;
-    }
-    case HullShape::kObj: return read_obj_hull(boat.obj);
-    case HullShape::kPlaning:
-      return planing_hull(boat.length_m, boat.beam_m, boat.draft_m, boat.freeboard_m, boat.deadrise_deg);
-    case HullShape::kWigley: break;
-  }
-  return wigley_hull(boat.length_m, boat.beam_m, boat.draft_m, boat.freeboard_m, 40, 12);
-}
 
 // The displacement at the design draft, rho V (box: L B T; Wigley: 4/9 L B T; a planing hull:
 // its volume below the waterline, from the hydrostatics of the mesh in calm water).
@@ -53,9 +40,24 @@ glm::dvec3 level_cog(const HullMesh& hull, const WaterProperties& water) {
 
 }  // namespace
 
+HullMesh boat_hull(const BoatConfig& boat) {
+  switch (boat.hull) {
+    case HullShape::kBox: {
+      HullMesh box = box_hull(boat.length_m, boat.beam_m, boat.draft_m + boat.freeboard_m);
+      for (glm::dvec3& v : box.vertices) v.z -= boat.draft_m;  // z = 0 at the design waterline
+      return box;
+    }
+    case HullShape::kObj: return read_obj_hull(boat.obj);
+    case HullShape::kPlaning:
+      return planing_hull(boat.length_m, boat.beam_m, boat.draft_m, boat.freeboard_m, boat.deadrise_deg);
+    case HullShape::kWigley: break;
+  }
+  return wigley_hull(boat.length_m, boat.beam_m, boat.draft_m, boat.freeboard_m, 40, 12);
+}
+
 VesselConfig vessel_config(const BoatConfig& boat) {
   VesselConfig c;
-  c.hull = hull_of(boat);
+  c.hull = boat_hull(boat);
   c.mass_kg = boat.mass_kg.value_or(design_mass(boat, c.hull, c.water));
   c.cog_body = boat.hull == HullShape::kPlaning ? level_cog(c.hull, c.water) : glm::dvec3(0.0);
   c.inertia_body = gyration_inertia(c.mass_kg, {0.35 * boat.beam_m, 0.25 * boat.length_m,
@@ -79,8 +81,17 @@ Fleet::Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfi
     // The same cascades (seed, spectra, depth bands) as the drawn sea; without depths, deep
     // water alone.
     if (!depth_) config.depth_bands_m.clear();
-    ocean_ = std::make_unique<ocean::OceanSurface>(config);
+    own_ocean_ = std::make_unique<ocean::OceanSurface>(config);
+    ocean_ = own_ocean_.get();
   }
+  reset();
+}
+
+Fleet::Fleet(std::vector<BoatStart> boats, ocean::OceanSurface* ocean, double start_time_s,
+             const geo::SceneFrame& frame, DepthAt depth)
+    : starts_(std::move(boats)), frame_(&frame), ocean_(ocean), depth_(std::move(depth)),
+      start_s_(start_time_s) {
+  LITTORAL_CHECK(!ocean || ocean->config().velocities, "a shared ocean with orbital velocities");
   reset();
 }
 

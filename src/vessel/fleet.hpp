@@ -3,15 +3,15 @@
 // design draft, radii of gyration 0.35 B, 0.25 L, 0.25 L, added mass 5 % / 50 % / 50 % of the
 // mass in surge / sway / heave, a stern thruster, the water sampled under the hull on a grid of
 // L / 20 once a step unless the boat says otherwise) and moved together from the scene's start time
-// on the sea the renderer draws: the FFT ocean when the scene has one (its own copy of the
-// cascades with the orbital velocities, advanced to each physics step: deep water, and the depth
+// on the sea the renderer draws: the FFT ocean when the scene has one (the world's, or a copy of
+// its own, with the orbital velocities, advanced to each physics step: deep water, and the depth
 // bands of the water under some boat, each boat feeling the depth at its centre of gravity), else
 // calm water at the sea level.
 // Physics runs on a fixed 1/30 s step from the start, whatever the frames asked for, so a frame
 // gets the same boats in any order, shard or rerun (going back in time restarts from the start).
 // Plain C++.
 
-#include "core/scene.hpp"
+#include "vessel/boat_config.hpp"
 #include "geo/scene_frame.hpp"
 #include "ocean/ocean_surface.hpp"
 #include "vessel/autopilot.hpp"
@@ -34,7 +34,10 @@ struct BoatStart {
   double sea_level_m = 0.0;
 };
 
-// The hull and dynamics a boat's table describes, its body frame as in scene.hpp.
+// The hull a boat's table describes (parametric, or its OBJ read now), its body frame as in
+// boat_config.hpp: z = 0 at the design waterline.
+HullMesh boat_hull(const BoatConfig& boat);
+// The hull and dynamics a boat's table describes.
 VesselConfig vessel_config(const BoatConfig& boat);
 
 class Fleet {
@@ -42,11 +45,15 @@ class Fleet {
   // The still water's depth (m) at a scene-frame point (ocean::kDeep where unknown).
   using DepthAt = std::function<double(double x_m, double y_m)>;
 
-  // `ocean`: the scene's sea (its config is copied, with velocities); none: calm water.
-  // `depth`: the depth under the boats (none: deep water everywhere). Boats with waypoints get
-  // an autopilot that steers them along geodesics (`frame` must outlive the fleet).
+  // `ocean`: the scene's sea, a copy of its own (its config is copied, with velocities); none:
+  // calm water. `depth`: the depth under the boats (none: deep water everywhere). Boats with
+  // waypoints get an autopilot that steers them along geodesics (`frame` must outlive the fleet).
   Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfig>& ocean,
         double start_time_s, const geo::SceneFrame& frame, DepthAt depth = {});
+  // On a sea that others draw too (world/world.hpp): `ocean` (with velocities; not owned, null
+  // for calm water) is advanced to each physics step, its depth bands those under the boats.
+  Fleet(std::vector<BoatStart> boats, ocean::OceanSurface* ocean, double start_time_s,
+        const geo::SceneFrame& frame, DepthAt depth = {});
 
   // Brings every boat to time t (to the nearest physics step at or before it).
   void advance_to(double t_s);
@@ -72,7 +79,8 @@ class Fleet {
   std::vector<Vessel> vessels_;
   std::vector<std::optional<Autopilot>> autopilots_;
   const geo::SceneFrame* frame_;
-  std::unique_ptr<ocean::OceanSurface> ocean_;
+  std::unique_ptr<ocean::OceanSurface> own_ocean_;
+  ocean::OceanSurface* ocean_ = nullptr;
   DepthAt depth_;
   std::vector<double> depths_;  // per boat, at its last step
   double start_s_ = 0.0;

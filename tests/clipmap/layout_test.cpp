@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 #include <tuple>
@@ -15,6 +16,7 @@ namespace {
 struct Case {
   int n;
   int levels;
+  int centred = 0;  // the level centred on the viewer (finer ones: a sea finer than the land)
 };
 
 class LayoutTest : public ::testing::TestWithParam<Case> {
@@ -29,8 +31,8 @@ class LayoutTest : public ::testing::TestWithParam<Case> {
 };
 
 TEST_P(LayoutTest, LevelsCoverTheOutermostSquareExactlyOnce) {
-  const auto [n, level_count] = GetParam();
-  const ClipmapLayout layout(n, level_count);
+  const auto [n, level_count, centred] = GetParam();
+  const ClipmapLayout layout(n, level_count, centred);
   for (int first = 0; first < level_count; ++first) {
     for (const auto& [x, y] : viewers()) {
       const auto levels = layout.levels_around(x, y, first);
@@ -62,8 +64,8 @@ TEST_P(LayoutTest, LevelsCoverTheOutermostSquareExactlyOnce) {
 }
 
 TEST_P(LayoutTest, MeshIsWatertightAndConsistentlyOriented) {
-  const auto [n, level_count] = GetParam();
-  const ClipmapLayout layout(n, level_count);
+  const auto [n, level_count, centred] = GetParam();
+  const ClipmapLayout layout(n, level_count, centred);
   for (int first = 0; first < level_count; ++first) {
     for (const auto& [x, y] : viewers()) {
       const auto levels = layout.levels_around(x, y, first);
@@ -99,8 +101,8 @@ TEST_P(LayoutTest, MeshIsWatertightAndConsistentlyOriented) {
 }
 
 TEST_P(LayoutTest, FinerLevelsSitEvenAndInsideWithRoomForTheTrim) {
-  const auto [n, level_count] = GetParam();
-  const ClipmapLayout layout(n, level_count);
+  const auto [n, level_count, centred] = GetParam();
+  const ClipmapLayout layout(n, level_count, centred);
   for (const auto& [x, y] : viewers()) {
     const auto origins = layout.origins_around(x, y);
     for (std::size_t l = 0; l < origins.size(); ++l) {
@@ -123,11 +125,42 @@ TEST_P(LayoutTest, FinerLevelsSitEvenAndInsideWithRoomForTheTrim) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, LayoutTest,
                          ::testing::Values(Case{7, 1}, Case{15, 3}, Case{31, 4}, Case{63, 3},
-                                           Case{127, 2}),
+                                           Case{127, 2}, Case{15, 4, 2}, Case{31, 5, 4}, Case{63, 3, 1}),
                          [](const ::testing::TestParamInfo<Case>& param_info) {
                            return "n" + std::to_string(param_info.param.n) + "_levels" +
-                                  std::to_string(param_info.param.levels);
+                                  std::to_string(param_info.param.levels) + "_centred" +
+                                  std::to_string(param_info.param.centred);
                          });
+
+// One snap for land and sea: a layout centred on a coarser level gives that level and the
+// coarser ones the origins of the layout with the finer levels stripped (the land's own), and
+// its finer levels lie as near the viewer's centre as the nesting allows: the centred level's
+// centre is within 2 of its cells of the viewer, and each finer level can halve that only to
+// 2 e - 1 of its own cells (it sits at one of two places inside the coarser), so level l is
+// within 2^(c - l) + 1 of its cells.
+TEST(LayoutCentredTest, CoarserLevelsAreTheStrippedLayoutsAndFinerOnesFollowTheViewer) {
+  for (const int centred : {1, 3, 5}) {
+    const ClipmapLayout sea(63, 8, centred), land(63, 8 - centred);
+    std::mt19937 random(11u + static_cast<unsigned>(centred));
+    std::uniform_real_distribution<double> position(-20000.0, 20000.0);
+    for (int k = 0; k < 200; ++k) {
+      const double x = position(random), y = position(random);  // in the finest (sea) cells
+      const double scale = std::ldexp(1.0, -centred);
+      const std::vector<Int2> all = sea.origins_around(x, y), stripped = land.origins_around(x * scale, y * scale);
+      for (int l = centred; l < 8; ++l) {
+        ASSERT_EQ(all[static_cast<std::size_t>(l)], stripped[static_cast<std::size_t>(l - centred)])
+            << "level " << l << " viewer " << x << ", " << y;
+      }
+      for (int l = 0; l < centred; ++l) {
+        const double v = std::ldexp(1.0, -l);  // the viewer in level l's cells
+        const Int2 o = all[static_cast<std::size_t>(l)];
+        const double bound = std::ldexp(1.0, centred - l) + 1.0;
+        EXPECT_LE(std::abs(static_cast<double>(o.x) + 31.0 - x * v), bound) << "level " << l;
+        EXPECT_LE(std::abs(static_cast<double>(o.y) + 31.0 - y * v), bound) << "level " << l;
+      }
+    }
+  }
+}
 
 TEST(LayoutCountsTest, RegionsPerLevelAreTheGpuGemsSet) {
   const ClipmapLayout layout(255, 3);

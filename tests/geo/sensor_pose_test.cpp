@@ -87,7 +87,7 @@ TEST(SensorPoseTest, ReversedZProjectionDepthIsNearOverDistance) {
 
 TEST(SensorPoseTest, LocalAndGeodeticPositionsAgree) {
   const SceneFrame frame({36.958, -3.459, 0.0});
-  SensorConfig sensor;
+  CameraConfig sensor;
   sensor.position = LocalPosition{1500.0, -2500.0, 3000.0};
   sensor.attitude = {0.0, -90.0, 0.0};
   const SensorPose from_local = make_sensor_pose(frame, sensor);

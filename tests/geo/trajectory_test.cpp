@@ -75,14 +75,5 @@ TEST(TrajectoryTest, HeadingTurnsThroughNorthAndPoseHoldsOutsideTheKeys) {
   EXPECT_NEAR(interpolate_trajectory(kFrame, keys, 50.0).attitude.heading_deg, 10.0, 1e-12);
 }
 
-TEST(TrajectoryTest, SensorWithoutTrajectoryKeepsItsPose) {
-  SensorConfig sensor;
-  sensor.position = GeodeticPosition{36.9, -3.4, 900.0};
-  const SensorConfig posed = sensor_at(kFrame, sensor, 123.0);
-  EXPECT_EQ(std::get<GeodeticPosition>(posed.position).height_m, 900.0);
-  sensor.trajectory = {local_key(0.0, 0.0, 0.0, 100.0), local_key(10.0, 100.0, 0.0, 100.0)};
-  EXPECT_NEAR(std::get<LocalPosition>(sensor_at(kFrame, sensor, 5.0).position).x_m, 50.0, 1e-9);
-}
-
 }  // namespace
 }  // namespace littoral::geo

@@ -15,10 +15,16 @@
 namespace littoral::ladar {
 namespace {
 
+// A camera with a flash ladar, as a scene's sensor holds them.
+struct LadarSensor : geo::CameraConfig {
+  std::string name;
+  std::optional<LadarConfig> ladar;
+};
+
 constexpr double kPi = std::numbers::pi;
 
-SensorConfig wall_sensor(int subsamples) {
-  SensorConfig sensor;
+LadarSensor wall_sensor(int subsamples) {
+  LadarSensor sensor;
   sensor.name = "flash";
   sensor.width_px = 48;
   sensor.height_px = 36;
@@ -37,7 +43,7 @@ SensorConfig wall_sensor(int subsamples) {
 }
 
 struct Scene {
-  SensorConfig sensor;
+  LadarSensor sensor;
   geo::PinholeIntrinsics detector;
   geo::SensorPose pose;
   std::vector<float> range, surface;
@@ -72,7 +78,7 @@ ladar::LadarImages simulate(const Scene& s, const SignalModel& model) {
 
 TEST(LadarFrameTest, BeamProfileIsRecoveredFromAWallImage) {
   const Scene s = wall(1, 200.0);
-  const SignalModel model(s.sensor, lcc::MaterialTable::builtin());
+  const SignalModel model(s.sensor, *s.sensor.ladar, lcc::MaterialTable::builtin());
   const ladar::LadarImages images = simulate(s, model);
   // For each detector: intensity R^2 / (cos(incidence) Omega rho / pi) is I(phi); fit
   // ln I = ln I0 - phi^2 / (2 sigma^2) by least squares over the image.
@@ -104,7 +110,7 @@ TEST(LadarFrameTest, BeamProfileIsRecoveredFromAWallImage) {
 
 TEST(LadarFrameTest, SolidAnglesSumToTheFieldOfView) {
   // Omega = cos^3 / f^2 per pixel sums to the pyramid's solid angle 4 asin(sin a sin b).
-  const SensorConfig sensor = wall_sensor(1);
+  const LadarSensor sensor = wall_sensor(1);
   geo::PinholeIntrinsics grid = geo::intrinsics_of(sensor);
   grid.width_px = 480;
   grid.height_px = 360;
@@ -124,7 +130,7 @@ TEST(LadarFrameTest, SolidAnglesSumToTheFieldOfView) {
 
 TEST(LadarFrameTest, MixedPixelsAtAnEdgeReportFirstAndLastReturns) {
   const Scene s = wall(4, 200.0, 30.0);
-  const SignalModel model(s.sensor, lcc::MaterialTable::builtin());
+  const SignalModel model(s.sensor, *s.sensor.ladar, lcc::MaterialTable::builtin());
   const ladar::LadarImages images = simulate(s, model);
   ASSERT_TRUE(images.has_returns());
   const int w = s.detector.width_px, y = s.detector.height_px / 2;
@@ -156,7 +162,7 @@ TEST(LadarFrameTest, FrameEqualsDetectorsEvaluatedOneByOne) {
   s.sensor.ladar->noise_sigma_w_m2 = 1e-7;
   s.sensor.ladar->range_sigma_m = 0.2;
   s.sensor.ladar->threshold_w_m2 = 2e-7;
-  const SignalModel model(s.sensor, lcc::MaterialTable::builtin());
+  const SignalModel model(s.sensor, *s.sensor.ladar, lcc::MaterialTable::builtin());
   const ladar::LadarImages images = simulate(s, model);
   const FrameGeometry frame = frame_geometry(model, s.pose, glm::dvec3(0.0, 0.0, -1.0));
   const GaussianBeam beam = model.beam(frame.beam_axis_enu);

@@ -20,13 +20,19 @@
 namespace littoral::ladar {
 namespace {
 
+// A camera with a flash ladar, as a scene's sensor holds them.
+struct LadarSensor : geo::CameraConfig {
+  std::string name;
+  std::optional<LadarConfig> ladar;
+};
+
 constexpr double kPi = std::numbers::pi;
 const glm::dvec3 kDown(0.0, 0.0, -1.0);
 const glm::dvec3 kUp(0.0, 0.0, 1.0);
 constexpr double kPixel = 1e-6;  // sr
 
-SensorConfig sensor_with(const LadarConfig& ladar) {
-  SensorConfig sensor;
+LadarSensor sensor_with(const LadarConfig& ladar) {
+  LadarSensor sensor;
   sensor.name = "ladar";
   sensor.width_px = 64;
   sensor.height_px = 64;
@@ -35,6 +41,10 @@ SensorConfig sensor_with(const LadarConfig& ladar) {
   sensor.max_range_m = 20000.0;
   sensor.ladar = ladar;
   return sensor;
+}
+
+SignalModel model_with(const LadarConfig& ladar, const lcc::MaterialTable& materials) {
+  return SignalModel(sensor_with(ladar), ladar, materials);
 }
 
 LadarConfig noiseless() {
@@ -65,7 +75,7 @@ const lcc::MaterialTable& materials() {
 TEST(SignalModelTest, LambertianPlateFollowsTheRangeEquation) {
   LadarConfig config = noiseless();
   config.optics_transmission = 0.7;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   EXPECT_DOUBLE_EQ(model.peak_power_w(), 10e-3 / 5e-9);
   const GaussianBeam beam = model.beam(kDown);
   for (const double range : {10.0, 500.0, 12000.0}) {
@@ -80,7 +90,7 @@ TEST(SignalModelTest, LambertianPlateFollowsTheRangeEquation) {
 TEST(SignalModelTest, TwoWayTransmissionAndTheCosineLaw) {
   LadarConfig config = noiseless();
   config.extinction_per_km = 0.2;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   const GaussianBeam beam = model.beam(kDown);
   FrameGeometry level = night();
   level.sensor_altitude_m = 0.0;
@@ -101,7 +111,7 @@ TEST(SignalModelTest, TwoWayTransmissionAndTheCosineLaw) {
 }
 
 TEST(SignalModelTest, WaterReturnsOnlyNearNormalIncidence) {
-  const SignalModel model(sensor_with(noiseless()), materials());
+  const SignalModel model = model_with(noiseless(), materials());
   const int water = static_cast<int>(lcc::Material::kSeaWater);
   const LaserMaterial& m = model.surfaces().material(water);
   ASSERT_TRUE(m.water);
@@ -118,7 +128,7 @@ TEST(SignalModelTest, WaterReturnsOnlyNearNormalIncidence) {
 // A splatted pixel: each class's diffuse reflectance scaled by 1 + texture_contrast v, the two
 // classes' BRDFs summed by weight (closed form for Lambertian land at nadir).
 TEST(SignalModelTest, SplattedPixelsBlendTheirClassesReflectances) {
-  const SignalModel model(sensor_with(noiseless()), materials());
+  const SignalModel model = model_with(noiseless(), materials());
   const auto& table = materials();
   const int forest = static_cast<int>(lcc::Material::kBroadleafForest);
   const int crops = static_cast<int>(lcc::Material::kCropland);
@@ -147,7 +157,7 @@ TEST(SignalModelTest, ExtraMaterialsReflectWithTheirOwnRows) {
   deck.reflectance_1064 = 0.8;
   deck.specular = 0.0;
   const int code = boats.add_extra(deck);
-  const SignalModel model(sensor_with(noiseless()), boats);
+  const SignalModel model = model_with(noiseless(), boats);
   EXPECT_DOUBLE_EQ(model.surfaces().material(code).diffuse, 0.8);
   EXPECT_FALSE(model.surfaces().material(code).water);
   EXPECT_NEAR(model.surfaces().monostatic_brdf(lcc::SurfaceBlend{code}, 0.6), 0.8 / kPi, 1e-15);
@@ -155,7 +165,7 @@ TEST(SignalModelTest, ExtraMaterialsReflectWithTheirOwnRows) {
 }
 
 TEST(SignalModelTest, SunlitPlateGivesTheInBandSolarBackground) {
-  const SignalModel model(sensor_with(noiseless()), materials());
+  const SignalModel model = model_with(noiseless(), materials());
   // The sun's in-band irradiance: a 5772 K blackbody at 1 au, about 0.64 W/m^2 per nm at 1064 nm.
   const double sun = model.sun_band_irradiance_w_m2();
   EXPECT_GT(sun, 0.55);
@@ -174,14 +184,14 @@ TEST(SignalModelTest, SunlitPlateGivesTheInBandSolarBackground) {
 TEST(SignalModelTest, DetectionRangeOfTheRangeEquation) {
   LadarConfig config = noiseless();
   config.threshold_w_m2 = 1e-7;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   const double i0 = model.beam(kDown).on_axis_intensity_w_sr();
   const double expected = std::sqrt(i0 * 0.3 / kPi * kPixel / 1e-7);
   const auto range = model.detection_range_m(0.3, kPixel, 0.0);
   ASSERT_TRUE(range.has_value());
   EXPECT_NEAR(*range, expected, 1e-9 * expected);
   config.threshold_w_m2 = 1e6;  // not even at the near plane
-  EXPECT_FALSE(SignalModel(sensor_with(config), materials()).detection_range_m(0.3, kPixel, 0.0));
+  EXPECT_FALSE(model_with(config, materials()).detection_range_m(0.3, kPixel, 0.0));
 }
 
 // Detection probability against Q((T - S) / sigma2) = erfc((T - S) / (sigma2 sqrt 2)) / 2.
@@ -189,7 +199,7 @@ TEST(SignalModelTest, DetectionProbabilityIsTheGaussianTail) {
   LadarConfig config = noiseless();
   config.noise_sigma_w_m2 = 1e-8;
   config.threshold_w_m2 = 1e-7;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   constexpr int kTrials = 20000;
   for (const double z : {-1.5, -0.5, 0.0, 0.7, 2.0}) {
     const double mean = config.threshold_w_m2 + z * config.noise_sigma_w_m2;
@@ -207,7 +217,7 @@ TEST(SignalModelTest, DetectionProbabilityIsTheGaussianTail) {
 TEST(SignalModelTest, RangeErrorHasStandardDeviationSigma3) {
   LadarConfig config = noiseless();
   config.range_sigma_m = 0.15;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   const SampleSignal s{250.0, 1.0, 0.0};
   constexpr int kTrials = 20000;
   double sum = 0.0, sum2 = 0.0;
@@ -250,7 +260,7 @@ TEST(SignalModelTest, PoissonDeviatesHaveTheirMeanAndVariance) {
 TEST(SignalModelTest, PoissonMeasurementIsUnbiasedShotNoise) {
   LadarConfig config = noiseless();
   config.noise = LadarNoise::kPoisson;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   // Photons a pulse width for 1e-7 W/m^2 at a 5 cm aperture: E A tau / (h c / lambda).
   const double photons_per_w_m2 = model.aperture_area_m2() * 5e-9 /
                                   (radiometry::kPlanck * radiometry::kLightSpeed / 1.064e-6);
@@ -270,7 +280,7 @@ TEST(SignalModelTest, PoissonMeasurementIsUnbiasedShotNoise) {
 TEST(SignalModelTest, ExtremesStayFiniteAndDocumented) {
   LadarConfig config = noiseless();
   config.threshold_w_m2 = 0.0;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   const GaussianBeam beam = model.beam(kDown);
   // Grazing incidence and a surface seen from behind: no laser return, finite numbers.
   const SampleSignal grazing = model.sample(plate(100.0, glm::dvec3(1.0, 0.0, 0.0)), beam, night());
@@ -296,7 +306,7 @@ TEST(SignalModelTest, FalseAlarmsFallWithinTheRangeGate) {
   LadarConfig config = noiseless();
   config.noise_sigma_w_m2 = 1e-7;
   config.threshold_w_m2 = 1e-7;  // one sigma: 16 % of empty pixels fire
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   const SampleSignal sky{};
   int alarms = 0;
   for (int i = 0; i < 5000; ++i) {
@@ -310,7 +320,7 @@ TEST(SignalModelTest, FalseAlarmsFallWithinTheRangeGate) {
 }
 
 TEST(SignalModelTest, ReturnsSplitAtTheRangeResolution) {
-  const SignalModel model(sensor_with(noiseless()), materials());
+  const SignalModel model = model_with(noiseless(), materials());
   EXPECT_NEAR(model.range_resolution_m(), 0.5 * 299792458.0 * 5e-9, 1e-9);
   // Within 0.75 m: one return at the signal-weighted range.
   const std::vector<SampleSignal> close{{100.0, 3e-6, 0.0}, {100.4, 1e-6, 0.0}};
@@ -340,7 +350,7 @@ TEST(SignalModelTest, NoiseIsAPureFunctionOfTheKey) {
   LadarConfig config = noiseless();
   config.noise_sigma_w_m2 = 1e-8;
   config.range_sigma_m = 0.1;
-  const SignalModel model(sensor_with(config), materials());
+  const SignalModel model = model_with(config, materials());
   const SampleSignal s{500.0, 1e-6, 1e-9};
   const RandomKey key{42, 3, 7, 1234, 0};
   const DetectorReading a = model.detect({&s, 1}, key), b = model.detect({&s, 1}, key);

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "output/atomic_files.hpp"
 #include "output/colormap.hpp"
+#include "output/file_names.hpp"
 #include "output/frame_writer.hpp"
 #include "support/test_paths.hpp"
 
@@ -123,6 +124,11 @@ TEST(ColormapTest, JetRunsBlueToRed) {
   EXPECT_FLOAT_EQ(far[0], 0.5f);
   EXPECT_FLOAT_EQ(far[2], 0.0f);
   EXPECT_EQ(far, beyond);
+}
+
+TEST(FileNamesTest, SensorFrameAndSuffix) {
+  EXPECT_EQ(frame_file_name("nadir", 0, kExrSuffix), "nadir_000000.exr");
+  EXPECT_EQ(frame_file_name("a-b_c", 123456, kRangePngSuffix), "a-b_c_123456_range.png");
 }
 
 }  // namespace

@@ -3,10 +3,10 @@
 // the package, a package of a few cells, and no-data holes. Packages are prepared from small
 // synthetic GeoTIFFs with real CRSs.
 
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "gl/context.hpp"
 #include "render/clipmap_renderer.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
 #include "support/image_checks.hpp"
 #include "support/ray_surface.hpp"
 #include "support/test_paths.hpp"

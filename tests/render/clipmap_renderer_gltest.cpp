@@ -2,12 +2,12 @@
 // DTM: range images pixel by pixel (RMS and worst difference, share over 1 m), no holes where
 // the reference sees terrain, and a grazing view with no background through the terrain.
 
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "data-prep/prep_fixtures.hpp"
 #include "gl/context.hpp"
 #include "output/frame_writer.hpp"
 #include "render/clipmap_renderer.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
 #include "support/image_checks.hpp"
 #include "support/test_paths.hpp"
 
@@ -95,13 +95,14 @@ class ClipmapRendererGLTest : public ::testing::Test {
                                         extent.at("x_max").get<double>(), extent.at("y_max").get<double>()};
     scene_.terrain.resolution_m = package_->manifest().geotransform[1];
     frame_ = std::make_unique<geo::SceneFrame>(scene_.anchor);
-    terrain_ = load_terrain(scene_, *frame_);
+    plan_ = std::make_unique<Plan>(plan_of(scene_));
+    world_ = std::make_unique<world::World>(scene_, *plan_);
   }
 
   // Every level drawn unless told otherwise (ClipmapRenderer::set_level_drop).
   Comparison render_both(const SensorConfig& sensor, int n, int levels,
                          LevelDrop drop = LevelDrop::kNone) {
-    SceneRenderer reference(scene_, *frame_, terrain_);
+    FrameRenderer reference(*world_);
     reference.keep_surface(true);
     const SensorFrame truth = reference.render(sensor);
     ClipmapRenderer clipmap(*package_, *frame_, n, levels, true);
@@ -133,7 +134,8 @@ class ClipmapRendererGLTest : public ::testing::Test {
   std::unique_ptr<gl::Context> context_;
   Scene scene_;
   std::unique_ptr<geo::SceneFrame> frame_;
-  TerrainScene terrain_;
+  std::unique_ptr<Plan> plan_;
+  std::unique_ptr<world::World> world_;
 };
 package::TerrainPackage* ClipmapRendererGLTest::package_ = nullptr;
 
@@ -171,7 +173,7 @@ TEST_F(ClipmapRendererGLTest, ObliqueRangesMatchTheReferenceButForFarDetail) {
 TEST_F(ClipmapRendererGLTest, GrazingViewAcrossSteepTerrainShowsNoBackgroundThroughIt) {
   SensorConfig sensor = scene_.sensors.at(0);
   sensor.attitude.pitch_deg = -1.5;   // nearly level, 2300 m up, across the Sierra Nevada flank
-  SceneRenderer reference(scene_, *frame_, terrain_);
+  FrameRenderer reference(*world_);
   const SensorFrame truth = reference.render(sensor);
   ClipmapRenderer clipmap(*package_, *frame_, 127, 5, false);
   const SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m, sensor.max_range_m};
@@ -184,7 +186,7 @@ TEST_F(ClipmapRendererGLTest, GrazingViewAcrossSteepTerrainShowsNoBackgroundThro
 // Toroidal updates after a move give the same image as filling every level afresh there.
 TEST_F(ClipmapRendererGLTest, ToroidalUpdatesDrawTheSameAsAFreshFill) {
   SensorConfig sensor = scene_.sensors.at(1);
-  SceneRenderer reference(scene_, *frame_, terrain_);
+  FrameRenderer reference(*world_);
   const SensorFrame before = reference.render(sensor);
   auto& position = std::get<GeodeticPosition>(sensor.position);
   position.lat_deg += 0.004;   // about 440 m north and 270 m east
@@ -209,7 +211,7 @@ TEST_F(ClipmapRendererGLTest, ToroidalUpdatesDrawTheSameAsAFreshFill) {
 // renderer draws the complete image bit for bit, after a move too.
 TEST_F(ClipmapRendererGLTest, StreamingLowersDetailFirstThenDrawsTheCompleteImage) {
   SensorConfig sensor = scene_.sensors.at(1);
-  SceneRenderer reference(scene_, *frame_, terrain_);
+  FrameRenderer reference(*world_);
   const SensorFrame before = reference.render(sensor);
   auto& position = std::get<GeodeticPosition>(sensor.position);
   position.lat_deg += 0.004;
@@ -275,7 +277,7 @@ TEST_F(ClipmapRendererGLTest, HighViewerDropsFinerLevelsWithoutHoles) {
 TEST_F(ClipmapRendererGLTest, DescendingRefillsDroppedLevels) {
   SensorConfig high = scene_.sensors.at(1), low = high;
   std::get<GeodeticPosition>(low.position).height_m = 2400.0;
-  SceneRenderer reference(scene_, *frame_, terrain_);
+  FrameRenderer reference(*world_);
   const auto view_of = [&](const SensorConfig& sensor) {
     return SensorView{geo::intrinsics_of(sensor), reference.render(sensor).pose, sensor.near_m,
                       sensor.max_range_m};
@@ -305,7 +307,7 @@ TEST_F(ClipmapRendererGLTest, ClassLayerReachesTheGpuAndColoursTheVisualImage) {
   prep::test::run_quietly(options);
   const auto with_lcc = package::TerrainPackage::open(options.out.string());
   const SensorConfig& sensor = scene_.sensors.at(1);
-  SceneRenderer reference(scene_, *frame_, terrain_);
+  FrameRenderer reference(*world_);
   const SensorView view{geo::intrinsics_of(sensor), reference.render(sensor).pose, sensor.near_m,
                         sensor.max_range_m};
   const int n = 63;
@@ -349,7 +351,7 @@ TEST_F(ClipmapRendererGLTest, ClassLayerReachesTheGpuAndColoursTheVisualImage) {
 // Culling skips regions outside the view and changes no pixel.
 TEST_F(ClipmapRendererGLTest, CullingDropsRegionsButNoPixel) {
   const SensorConfig& sensor = scene_.sensors.at(0);  // oblique: much of the ring is behind
-  SceneRenderer reference(scene_, *frame_, terrain_);
+  FrameRenderer reference(*world_);
   const SensorFrame truth = reference.render(sensor);
   const SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m, sensor.max_range_m};
   ClipmapRenderer culled(*package_, *frame_, 255, 4, true);

@@ -1,8 +1,8 @@
 // Golden images of the reference renderer over the real Lanjarón DTM (range and visual).
 
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "gl/context.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
 #include "render/support/golden.hpp"
 #include "support/test_paths.hpp"
 
@@ -35,8 +35,9 @@ TEST(GoldenImageGLTest, LanjaronOblique) {
   const auto context = gl::create_headless_context();
   const Scene scene = golden_scene();
   const geo::SceneFrame frame(scene.anchor);
-  const TerrainScene terrain = load_terrain(scene, frame);
-  SceneRenderer renderer(scene, frame, terrain);
+  const Plan plan = plan_of(scene);
+  world::World world(scene, plan);
+  FrameRenderer renderer(world);
   const SensorFrame result = renderer.render(scene.sensors[0]);
   const test::GoldenResult comparison =
       test::compare_with_golden("lanjaron_oblique", result.images, kRange, kVisual);

@@ -6,12 +6,12 @@
 // bands in the running renderer gives what a renderer built for that band gives, without
 // reloading the terrain. Writes the visual and LWIR images for the docs (test-output).
 
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "data-prep/prep_fixtures.hpp"
 #include "gl/context.hpp"
 #include "output/frame_writer.hpp"
 #include "radiometry/planck.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
 #include "support/test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -56,8 +56,9 @@ std::string* InfraredGLTest::package_ = nullptr;
 TEST_F(InfraredGLTest, FlatGroundRadiatesItsClassPlanckRadiance) {
   const Scene s = scene();
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
   renderer.keep_surface(true);
   const SensorFrame f = renderer.render(s.sensors.front());
   ASSERT_EQ(f.images.lwir.size(), f.images.pixel_count());
@@ -94,8 +95,9 @@ TEST_F(InfraredGLTest, FlatGroundRadiatesItsClassPlanckRadiance) {
 TEST_F(InfraredGLTest, SwitchingBandsNeedsNoNewRenderer) {
   Scene s = scene();
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer running(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer running(world);
   const std::vector<float> lwir = running.render(s.sensors.front()).images.lwir;
   const double to_mwir = running.set_infrared(true, false);
   const SensorFrame mwir = running.render(s.sensors.front());
@@ -105,7 +107,9 @@ TEST_F(InfraredGLTest, SwitchingBandsNeedsNoNewRenderer) {
   ASSERT_EQ(back.size(), lwir.size());
   EXPECT_EQ(0, std::memcmp(back.data(), lwir.data(), lwir.size() * sizeof(float)));
   s.output.images = {ImageKind::kRange, ImageKind::kVisual, ImageKind::kMwir};
-  SceneRenderer fresh(s, frame, terrain);
+  const Plan fresh_plan = plan_of(s);
+  world::World fresh_world(s, fresh_plan);
+  FrameRenderer fresh(fresh_world);
   const std::vector<float> expected = fresh.render(s.sensors.front()).images.mwir;
   ASSERT_EQ(mwir.images.mwir.size(), expected.size());
   EXPECT_EQ(0, std::memcmp(mwir.images.mwir.data(), expected.data(), expected.size() * sizeof(float)));

@@ -5,7 +5,7 @@
 // edge as first and the ground beyond it as last return; the same scene renders the same bytes twice.
 
 #include "gl/context.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
 #include "render/support/flat_package.hpp"
 #include "support/ray_surface.hpp"
 
@@ -56,8 +56,9 @@ class LadarGLTest : public ::testing::Test {
   void SetUp() override { context_ = gl::create_headless_context(); }
 
   SensorFrame render(const Scene& scene) {
-    const TerrainScene terrain = load_terrain(scene, frame_);
-    SceneRenderer renderer(scene, frame_, terrain);
+    const Plan plan = plan_of(scene);
+    world::World world(scene, plan);
+    FrameRenderer renderer(world);
     return renderer.render(scene.sensors.front());
   }
 
@@ -99,8 +100,8 @@ TEST_F(LadarGLTest, NadirOverFlatGroundRecoversRangeAndBeam) {
   const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
   EXPECT_NEAR(std::sqrt(-1.0 / (2.0 * slope)) / sigma, 1.0, 2e-3);
   EXPECT_TRUE(frame.images.surface.empty());  // the G-buffer is not kept
-  ASSERT_FALSE(frame.ladar_record.is_null());
-  EXPECT_EQ(frame.ladar_record["statistics"]["detected_pixels"], 48 * 48);
+  ASSERT_TRUE(frame.ladar.has_value());
+  EXPECT_EQ(frame.ladar->detected_pixels, 48u * 48u);
 }
 
 TEST_F(LadarGLTest, CliffGivesFirstAndLastReturnsAndTheSameBytesTwice) {

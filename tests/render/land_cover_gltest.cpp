@@ -5,11 +5,11 @@
 // images are used, and a region for an unknown class is refused naming the file and line.
 
 #include "core/error.hpp"
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "data-prep/prep_fixtures.hpp"
 #include "gl/context.hpp"
 #include "output/frame_writer.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
 #include "support/test_paths.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -74,8 +74,9 @@ class LandCoverGLTest : public ::testing::Test {
 
   SensorFrame render(const Scene& s) const {
     const geo::SceneFrame frame(s.anchor);
-    const TerrainScene terrain = load_terrain(s, frame);
-    SceneRenderer renderer(s, frame, terrain);
+    const Plan plan = plan_of(s);
+    world::World world(s, plan);
+    FrameRenderer renderer(world);
     renderer.keep_surface(true);
     return renderer.render(s.sensors.front());
   }

@@ -2,9 +2,9 @@
 // EGM96 geoid for nadir ranges, and ray-ellipsoid intersections (GeographicLib) for a flat DEM
 // seen at grazing incidence 17 km away, where earth curvature matters.
 
-#include "core/scene_reader.hpp"
+#include "scene/scene_reader.hpp"
 #include "gl/context.hpp"
-#include "render/scene_renderer.hpp"
+#include "render/frame_renderer.hpp"
 #include "support/ray_surface.hpp"
 #include "support/test_paths.hpp"
 #include "terrain/geoid.hpp"
@@ -29,15 +29,17 @@ class ReferenceRendererGLTest : public ::testing::Test {
 
   Rendered render(const Scene& scene, std::size_t sensor_index = 0) {
     frame_ = std::make_unique<geo::SceneFrame>(scene.anchor);
-    terrain_ = load_terrain(scene, *frame_);
-    SceneRenderer renderer(scene, *frame_, terrain_);
+    plan_ = std::make_unique<Plan>(plan_of(scene));
+    world_ = std::make_unique<world::World>(scene, *plan_);
+    FrameRenderer renderer(*world_);
     SensorFrame result = renderer.render(scene.sensors.at(sensor_index));
     return {std::move(result.images), result.pose};
   }
 
   std::unique_ptr<gl::Context> context_;
   std::unique_ptr<geo::SceneFrame> frame_;
-  TerrainScene terrain_;
+  std::unique_ptr<Plan> plan_;
+  std::unique_ptr<world::World> world_;
 };
 
 SensorConfig nadir_sensor(const GeodeticPosition& position, int size_px) {
@@ -66,8 +68,9 @@ TEST_F(ReferenceRendererGLTest, NadirCentreRangeIsTheDistanceToTheDem) {
                    nadir_sensor({36.99, -3.43, 3600.0}, 33),
                    nadir_sensor({36.90, -3.50, 2000.0}, 33)};
   frame_ = std::make_unique<geo::SceneFrame>(scene.anchor);
-  terrain_ = load_terrain(scene, *frame_);
-  SceneRenderer renderer(scene, *frame_, terrain_);
+  plan_ = std::make_unique<Plan>(plan_of(scene));
+  world_ = std::make_unique<world::World>(scene, *plan_);
+  FrameRenderer renderer(*world_);
   for (const SensorConfig& sensor : scene.sensors) {
     const SensorFrame result = renderer.render(sensor);
     const auto& position = std::get<GeodeticPosition>(sensor.position);
@@ -132,8 +135,9 @@ TEST_F(ReferenceRendererGLTest, SkyAndBeyondMaximumRangeHaveNoRange) {
   short_range.max_range_m = 4000.0;
   scene.sensors = {sky, short_range};
   frame_ = std::make_unique<geo::SceneFrame>(scene.anchor);
-  terrain_ = load_terrain(scene, *frame_);
-  SceneRenderer renderer(scene, *frame_, terrain_);
+  plan_ = std::make_unique<Plan>(plan_of(scene));
+  world_ = std::make_unique<world::World>(scene, *plan_);
+  FrameRenderer renderer(*world_);
 
   const SensorFrame up = renderer.render(scene.sensors[0]);
   for (const float range : up.images.range_m) EXPECT_TRUE(std::isnan(range));

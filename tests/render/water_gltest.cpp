@@ -9,11 +9,13 @@
 #include "gl/context.hpp"
 #include "lcc/material_table.hpp"
 #include "lcc/material_class.hpp"
-#include "render/scene_renderer.hpp"
+#include "clipmap/sea_levels.hpp"
+#include "render/frame_renderer.hpp"
 #include "render/support/flat_package.hpp"
 #include "support/test_paths.hpp"
 
 #include <glm/geometric.hpp>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -70,6 +72,11 @@ class WaterGLTest : public ::testing::Test {
 };
 std::string* WaterGLTest::package_ = nullptr;
 
+// The frame's sidecar as `littoral render` writes it (the world is at the frame's time).
+nlohmann::json sidecar_of(const FrameRenderer& renderer, const SensorFrame& f) {
+  return world::frame_sidecar(renderer.world(), renderer.frame_record(f));
+}
+
 // The range along a pixel's ray to the sea surface of the CPU query: the still-water point (the
 // geoid, placed in ENU by the scene frame) of the undisplaced grid point the query finds, raised
 // by the wave height there (the water pass moves that point by the displacement and the height).
@@ -94,8 +101,9 @@ TEST_F(WaterGLTest, TheDrawnSeaIsThePhysicsQuerySurface) {
   // 60 m over open water 4.5 km south-east of the anchor (the bathymetry is ~500 m deep there).
   const Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 64, 20.0);
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
   ASSERT_NE(renderer.water(), nullptr);
   const SensorFrame f = renderer.render(s.sensors.front());
   const WaterPass& water = *renderer.water();
@@ -129,11 +137,14 @@ TEST_F(WaterGLTest, TheDrawnSeaIsThePhysicsQuerySurface) {
 TEST_F(WaterGLTest, StreamedWaterLevelsSettleToTheSynchronousImage) {
   Scene s = scene(9500.0, -5200.0, 60.0, -40.0, 48, 40.0);
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer synchronous(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer synchronous(world);
   const SensorFrame expected = synchronous.render(s.sensors.front());
   s.render.clipmap_streaming = true;
-  SceneRenderer streamed(s, frame, terrain);
+  const Plan streamed_plan = plan_of(s);
+  world::World streamed_world(s, streamed_plan);
+  FrameRenderer streamed(streamed_world);
   ASSERT_NE(streamed.water(), nullptr);
   ASSERT_NE(streamed.water()->streamer(), nullptr);
   SensorFrame got = streamed.render(s.sensors.front());
@@ -154,8 +165,9 @@ TEST_F(WaterGLTest, TheGBufferSeesSeaWaterAndItsWaves) {
   Scene s = scene(9500.0, -5200.0, 200.0, -90.0, 48, 30.0);
   s.output.images = {ImageKind::kRange, ImageKind::kLwir};
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
   renderer.keep_surface(true);
   const SensorFrame f = renderer.render(s.sensors.front());
   double tilt_sum = 0.0;
@@ -175,16 +187,17 @@ TEST_F(WaterGLTest, TheGBufferSeesSeaWaterAndItsWaves) {
 TEST_F(WaterGLTest, SameSeedSameBytesAndTimeMovesTheWaves) {
   Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 32, 20.0);
   s.frames = {1.0, 2};
-  const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
+  const Plan plan = plan_of(s);
   std::vector<float> first, again, later;
   {
-    SceneRenderer renderer(s, frame, terrain);
+    world::World world(s, plan);
+    FrameRenderer renderer(world);
     first = renderer.render(s.sensors.front(), 0).images.range_m;
     later = renderer.render(s.sensors.front(), 1).images.range_m;
   }
   {
-    SceneRenderer renderer(s, frame, terrain);
+    world::World world(s, plan);
+    FrameRenderer renderer(world);
     again = renderer.render(s.sensors.front(), 0).images.range_m;
   }
   ASSERT_EQ(first.size(), again.size());
@@ -199,8 +212,9 @@ TEST_F(WaterGLTest, LandAndSeaMeetWithoutAGap) {
   Scene s = scene(9000.0, -1500.0, 300.0, -8.0, 160, 50.0);
   s.sensors.front().height_px = 120;
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
   const SensorFrame f = renderer.render(s.sensors.front());
   const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(s.sensors.front());
   const double dip = std::sqrt(2.0 * 300.0 / 6.371e6);
@@ -225,19 +239,21 @@ TEST_F(WaterGLTest, NoSeaOrNoOceanTableBuildsNoOcean) {
     s.anchor = {36.958, -3.459, 0.0};
     s.terrain.package = land.location();
     const geo::SceneFrame frame(s.anchor);
-    const TerrainScene terrain = load_terrain(s, frame);
-    SceneRenderer renderer(s, frame, terrain);
+    const Plan plan = plan_of(s);
+    world::World world(s, plan);
+    FrameRenderer renderer(world);
     EXPECT_EQ(renderer.water(), nullptr);
-    EXPECT_EQ(count_sea_cells(land), 0u);
+    EXPECT_EQ(clipmap::count_sea_cells(land), 0u);
   }
   {  // sea in the package but no [ocean] table
     Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 16, 20.0);
     s.ocean.reset();
     const geo::SceneFrame frame(s.anchor);
-    const TerrainScene terrain = load_terrain(s, frame);
-    SceneRenderer renderer(s, frame, terrain);
+    const Plan plan = plan_of(s);
+    world::World world(s, plan);
+    FrameRenderer renderer(world);
     EXPECT_EQ(renderer.water(), nullptr);
-    EXPECT_GT(count_sea_cells(*terrain.package), 1000u);
+    EXPECT_GT(clipmap::count_sea_cells(*world.package()), 1000u);
   }
 }
 
@@ -265,11 +281,13 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   s.frames = {1.0, 3};
   s.boats = {patrol_boat()};
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
   renderer.keep_surface(true);
-  ASSERT_NE(renderer.fleet(), nullptr);
+  ASSERT_NE(world.fleet(), nullptr);
   const SensorFrame first = renderer.render(s.sensors.front(), 0);
+  const nlohmann::json boats = sidecar_of(renderer, first)["boats"];
   const std::size_t centre = 32 * 64 + 32;
   // The deck, 2 m above the sea level, under a camera 80 m above it (the frame at t = 0: the boat
   // as placed, on its design waterline).
@@ -278,26 +296,27 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   EXPECT_NEAR(first.images.range_m[centre], camera_above_sea - 2.0, 0.05);
   // The deck's own material code (the vessel_hull row, as no [[boat.part]] replaces it).
   EXPECT_EQ(std::lround(first.images.surface[4 * centre + 3]),
-            first.record.boats[0]["part_material_codes"]["deck"].get<long>());
-  EXPECT_EQ(first.record.boats[0]["part_material_codes"]["hull"].get<int>(), lcc::kFirstExtraMaterial);
+            boats[0]["part_material_codes"]["deck"].get<long>());
+  EXPECT_EQ(boats[0]["part_material_codes"]["hull"].get<int>(), lcc::kFirstExtraMaterial);
   EXPECT_EQ(std::lround(first.images.surface[3]), static_cast<long>(lcc::Material::kSeaWater));
   EXPECT_NE(first.images.lwir[centre], first.images.lwir[0]);
-  ASSERT_TRUE(first.record.boats.is_array());
-  EXPECT_EQ(first.record.boats[0]["name"], "patrol");
+  ASSERT_TRUE(boats.is_array());
+  EXPECT_EQ(boats[0]["name"], "patrol");
   // The depth it feels, from the package's ETOPO5 bathymetry 5 km off the coast: about 690 m,
   // deep water for the waves.
-  const nlohmann::json& depth = first.record.boats[0]["water_depth_m"];
+  const nlohmann::json& depth = boats[0]["water_depth_m"];
   ASSERT_TRUE(depth.is_number()) << depth;
   EXPECT_GT(depth.get<double>(), 500.0);
   EXPECT_LT(depth.get<double>(), 2000.0);
-  EXPECT_EQ(renderer.fleet()->water_depth_m(0), depth.get<double>());
+  EXPECT_EQ(world.fleet()->water_depth_m(0), depth.get<double>());
   // Two seconds later it has gone west about 12 m (slowed a little by drag) and the centre pixel
   // sees the sea behind it or its stern.
   const SensorFrame later = renderer.render(s.sensors.front(), 2);
-  const double x = later.record.boats[0]["local_m"][0].get<double>();
+  const nlohmann::json later_boats = sidecar_of(renderer, later)["boats"];
+  const double x = later_boats[0]["local_m"][0].get<double>();
   EXPECT_LT(x, 9500.0 - 8.0);
   EXPECT_GT(x, 9500.0 - 13.0);
-  EXPECT_LT(std::abs(later.record.boats[0]["local_m"][1].get<double>() + 5200.0), 0.5);
+  EXPECT_LT(std::abs(later_boats[0]["local_m"][1].get<double>() + 5200.0), 0.5);
   EXPECT_NE(later.images.range_m[centre], first.images.range_m[centre]);
 }
 
@@ -321,11 +340,12 @@ TEST_F(WaterGLTest, BoatPartsAndHotSpotsReachEverySensor) {
   boat.hot_spots = {HotSpotConfig{0.0, 0.0, 2.0, 1.5, 420.0}};
   s.boats = {boat};
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
   renderer.keep_surface(true);
   const SensorFrame f = renderer.render(s.sensors.front(), 0);
-  const long deck_code = f.record.boats[0]["part_material_codes"]["deck"].get<long>();
+  const long deck_code = sidecar_of(renderer, f)["boats"][0]["part_material_codes"]["deck"].get<long>();
   const lcc::MaterialProperties vessel = lcc::MaterialTable::builtin()[lcc::Material::kVesselHull];
   const double part_t = vessel.temperature(s.sun.elevation_deg);
   std::size_t deck_pixels = 0, hottest = 0, cool = 0;
@@ -355,7 +375,7 @@ TEST_F(WaterGLTest, BoatPartsAndHotSpotsReachEverySensor) {
   const std::size_t c = cool * 3;
   EXPECT_GT(f.images.visual_rgb[c], 4.0f * f.images.visual_rgb[c + 1]);
   // The deck's row has the scene's values and the rest of vessel_hull's (the ladar's and IR's).
-  const vessel::FleetAppearance& look = *renderer.appearance();
+  const vessel::FleetAppearance& look = world.appearance();
   const lcc::MaterialProperties& row = *look.materials.find(static_cast<int>(deck_code));
   EXPECT_EQ(row.reflectance_1064, 0.7);
   EXPECT_EQ(row.emissivity_lwir, 0.8);
@@ -373,8 +393,9 @@ TEST_F(WaterGLTest, ASensorFollowsItsBoat) {
   sensor.follow = SensorFollow{"patrol", -30.0, 0.0, 12.0, 0};
   sensor.attitude = {0.0, -20.0, 0.0};  // relative to the boat's heading
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
   renderer.keep_surface(true);
   auto boat_pixels = [](const SensorFrame& f) {
     std::vector<std::size_t> pixels;
@@ -401,10 +422,74 @@ TEST_F(WaterGLTest, ASensorFollowsItsBoat) {
 TEST_F(WaterGLTest, NoBoatsBuildNoDynamics) {
   const Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 16, 20.0);
   const geo::SceneFrame frame(s.anchor);
-  const TerrainScene terrain = load_terrain(s, frame);
-  SceneRenderer renderer(s, frame, terrain);
-  EXPECT_EQ(renderer.fleet(), nullptr);
-  EXPECT_TRUE(renderer.render(s.sensors.front()).record.boats.is_null());
+  const Plan plan = plan_of(s);
+  world::World world(s, plan);
+  FrameRenderer renderer(world);
+  EXPECT_EQ(world.fleet(), nullptr);
+  EXPECT_FALSE(sidecar_of(renderer, renderer.render(s.sensors.front())).contains("boats"));
+}
+
+// The reference renderer draws the sea and the boats too (the water and boat passes are the
+// frame's, whatever draws the land): a view along the coast and a view of the patrol boat,
+// through the clipmap and through the package's full-resolution mesh. Where both see the sea,
+// the ranges agree: the same water levels and waves, the level decision differing only by the
+// land under the viewer (the clipmap's coarsest level, or none under the mesh); both see the
+// boat on the same pixels.
+TEST_F(WaterGLTest, TheReferenceRendererDrawsTheSeaAndTheBoats) {
+  Scene s = scene(9000.0, -1500.0, 300.0, -6.0, 160, 60.0);
+  s.sensors.front().height_px = 90;
+  s.sensors.front().attitude = {200.0, -6.0, 0.0};
+  SensorConfig boat_view = s.sensors.front();
+  boat_view.name = "boat";
+  boat_view.width_px = boat_view.height_px = 64;
+  boat_view.fov_x_deg = 30.0;
+  boat_view.position = LocalPosition{9500.0, -5260.0, 20.0};  // 60 m abeam, to port
+  boat_view.attitude = {0.0, -18.0, 0.0};
+  s.sensors.push_back(boat_view);
+  s.boats = {patrol_boat()};
+  const auto render_with = [&](TerrainRenderer terrain) {
+    Scene t = s;
+    t.render.terrain = terrain;
+    const Plan plan = plan_of(t);
+    EXPECT_TRUE(plan.has_subsystem("pass.water"));
+    EXPECT_TRUE(plan.has_subsystem("pass.boats"));
+    world::World world(t, plan);
+    FrameRenderer renderer(world);
+    renderer.keep_surface(true);
+    return renderer.render_all(0);
+  };
+  const std::vector<SensorFrame> clipmap = render_with(TerrainRenderer::kClipmap);
+  const std::vector<SensorFrame> reference = render_with(TerrainRenderer::kReference);
+  const auto code = [](const SensorFrame& f, std::size_t p) { return std::lround(f.images.surface[4 * p + 3]); };
+  const long sea = static_cast<long>(lcc::Material::kSeaWater);
+  for (std::size_t v = 0; v < 2; ++v) {
+    const SensorFrame& a = clipmap[v];
+    const SensorFrame& b = reference[v];
+    EXPECT_THAT(b.passes, ::testing::ElementsAre(PassKind::kSky, PassKind::kLand, PassKind::kWater,
+                                                 PassKind::kBoats));
+    std::vector<double> errors;
+    std::size_t boat_a = 0, boat_b = 0, boat_both = 0;
+    for (std::size_t p = 0; p < a.images.pixel_count(); ++p) {
+      const auto is_boat = [&](const SensorFrame& f) {
+        return code(f, p) >= lcc::kFirstExtraMaterial && code(f, p) != lcc::kNoMaterial;
+      };
+      const bool boat_pa = is_boat(a), boat_pb = is_boat(b);
+      boat_a += boat_pa, boat_b += boat_pb, boat_both += boat_pa && boat_pb;
+      if (code(a, p) == sea && code(b, p) == sea) errors.push_back(std::abs(a.images.range_m[p] - b.images.range_m[p]));
+    }
+    ASSERT_GT(errors.size(), a.images.pixel_count() / 10) << v;
+    std::sort(errors.begin(), errors.end());
+    const double median = errors[errors.size() / 2], p99 = errors[errors.size() * 99 / 100];
+    std::printf("view %zu: %zu sea pixels in both, range difference median %.3f mm, p99 %.3f mm, "
+                "max %.3f m; boat pixels %zu (clipmap) %zu (reference) %zu (both)\n",
+                v, errors.size(), median * 1e3, p99 * 1e3, errors.back(), boat_a, boat_b, boat_both);
+    EXPECT_LT(median, 1e-3);
+    EXPECT_LT(p99, 0.05);
+    if (v == 1) {
+      EXPECT_GT(boat_both, 100u);
+      EXPECT_GE(boat_both, boat_a * 95 / 100);
+    }
+  }
 }
 
 }  // namespace

@@ -20,8 +20,8 @@ using ::testing::HasSubstr;
 std::string lanjaron() { return (test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").string(); }
 std::string kilauea() { return (test::data_dir() / "kilauea/kilauea_utm_30m.nc").string(); }
 
-TerrainConfig config(const std::string& dem) {
-  TerrainConfig terrain;
+DemSource config(const std::string& dem) {
+  DemSource terrain;
   terrain.dem = dem;
   return terrain;
 }
@@ -41,7 +41,7 @@ class ReprojectionTest : public ::testing::TestWithParam<ReprojectionCase> {};
 TEST_P(ReprojectionTest, NodeHeightsMatchGdalAtThatPoint) {
   const ReprojectionCase& c = GetParam();
   const geo::SceneFrame frame(c.anchor);
-  TerrainConfig terrain = config(c.dem());
+  DemSource terrain = config(c.dem());
   terrain.resolution_m = c.resolution_m;
   terrain.window = c.window;
   const DemGrid grid = read_dem(terrain, frame);
@@ -87,7 +87,7 @@ TEST(DemReaderTest, NativeResolutionIsTheSourcePixelOnTheGround) {
 
 TEST(DemReaderTest, GridStartsAtTheWindowCorner) {
   const geo::SceneFrame frame({36.958, -3.459, 0.0});
-  TerrainConfig terrain = config(lanjaron());
+  DemSource terrain = config(lanjaron());
   terrain.resolution_m = 30.0;
   terrain.window = LocalWindow{-1000.0, -400.0, 1000.0, 600.0};
   const DemGrid grid = read_dem(terrain, frame);
@@ -100,7 +100,7 @@ TEST(DemReaderTest, GridStartsAtTheWindowCorner) {
 
 TEST(DemReaderTest, NodataStaysNaN) {
   const geo::SceneFrame frame({19.356, -155.216, 0.0});
-  TerrainConfig terrain = config(kilauea());
+  DemSource terrain = config(kilauea());
   terrain.resolution_m = 60.0;
   const DemGrid grid = read_dem(terrain, frame);
   EXPECT_LT(grid.count_with_data(), grid.heights_m.size());
@@ -109,7 +109,7 @@ TEST(DemReaderTest, NodataStaysNaN) {
 
 TEST(DemReaderTest, Egm96DatumAddsTheUndulation) {
   const geo::SceneFrame frame({36.958, -3.459, 0.0});
-  TerrainConfig terrain = config(lanjaron());
+  DemSource terrain = config(lanjaron());
   terrain.resolution_m = 100.0;
   terrain.window = LocalWindow{-500.0, -500.0, 500.0, 500.0};
   const DemGrid ellipsoidal = read_dem(terrain, frame);
@@ -136,7 +136,7 @@ TEST(DemReaderTest, ScaleOffsetAndUnitsBecomeMetres) {
   raw[5] = -32768.0;
   write_geotiff(dir / "km.tif", spec, raw);
   const geo::SceneFrame frame({37.03, -3.0, 0.0});
-  TerrainConfig terrain = config((dir / "km.tif").string());
+  DemSource terrain = config((dir / "km.tif").string());
   terrain.resampling = Resampling::kNearest;
   const DemInfo info = probe_dem(terrain, frame);
   EXPECT_DOUBLE_EQ(info.metres_per_unit, 1000.0);
@@ -164,7 +164,7 @@ TEST(DemReaderTest, MissingCrsAsksForSrcSrs) {
                               1.0, 0.0, ""};
   write_geotiff(dir / "no_crs.tif", spec, std::vector<double>(64, 800.0));
   const geo::SceneFrame frame({36.96, -3.46, 0.0});
-  TerrainConfig terrain = config((dir / "no_crs.tif").string());
+  DemSource terrain = config((dir / "no_crs.tif").string());
   try {
     probe_dem(terrain, frame);
     FAIL();
@@ -196,7 +196,7 @@ TEST(DemReaderTest, BrokenAndTruncatedRastersNameTheFile) {
     source.read(head.data(), static_cast<std::streamsize>(head.size()));
     std::ofstream(dir / "truncated.tif", std::ios::binary).write(head.data(), source.gcount());
   }
-  TerrainConfig truncated = config((dir / "truncated.tif").string());
+  DemSource truncated = config((dir / "truncated.tif").string());
   truncated.resolution_m = 100.0;
   EXPECT_THROW(
       {
@@ -212,7 +212,7 @@ TEST(DemReaderTest, BrokenAndTruncatedRastersNameTheFile) {
 
 TEST(DemReaderTest, MissingBandAndOversizedGridAreRefused) {
   const geo::SceneFrame frame({36.958, -3.459, 0.0});
-  TerrainConfig terrain = config(lanjaron());
+  DemSource terrain = config(lanjaron());
   terrain.band = 2;
   EXPECT_THROW(probe_dem(terrain, frame), DataError);
   terrain.band = 1;

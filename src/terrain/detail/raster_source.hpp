@@ -3,7 +3,7 @@
 // geotransform, value scaling and units, and where it lies in the map frame (outline, bounding
 // box, native resolution near the anchor). Shared by the DEM reader and terrain preparation.
 
-#include "core/scene.hpp"
+#include "terrain/dem_source.hpp"
 #include "geo/scene_frame.hpp"
 #include "terrain/detail/gdal_support.hpp"
 

@@ -1,0 +1,130 @@
+#include "clipmap/level_set.hpp"
+
+#include "core/check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace littoral::clipmap {
+namespace {
+
+DeltaBounds widened(DeltaBounds bounds, float reach_m) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    bounds.lo[k] -= reach_m;
+    bounds.hi[k] += reach_m;
+  }
+  return bounds;
+}
+
+}  // namespace
+
+int first_drawn_level(LevelDrop rule, const ClipmapLayout& layout, const LevelStore& store,
+                      double height_m, double pixel_rad) {
+  if (rule == LevelDrop::kNone) return 0;
+  auto dropped = [&](int level) {
+    const double cell = store.cell_size_m(level);
+    return rule == LevelDrop::kPixel ? cell < 0.5 * height_m * pixel_rad
+                                     : (layout.n() - 1) * cell < 2.5 * height_m;
+  };
+  const int coarsest = layout.level_count() - 1;
+  int first = 0;
+  while (first < coarsest && dropped(first)) ++first;
+  return first;
+}
+
+LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame& frame,
+                   const LevelSetOptions& options)
+    : package_(&package), frame_(&frame), options_(options),
+      layout_(options.n, options.water ? options.levels : std::max(options.land_levels, 1),
+              options.water ? options.water_finer : 0),
+      land_layout_(options.n, std::max(options.land_levels, 1)) {
+  LITTORAL_CHECK(options.land_levels > 0 || options.water, "a level set with some layer");
+  LITTORAL_CHECK(!options.water || options.levels >= options.water_finer + options.land_levels,
+                 "the water's levels hold the land's");
+  LITTORAL_CHECK(options.water || options.water_finer == 0, "finer levels only for the water");
+  if (options.land_levels > 0) land_ = std::make_unique<LevelStore>(package, frame, land_layout_);
+  if (options.water) {
+    water_ = std::make_unique<LevelStore>(package, frame, layout_, StoreLayer::kWater,
+                                          -options.water_finer);
+    water_->set_sea_beyond_data(options.sea_beyond_data);
+  }
+}
+
+LevelSet::~LevelSet() = default;
+
+void LevelSet::enable_streaming(const StreamOptions& options) {
+  if (land_) land_streamer_ = std::make_unique<LevelStreamer>(*package_, *frame_, land_layout_, *land_, options);
+  if (water_) water_streamer_ = std::make_unique<LevelStreamer>(*package_, *frame_, layout_, *water_, options);
+}
+
+// The height of the surface a viewer at map (x, y) looks down on: the land's coarsest level at
+// the coarsest node under it (read once per node; while streaming, from the coarsest cache when
+// it holds the node: no I/O on the render thread), or the sea level where the sea lies above it
+// (or where there is no land).
+double LevelSet::surface_under_viewer(double x_m, double y_m) {
+  double ground = std::nan("");
+  if (land_) {
+    const int coarsest = land_layout_.level_count() - 1;
+    const double s = land_->cell_size_m(coarsest);
+    const auto node = [&](double map_m) {
+      return static_cast<std::int64_t>(std::llround(land_->viewer_cells(map_m) * land_->cell_size_m(0) / s));
+    };
+    const std::pair<std::int64_t, std::int64_t> at{node(x_m), node(y_m)};
+    if (!ground_node_ || *ground_node_ != at) {
+      std::optional<Texel> cached;
+      if (land_streamer_) cached = land_streamer_->cached_texel(coarsest, at.first, at.second);
+      const Texel texel = cached ? *cached : land_->texel_at(coarsest, at.first, at.second);
+      ground_m_ = texel[3];
+      ground_node_ = at;
+    }
+    ground = ground_m_;
+  }
+  if (!water_) return std::isnan(ground) ? 0.0 : ground;
+  const double sea = water_->sea_level_m(x_m, y_m);
+  return std::isnan(ground) ? sea : std::max(ground, sea);
+}
+
+LevelSetUpdate LevelSet::update(double x_m, double y_m, double height_m, double pixel_rad) {
+  LevelSetUpdate u;
+  u.viewer_map = {x_m, y_m};
+  // Signed over land alone (as Losasso & Hoppe's height); either side of the sea surface.
+  const double surface = surface_under_viewer(x_m, y_m);
+  const double above = water_ ? std::abs(height_m - surface) : height_m - surface;
+  u.first = first_drawn_level(options_.drop, layout_, water_ ? *water_ : *land_, above, pixel_rad);
+  if (land_) {
+    const int by_height = std::clamp(u.first - land_offset(), 0, land_layout_.level_count() - 1);
+    u.land = update_level_data(*land_, land_streamer_.get(), x_m, y_m, by_height, options_.toroidal);
+    u.land_first = u.land.first_current;
+    u.land_lowered = u.land.first_current > by_height;
+  }
+  if (water_) {
+    u.water = update_level_data(*water_, water_streamer_.get(), x_m, y_m, u.first, options_.toroidal);
+    u.water_first = u.water.first_current;
+    u.water_lowered = u.water.first_current > u.first;
+  }
+  update_ = u;
+  return u;
+}
+
+DeltaBounds LevelSet::bounds(Layer layer, int level) const {
+  if (layer == Layer::kLand) {
+    const int l = level - land_offset();
+    const bool blends = l + 1 < land_layout_.level_count();
+    return blends ? merged(land_->delta_bounds(l), land_->delta_bounds(l + 1)) : land_->delta_bounds(l);
+  }
+  const bool blends = level + 1 < layout_.level_count();
+  return widened(blends ? merged(water_->delta_bounds(level), water_->delta_bounds(level + 1))
+                        : water_->delta_bounds(level),
+                 options_.water_reach_m);
+}
+
+bool LevelSet::culled(Layer layer, const glm::dmat4& view_projection, const glm::dvec3& camera_enu,
+                      int level, const LevelLayout& laid_out, const Region& region) const {
+  if (!options_.culling) return false;
+  const DeltaBounds b = bounds(layer, level);
+  const double cell = layer == Layer::kLand ? land_->cell_size_m(level - land_offset())
+                                            : water_->cell_size_m(level);
+  return !b.any || outside_frustum(view_projection, region_box(laid_out, region, cell, camera_enu, b));
+}
+
+}  // namespace littoral::clipmap

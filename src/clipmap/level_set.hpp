@@ -1,0 +1,120 @@
+#pragma once
+// One level set for land and sea (Losasso & Hoppe 2004, sec. 2-4; docs/design.md, "One level set
+// for land and sea"): a single clipmap layout over the package's lattice, snapped once a frame to
+// the viewer, with one decision of the finest level drawn and one culling rule, whose levels
+// carry the layers they need — the land's elevation, normals and classes (level_store.hpp's
+// terrain layer) on the levels of the package's cells and coarser, the still water and its depth
+// (the water layer) on every level that holds sea. Levels finer than the package's cells are the
+// water's alone: the land's inner rings stripped, as the seed's "strip inner rings until the mesh
+// resolution matches the data". Unified level u has cells of s_0 2^(u - f), s_0 the package's and
+// f = water_finer; the land's level u - f is level u. The layout is centred on the land's finest
+// level (layout.hpp), so the land's levels are exactly those of a land-only clipmap.
+// Plain C++: the passes upload each layer's texels and draw (render/clipmap_land_pass.hpp,
+// render/water_pass.hpp).
+
+#include "clipmap/culling.hpp"
+#include "clipmap/layout.hpp"
+#include "clipmap/level_drop.hpp"
+#include "clipmap/level_store.hpp"
+#include "clipmap/streamer.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+
+#include <memory>
+#include <optional>
+#include <utility>
+
+namespace littoral::clipmap {
+
+struct LevelSetOptions {
+  int n = 255;
+  int land_levels = 0;        // 0: no land layer (the reference mesh draws the land)
+  bool water = false;         // a water layer on every level
+  int water_finer = 0;        // levels finer than the package's cells (water only)
+  int levels = 0;             // in all, with the water; at least water_finer + land_levels
+  bool sea_beyond_data = true;
+  LevelDrop drop = LevelDrop::kPixel;
+  bool toroidal = true;       // false: every moved level refreshed whole (the baseline)
+  bool culling = true;
+  float water_reach_m = 0.0f;  // culling margin of the water: the waves' displacement
+};
+
+// The finest level to draw for a sensor `height_m` above the surface under it whose pixels
+// subtend `pixel_rad`, by `rule` (level_drop.hpp), over levels of the cells `store` gives.
+int first_drawn_level(LevelDrop rule, const ClipmapLayout& layout, const LevelStore& store,
+                      double height_m, double pixel_rad);
+
+// What one frame's update did: the level decision, and each layer's uploads from there on.
+struct LevelSetUpdate {
+  glm::dvec2 viewer_map{0.0};  // the viewer's map-frame position
+  int first = 0;               // the finest level by the height rule (unified)
+  int land_first = 0;          // the land's finest level drawn (land levels; streaming may lower it)
+  int water_first = 0;         // the water's (unified levels)
+  StreamUpdate land, water;    // uploads, bytes
+  // Streaming: a level's data had not arrived, and a coarser one is drawn in its place.
+  bool land_lowered = false, water_lowered = false;
+  bool detail_lowered() const { return land_lowered || water_lowered; }
+};
+
+class LevelSet {
+ public:
+  // `package` and `frame` must outlive the set.
+  LevelSet(const package::TerrainPackage& package, const geo::SceneFrame& frame,
+           const LevelSetOptions& options);
+  ~LevelSet();
+
+  // Streams every layer from I/O threads from now on (streamer.hpp).
+  void enable_streaming(const StreamOptions& options);
+  void set_level_drop(LevelDrop rule) { options_.drop = rule; }
+  void set_culling(bool on) { options_.culling = on; }
+  const LevelSetOptions& options() const { return options_; }
+
+  const ClipmapLayout& layout() const { return layout_; }
+  bool has_land() const { return land_ != nullptr; }
+  bool has_water() const { return water_ != nullptr; }
+  // The land's own layout (its levels 0 .. land_levels - 1 are the set's water_finer ...).
+  const ClipmapLayout& land_layout() const { return land_layout_; }
+  int land_offset() const { return options_.water_finer; }
+  LevelStore& land_store() { return *land_; }
+  const LevelStore& land_store() const { return *land_; }
+  LevelStore& water_store() { return *water_; }
+  const LevelStore& water_store() const { return *water_; }
+  const LevelStreamer* land_streamer() const { return land_streamer_.get(); }
+  const LevelStreamer* water_streamer() const { return water_streamer_.get(); }
+
+  // Brings the layers to a viewer at map (x, y), `height_m` above the ellipsoid, whose pixels
+  // subtend `pixel_rad`: one snap, one level decision (the height above the surface under the
+  // viewer: the land's, or the sea level where the sea lies above it), every layer's texels.
+  LevelSetUpdate update(double x_m, double y_m, double height_m, double pixel_rad);
+  const LevelSetUpdate& last_update() const { return update_; }
+
+  // One culling rule for every layer (culling.hpp): whether the region of a level (unified
+  // index `level`, as `laid_out` places it) is outside the camera-relative frustum, with the
+  // layer's delta bounds on the level and the coarser one it blends into (the water's widened
+  // by its reach); a level where the layer has no data at all is culled whole. Always false
+  // with culling off.
+  enum class Layer { kLand, kWater };
+  bool culled(Layer layer, const glm::dmat4& view_projection, const glm::dvec3& camera_enu,
+              int level, const LevelLayout& laid_out, const Region& region) const;
+
+ private:
+  double surface_under_viewer(double x_m, double y_m);
+  // The layer's bounds on unified level `level` merged with the coarser one where it blends.
+  DeltaBounds bounds(Layer layer, int level) const;
+
+  const package::TerrainPackage* package_;
+  const geo::SceneFrame* frame_;
+  LevelSetOptions options_;
+  ClipmapLayout layout_;
+  ClipmapLayout land_layout_;
+  std::unique_ptr<LevelStore> land_;
+  std::unique_ptr<LevelStore> water_;
+  std::unique_ptr<LevelStreamer> land_streamer_;
+  std::unique_ptr<LevelStreamer> water_streamer_;
+  std::optional<std::pair<std::int64_t, std::int64_t>> ground_node_;  // the ground's memo
+  double ground_m_ = 0.0;
+  LevelSetUpdate update_;
+};
+
+}  // namespace littoral::clipmap

@@ -1,0 +1,116 @@
+#pragma once
+// The frame (docs/design.md, "The frame"): built from the world and its plan alone, it draws
+// each sensor's list of passes — sky, land (the clipmap's or the reference mesh's), water,
+// boats — into the frame's targets, from one level set for land and sea
+// (clipmap/level_set.hpp); then the steps that read the G-buffer: the infrared images
+// (lcc/infrared.hpp) and the flash ladar (ladar/ladar_frame.hpp, at its subsamples through a
+// second draw of the same passes). Before drawing it brings the world to the frame's time; the
+// passes read the world and hold no simulation state. Needs a current OpenGL 4.5 context.
+
+#include "clipmap/level_set.hpp"
+#include "gl/objects.hpp"
+#include "ladar/ladar_summary.hpp"
+#include "ladar/signal_model.hpp"
+#include "lcc/infrared.hpp"
+#include "output/frame_images.hpp"
+#include "render/clipmap_draw.hpp"
+#include "render/clipmap_renderer.hpp"
+#include "render/frame_targets.hpp"
+#include "render/pass.hpp"
+#include "render/view.hpp"
+#include "world/sidecar.hpp"
+#include "world/world.hpp"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace littoral::render {
+
+class BoatPass;
+class ClipmapLandPass;
+class ReferenceLandPass;
+class SkyPass;
+class WaterPass;
+
+struct SensorFrame {
+  const SensorConfig* sensor = nullptr;  // the scene's
+  SensorConfig posed;                    // at the frame's time (trajectory, boat mount)
+  int frame = 0;
+  geo::SensorPose pose;
+  output::FrameImages images;
+  FrameTimings timings;    // cpu_ms: the level set's update, the passes' uploads, the ocean
+  ClipmapTimings clipmap;  // the level set: uploads, culling, the finest levels drawn
+  std::vector<PassKind> passes;  // drawn, in order
+  std::size_t triangles = 0;
+  double fleet_ms = 0.0;   // the world's physics steps up to the frame's time
+  double ocean_ms = 0.0;   // the world's ocean evaluated at it (0: already was; in timings.cpu_ms)
+  std::optional<ladar::LadarSummary> ladar;  // a flash ladar's parameters and statistics
+  ladar::LadarTimings ladar_timings;
+};
+
+class FrameRenderer {
+ public:
+  // `world` must outlive the renderer; its plan decides every pass.
+  explicit FrameRenderer(world::World& world);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Frame `frame_index` of `sensor` (one of the scene's) at the scenario's time for it
+  // (FramesConfig::time_of) unless `time_s` says otherwise (the fly window's clock).
+  SensorFrame render(const SensorConfig& sensor, int frame_index = 0,
+                     std::optional<double> time_s = std::nullopt);
+  std::vector<SensorFrame> render_all(int frame_index = 0);
+
+  // Switches the infrared images on or off in the running renderer (the terrain stays loaded):
+  // each band newly switched to converts the class table to in-band radiance once. Returns the
+  // time that took, ms. (The visual image is compiled into the passes: it stays as planned.)
+  double set_infrared(bool mwir, bool lwir);
+  // Keep the G-buffer's surface attachment (normal, class) in the frame's images (tests).
+  void keep_surface(bool keep) { keep_surface_ = keep; }
+
+  const world::World& world() const { return *world_; }
+  // The level set; null when the plan has none (the reference mesh over a DEM without sea).
+  const clipmap::LevelSet* levels() const { return levels_.get(); }
+  const WaterPass* water() const { return water_.get(); }
+  const ClipmapLandPass* clipmap_land() const { return clipmap_land_.get(); }
+  // Bytes of the level set's index buffers built so far (one per region shape drawn: they depend
+  // on what was drawn before, so they go to the timings, never the sidecar).
+  std::size_t index_bytes() const { return geometry_ ? geometry_->index_bytes() : 0; }
+  // The renderer, its GL and the GPU memory its passes hold, for the frame's record.
+  const world::RenderRecord& record() const { return record_; }
+  // What the sidecar of one of this renderer's frames is built from.
+  world::FrameRecord frame_record(const SensorFrame& frame) const;
+
+ private:
+  void build_land();
+  output::FrameImages draw(const SensorView& view, SensorFrame& frame);
+  void run_ladar(const SensorView& view, int frame_index, SensorFrame& frame);
+  void run_infrared(const SensorView& view, SensorFrame& frame) const;
+  const ladar::SignalModel& ladar_model(const SensorConfig& sensor);
+
+  world::World* world_;
+  const Plan* plan_;
+  bool with_visual_;
+  Lighting lighting_;
+  gl::Texture sky_map_;  // the visual sky map, when the scene has one
+  FrameTargets targets_;
+  std::unique_ptr<clipmap::LevelSet> levels_;
+  std::unique_ptr<ClipmapGeometry> geometry_;
+  std::unique_ptr<SkyPass> sky_;
+  std::unique_ptr<ClipmapLandPass> clipmap_land_;
+  std::unique_ptr<ReferenceLandPass> reference_land_;
+  std::unique_ptr<WaterPass> water_;
+  std::unique_ptr<BoatPass> boats_;
+  std::map<PassKind, Pass*> passes_;
+  world::RenderRecord record_;
+  std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
+  // The infrared bands the scene asks for, converted once (the "mode switch").
+  std::vector<std::pair<ImageKind, lcc::InfraredBand>> infrared_;
+  std::map<ImageKind, lcc::InfraredConditions> ir_conditions_;  // read once (tables) per band
+  bool keep_surface_ = false;
+};
+
+}  // namespace littoral::render

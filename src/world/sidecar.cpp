@@ -1,0 +1,231 @@
+#include "world/sidecar.hpp"
+
+#include "core/version.hpp"
+#include "output/range_statistics.hpp"
+#include "scene/scene_reader.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace littoral::world {
+namespace {
+
+using nlohmann::json;
+
+json geodetic_json(const GeodeticPosition& position) {
+  return {{"lat_deg", position.lat_deg}, {"lon_deg", position.lon_deg},
+          {"height_m", position.height_m}};
+}
+
+json vector_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+json pose_json(const geo::SceneFrame& frame, const geo::SensorPose& pose,
+               const Attitude& attitude) {
+  const LocalPosition local = frame.to_local(pose.geodetic);
+  return {
+      {"geodetic", geodetic_json(pose.geodetic)},
+      {"local_m", {{"x_m", local.x_m}, {"y_m", local.y_m}, {"z_m", local.z_m}}},
+      {"enu_m", vector_json(pose.position_enu)},
+      {"ecef_m", vector_json(frame.to_ecef(pose.geodetic))},
+      {"attitude",
+       {{"heading_deg", attitude.heading_deg},
+        {"pitch_deg", attitude.pitch_deg},
+        {"roll_deg", attitude.roll_deg}}},
+      {"forward_enu", vector_json(pose.forward())},
+      {"up_enu", vector_json(pose.camera_to_enu[1])},
+  };
+}
+
+// What the terrain was: the package, or the DEM with its datum and offset (and land cover).
+json terrain_record(const TerrainConfig& terrain, const Plan& plan) {
+  if (plan.terrain.package) return {{"package", *plan.terrain.package}};
+  json record = {{"dem", terrain.dem},
+                 {"vertical_datum", to_string(terrain.vertical_datum)},
+                 {"height_offset_m", terrain.height_offset_m}};
+  if (terrain.lcc) record["lcc"] = *terrain.lcc;
+  return record;
+}
+
+// The sea state and the cascades and levels that draw it.
+json ocean_record(const World& world) {
+  const ocean::OceanSurface& surface = *world.ocean();
+  const OceanSceneConfig& config = *world.scene().ocean;
+  const Plan& plan = world.plan();
+  json cascades = json::array();
+  for (const ocean::CascadeSpec& spec : surface.specs()) {
+    cascades.push_back({{"n", spec.n}, {"patch_m", spec.patch_m}, {"k_lo", spec.k_lo}, {"k_hi", spec.k_hi}});
+  }
+  const double spacing = world.package()->manifest().geotransform[1];
+  return {{"spectrum", ocean::to_string(surface.config().sea.model)},
+          {"wind_speed_mps", config.wind_speed_mps},
+          {"wind_from_deg", config.wind_from_deg},
+          {"significant_height_m", surface.band_significant_height(0)},
+          {"peak_wavelength_m", ocean::peak_wavelength(surface.config().sea)},
+          {"choppiness", config.choppiness},
+          {"depth_bands_m", config.depth_bands_m},
+          {"cascades", cascades},
+          {"water_levels", plan.levels.levels.value_or(0)},
+          {"finest_water_cell_m", spacing * std::ldexp(1.0, -plan.levels.water_finer)},
+          {"sea_cells", plan.ocean.sea_cells.value_or(0)}};
+}
+
+// Ground truth for the frame: each boat's position, attitude, velocity and parts' codes.
+json boats_record(const GroundTruth& truth) {
+  json boats = json::array();
+  for (const BoatTruth& b : truth.boats) {
+    json codes = json::object();
+    for (const auto& [part, code] : b.part_material_codes) codes[part] = code;
+    boats.push_back({{"name", b.name},
+                     {"local_m", vector_json(b.local_m)},
+                     {"lat_deg", b.geodetic.lat_deg},
+                     {"lon_deg", b.geodetic.lon_deg},
+                     {"height_m", b.geodetic.height_m},
+                     {"heading_deg", b.heading_deg},
+                     {"pitch_deg", b.pitch_deg},
+                     {"roll_deg", b.roll_deg},
+                     {"velocity_mps", vector_json(b.velocity_mps)},
+                     // The still water's depth the boat felt (null: deep water or no package data).
+                     {"water_depth_m", b.water_depth_m ? json(*b.water_depth_m) : json(nullptr)},
+                     {"part_material_codes", codes}});
+  }
+  return boats;
+}
+
+const char* noise_name(LadarNoise noise) {
+  return noise == LadarNoise::kPoisson ? "poisson" : "gaussian";
+}
+
+const char* return_name(LadarReturn chosen) {
+  switch (chosen) {
+    case LadarReturn::kFirst: return "first";
+    case LadarReturn::kStrongest: return "strongest";
+    case LadarReturn::kLast: return "last";
+  }
+  return "?";
+}
+
+// The flash ladar: its parameters as configured, what the model derives, the frame's statistics.
+json ladar_record(const ladar::LadarSummary& s) {
+  const LadarConfig& c = s.config;
+  json parameters = {{"wavelength_um", c.wavelength_um},
+                     {"pulse_energy_mj", c.pulse_energy_mj},
+                     {"pulse_width_ns", c.pulse_width_ns},
+                     {"beam_sigma_deg", s.beam_sigma_rad * 180.0 / std::numbers::pi},
+                     {"beam_right_deg", c.beam_right_deg},
+                     {"beam_up_deg", c.beam_up_deg},
+                     {"aperture_m", c.aperture_m},
+                     {"optics_transmission", c.optics_transmission},
+                     {"filter_width_nm", c.filter_width_nm},
+                     {"default_reflectance", c.default_reflectance},
+                     {"noise", noise_name(c.noise)},
+                     {"noise_sigma_w_m2", c.noise_sigma_w_m2},
+                     {"threshold_w_m2", c.threshold_w_m2},
+                     {"range_sigma_m", c.range_sigma_m},
+                     {"subsamples", c.subsamples},
+                     {"range_return", return_name(c.range_return)}};
+  if (c.atmosphere_table) {
+    parameters["atmosphere_table"] = c.atmosphere_table->string();
+  } else {
+    parameters["extinction_per_km"] = c.extinction_per_km;
+    parameters["scale_height_m"] = c.scale_height_m;
+  }
+  const auto& range = s.detection_range_m_30pct_lambertian;
+  return {{"parameters", parameters},
+          {"derived",
+           {{"peak_power_w", s.peak_power_w},
+            {"beam_sigma_rad", s.beam_sigma_rad},
+            {"on_axis_intensity_w_sr", s.on_axis_intensity_w_sr},
+            {"beam_axis_enu", vector_json(s.beam_axis_enu)},
+            {"range_resolution_m", s.range_resolution_m},
+            {"aperture_area_m2", s.aperture_area_m2},
+            {"sun_band_irradiance_w_m2", s.sun_band_irradiance_w_m2},
+            {"detection_range_m_30pct_lambertian", range ? json(*range) : json()}}},
+          {"statistics",
+           {{"detected_pixels", s.detected_pixels},
+            {"detected_fraction", s.detected_fraction},
+            {"mean_intensity_w_m2", s.mean_intensity_w_m2},
+            {"mean_passive_w_m2", s.mean_passive_w_m2}}}};
+}
+
+}  // namespace
+
+json frame_sidecar(const World& world, const FrameRecord& record) {
+  const Scene& scene = world.scene();
+  const SensorConfig& sensor = *record.sensor;
+  const output::FrameImages& images = *record.images;
+  const geo::SceneFrame& scene_frame = world.frame();
+  const geo::SensorPose& pose = record.pose;
+  const RenderRecord& render = record.render;
+  const int frame = record.frame;
+  const double time_s = world.time_s();
+  const geo::PinholeIntrinsics intrinsics{sensor.width_px, sensor.height_px, sensor.fov_x_deg};
+  json channels = json::array();
+  if (images.has_visual()) {
+    channels.push_back({{"name", "R,G,B"}, {"unit", "linear relative radiance"}});
+  }
+  if (images.has_range()) {
+    channels.push_back({{"name", "range"}, {"unit", "m"}, {"no_return", "NaN"}});
+  }
+  if (images.has_mwir()) {
+    channels.push_back({{"name", "mwir"}, {"unit", "W m^-2 sr^-1"}, {"band_um", {3.0, 5.0}}});
+  }
+  if (images.has_lwir()) {
+    channels.push_back({{"name", "lwir"}, {"unit", "W m^-2 sr^-1"}, {"band_um", {8.0, 12.0}}});
+  }
+  if (images.has_ladar()) {
+    channels.push_back({{"name", "ladar.range"}, {"unit", "m"}, {"no_detection", "NaN"}});
+    channels.push_back({{"name", "ladar.intensity"}, {"unit", "W/m^2 at the aperture"}});
+    channels.push_back({{"name", "ladar.passive"}, {"unit", "W/m^2 at the aperture"}});
+    channels.push_back({{"name", "ladar.valid"}, {"unit", "1: detected, 0: not"}});
+    if (images.ladar.has_returns()) {
+      for (const char* name : {"ladar.first", "ladar.strongest", "ladar.last"}) {
+        channels.push_back({{"name", name}, {"unit", "m"}, {"no_detection", "NaN"}});
+      }
+    }
+  }
+  json document = {
+      {"software", {{"name", "littoral"}, {"version", kVersion}, {"git", kGitDescribe}}},
+      {"scene", {{"name", scene.name}, {"file", scene.source_file.string()}}},
+      {"frame", frame},
+      {"time_s", time_s},
+      {"scenario", {{"frame_count", scene.frames.count}, {"rate_hz", scene.frames.rate_hz}}},
+      {"seed", scene.seed},
+      {"anchor", geodetic_json(scene.anchor)},
+      {"frames",
+       {{"local", "transverse Mercator at the anchor (x east, y north), z above the ellipsoid"},
+        {"enu", "Cartesian east-north-up tangent frame at the anchor"},
+        {"image", "row 0 at the top; pixel centres at (i + 0.5, j + 0.5)"}}},
+      {"sensor",
+       {{"name", sensor.name},
+        {"width_px", sensor.width_px},
+        {"height_px", sensor.height_px},
+        {"fov_x_deg", sensor.fov_x_deg},
+        {"fov_y_deg", intrinsics.fov_y_deg()},
+        {"focal_length_px", intrinsics.focal_length_px()},
+        {"near_m", sensor.near_m},
+        {"max_range_m", sensor.max_range_m},
+        {"pose", pose_json(scene_frame, pose, sensor.attitude)}}},
+      {"sun", {{"azimuth_deg", scene.sun.azimuth_deg}, {"elevation_deg", scene.sun.elevation_deg}}},
+      {"terrain", terrain_record(scene.terrain, world.plan())},
+      {"render",
+       {{"renderer", render.renderer},
+        {"gl_vendor", render.gl_vendor},
+        {"gl_renderer", render.gl_renderer},
+        {"gl_version", render.gl_version},
+        {"gpu_bytes", render.gpu_bytes}}},
+      {"channels", channels},
+  };
+  if (world.ocean()) document["ocean"] = ocean_record(world);
+  if (world.fleet()) document["boats"] = boats_record(world.ground_truth());
+  if (record.ladar) document["ladar"] = ladar_record(*record.ladar);
+  if (images.has_range()) {
+    const output::RangeStatistics statistics = output::range_statistics(images);
+    document["range_statistics"] = {{"valid_pixels", statistics.valid_pixels},
+                                    {"min_m", statistics.min_m},
+                                    {"max_m", statistics.max_m},
+                                    {"mean_m", statistics.mean_m}};
+  }
+  return document;
+}
+
+}  // namespace littoral::world

@@ -1,0 +1,177 @@
+#include "world/world.hpp"
+
+#include "clipmap/level_store.hpp"
+#include "core/check.hpp"
+#include "core/log.hpp"
+#include "scene/scene_ocean.hpp"
+#include "scene/sensors.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace littoral::world {
+namespace {
+
+constexpr double kDegree = 180.0 / std::numbers::pi;
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The boat's yaw from east, counter-clockwise, radians.
+double yaw_of(const vessel::VesselState& s) {
+  const glm::dvec3 bow = s.orientation * glm::dvec3(1.0, 0.0, 0.0);
+  return std::atan2(bow.y, bow.x);
+}
+
+}  // namespace
+
+terrain::DemSource package_as_dem(const package::TerrainPackage& package) {
+  terrain::DemSource dem;
+  dem.dem = package.location() + "/" + package::layer_file(package::Layer::kElevation);
+  dem.vertical_datum = package.manifest().vertical_datum == "egm96" ? terrain::VerticalDatum::kEgm96
+                                                                    : terrain::VerticalDatum::kEllipsoid;
+  dem.resolution_m = package.manifest().geotransform[1];
+  dem.resampling = terrain::Resampling::kNearest;  // the grids coincide: no resampling at all
+  return dem;
+}
+
+World::World(const Scene& scene, const Plan& plan)
+    : scene_(&scene), plan_(&plan), frame_(scene.anchor), appearance_{lcc::MaterialTable::builtin(), {}},
+      time_s_(scene.time_s) {
+  if (plan.terrain.package) {
+    package_ = package::TerrainPackage::open(*plan.terrain.package);
+    const bool beyond = scene.ocean ? scene.ocean->sea_beyond_data : true;
+    still_water_.emplace(*package_, frame_, beyond);
+  }
+  if (plan.terrain.renderer == TerrainRenderer::kReference) {
+    // The scene's DEM as it configures it (window, band, offset), or its package's elevation; a
+    // package prepared from the DEM for the sea alone leaves the land as the DEM gives it.
+    const terrain::DemSource dem =
+        scene.terrain.package ? package_as_dem(*package_) : terrain::DemSource(scene.terrain);
+    dem_ = terrain::probe_dem(dem, frame_);
+    mesh_ = terrain::build_terrain_mesh(terrain::read_dem(dem, frame_), frame_);
+    log::info("reference mesh: {} vertices, {} triangles", mesh_->vertex_count(), mesh_->triangle_count());
+  }
+  if (plan.ocean.decision.in) build_ocean();
+  if (plan.boats.decision.in) build_fleet();
+}
+
+World::~World() = default;
+
+double World::sea_level_m(double x_m, double y_m) const {
+  return still_water_ ? still_water_->sea_level_m(x_m, y_m) : 0.0;
+}
+
+// One ocean for the whole world: the orbital velocities only when boats sample it.
+void World::build_ocean() {
+  LITTORAL_CHECK(package_.has_value(), "a package holding the sea");
+  const OceanSceneConfig& config = *scene_->ocean;
+  ocean_ = std::make_unique<ocean::OceanSurface>(
+      ocean_config(config, scene_->seed, plan_->boats.decision.in));
+  log::info("ocean: {} at {} m/s, Hs {:.2f} m, {} cascades of {}^2, {} depth bands",
+            ocean::to_string(ocean_->config().sea.model), config.wind_speed_mps,
+            ocean_->band_significant_height(0), ocean_->specs().size(), ocean_->config().n,
+            ocean_->bands().size() - 1);
+}
+
+// The boats, on the world's sea (or calm water at the sea level), feeling the depth under them.
+void World::build_fleet() {
+  std::vector<vessel::BoatStart> starts;
+  std::vector<vessel::HullMesh> hulls;
+  for (const BoatConfig& boat : scene_->boats) {
+    vessel::BoatStart start;
+    start.config = boat;
+    const LocalPosition at = std::holds_alternative<LocalPosition>(boat.position)
+                                 ? std::get<LocalPosition>(boat.position)
+                                 : frame_.to_local(std::get<GeodeticPosition>(boat.position));
+    start.x_m = at.x_m;
+    start.y_m = at.y_m;
+    start.sea_level_m = sea_level_m(at.x_m, at.y_m);
+    starts.push_back(std::move(start));
+  }
+  vessel::Fleet::DepthAt depth;
+  if (ocean_) {
+    const StillWater* water = &*still_water_;
+    depth = [water](double x_m, double y_m) { return water->depth_m(x_m, y_m); };
+  }
+  fleet_ = std::make_unique<vessel::Fleet>(std::move(starts), ocean_.get(), scene_->time_s, frame_,
+                                           std::move(depth));
+  std::vector<const vessel::HullMesh*> meshes;
+  for (std::size_t i = 0; i < fleet_->size(); ++i) meshes.push_back(&fleet_->vessel(i).config().hull);
+  appearance_ = vessel::fleet_appearance(scene_->boats, meshes, lcc::MaterialTable::builtin(),
+                                         scene_->source_file);
+  log::info("boats: {} on {}", fleet_->size(), ocean_ ? "the FFT ocean" : "calm water");
+}
+
+void World::advance_to(double t_s) {
+  auto start = std::chrono::steady_clock::now();
+  fleet_ms_ = ocean_ms_ = 0.0;
+  if (fleet_) fleet_->advance_to(t_s);
+  fleet_ms_ = milliseconds_since(start);
+  start = std::chrono::steady_clock::now();
+  if (ocean_ && !(ocean_->complete() && ocean_->time() == t_s)) {
+    ocean_->update(t_s);
+    foam_.assign(ocean_->specs().size(), {});
+    const auto texels = static_cast<std::size_t>(ocean_->config().n) * ocean_->config().n;
+    for (int c = 0; c < static_cast<int>(foam_.size()); ++c) {
+      foam_[static_cast<std::size_t>(c)] = ocean_->config().foam ? ocean_->foam(c) : std::vector<float>(texels, 0.0f);
+    }
+    ocean_ms_ = milliseconds_since(start);
+  }
+  time_s_ = t_s;
+}
+
+SensorConfig World::posed(const SensorConfig& sensor) const {
+  SensorConfig posed = sensor_at(frame_, sensor, time_s_);
+  if (!sensor.follow || !fleet_) return posed;
+  const double own_heading_deg = posed.attitude.heading_deg;
+  for (std::size_t i = 0; i < fleet_->size(); ++i) {
+    if (fleet_->config(i).name != sensor.follow->boat) continue;
+    const vessel::VesselState& s = fleet_->vessel(i).state();
+    const double yaw = yaw_of(s);
+    const double c = std::cos(yaw), sn = std::sin(yaw);
+    const SensorFollow& f = *sensor.follow;
+    const double level = s.position.z;  // the boat's waterline
+    posed.position = LocalPosition{s.position.x + c * f.x_m - sn * f.y_m,
+                                   s.position.y + sn * f.x_m + c * f.y_m, level + f.z_m};
+    posed.attitude.heading_deg =
+        std::fmod(own_heading_deg + 90.0 - yaw * kDegree + 720.0, 360.0);
+  }
+  return posed;
+}
+
+geo::SensorPose World::pose(const SensorConfig& sensor) const {
+  return geo::make_sensor_pose(frame_, posed(sensor));
+}
+
+GroundTruth World::ground_truth() const {
+  GroundTruth truth;
+  truth.time_s = time_s_;
+  if (!fleet_) return truth;
+  for (std::size_t i = 0; i < fleet_->size(); ++i) {
+    const vessel::VesselState& s = fleet_->vessel(i).state();
+    const glm::dvec3 bow = s.orientation * glm::dvec3(1.0, 0.0, 0.0);
+    const glm::dvec3 port = s.orientation * glm::dvec3(0.0, 1.0, 0.0);
+    BoatTruth boat;
+    boat.name = fleet_->config(i).name;
+    boat.local_m = s.position;
+    boat.geodetic = frame_.to_geodetic({s.position.x, s.position.y, s.position.z});
+    boat.heading_deg = std::fmod(90.0 - std::atan2(bow.y, bow.x) * kDegree + 360.0, 360.0);
+    boat.pitch_deg = std::asin(std::clamp(bow.z, -1.0, 1.0)) * kDegree;
+    boat.roll_deg = std::asin(std::clamp(port.z, -1.0, 1.0)) * kDegree;
+    boat.velocity_mps = s.velocity;
+    const double depth = fleet_->water_depth_m(i);
+    if (std::isfinite(depth) && depth < clipmap::kDeepWater_m) boat.water_depth_m = depth;
+    const vessel::HullMesh& hull = fleet_->vessel(i).config().hull;
+    for (std::size_t p = 0; p < hull.parts.size(); ++p) {
+      boat.part_material_codes[hull.parts[p].name] = appearance_.boats.at(i).part_codes.at(p);
+    }
+    truth.boats.push_back(std::move(boat));
+  }
+  return truth;
+}
+
+}  // namespace littoral::world

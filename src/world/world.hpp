@@ -1,0 +1,102 @@
+#pragma once
+// The world of a scene, without GL (docs/design.md, "The frame"): what the plan asks for of the
+// terrain (the package, and the full-resolution mesh when the land is drawn by the reference
+// renderer), the still water and its depth from the package, the FFT ocean — one copy, which the
+// fleet samples at each physics step and the water pass draws at the frame's time — the fleet on
+// its fixed physics step, each sensor's pose at a time (trajectories, boat mounts) and the ground
+// truth a frame records. It steps deterministically from the scene's start time: any frame, in
+// any order or shard, sees the same world. Render passes read it and hold no simulation state.
+
+#include "geo/scene_frame.hpp"
+#include "geo/sensor_pose.hpp"
+#include "ocean/ocean_surface.hpp"
+#include "package/package_reader.hpp"
+#include "scene/plan.hpp"
+#include "scene/scene.hpp"
+#include "terrain/dem_reader.hpp"
+#include "terrain/terrain_mesh.hpp"
+#include "vessel/appearance.hpp"
+#include "vessel/fleet.hpp"
+#include "world/ground_truth.hpp"
+#include "world/still_water.hpp"
+
+#include <memory>
+#include <optional>
+
+namespace littoral::world {
+
+// The package's elevation layer as a DEM for the reference renderer: already on the scene frame's
+// grid (read nearest, no resampling), heights above the datum the manifest records.
+terrain::DemSource package_as_dem(const package::TerrainPackage& package);
+
+class World {
+ public:
+  // Opens and builds what `plan` asks for (`scene` and `plan` must outlive the world). Throws
+  // InputError or DataError for a package or DEM that cannot be read.
+  World(const Scene& scene, const Plan& plan);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const Scene& scene() const { return *scene_; }
+  const Plan& plan() const { return *plan_; }
+  const geo::SceneFrame& frame() const { return frame_; }
+
+  // The terrain package; null when the plan reads none (a reference mesh of a DEM, no sea).
+  const package::TerrainPackage* package() const { return package_ ? &*package_ : nullptr; }
+  // The full-resolution mesh of the reference renderer's land; null for the clipmap's.
+  const terrain::TerrainMesh* reference_mesh() const { return mesh_ ? &*mesh_ : nullptr; }
+  const terrain::DemInfo* reference_dem() const { return mesh_ ? &dem_ : nullptr; }
+  // The still water of the package; null without a package.
+  const StillWater* still_water() const { return still_water_ ? &*still_water_ : nullptr; }
+  // The sea level (above the ellipsoid) at a scene-frame point: the package's datum zero (0
+  // without a package).
+  double sea_level_m(double x_m, double y_m) const;
+
+  // The drawn sea, evaluated at time_s() (all its bands) once advance_to() has run; null when
+  // the plan has no ocean.
+  const ocean::OceanSurface* ocean() const { return ocean_.get(); }
+  // Foam coverage of deep-water cascade `index` at time_s(), N x N in [0, 1] (the ocean's foam
+  // off: none).
+  const std::vector<float>& foam(int index) const { return foam_.at(static_cast<std::size_t>(index)); }
+  // The boats; null without [[boat]] tables.
+  const vessel::Fleet* fleet() const { return fleet_.get(); }
+  // The material table every sensor sees: the built-in classes and the boats' parts.
+  const vessel::FleetAppearance& appearance() const { return appearance_; }
+
+  // Brings the world to scene time `t_s`: the fleet to its last physics step at or before it
+  // (restarting from the start when t goes back), then the ocean's every band at t_s.
+  void advance_to(double t_s);
+  double time_s() const { return time_s_; }
+  // What the last advance_to() cost: the fleet's physics steps and the ocean's evaluation
+  // (fields and foam), ms.
+  double last_fleet_ms() const { return fleet_ms_; }
+  double last_ocean_ms() const { return ocean_ms_; }
+
+  // `sensor` with its pose at time_s(): its trajectory's, or its boat mount's (a stabilised
+  // mount at an offset in the boat's heading frame, turned with the boat's heading).
+  SensorConfig posed(const SensorConfig& sensor) const;
+  geo::SensorPose pose(const SensorConfig& sensor) const;
+
+  GroundTruth ground_truth() const;
+
+ private:
+  void build_ocean();
+  void build_fleet();
+
+  const Scene* scene_;
+  const Plan* plan_;
+  geo::SceneFrame frame_;
+  std::optional<package::TerrainPackage> package_;
+  terrain::DemInfo dem_;
+  std::optional<terrain::TerrainMesh> mesh_;
+  std::optional<StillWater> still_water_;
+  std::unique_ptr<ocean::OceanSurface> ocean_;
+  std::unique_ptr<vessel::Fleet> fleet_;
+  vessel::FleetAppearance appearance_;
+  double time_s_ = 0.0;
+  std::vector<std::vector<float>> foam_;  // per deep cascade, at time_s_
+  double fleet_ms_ = 0.0, ocean_ms_ = 0.0;
+};
+
+}  // namespace littoral::world

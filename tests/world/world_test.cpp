@@ -1,0 +1,171 @@
+// The world without GL on the real Kilauea coast (the 30 m DEM with the ETOPO5 bathymetry): one
+// ocean that the fleet samples and the frame draws, evaluated at the frame's time; the same
+// ground truth whatever frames came before (any order, any shard); a sensor on a boat's mount
+// where the mount is; the still water's depth and the sea level from the package; only what
+// the plan asks for is built.
+
+#include "data-prep/prep.hpp"
+#include "scene/plan.hpp"
+#include "support/test_paths.hpp"
+#include "terrain/geoid.hpp"
+#include "world/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace littoral::world {
+namespace {
+
+constexpr GeodeticPosition kAnchor{19.30, -155.20, 0.0};
+
+class WorldTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::filesystem::path dir = test::fresh_output_dir("world_package");
+    prep::PrepOptions options;
+    options.dems = {(test::data_dir() / "kilauea/kilauea_utm_30m.nc").string()};
+    options.bathymetry = (test::data_dir() / "hawaii/etopo5_npacific_hawaii_0to360.nc").string();
+    options.src_srs = "EPSG:4326";
+    options.anchor = kAnchor;
+    options.out = dir / "package";
+    prep::Progress quiet(false);
+    prep::run_prep(options, quiet);
+    package_ = new std::string(options.out.string());
+  }
+  static void TearDownTestSuite() { delete package_; }
+
+  // A patrol boat under way west over 690 m of water, a barge, a camera on the patrol boat.
+  static Scene scene() {
+    Scene s;
+    s.name = "world";
+    s.seed = 3;
+    s.anchor = kAnchor;
+    s.terrain.package = *package_;
+    s.ocean = OceanSceneConfig{};
+    s.ocean->wind_speed_mps = 9.0;
+    BoatConfig patrol;
+    patrol.name = "patrol";
+    patrol.length_m = 24.0;
+    patrol.beam_m = 5.0;
+    patrol.draft_m = 1.2;
+    patrol.freeboard_m = 2.0;
+    patrol.position = LocalPosition{9500.0, -5200.0, 0.0};
+    patrol.heading_deg = 270.0;
+    patrol.speed_mps = 6.0;
+    BoatConfig barge = patrol;
+    barge.name = "barge";
+    barge.hull = HullShape::kBox;
+    barge.speed_mps = 0.0;
+    barge.position = LocalPosition{9000.0, -4300.0, 0.0};
+    s.boats = {patrol, barge};
+    SensorConfig mounted;
+    mounted.name = "mast";
+    mounted.follow = SensorFollow{"patrol", -30.0, 0.0, 12.0, 0};
+    mounted.attitude = {0.0, -20.0, 0.0};
+    mounted.position = LocalPosition{9500.0, -5200.0, 12.0};
+    s.sensors = {mounted};
+    return s;
+  }
+
+  static std::string* package_;
+};
+std::string* WorldTest::package_ = nullptr;
+
+TEST_F(WorldTest, OneOceanForTheFleetAndTheFrame) {
+  const Scene s = scene();
+  const Plan plan = make_plan(s, probe_package(*s.terrain.package));
+  World world(s, plan);
+  ASSERT_NE(world.ocean(), nullptr);
+  ASSERT_NE(world.fleet(), nullptr);
+  EXPECT_TRUE(world.ocean()->config().velocities);  // the fleet's drag needs them
+  world.advance_to(1.25);
+  // Every band at the frame's time (the fleet's steps evaluated only the bands under the boats).
+  EXPECT_TRUE(world.ocean()->complete());
+  EXPECT_EQ(world.ocean()->time(), 1.25);
+  EXPECT_EQ(world.time_s(), 1.25);
+  EXPECT_NEAR(world.fleet()->time(), 1.2333333, 1e-6);  // the physics step at or before it
+  EXPECT_EQ(world.foam(0).size(), static_cast<std::size_t>(world.ocean()->config().n * world.ocean()->config().n));
+}
+
+// Any frame order, shard or rerun sees the same world at a time.
+TEST_F(WorldTest, GroundTruthDependsOnTheTimeAlone) {
+  const Scene s = scene();
+  const Plan plan = make_plan(s, probe_package(*s.terrain.package));
+  World stepped(s, plan), direct(s, plan), back(s, plan);
+  for (const double t : {0.5, 1.0, 1.7, 2.0}) stepped.advance_to(t);
+  direct.advance_to(2.0);
+  back.advance_to(3.0);
+  back.advance_to(2.0);  // back in time: from the start again
+  const GroundTruth a = stepped.ground_truth(), b = direct.ground_truth(), c = back.ground_truth();
+  ASSERT_EQ(a.boats.size(), 2u);
+  for (std::size_t i = 0; i < a.boats.size(); ++i) {
+    EXPECT_EQ(a.boats[i].local_m, b.boats[i].local_m) << i;
+    EXPECT_EQ(a.boats[i].local_m, c.boats[i].local_m) << i;
+    EXPECT_EQ(a.boats[i].velocity_mps, b.boats[i].velocity_mps) << i;
+    EXPECT_EQ(a.boats[i].heading_deg, c.boats[i].heading_deg) << i;
+  }
+  // The patrol boat went west about 12 m in 2 s; the barge stayed within a metre.
+  EXPECT_LT(a.boats[0].local_m.x, 9500.0 - 8.0);
+  EXPECT_GT(a.boats[0].local_m.x, 9500.0 - 13.0);
+  EXPECT_LT(std::hypot(a.boats[1].local_m.x - 9000.0, a.boats[1].local_m.y + 4300.0), 1.0);
+  EXPECT_EQ(a.time_s, 2.0);
+}
+
+// The mount: 30 m astern (east of a boat heading west) and 12 m above its waterline, the
+// sensor's heading turned by the boat's.
+TEST_F(WorldTest, ASensorOnItsBoatsMount) {
+  const Scene s = scene();
+  const Plan plan = make_plan(s, probe_package(*s.terrain.package));
+  World world(s, plan);
+  world.advance_to(2.0);
+  const BoatTruth boat = world.ground_truth().boats.front();
+  const SensorConfig posed = world.posed(s.sensors.front());
+  const auto& at = std::get<LocalPosition>(posed.position);
+  const double yaw = (90.0 - boat.heading_deg) * std::numbers::pi / 180.0;
+  EXPECT_NEAR(at.x_m, boat.local_m.x - 30.0 * std::cos(yaw), 1e-9);
+  EXPECT_NEAR(at.y_m, boat.local_m.y - 30.0 * std::sin(yaw), 1e-9);
+  EXPECT_NEAR(at.z_m, boat.local_m.z + 12.0, 1e-9);
+  EXPECT_NEAR(posed.attitude.heading_deg, std::fmod(boat.heading_deg + 360.0, 360.0), 1e-9);
+  EXPECT_NEAR(posed.attitude.pitch_deg, -20.0, 1e-12);
+}
+
+// Depth and sea level come from the package through the world: the ETOPO5 sea 5 km off the
+// coast is about 690 m deep, the sea level is the EGM96 geoid there, and the boats felt it.
+TEST_F(WorldTest, StillWaterFromThePackage) {
+  const Scene s = scene();
+  const Plan plan = make_plan(s, probe_package(*s.terrain.package));
+  World world(s, plan);
+  ASSERT_NE(world.still_water(), nullptr);
+  const double depth = world.still_water()->depth_m(9500.0, -5200.0);
+  EXPECT_GT(depth, 500.0);
+  EXPECT_LT(depth, 2000.0);
+  EXPECT_EQ(world.still_water()->depth_m(0.0, 0.0), 0.0);  // the anchor is on land
+  const GeodeticPosition p = world.frame().to_geodetic(LocalPosition{9500.0, -5200.0, 0.0});
+  EXPECT_NEAR(world.sea_level_m(9500.0, -5200.0),
+              terrain::Egm96Geoid::load().undulation_m(p.lat_deg, p.lon_deg), 1e-9);
+  world.advance_to(0.5);
+  ASSERT_TRUE(world.ground_truth().boats.front().water_depth_m.has_value());
+  EXPECT_NEAR(*world.ground_truth().boats.front().water_depth_m, depth, 50.0);
+}
+
+// Only what the plan asks for: no [ocean] table, no ocean; no boats, no fleet; the reference
+// renderer's mesh only for it.
+TEST_F(WorldTest, BuildsOnlyWhatThePlanAsks) {
+  Scene s = scene();
+  s.ocean.reset();
+  s.boats.clear();
+  s.sensors.front().follow.reset();
+  const Plan plan = make_plan(s, probe_package(*s.terrain.package));
+  World world(s, plan);
+  EXPECT_EQ(world.ocean(), nullptr);
+  EXPECT_EQ(world.fleet(), nullptr);
+  EXPECT_EQ(world.reference_mesh(), nullptr);
+  EXPECT_TRUE(world.ground_truth().boats.empty());
+  world.advance_to(1.0);  // nothing to step
+  EXPECT_EQ(world.time_s(), 1.0);
+}
+
+}  // namespace
+}  // namespace littoral::world
