@@ -53,8 +53,10 @@ LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame
 LevelSet::~LevelSet() = default;
 
 void LevelSet::enable_streaming(const StreamOptions& options) {
-  if (land_) land_streamer_ = std::make_unique<LevelStreamer>(*package_, *frame_, land_layout_, *land_, options);
-  if (water_) water_streamer_ = std::make_unique<LevelStreamer>(*package_, *frame_, layout_, *water_, options);
+  std::vector<StreamLayer> layers;
+  if (land_) layers.push_back({land_.get(), land_layout_, land_offset()});
+  if (water_) layers.push_back({water_.get(), layout_, 0});
+  streamer_ = std::make_unique<LevelStreamer>(*package_, *frame_, std::move(layers), options);
 }
 
 // The height of the surface a viewer at map (x, y) looks down on: the land's coarsest level at
@@ -72,7 +74,7 @@ double LevelSet::surface_under_viewer(double x_m, double y_m) {
     const std::pair<std::int64_t, std::int64_t> at{node(x_m), node(y_m)};
     if (!ground_node_ || *ground_node_ != at) {
       std::optional<Texel> cached;
-      if (land_streamer_) cached = land_streamer_->cached_texel(coarsest, at.first, at.second);
+      if (streamer_) cached = streamer_->cached_texel(coarsest, at.first, at.second, 0);
       const Texel texel = cached ? *cached : land_->texel_at(coarsest, at.first, at.second);
       ground_m_ = texel[3];
       ground_node_ = at;
@@ -91,14 +93,24 @@ LevelSetUpdate LevelSet::update(double x_m, double y_m, double height_m, double 
   const double surface = surface_under_viewer(x_m, y_m);
   const double above = water_ ? std::abs(height_m - surface) : height_m - surface;
   u.first = first_drawn_level(options_.drop, layout_, water_ ? *water_ : *land_, above, pixel_rad);
+  const int land_by_height =
+      land_ ? std::clamp(u.first - land_offset(), 0, land_layout_.level_count() - 1) : 0;
+  if (streamer_) {
+    std::vector<int> first;
+    if (land_) first.push_back(land_by_height);
+    if (water_) first.push_back(u.first);
+    std::vector<StreamUpdate> updates = streamer_->update(x_m, y_m, first);
+    if (land_) u.land = std::move(updates.front());
+    if (water_) u.water = std::move(updates.back());
+  } else {
+    if (land_) u.land = update_level_data(*land_, nullptr, x_m, y_m, land_by_height, options_.toroidal);
+    if (water_) u.water = update_level_data(*water_, nullptr, x_m, y_m, u.first, options_.toroidal);
+  }
   if (land_) {
-    const int by_height = std::clamp(u.first - land_offset(), 0, land_layout_.level_count() - 1);
-    u.land = update_level_data(*land_, land_streamer_.get(), x_m, y_m, by_height, options_.toroidal);
     u.land_first = u.land.first_current;
-    u.land_lowered = u.land.first_current > by_height;
+    u.land_lowered = u.land.first_current > land_by_height;
   }
   if (water_) {
-    u.water = update_level_data(*water_, water_streamer_.get(), x_m, y_m, u.first, options_.toroidal);
     u.water_first = u.water.first_current;
     u.water_lowered = u.water.first_current > u.first;
   }

@@ -64,7 +64,7 @@ class LevelSet {
            const LevelSetOptions& options);
   ~LevelSet();
 
-  // Streams every layer from I/O threads from now on (streamer.hpp).
+  // Streams every layer from I/O threads from now on (streamer.hpp: one pool, one byte budget).
   void enable_streaming(const StreamOptions& options);
   void set_level_drop(LevelDrop rule) { options_.drop = rule; }
   void set_culling(bool on) { options_.culling = on; }
@@ -80,8 +80,8 @@ class LevelSet {
   const LevelStore& land_store() const { return *land_; }
   LevelStore& water_store() { return *water_; }
   const LevelStore& water_store() const { return *water_; }
-  const LevelStreamer* land_streamer() const { return land_streamer_.get(); }
-  const LevelStreamer* water_streamer() const { return water_streamer_.get(); }
+  // The one streamer of every layer (null: the levels come synchronously).
+  const LevelStreamer* streamer() const { return streamer_.get(); }
 
   // Brings the layers to a viewer at map (x, y), `height_m` above the ellipsoid, whose pixels
   // subtend `pixel_rad`: one snap, one level decision (the height above the surface under the
@@ -110,8 +110,7 @@ class LevelSet {
   ClipmapLayout land_layout_;
   std::unique_ptr<LevelStore> land_;
   std::unique_ptr<LevelStore> water_;
-  std::unique_ptr<LevelStreamer> land_streamer_;
-  std::unique_ptr<LevelStreamer> water_streamer_;
+  std::unique_ptr<LevelStreamer> streamer_;  // its layers: the land's (if any), then the water's
   std::optional<std::pair<std::int64_t, std::int64_t>> ground_node_;  // the ground's memo
   double ground_m_ = 0.0;
   LevelSetUpdate update_;

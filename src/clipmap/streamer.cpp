@@ -24,28 +24,48 @@ struct LevelStreamer::Cache {
   std::optional<Clock::time_point> waiting_since;
 };
 
+// One layer: its render store and layout, a cache per level, what its textures hold, and an
+// I/O thread's reader of it per thread.
+struct LevelStreamer::Layer {
+  StreamLayer spec;
+  std::size_t texel_bytes = 0;
+  std::vector<std::unique_ptr<Cache>> caches;
+  std::vector<Int2> gpu_origin;
+  std::vector<bool> gpu_valid;
+  std::vector<std::unique_ptr<LevelStore>> readers;  // one per I/O thread
+};
+
 LevelStreamer::LevelStreamer(const package::TerrainPackage& package, const geo::SceneFrame& frame,
                              const ClipmapLayout& layout, LevelStore& render_store,
                              StreamOptions options)
-    : layout_(layout), render_store_(&render_store), options_(options),
-      cache_n_(layout.n() + 2 * options.guard_cells),
-      texel_bytes_(render_store.has_normals() ? land_vertex_bytes(render_store.has_classes())
-                                              : sizeof(Texel)),
-      gpu_origin_(static_cast<std::size_t>(layout.level_count())),
-      gpu_valid_(static_cast<std::size_t>(layout.level_count()), false) {
+    : LevelStreamer(package, frame, std::vector<StreamLayer>{{&render_store, layout, 0}}, options) {}
+
+LevelStreamer::LevelStreamer(const package::TerrainPackage& package, const geo::SceneFrame& frame,
+                             std::vector<StreamLayer> layers, StreamOptions options)
+    : options_(options), n_(layers.at(0).layout.n()), cache_n_(n_ + 2 * options.guard_cells) {
   LITTORAL_CHECK(options.io_threads >= 1 && options.io_threads <= 16, "1 to 16 I/O threads");
-  LITTORAL_CHECK(options.guard_cells >= 2 && options.guard_cells <= layout.n(),
-                 "a guard of 2 to n cells");
+  LITTORAL_CHECK(options.guard_cells >= 2 && options.guard_cells <= n_, "a guard of 2 to n cells");
   LITTORAL_CHECK(options.budget_bytes > 0, "a positive upload budget");
-  for (int l = 0; l < layout.level_count(); ++l) {
-    caches_.push_back(
-        std::make_unique<Cache>(cache_n_, render_store.has_classes(), render_store.has_normals()));
+  for (const StreamLayer& spec : layers) {
+    LITTORAL_CHECK(spec.store != nullptr && spec.layout.n() == n_, "layers of one n");
+    auto layer = std::make_unique<Layer>();
+    layer->spec = spec;
+    const LevelStore& store = *spec.store;
+    layer->texel_bytes = store.has_normals() ? land_vertex_bytes(store.has_classes()) : sizeof(Texel);
+    const auto count = static_cast<std::size_t>(spec.layout.level_count());
+    for (std::size_t l = 0; l < count; ++l) {
+      layer->caches.push_back(std::make_unique<Cache>(cache_n_, store.has_classes(), store.has_normals()));
+    }
+    layer->gpu_origin.resize(count);
+    layer->gpu_valid.assign(count, false);
+    for (int t = 0; t < options.io_threads; ++t) {  // readers of the render store's layer
+      layer->readers.push_back(std::make_unique<LevelStore>(package, frame, spec.layout, store.layer(),
+                                                            store.level_offset()));
+      layer->readers.back()->set_sea_beyond_data(store.sea_beyond_data());
+    }
+    layers_.push_back(std::move(layer));
   }
-  for (int t = 0; t < options.io_threads; ++t) {  // readers of the render store's layer
-    readers_.push_back(std::make_unique<LevelStore>(package, frame, layout, render_store.layer(),
-                                                    render_store.level_offset()));
-    readers_.back()->set_sea_beyond_data(render_store.sea_beyond_data());
-  }
+  order_ = coarse_first();
   for (int t = 0; t < options.io_threads; ++t) threads_.emplace_back([this, t] { io_loop(t); });
 }
 
@@ -58,9 +78,23 @@ LevelStreamer::~LevelStreamer() {
   for (std::thread& thread : threads_) thread.join();
 }
 
+std::vector<LevelStreamer::Job> LevelStreamer::coarse_first() const {
+  std::vector<Job> jobs;
+  int top = 0;
+  for (const auto& layer : layers_) top = std::max(top, layer->spec.offset + layer->spec.layout.level_count() - 1);
+  for (int u = top; u >= 0; --u) {
+    for (int k = 0; k < static_cast<int>(layers_.size()); ++k) {
+      const Layer& layer = *layers_[static_cast<std::size_t>(k)];
+      const int level = u - layer.spec.offset;
+      if (level >= 0 && level < layer.spec.layout.level_count()) jobs.push_back({k, level});
+    }
+  }
+  return jobs;
+}
+
 // Whether the cache's window holds the n x n window at `target` with `slack` cells to spare.
 bool LevelStreamer::holds(const Cache& cache, Int2 target, int slack) const {
-  const int n = layout_.n();
+  const int n = n_;
   return cache.valid && cache.origin.x + slack <= target.x &&
          target.x + n + slack <= cache.origin.x + cache_n_ && cache.origin.y + slack <= target.y &&
          target.y + n + slack <= cache.origin.y + cache_n_;
@@ -70,22 +104,23 @@ bool LevelStreamer::needs_refresh(const Cache& cache) const {
   return cache.target && !holds(cache, *cache.target, options_.guard_cells / 2);
 }
 
-int LevelStreamer::next_job() const {
-  for (int l = layout_.level_count() - 1; l >= 0; --l) {
-    const Cache& cache = *caches_[static_cast<std::size_t>(l)];
-    if (!cache.busy && needs_refresh(cache)) return l;
+LevelStreamer::Job LevelStreamer::next_job() const {
+  for (const Job& job : order_) {
+    const Cache& cache = *layers_[static_cast<std::size_t>(job.layer)]->caches[static_cast<std::size_t>(job.level)];
+    if (!cache.busy && needs_refresh(cache)) return job;
   }
-  return -1;
+  return {};
 }
 
 void LevelStreamer::io_loop(int thread) {
-  LevelStore& reader = *readers_[static_cast<std::size_t>(thread)];
   std::unique_lock lock(mutex_);
   for (;;) {
-    work_.wait(lock, [&] { return stop_ || next_job() >= 0; });
+    work_.wait(lock, [&] { return stop_ || next_job().layer >= 0; });
     if (stop_) return;
-    const int level = next_job();
-    Cache& cache = *caches_[static_cast<std::size_t>(level)];
+    const Job job = next_job();
+    const int level = job.level;
+    LevelStore& reader = *layers_[static_cast<std::size_t>(job.layer)]->readers[static_cast<std::size_t>(thread)];
+    Cache& cache = *layers_[static_cast<std::size_t>(job.layer)]->caches[static_cast<std::size_t>(level)];
     cache.busy = true;
     const Int2 to{cache.target->x - options_.guard_cells, cache.target->y - options_.guard_cells};
     const std::vector<SampleRect> strips =
@@ -133,11 +168,13 @@ void LevelStreamer::io_loop(int thread) {
 
 // Texture uploads of `strips` of a level (level coordinates, inside its current target) from
 // its cache.
-void LevelStreamer::copy_out(int level, const std::vector<SampleRect>& strips, StreamUpdate& out) {
-  const Cache& cache = *caches_[static_cast<std::size_t>(level)];
-  const bool classes = render_store_->has_classes(), normals = render_store_->has_normals();
+void LevelStreamer::copy_out(const Layer& layer, int level, const std::vector<SampleRect>& strips,
+                             StreamUpdate& out) {
+  const Cache& cache = *layer.caches[static_cast<std::size_t>(level)];
+  LevelStore& store = *layer.spec.store;
+  const bool classes = store.has_classes(), normals = store.has_normals();
   for (const SampleRect& strip : strips) {
-    for (const TexelRect& rect : wrapped_texels(strip, layout_.n())) {
+    for (const TexelRect& rect : wrapped_texels(strip, n_)) {
       TexelUpload upload{level, rect, {}, {}, {}};
       const std::size_t count = static_cast<std::size_t>(rect.width) * rect.height;
       upload.texels.reserve(count);
@@ -146,13 +183,13 @@ void LevelStreamer::copy_out(int level, const std::vector<SampleRect>& strips, S
       for (int j = 0; j < rect.height; ++j) {
         for (int i = 0; i < rect.width; ++i) {
           const Texel& t = cache.texels.at(rect.sample_x + i, rect.sample_y + j);
-          render_store_->extend_bounds(level, t);
+          store.extend_bounds(level, t);
           upload.texels.push_back(t);
           if (normals) upload.normals.push_back(cache.normals.at(rect.sample_x + i, rect.sample_y + j));
           if (classes) upload.classes.push_back(cache.classes.at(rect.sample_x + i, rect.sample_y + j));
         }
       }
-      out.bytes += count * texel_bytes_;
+      out.bytes += count * layer.texel_bytes;
       counters_.texels_uploaded += count;
       out.uploads.push_back(std::move(upload));
     }
@@ -160,79 +197,120 @@ void LevelStreamer::copy_out(int level, const std::vector<SampleRect>& strips, S
 }
 
 // The coarsest level read whole at its target on the render thread (the lock is not held).
-void LevelStreamer::fill_blocking(int level, Int2 target, StreamUpdate& out) {
-  const int n = layout_.n();
+void LevelStreamer::fill_blocking(const Layer& layer, int level, Int2 target, StreamUpdate& out) {
+  const int n = n_;
   const SampleRect whole{target.x, target.y, n, n};
-  const LevelStore::Samples samples = render_store_->read_samples(level, whole);
+  LevelStore& store = *layer.spec.store;
+  const LevelStore::Samples samples = store.read_samples(level, whole);
   for (const TexelRect& rect : wrapped_texels(whole, n)) {
     TexelUpload upload{level, rect, {}, {}, {}};
     for (int j = 0; j < rect.height; ++j) {
       for (int i = 0; i < rect.width; ++i) {
         const auto at = static_cast<std::size_t>(rect.sample_y - target.y + j) * static_cast<std::size_t>(n) +
                         static_cast<std::size_t>(rect.sample_x - target.x + i);
-        render_store_->extend_bounds(level, samples.texels[at]);
+        store.extend_bounds(level, samples.texels[at]);
         upload.texels.push_back(samples.texels[at]);
         if (!samples.normals.empty()) upload.normals.push_back(samples.normals[at]);
         if (!samples.classes.empty()) upload.classes.push_back(samples.classes[at]);
       }
     }
-    out.bytes += upload.texels.size() * texel_bytes_;
+    out.bytes += upload.texels.size() * layer.texel_bytes;
     out.uploads.push_back(std::move(upload));
   }
 }
 
 StreamUpdate LevelStreamer::update(double x_m, double y_m, int first) {
-  LITTORAL_CHECK(first >= 0 && first < layout_.level_count(), "first level within the layout");
-  const std::vector<Int2> targets = layout_.origins_around(render_store_->viewer_cells(x_m),
-                                                          render_store_->viewer_cells(y_m));
-  const int coarsest = layout_.level_count() - 1;
-  StreamUpdate out;
-  out.first_current = first;
+  LITTORAL_CHECK(layers_.size() == 1, "one layer");
+  return update(x_m, y_m, std::vector<int>{first}).front();
+}
+
+std::vector<StreamUpdate> LevelStreamer::update(double x_m, double y_m, const std::vector<int>& first) {
+  LITTORAL_CHECK(first.size() == layers_.size(), "a first level per layer");
+  std::vector<std::vector<Int2>> targets;
+  std::vector<StreamUpdate> out(layers_.size());
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    const Layer& layer = *layers_[k];
+    LITTORAL_CHECK(first[k] >= 0 && first[k] < layer.spec.layout.level_count(), "first level within the layout");
+    targets.push_back(layer.spec.layout.origins_around(layer.spec.store->viewer_cells(x_m),
+                                                       layer.spec.store->viewer_cells(y_m)));
+    out[k].first_current = first[k];
+  }
   std::unique_lock lock(mutex_);
-  for (int l = first; l <= coarsest; ++l) caches_[static_cast<std::size_t>(l)]->target = targets[static_cast<std::size_t>(l)];
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    Layer& layer = *layers_[k];
+    for (int l = first[k]; l < layer.spec.layout.level_count(); ++l) {
+      layer.caches[static_cast<std::size_t>(l)]->target = targets[k][static_cast<std::size_t>(l)];
+    }
+  }
   work_.notify_all();
-  for (int l = coarsest; l >= first; --l) {
+  std::vector<bool> stopped(layers_.size(), false);
+  std::vector<bool> moved(layers_.size(), false);  // the layer's coarsest pending level has
+  std::size_t bytes_total = 0;
+  bool budget_bound = false;
+  for (const Job& job : order_) {
+    const auto k = static_cast<std::size_t>(job.layer);
+    Layer& layer = *layers_[k];
+    const int l = job.level;
+    if (stopped[k] || l < first[k]) continue;
     const auto index = static_cast<std::size_t>(l);
-    const Int2 target = targets[index];
-    if (gpu_valid_[index] && gpu_origin_[index] == target) continue;
-    Cache& cache = *caches_[index];
-    if (!holds(cache, target, 0) && l == coarsest) {
+    const Int2 target = targets[k][index];
+    if (layer.gpu_valid[index] && layer.gpu_origin[index] == target) continue;
+    // Once the budget binds, no finer level of any layer moves; a layer's coarsest pending
+    // level moves whatever the budget.
+    if (budget_bound && moved[k]) {
+      out[k].first_current = l + 1;
+      stopped[k] = true;
+      continue;
+    }
+    Cache& cache = *layer.caches[index];
+    const bool coarsest = l == layer.spec.layout.level_count() - 1;
+    if (!holds(cache, target, 0) && coarsest) {
       lock.unlock();
-      fill_blocking(l, target, out);
+      const std::size_t before = out[k].bytes;
+      fill_blocking(layer, l, target, out[k]);
+      bytes_total += out[k].bytes - before;
       lock.lock();
       ++counters_.blocking_fills;
-      counters_.texels_uploaded += static_cast<std::uint64_t>(layout_.n()) * layout_.n();
+      counters_.texels_uploaded += static_cast<std::uint64_t>(n_) * n_;
     } else if (!holds(cache, target, 0)) {
       ++counters_.levels_waiting;
       if (!cache.waiting_since) cache.waiting_since = Clock::now();
-      out.first_current = l + 1;
-      break;
+      out[k].first_current = l + 1;
+      stopped[k] = true;
+      continue;
     } else {
       const std::vector<SampleRect> strips =
-          gpu_valid_[index] ? exposed_samples(gpu_origin_[index], target, layout_.n())
-                            : std::vector<SampleRect>{{target.x, target.y, layout_.n(), layout_.n()}};
+          layer.gpu_valid[index] ? exposed_samples(layer.gpu_origin[index], target, n_)
+                                 : std::vector<SampleRect>{{target.x, target.y, n_, n_}};
       std::size_t bytes = 0;
-      for (const SampleRect& s : strips) bytes += static_cast<std::size_t>(s.area()) * texel_bytes_;
-      // Something moves every update, however small the budget: the coarsest pending level.
-      if (out.bytes > 0 && out.bytes + bytes > options_.budget_bytes) {
+      for (const SampleRect& r : strips) bytes += static_cast<std::size_t>(r.area()) * layer.texel_bytes;
+      // Something moves every update, however small the budget: each layer's coarsest pending level.
+      if (moved[k] && bytes_total > 0 && bytes_total + bytes > options_.budget_bytes) {
         ++counters_.levels_deferred;
-        out.first_current = l + 1;
-        break;
+        budget_bound = true;
+        out[k].first_current = l + 1;
+        stopped[k] = true;
+        continue;
       }
-      copy_out(l, strips, out);
+      const std::size_t before = out[k].bytes;
+      copy_out(layer, l, strips, out[k]);
+      bytes_total += out[k].bytes - before;
     }
-    gpu_origin_[index] = target;
-    gpu_valid_[index] = true;
+    moved[k] = true;
+    layer.gpu_origin[index] = target;
+    layer.gpu_valid[index] = true;
   }
-  counters_.bytes_uploaded += out.bytes;
   counters_.queue_depth = 0;
-  for (const auto& cache : caches_) counters_.queue_depth += cache->busy || needs_refresh(*cache);
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    counters_.bytes_uploaded += out[k].bytes;
+    for (const auto& cache : layers_[k]->caches) counters_.queue_depth += cache->busy || needs_refresh(*cache);
+  }
   return out;
 }
 
-std::optional<Texel> LevelStreamer::cached_texel(int level, std::int64_t x, std::int64_t y) const {
+std::optional<Texel> LevelStreamer::cached_texel(int level, std::int64_t x, std::int64_t y, int layer) const {
   const std::lock_guard lock(mutex_);
-  const Cache& cache = *caches_.at(static_cast<std::size_t>(level));
+  const Cache& cache = *layers_.at(static_cast<std::size_t>(layer))->caches.at(static_cast<std::size_t>(level));
   if (!cache.valid || x < cache.origin.x || y < cache.origin.y || x >= cache.origin.x + cache_n_ ||
       y >= cache.origin.y + cache_n_) {
     return std::nullopt;
@@ -248,17 +326,24 @@ StreamCounters LevelStreamer::counters() const {
 bool LevelStreamer::wait_idle(std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
   return served_.wait_for(lock, timeout, [&] {
-    return std::none_of(caches_.begin(), caches_.end(),
-                        [&](const auto& cache) { return cache->busy || needs_refresh(*cache); });
+    return std::none_of(layers_.begin(), layers_.end(), [&](const auto& layer) {
+      return std::any_of(layer->caches.begin(), layer->caches.end(),
+                         [&](const auto& cache) { return cache->busy || needs_refresh(*cache); });
+    });
   });
 }
 
 std::size_t LevelStreamer::cache_bytes_per_level() const {
-  return static_cast<std::size_t>(cache_n_) * static_cast<std::size_t>(cache_n_) * texel_bytes_;
+  return static_cast<std::size_t>(cache_n_) * static_cast<std::size_t>(cache_n_) * layers_.front()->texel_bytes;
 }
 
 std::size_t LevelStreamer::cache_bytes() const {
-  return cache_bytes_per_level() * caches_.size();
+  std::size_t bytes = 0;
+  for (const auto& layer : layers_) {
+    bytes += static_cast<std::size_t>(cache_n_) * static_cast<std::size_t>(cache_n_) * layer->texel_bytes *
+             layer->caches.size();
+  }
+  return bytes;
 }
 
 StreamUpdate update_level_data(LevelStore& store, LevelStreamer* streamer, double x_m, double y_m,

@@ -1,21 +1,24 @@
 #pragma once
-// Asynchronous streaming of the clipmap's level data (Losasso & Hoppe 2004, sec. 4; the
-// design card's "streaming never stalls a frame"). I/O threads, each with its own LevelStore and
-// so its own GDAL handles, keep a CPU cache per level: the level's n x n window plus a guard of
-// g cells on every side (n + 2g a side, wrapped toroidally), recentred, coarse levels first, when
+// Asynchronous streaming of the clipmap's level data (Losasso & Hoppe 2004, sec. 4;
+// docs/design.md, "streaming never stalls a frame"). One streamer serves every layer of a level
+// set (level_set.hpp: the land's and the water's), with one pool of I/O threads and one byte
+// budget. The I/O threads, each with its own LevelStore per layer and so its own GDAL handles,
+// keep a CPU cache per layer and level: the level's n x n window plus a guard of g cells on every
+// side (n + 2g a side, wrapped toroidally), recentred, coarse levels first (of any layer), when
 // the level's target comes within g/2 of the cache's edge. The render thread's update() never
-// reads the package: for each level from the coarsest down it copies the texels its texture
-// lacks for the level's target (toroidal strips) out of the cache, within a per-update byte
-// budget. A level whose cache does not yet hold its target, or that the budget defers, is not
-// current, and neither are the finer ones this update: update() reports the finest level from
-// which every level is current, and the renderer draws from there (the coarser level fills the
-// square, as when a high viewer drops levels) — detail goes, never a hole, never a wait.
-// The one exception: when the coarsest level has nothing to draw at its target (the first frame,
-// a teleport), the render thread reads it itself (counted as a blocking fill), since there is no
-// coarser level to fall back on. Batch rendering does not stream (every frame complete and
-// deterministic: LevelStore::update); `littoral fly` does. Either layer streams: the I/O threads'
-// stores take the render store's layer, level offset and sea-beyond-data setting. Plain C++
-// (threads), no GL.
+// reads the package: for each level from the coarsest down (the layers' levels in the order of
+// their cells' size) it copies the texels its texture lacks for the level's target (toroidal
+// strips) out of the cache, within one byte budget per update for all the layers. A level whose
+// cache does not yet hold its target is not current, and neither are that layer's finer ones
+// this update; once the budget binds, no finer level of any layer is: update() reports, per
+// layer, the finest level from which every level is current, and the renderer draws from there
+// (the coarser level fills the square, as when a high viewer drops levels) — detail goes, never
+// a hole, never a wait. Each layer's coarsest pending level always moves, whatever the budget;
+// when it has nothing to draw at its target (the first frame, a teleport), the render thread
+// reads it itself (counted as a blocking fill), since there is no coarser level to fall back on.
+// Batch rendering does not stream (every frame complete and deterministic: LevelStore::update);
+// `littoral fly` does. The I/O threads' stores take each render store's layer, level offset and
+// sea-beyond-data setting. Plain C++ (threads), no GL.
 
 #include "clipmap/level_store.hpp"
 
@@ -68,50 +71,68 @@ struct StreamUpdate {
   std::size_t bytes = 0;    // texture bytes in `uploads`
 };
 
+// One layer a streamer serves: the renderer's own store of it (its cell geometry, the delta
+// bounds the streamer grows, the blocking fill's reader; not owned) over `layout`, whose level 0
+// is level `offset` of the level set (the order in which the layers' levels are served: larger
+// cells first).
+struct StreamLayer {
+  LevelStore* store = nullptr;
+  ClipmapLayout layout{7, 1};
+  int offset = 0;
+};
+
 class LevelStreamer {
  public:
-  // `render_store` is the renderer's own store over the same package and layout: its cell
-  // geometry, the delta bounds the streamer grows, and the blocking fill's reader. Not owned.
+  LevelStreamer(const package::TerrainPackage& package, const geo::SceneFrame& frame,
+                std::vector<StreamLayer> layers, StreamOptions options);
+  // One layer: `render_store` over `layout`.
   LevelStreamer(const package::TerrainPackage& package, const geo::SceneFrame& frame,
                 const ClipmapLayout& layout, LevelStore& render_store, StreamOptions options);
   ~LevelStreamer();
   LevelStreamer(const LevelStreamer&) = delete;
   LevelStreamer& operator=(const LevelStreamer&) = delete;
 
-  // The viewer's map-frame position; levels finer than `first` are neither requested nor updated.
+  // The viewer's map-frame position; each layer's levels finer than its `first` are neither
+  // requested nor updated. One update per layer, in the layers' order.
+  std::vector<StreamUpdate> update(double x_m, double y_m, const std::vector<int>& first);
+  // The one layer's (a streamer of one layer).
   StreamUpdate update(double x_m, double y_m, int first);
 
-  // The cached texel of vertex (X, Y) of a level, if its cache holds it (no I/O).
-  std::optional<Texel> cached_texel(int level, std::int64_t x, std::int64_t y) const;
+  // The cached texel of vertex (X, Y) of a layer's level, if its cache holds it (no I/O).
+  std::optional<Texel> cached_texel(int level, std::int64_t x, std::int64_t y, int layer = 0) const;
 
   StreamCounters counters() const;
   // Blocks until every requested cache holds its target's window with room to spare (tests and
   // benchmarks only; the renderer never calls it). False if that took longer than `timeout`.
   bool wait_idle(std::chrono::milliseconds timeout) const;
-  // CPU memory of one level's cache and of all of them (fixed by n, g and the level count).
+  // CPU memory of one level's cache (the first layer's) and of all the layers' (fixed by n, g
+  // and the level counts).
   std::size_t cache_bytes_per_level() const;
   std::size_t cache_bytes() const;
   const StreamOptions& options() const { return options_; }
 
  private:
   struct Cache;
+  struct Layer;
+  struct Job {
+    int layer = -1;
+    int level = -1;
+  };
   using Clock = std::chrono::steady_clock;
   bool holds(const Cache& cache, Int2 target, int slack) const;
   bool needs_refresh(const Cache& cache) const;
-  int next_job() const;  // the coarsest level whose cache needs refreshing and is not busy
+  // The layers' levels from the largest cells down (ties: the layers' order).
+  std::vector<Job> coarse_first() const;
+  Job next_job() const;  // the coarsest cache that needs refreshing and is not busy
   void io_loop(int thread);
-  void copy_out(int level, const std::vector<SampleRect>& strips, StreamUpdate& out);
-  void fill_blocking(int level, Int2 target, StreamUpdate& out);
+  void copy_out(const Layer& layer, int level, const std::vector<SampleRect>& strips, StreamUpdate& out);
+  void fill_blocking(const Layer& layer, int level, Int2 target, StreamUpdate& out);
 
-  const ClipmapLayout layout_;
-  LevelStore* render_store_;
   StreamOptions options_;
+  int n_;
   int cache_n_;       // n + 2g
-  std::size_t texel_bytes_;
-  std::vector<std::unique_ptr<Cache>> caches_;
-  std::vector<Int2> gpu_origin_;
-  std::vector<bool> gpu_valid_;
-  std::vector<std::unique_ptr<LevelStore>> readers_;  // one per I/O thread
+  std::vector<std::unique_ptr<Layer>> layers_;
+  std::vector<Job> order_;  // coarse_first(), once
   mutable std::mutex mutex_;
   mutable std::condition_variable work_;   // the I/O threads wait here for targets
   mutable std::condition_variable served_; // wait_idle() waits here

@@ -51,7 +51,7 @@ class ClipmapRenderer {
   bool splatting() const { return land_.splatting(); }
   // Streams the land levels from I/O threads from now on (clipmap/streamer.hpp).
   void enable_streaming(const clipmap::StreamOptions& options) { levels_.enable_streaming(options); }
-  const clipmap::LevelStreamer* streamer() const { return levels_.land_streamer(); }
+  const clipmap::LevelStreamer* streamer() const { return levels_.streamer(); }
   // Which finer levels are neither drawn nor updated for the sensor's height h above the
   // terrain under it (LevelDrop); kPixel by default.
   void set_level_drop(LevelDrop rule) { levels_.set_level_drop(rule); }

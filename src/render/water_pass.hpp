@@ -54,7 +54,8 @@ class WaterPass final : public Pass {
   const ocean::OceanSurface& ocean() const { return *ocean_; }
   const clipmap::LevelStore& store() const { return levels_->water_store(); }
   const clipmap::ClipmapLayout& layout() const { return levels_->layout(); }
-  const clipmap::LevelStreamer* streamer() const { return levels_->water_streamer(); }
+  // The level set's streamer (every layer's); null when the levels come synchronously.
+  const clipmap::LevelStreamer* streamer() const { return levels_->streamer(); }
 
  private:
   void upload_fields();

@@ -152,7 +152,6 @@ void plan_levels(const Scene& scene, const std::optional<PackageFacts>& package,
     land = default_land_levels(scene, package->manifest, l.n);
   }
   l.land_levels = clipmap ? land : std::optional<int>(0);
-  std::string what = clipmap ? "land" : "the sea under the reference mesh's land";
   if (plan.ocean.decision.in && package) {
     const double spacing = package->manifest.geotransform[1];
     l.water_finer = clipmap::water_levels_finer(spacing, scene.ocean->finest_cell_m);
@@ -161,17 +160,19 @@ void plan_levels(const Scene& scene, const std::optional<PackageFacts>& package,
   } else if (!plan.ocean.decision.in) {
     l.levels = land;
   }
-  if (plan.ocean.decision.in) what += clipmap ? " and sea" : "";
-  const auto count = [](const std::optional<int>& v, const char* unknown) {
-    return v ? std::to_string(*v) : std::string(unknown);
-  };
-  l.decision = {true, "n = " + std::to_string(l.n) + ", " +
-                          count(l.levels, "levels to cover the terrain from each sensor") +
-                          (l.levels ? " levels" : "") + " for the " + what +
-                          (plan.ocean.decision.in && l.water_finer > 0
-                               ? " (the " + std::to_string(l.water_finer) + " finest the sea's alone)"
-                               : std::string()) +
-                          ", level drop rule " + clipmap::to_string(l.drop) + ", " +
+  std::string layers;
+  if (!l.levels) {
+    layers = "levels to cover the terrain from each sensor (counted when the package is prepared)";
+  } else if (!plan.ocean.decision.in) {
+    layers = std::to_string(*l.levels) + " levels of land";
+  } else {
+    layers = std::to_string(*l.levels) + " levels: the sea on every level that holds it" +
+             (l.water_finer > 0 ? " (the " + std::to_string(l.water_finer) + " finest its alone)" : "") +
+             (clipmap ? ", the land on " + std::to_string(*land) + " from the package's cells"
+                      : ", the land the reference mesh's");
+  }
+  l.decision = {true, "n = " + std::to_string(l.n) + ", " + layers + ", level drop rule " +
+                          clipmap::to_string(l.drop) + ", " +
                           (l.streaming.in ? "streamed by " + std::to_string(l.io_threads) +
                                                 " I/O threads within " +
                                                 std::to_string(l.upload_budget_kib) + " KiB a frame"

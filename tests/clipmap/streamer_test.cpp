@@ -182,5 +182,72 @@ TEST_F(StreamerTest, EachUpdateKeepsToTheByteBudget) {
             std::size_t{n + 32} * (n + 32) * (sizeof(Texel) + kNormalQuadBytes + 1));
 }
 
+// One streamer for a level set's land and water layers (level_set.hpp): one pool of I/O threads
+// and one byte budget for both. The first update fills each layer's coarsest level in place;
+// then no update moves more bytes than the budget for the two together, the layers' levels
+// arrive coarse to fine (the water's finer-than-land level last), and both end current, equal
+// to direct reads of each layer.
+TEST_F(StreamerTest, OneStreamerOneBudgetForLandAndWater) {
+  const int n = 63;
+  const ClipmapLayout land_layout(n, 3), water_layout(n, 5, 1);
+  LevelStore land(*package_, frame_, land_layout), land_direct(*package_, frame_, land_layout);
+  LevelStore water(*package_, frame_, water_layout, StoreLayer::kWater, -1);
+  LevelStore water_direct(*package_, frame_, water_layout, StoreLayer::kWater, -1);
+  for (LevelStore* store : {&water, &water_direct}) store->set_sea_beyond_data(true);
+  StreamOptions options;
+  const std::size_t land_bytes = std::size_t{n} * n * (sizeof(Texel) + kNormalQuadBytes + 1);
+  options.budget_bytes = land_bytes + land_bytes / 2;
+  LevelStreamer streamer(*package_, frame_, {{&land, land_layout, 1}, {&water, water_layout, 0}}, options);
+  Mirror land_mirror(n, 3);
+  std::vector<ToroidalBuffer<Texel>> water_mirror(5, ToroidalBuffer<Texel>(n));
+  const auto apply = [&](const std::vector<StreamUpdate>& updates) {
+    land_mirror.apply(updates[0]);
+    for (const TexelUpload& upload : updates[1].uploads) {
+      for (int j = 0; j < upload.rect.height; ++j) {
+        for (int i = 0; i < upload.rect.width; ++i) {
+          water_mirror[static_cast<std::size_t>(upload.level)].at(upload.rect.sample_x + i, upload.rect.sample_y + j) =
+              upload.texels[static_cast<std::size_t>(j) * upload.rect.width + i];
+        }
+      }
+    }
+  };
+  const double x = 1500.0, y = -800.0;
+  const std::vector<StreamUpdate> start = streamer.update(x, y, {0, 0});
+  apply(start);
+  EXPECT_EQ(start[0].first_current, 2);  // each layer's coarsest, in place
+  EXPECT_EQ(start[1].first_current, 4);
+  EXPECT_EQ(streamer.counters().blocking_fills, 2u);
+  std::vector<std::pair<int, int>> firsts;
+  for (int k = 0; k < 12; ++k) {
+    ASSERT_TRUE(streamer.wait_idle(30s));
+    const std::vector<StreamUpdate> update = streamer.update(x, y, {0, 0});
+    apply(update);
+    EXPECT_LE(update[0].bytes + update[1].bytes, options.budget_bytes) << "update " << k;
+    firsts.emplace_back(update[0].first_current, update[1].first_current);
+  }
+  EXPECT_EQ(firsts.back(), std::make_pair(0, 0));
+  for (std::size_t k = 1; k < firsts.size(); ++k) {  // detail only ever arrives
+    EXPECT_LE(firsts[k].first, firsts[k - 1].first);
+    EXPECT_LE(firsts[k].second, firsts[k - 1].second);
+  }
+  EXPECT_GT(streamer.counters().levels_deferred, 0u);  // the budget bound across the layers
+  expect_current(land_layout, land_direct, land_mirror, x, y, 0, "land");
+  const std::vector<Int2> origins =
+      water_layout.origins_around(water_direct.viewer_cells(x), water_direct.viewer_cells(y));
+  for (int level = 0; level < 5; ++level) {
+    const Int2 o = origins[static_cast<std::size_t>(level)];
+    for (const auto& [i, j] : {std::pair{0, 0}, {n - 1, 0}, {0, n - 1}, {n - 1, n - 1}, {31, 17}}) {
+      const Texel expected = water_direct.texel_at(level, o.x + i, o.y + j);
+      const Texel got = water_mirror[static_cast<std::size_t>(level)].at(o.x + i, o.y + j);
+      for (std::size_t c = 0; c < 4; ++c) {
+        ASSERT_TRUE(got[c] == expected[c] || (std::isnan(got[c]) && std::isnan(expected[c])))
+            << "water level " << level << " vertex " << o.x + i << "," << o.y + j;
+      }
+    }
+  }
+  EXPECT_EQ(streamer.cache_bytes(),
+            std::size_t{n + 32} * (n + 32) * ((sizeof(Texel) + kNormalQuadBytes + 1) * 3 + sizeof(Texel) * 5));
+}
+
 }  // namespace
 }  // namespace littoral::clipmap
