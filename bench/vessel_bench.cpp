@@ -1,4 +1,4 @@
-// Boat dynamics, error against run time (issue 8): a 10 m Wigley hull under way with its rudder
+// Boat dynamics, error against run time: a 10 m Wigley hull under way with its rudder
 // over (thrust 2 kN, rudder 10 degrees) for 10 s in calm water and in a 10 m/s wind sea (FFT
 // ocean, N = 64, through OceanWater), swept over
 //   the frame step dt (1/15 ... 1/1000 s; the body sub-steps inside as it needs), against a

@@ -1,6 +1,6 @@
 #pragma once
-// A DEM refined by an integer factor with seeded fractal detail: the benchmark's "large package"
-// (issue 4), after the terrain synthesis of Losasso & Hoppe 2004 (coarse terrain plus
+// A DEM refined by an integer factor with seeded fractal detail: the benchmark's "large package",
+// after the terrain synthesis of Losasso & Hoppe 2004 (coarse terrain plus
 // random detail at the finer levels, with a magnitude that continues the coarse data's). Each
 // refined cell is the Catmull-Rom bicubic value of the source at its centre plus, for each
 // octave k = 1 .. log2(factor) (wavelength s / 2^k, s the source's cell), smoothly interpolated

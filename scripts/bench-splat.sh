@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The land-cover splatting's cost (issue 5): a 4 s, 20-frame flight over the Lanjaron orchards
+# The land-cover splatting's cost: a 4 s, 20-frame flight over the Lanjaron orchards
 # (bench/scenes/orchard_flight.toml, 640 x 360, visual + LWIR) rendered with splatting and
 # without it ([land_cover] splat = false: hard class edges, class means), twice each in turn,
 # medians over frames 1-19 of both runs. CSV to out/bench/splat.csv; per-frame timings to

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The water pass's cost per frame (issue 6): a 2 s flight at 100 m/s along the Kilauea coast
+# The water pass's cost per frame: a 2 s flight at 100 m/s along the Kilauea coast
 # (bench/scenes/coast_flight.toml), rendered with its [ocean] table and without it (the same
 # flight, land only), medians over frames 1-19 (frame 0 fills every level). CSV to
 # out/bench/water.csv; the per-frame timings to out/bench/water_{sea,land}_frames.csv.

@@ -1,5 +1,5 @@
 #version 450 core
-// The water pass on the clipmap (issue 6): the same attribute-less region draws as
+// The water pass on the clipmap: the same attribute-less region draws as
 // clipmap_terrain.vert, over the water levels of the level store (level_store.hpp, water layer),
 // each texel the still-water point's delta from its lattice position and the depth there (NaN:
 // not sea). Each vertex moves by the FFT ocean's choppy displacement and height

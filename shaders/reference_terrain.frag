@@ -51,7 +51,7 @@ flat in uint v_class;
 uniform vec3 class_albedo[32];  // negative: no class
 #endif
 #ifdef SPLAT
-// Splatting (issue 5, item 3). The class layer holds each vertex's class; the fragment's place
+// Splatting. The class layer holds each vertex's class; the fragment's place
 // in its level (v_level_cells) is displaced by periodic noise of splat_amplitude cells, so that
 // boundaries do not follow the raster, and the classes of the four vertices around it are
 // weighted bilinearly, sharpened (w^4, renormalised: the transition is about a third of a cell

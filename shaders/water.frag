@@ -1,5 +1,5 @@
 #version 450 core
-// The sea's fragments (issue 6): range as the terrain's; the normal from the cascades' slopes
+// The sea's fragments: range as the terrain's; the normal from the cascades' slopes
 // (filtered by the hardware's mipmaps to the pixel's footprint, blended over depth bands like the
 // displacement); the G-buffer's surface attachment gets that normal and the sea-water class, so
 // the ladar and infrared passes see the waves (ladar/laser_surface.hpp, lcc/infrared.hpp).

@@ -1,5 +1,5 @@
 #pragma once
-// The flythrough's camera and keys (issue 7, item 4), without GL or GLFW: a free-flying sensor
+// The flythrough's camera and keys, without GL or GLFW: a free-flying sensor
 // in the scene frame moved by held keys and mouse drags, and the one-shot keys that change the
 // speed, the altitude hold, the sensor mode, take a screenshot or quit.
 //   W / S      forward / back (along the view; level while the altitude is held)

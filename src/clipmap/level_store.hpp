@@ -24,7 +24,7 @@
 // a step of one cell), turned into ENU by the vertex's map-to-ENU Jacobian. The geoid's own
 // slope (under 1e-4) is left out.
 //
-// The water layer (the ocean's water pass, issue 6) is a second store over the same package with
+// The water layer (the ocean's water pass, render/water_pass.hpp) is a second store over the same package with
 // its own levels, which may start finer than the package (level_offset < 0: cells of s_0 / 2^k,
 // bilinear between the package's cells, so the waves get vertices at or under 1 m). Its texel
 // holds the still-water point instead of the terrain's:

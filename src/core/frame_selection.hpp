@@ -1,5 +1,5 @@
 #pragma once
-// Which frames of a scenario one `littoral render` writes (issue 7, item 3): a range from
+// Which frames of a scenario one `littoral render` writes: a range from
 // --frames A:B and a shard from --shard i/N. Shards split the range into N contiguous blocks as
 // even as possible (block i: [A + floor(i M / N), A + floor((i + 1) M / N)), M = B - A), so
 // every frame belongs to exactly one shard and a shard renders consecutive frames (the clipmap

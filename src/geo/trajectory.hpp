@@ -1,5 +1,5 @@
 #pragma once
-// A sensor's pose over time (issue 7, item 3): keyframes of position and attitude interpolated
+// A sensor's pose over time: keyframes of position and attitude interpolated
 // by cubic Hermite splines in the scene frame (x, y east/north on the transverse Mercator grid,
 // z the ellipsoidal height) with tangents from the weighted secants of the neighbouring keys
 // (exact for motion of constant acceleration; one-sided at the ends, so two keys give constant

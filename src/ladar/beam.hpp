@@ -1,5 +1,5 @@
 #pragma once
-// The flash ladar's transmitter (DESIGN.md, "Flash ladar"): a point source at the sensor whose
+// The flash ladar's transmitter (docs/design.md, "Flash ladar"): a point source at the sensor whose
 // radiant intensity falls off as a Gaussian in the angle phi from the beam axis,
 //   I(phi) = I0 exp(-phi^2 / (2 sigma1^2)),
 // normalised so that the intensity integrates to the peak power over the whole sphere:

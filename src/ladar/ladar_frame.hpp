@@ -1,5 +1,5 @@
 #pragma once
-// One flash-ladar frame from the renderer's G-buffer (issue 7, item 2): the G-buffer holds, at
+// One flash-ladar frame from the renderer's G-buffer: the G-buffer holds, at
 // n x n samples per detector, the range, unit normal and class of the surface each sample's
 // pinhole ray meets; every sample gets its exact direction and focal-plane solid angle
 // Omega = cos^3(alpha) / f^2 (alpha off the optical axis, f the sample grid's focal length in

@@ -1,5 +1,5 @@
 #pragma once
-// Reflection at the laser line (DESIGN.md, "Flash ladar: reflection"): per material class a
+// Reflection at the laser line (docs/design.md, "Flash ladar: reflection"): per material class a
 // normalised Blinn-Phong BRDF with the class's in-band diffuse reflectance rho_d, specular
 // coefficient k_s and exponent s (lcc/material_table.hpp),
 //   f(l, v) = rho_d / pi + k_s F (s + 8) / (8 pi) (n . h)^s,   h = (l + v) / |l + v|,

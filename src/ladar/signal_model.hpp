@@ -1,5 +1,5 @@
 #pragma once
-// The flash-ladar signal model (DESIGN.md, "Flash ladar"; issue 7, item 1), per G-buffer sample
+// The flash-ladar signal model (docs/design.md, "Flash ladar"), per G-buffer sample
 // and per detector. A sample at range R along unit direction d, seeing a surface of normal n
 // and BRDF f, within solid angle Omega of the focal plane, gives at the receiver aperture
 //   laser    E_L = eta I(phi) f_mono cos(theta_i) Omega T(R)^2 / R^2            (W/m^2)

@@ -1,5 +1,5 @@
 #pragma once
-// In-band infrared radiance of the land (issue 5, items 4-6): switching to a band converts every
+// In-band infrared radiance of the land: switching to a band converts every
 // material class's apparent temperature and emissivity to in-band radiance once (Planck band
 // integral, lcc/material_table.hpp), then each pixel of the G-buffer (range, normal, class) gets
 //   L = tau(R) [eps B(T) + (1 - eps) (L_sky + E_sun tau_sun cos(theta_s) / pi)] + L_path,

@@ -41,7 +41,7 @@ struct MaterialProperties {
   double laser_reflectance(double wavelength_m) const;
 };
 
-// Codes of the materials a table holds beyond the land-cover classes (boats' parts, issue 8):
+// Codes of the materials a table holds beyond the land-cover classes (boats' parts):
 // from here to 254 (255 is "no class"), in the order they were added.
 inline constexpr int kFirstExtraMaterial = 128;
 inline constexpr int kLastExtraMaterial = 254;

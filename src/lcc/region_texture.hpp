@@ -1,5 +1,5 @@
 #pragma once
-// Tileable representative regions (issue 5, item 2): per material class a small periodic
+// Tileable representative regions: per material class a small periodic
 // attribute texture that the land pass tiles in world space and splats across class boundaries
 // (shaders/reference_terrain.frag). A region is synthesized from periodic gradient noise (fBm
 // whose lattice periods divide the tile, so it wraps seamlessly) with the class's contrast and

@@ -3,7 +3,7 @@
 // depth bands, blended by the local depth; whitecap foam (foam.hpp); and the physics query
 // that boats and tests use. Plain C++; the renderer uploads the same fields it samples here.
 //
-// Littoral depth (Tessendorf 2001 sec. 3.2 gives omega^2 = g k tanh(k h); DESIGN.md "Ocean"):
+// Littoral depth (Tessendorf 2001 sec. 3.2 gives omega^2 = g k tanh(k h); docs/design.md "Ocean"):
 // each depth band d has its own cascades, with the same random amplitudes as deep water but
 // the dispersion at depth d and the spectrum shoaled to d (sea_state.hpp), its significant
 // height capped at breaking_ratio * d (a saturated surf zone, Thornton & Guza 1982 give

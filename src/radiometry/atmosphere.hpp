@@ -1,5 +1,5 @@
 #pragma once
-// In-band atmospheric transmission and path radiance along a slant path (DESIGN.md, "Flash
+// In-band atmospheric transmission and path radiance along a slant path (docs/design.md, "Flash
 // ladar and passive radiance: propagation"): from a table over sensor altitude, target altitude
 // and slant range, as a MODTRAN run produces it, interpolated trilinearly; or, by default,
 // Beer-Lambert with an extinction coefficient that falls off exponentially with altitude,

@@ -1,5 +1,5 @@
 #pragma once
-// Sky radiance by direction as a cubemap (issue 5, item 5): six square faces over the ENU unit
+// Sky radiance by direction as a cubemap: six square faces over the ENU unit
 // cube, with OpenGL's face order and texel orientation (cube x, y, z = east, north, up), so the
 // same faces sample identically on the CPU (the IR passes, bilinear within a face) and in a GL
 // cubemap. Made procedurally — the clear-sky IR model below — or resampled from a user's

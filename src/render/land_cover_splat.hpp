@@ -1,5 +1,5 @@
 #pragma once
-// The GPU side of land-cover splatting (issue 5, items 2-3; shaders/reference_terrain.frag with
+// The GPU side of land-cover splatting (shaders/reference_terrain.frag with
 // SPLAT): every material class's tileable region (lcc/region_texture.hpp) in one mipmapped,
 // repeating texture array (layer = class code; RGBA16F with the visual pass — albedo multiplier
 // and variation — R16F variation alone without it, so a scene without a visual image builds no

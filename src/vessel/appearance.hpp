@@ -1,5 +1,5 @@
 #pragma once
-// What the sensors see of the boats (issue 8, item 1): every hull part (vessel/hull.hpp) gets a
+// What the sensors see of the boats: every hull part (vessel/hull.hpp) gets a
 // material of its own, a row of the scene's material table (albedo, apparent-temperature model,
 // emissivity per IR band, laser reflectance, Blinn-Phong; lcc/material_table.hpp) added as an
 // extra code: the row of its [[boat.part]]'s base class (vessel_hull by default) with the

@@ -1,5 +1,5 @@
 #pragma once
-// A waypoint autopilot for a boat (issue 8, item 4): it steers along the geodesic from the boat
+// A waypoint autopilot for a boat: it steers along the geodesic from the boat
 // to its next waypoint (GeographicLib's WGS84 geodesic azimuth, so waypoints may be far apart and
 // far from the scene's anchor) and holds a cruise speed with the stern thruster. Rudder: a PD law
 // on the heading error (true headings, the boat's from a point on its bow line) and the yaw rate;

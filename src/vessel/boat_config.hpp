@@ -18,7 +18,7 @@ namespace littoral::vessel {
 // in every pass. Body frame: x to the bow, y to port, z up, z = 0 the design waterline.
 enum class HullShape { kBox, kWigley, kPlaning, kObj };
 
-// A boat part's material for every sensor (issue 8, item 1): the row of the material class
+// A boat part's material for every sensor: the row of the material class
 // `base` (data/materials/materials.csv; default vessel_hull) with any of these replaced; an OBJ
 // part's visual albedo, specular and shininess default to its .mtl's Kd, Ks and Ns. Checked
 // against the hull's parts (and `base` against the classes) when the fleet is built.

@@ -1,5 +1,5 @@
 #pragma once
-// The boats of a scene (issue 8, item 4): each [[boat]] table made a Vessel (hull, mass from the
+// The boats of a scene: each [[boat]] table made a Vessel (hull, mass from the
 // design draft, radii of gyration 0.35 B, 0.25 L, 0.25 L, added mass 5 % / 50 % / 50 % of the
 // mass in surge / sway / heave, a stern thruster, the water sampled under the hull on a grid of
 // L / 20 once a step unless the boat says otherwise) and moved together from the scene's start time

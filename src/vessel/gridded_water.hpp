@@ -1,7 +1,7 @@
 #pragma once
 // The water under a hull, sampled once on a regular grid over the hull's footprint and
 // interpolated bilinearly (height and velocity) at each vertex: what makes a fine hull at a
-// fine step affordable in waves (issue 8's target, 5,000 facets at 1 kHz), where querying the
+// fine step affordable in waves (the target of 5,000 facets at 1 kHz on one core), where querying the
 // ocean at every vertex for every force evaluation dominates. Vessel::step builds one a step
 // when VesselConfig::water_grid_m > 0, over the footprint the hull can reach in that step; the
 // error against the exact per-vertex query is measured by bench/vessel_bench.cpp. Points

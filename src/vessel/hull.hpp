@@ -4,7 +4,7 @@
 // by the divergence theorem (Mirtich 1996, "Fast and accurate computation of polyhedral mass
 // properties": volume, centroid and inertia of the enclosed solid as sums over signed
 // tetrahedra from the origin), and the watertightness check the hydrostatics rely on: every
-// edge used exactly twice, in opposite directions. Plain C++ (issue 8, item 1).
+// edge used exactly twice, in opposite directions. Plain C++.
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// Forces on a faceted hull from the water (issue 8, item 2; DESIGN.md "Boats"). Each facet is
+// Forces on a faceted hull from the water (docs/design.md "Boats"). Each facet is
 // clipped at the water surface (the surface height taken at its vertices, linear between); on
 // the immersed part:
 //   hydrostatic  dF = -rho g d n dA, d the depth below the surface (linear over the facet), at

@@ -1,7 +1,7 @@
 #pragma once
 // A boat: a rigid body with six degrees of freedom (position of the centre of gravity, a unit
 // quaternion for the orientation) moved by gravity, the hull forces of hull_forces.hpp and a
-// stern thruster (issue 8, item 3). Integration: kick-drift-kick leapfrog (velocity Verlet,
+// stern thruster. Integration: kick-drift-kick leapfrog (velocity Verlet,
 // second order, symplectic for the conservative forces; one force evaluation a sub-step), in
 // sub-steps chosen from the stiffness before each one:
 //   h <= 0.2 / omega_max, omega_max the largest of the heave, roll and pitch natural

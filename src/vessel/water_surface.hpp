@@ -1,5 +1,5 @@
 #pragma once
-// The one interface through which boats see the water (DESIGN.md, "Dependencies point down"):
+// The one interface through which boats see the water (docs/design.md, "Dependencies point down"):
 // the height of the total instantaneous surface (waves plus every wake, once the wake issue adds
 // them) and the water's velocity at a horizontal position of the scene frame. Calm water here;
 // the FFT ocean adapts to it in ocean_water.hpp.

@@ -1,4 +1,4 @@
-// The level store's water layer (issue 6, "Littoral" and "Shared LOD") on a real coast: the
+// The level store's water layer (docs/design.md, "Ocean" and "One level set for land and sea") on a real coast: the
 // Kilauea 30 m DEM with the ETOPO5 bathymetry under it. Sea vertices carry the still-water point
 // (the geoid) and the depth of the terrain under it; land stays dry; the land's edge cells get a
 // still shoreline so the two passes meet; levels finer than the package interpolate it and nest

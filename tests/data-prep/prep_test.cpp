@@ -74,7 +74,7 @@ TEST_F(LanjaronPrepTest, ClassesAreGdalwarpNearestThroughTheLegendAndKeepTheirSh
       total += 1;
     }
   }
-  // Shares against the source raster's own counts (docs: ../shared/data/MANIFEST.md).
+  // Shares against the source raster's own counts (data/README.md).
   const std::map<std::int64_t, double> source{{323, 114032}, {322, 42939}, {333, 38553},
                                               {223, 30600}, {321, 24941}, {512, 2881}};
   const double source_total = 474.0 * 745.0;

@@ -148,7 +148,7 @@ TEST(SceneFrameTest, NorthingOnCentralMeridianIsMeridianArc) {
   }
 }
 
-// At 10 km the surface lies about d²/2R = 7.8 m below the tangent plane (DESIGN.md).
+// At 10 km the surface lies about d²/2R = 7.8 m below the tangent plane (docs/design.md).
 TEST(SceneFrameTest, EnuShowsEarthCurvature) {
   const GeodeticPosition anchor{0.0, 0.0, 0.0};
   const SceneFrame frame(anchor);

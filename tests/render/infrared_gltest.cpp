@@ -1,5 +1,5 @@
-// The LWIR and MWIR images of the real Lanjaron DTM with its CORINE land cover (issue 5, "done
-// means"): over level ground (slopes under 10 degrees: the sierra has little flat land) away
+// The LWIR and MWIR images of the real Lanjaron DTM with its CORINE land cover: over level
+// ground (slopes under 10 degrees: the sierra has little flat land) away
 // from class boundaries, each class's mean LWIR radiance (its region's temperature variation
 // averaging out) is within 2 % of the class table's
 // Planck radiance (eps B(T) plus the reflected sky, computed here from the table); switching

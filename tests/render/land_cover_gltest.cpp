@@ -1,4 +1,4 @@
-// Land-cover splatting on the real Lanjaron DTM with its CORINE classes (issue 5, items 2-3):
+// Land-cover splatting on the real Lanjaron DTM with its CORINE classes:
 // class edges are blended and displaced by the boundary noise (only near boundaries), the
 // regions vary near the sensor and filter to the class mean far from it, without shimmer under
 // sub-pixel motion; the IR and visual images follow each region's variation; user region

@@ -1,4 +1,4 @@
-// The water pass on a real coast (issue 6), and boats on it (issue 8): the Kilauea 30 m DEM with the ETOPO5 bathymetry.
+// The water pass on a real coast, and boats on it: the Kilauea 30 m DEM with the ETOPO5 bathymetry.
 // The drawn sea is the physics query's surface (a nadir view's ranges against rays traced on the
 // CPU through OceanSurface::sample); the G-buffer holds the sea-water class and the waves' normals
 // for the ladar and IR passes; the same seed and time give the same bytes and time moves the
@@ -271,7 +271,7 @@ BoatConfig patrol_boat() {
   return boat;
 }
 
-// Boats (issue 8, item 4): a Wigley hull under a nadir camera is drawn with its deck at the
+// Boats: a Wigley hull under a nadir camera is drawn with its deck at the
 // freeboard above the sea level and the vessel_hull class in the G-buffer, radiates as that class
 // in the LWIR, and moves ahead in later frames; the sidecar's ground truth follows it.
 TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
@@ -320,7 +320,7 @@ TEST_F(WaterGLTest, BoatsAreDrawnInEveryPassAndMove) {
   EXPECT_NE(later.images.range_m[centre], first.images.range_m[centre]);
 }
 
-// Boats' parts and hot spots (issue 8, item 1): the patrol boat's deck painted red with its own
+// Boats' parts and hot spots: the patrol boat's deck painted red with its own
 // laser reflectance and LWIR emissivity, and an engine hot spot of 420 K and 1.5 m on the deck
 // amidships, under a nadir camera 80 m up (0.66 m pixels): deck pixels carry the deck's code
 // and, away from the spot, exactly its row's temperature at the sun's elevation; the hottest

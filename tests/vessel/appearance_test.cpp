@@ -1,4 +1,4 @@
-// Boats' parts and their materials (issue 8, item 1): the parametric hulls' "hull" and "deck",
+// Boats' parts and their materials: the parametric hulls' "hull" and "deck",
 // an OBJ's usemtl parts with their .mtl colours (and a usemtl without one refused), each part's
 // row in the fleet's material table (the base class's, the scene's values replacing it), errors
 // naming the part and the hull's parts, and the hot spots' temperature field against its

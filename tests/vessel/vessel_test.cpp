@@ -1,4 +1,4 @@
-// The 6-DOF boat against naval-architecture closed forms (issue 8): a box barge floats at the
+// The 6-DOF boat against naval-architecture closed forms: a box barge floats at the
 // draft m / (rho L B); its heave period is 2 pi sqrt((m + a33) / (rho g Awp)); the MSS 80 x 20 x
 // 6 m box ship has GM = 0.556 m, heave 6.95 s and roll 21.5 s; energy is conserved in calm water
 // without damping; and the stiff and extreme cases stay finite and bounded.
