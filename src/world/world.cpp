@@ -47,10 +47,14 @@ World::World(const Scene& scene, const Plan& plan)
     still_water_.emplace(*package_, frame_, beyond);
   }
   if (plan.terrain.renderer == TerrainRenderer::kReference) {
-    // The scene's DEM as it configures it (window, band, offset), or its package's elevation; a
-    // package prepared from the DEM for the sea alone leaves the land as the DEM gives it.
-    const terrain::DemSource dem =
-        scene.terrain.package ? package_as_dem(*package_) : terrain::DemSource(scene.terrain);
+    // The package's elevation where there is a package (the scene's, or the one prepared from
+    // its DEM for the sea: the land then lies on the sea's grid, datum and CRS), within the
+    // scene's window and with its height offset; else the scene's DEM as it configures it.
+    terrain::DemSource dem = package_ ? package_as_dem(*package_) : terrain::DemSource(scene.terrain);
+    if (package_ && !scene.terrain.package) {
+      dem.window = scene.terrain.window;
+      dem.height_offset_m = scene.terrain.height_offset_m;
+    }
     dem_ = terrain::probe_dem(dem, frame_);
     mesh_ = terrain::build_terrain_mesh(terrain::read_dem(dem, frame_), frame_);
     log::info("reference mesh: {} vertices, {} triangles", mesh_->vertex_count(), mesh_->triangle_count());
