@@ -39,7 +39,8 @@ littoral_test(ladar_test SOURCES ladar/beam_test.cpp ladar/signal_model_test.cpp
 littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp vessel/fleet_test.cpp vessel/autopilot_test.cpp
               vessel/appearance_test.cpp vessel/gridded_water_test.cpp
               DEPENDS littoral::vessel)
-littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp DEPENDS littoral::world littoral::dataprep)
+littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp data-prep/prep_fixtures.cpp
+              DEPENDS littoral::world littoral::dataprep)
 littoral_test(output_test SOURCES output/frame_writer_test.cpp DEPENDS littoral::output
               OpenImageIO::OpenImageIO)
 littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS littoral::gl)
@@ -53,6 +54,7 @@ littoral_test(land_cover_gltest GL LOCK dataprep SOURCES render/land_cover_gltes
               data-prep/prep_fixtures.cpp
               DEPENDS littoral::render littoral::dataprep littoral::output OpenImageIO::OpenImageIO)
 littoral_test(water_gltest GL LOCK dataprep SOURCES render/water_gltest.cpp render/support/flat_package.cpp
+              data-prep/prep_fixtures.cpp
               DEPENDS littoral::render littoral::dataprep)
 littoral_test(ladar_gltest GL SOURCES render/ladar_gltest.cpp render/support/flat_package.cpp
               DEPENDS littoral::render littoral::dataprep)

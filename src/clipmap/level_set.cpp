@@ -86,8 +86,9 @@ double LevelSet::surface_under_viewer(double x_m, double y_m) {
   return std::isnan(ground) ? sea : std::max(ground, sea);
 }
 
-LevelSetUpdate LevelSet::update(double x_m, double y_m, double height_m, double pixel_rad) {
-  LevelSetUpdate u;
+const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, double pixel_rad) {
+  update_ = LevelSetUpdate{};
+  LevelSetUpdate& u = update_;
   u.viewer_map = {x_m, y_m};
   // Signed over land alone (as Losasso & Hoppe's height); either side of the sea surface.
   const double surface = surface_under_viewer(x_m, y_m);
@@ -114,7 +115,6 @@ LevelSetUpdate LevelSet::update(double x_m, double y_m, double height_m, double 
     u.water_first = u.water.first_current;
     u.water_lowered = u.water.first_current > u.first;
   }
-  update_ = u;
   return u;
 }
 

@@ -86,7 +86,8 @@ class LevelSet {
   // Brings the layers to a viewer at map (x, y), `height_m` above the ellipsoid, whose pixels
   // subtend `pixel_rad`: one snap, one level decision (the height above the surface under the
   // viewer: the land's, or the sea level where the sea lies above it), every layer's texels.
-  LevelSetUpdate update(double x_m, double y_m, double height_m, double pixel_rad);
+  // The update is kept (last_update()) until the next: the passes upload from it.
+  const LevelSetUpdate& update(double x_m, double y_m, double height_m, double pixel_rad);
   const LevelSetUpdate& last_update() const { return update_; }
 
   // One culling rule for every layer (culling.hpp): whether the region of a level (unified

@@ -13,12 +13,17 @@ int positive_mod(std::int64_t value, int modulus) {
 
 }  // namespace
 
-clipmap::LevelSetUpdate update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
-                                      const SensorView& view) {
+const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
+                                             const SensorView& view) {
   const LocalPosition map = frame.to_local(frame.enu_to_geodetic(view.pose.position_enu));
   const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
                            static_cast<double>(view.intrinsics.width_px);
   return levels.update(map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad);
+}
+
+void upload_texels(GLuint texture, const clipmap::TexelUpload& upload) {
+  glTextureSubImage3D(texture, 0, upload.rect.x, upload.rect.y, upload.level, upload.rect.width,
+                      upload.rect.height, 1, GL_RGBA, GL_FLOAT, upload.texels.data());
 }
 
 ClipmapGeometry::ClipmapGeometry(int n) {

@@ -29,8 +29,12 @@ struct ClipmapDrawStats {
 
 // The level set's update for a view: the viewer's map position, its height and its pixels'
 // angle (the level decision's inputs).
-clipmap::LevelSetUpdate update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
-                                      const SensorView& view);
+const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
+                                             const SensorView& view);
+
+// Copies an upload's texels (RGBA32F) into its rectangle of its level's layer of `texture` (a
+// 2D array, one layer a level), for either layer's level texture.
+void upload_texels(GLuint texture, const clipmap::TexelUpload& upload);
 
 class ClipmapGeometry {
  public:

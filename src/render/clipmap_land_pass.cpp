@@ -82,9 +82,7 @@ void ClipmapLandPass::prepare(const SensorView&) {
   std::uint64_t texels = 0;
   for (const clipmap::TexelUpload& upload : update.land.uploads) {
     texels += upload.texels.size();
-    glTextureSubImage3D(elevation_.name(), 0, upload.rect.x, upload.rect.y, upload.level,
-                        upload.rect.width, upload.rect.height, 1, GL_RGBA, GL_FLOAT,
-                        upload.texels.data());
+    upload_texels(elevation_.name(), upload);
     const std::vector<std::int16_t> normals =
         clipmap::normal_texture_rows(upload.normals, upload.rect.width, upload.rect.height);
     glTextureSubImage3D(normals_.name(), 0, 2 * upload.rect.x, 2 * upload.rect.y, upload.level,

@@ -168,9 +168,7 @@ void WaterPass::prepare(const SensorView& view) {
   std::uint64_t texels = 0;
   for (const clipmap::TexelUpload& upload : update.water.uploads) {
     texels += upload.texels.size();
-    glTextureSubImage3D(levels_texture_.name(), 0, upload.rect.x, upload.rect.y, upload.level,
-                        upload.rect.width, upload.rect.height, 1, GL_RGBA, GL_FLOAT,
-                        upload.texels.data());
+    upload_texels(levels_texture_.name(), upload);
   }
   timings_.texels_uploaded = texels;
   timings_.levels_ms = milliseconds_since(start);

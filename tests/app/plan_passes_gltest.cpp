@@ -4,8 +4,8 @@
 // plan's entries say are in. Sensors are shrunk to a few pixels; the terrain packages are
 // prepared into a cache of the test's own. every_key.toml sets every key (a Hawaiian bathymetry
 // under the Lanjaron DTM, which prep refuses): its printed passes are held against the plan
-// itself. (package_terrain.toml names a package whose manifest is a stub for the reader's
-// tests, which neither `littoral plan` nor a render can open: PlanTest holds its plan.)
+// itself. (package_terrain.toml names a package whose manifest holds only what the reader's
+// tests need, which neither `littoral plan` nor a render can open: PlanTest holds its plan.)
 
 #include "app/cli_support.hpp"
 #include "app/session.hpp"

@@ -29,6 +29,14 @@ std::string prepare_lanjaron_with_land_cover(const std::string& test_name) {
   return options.out.string();
 }
 
+std::string prepare_kilauea_coast(const std::string& test_name) {
+  PrepOptions options = options_for(test_name, {data("kilauea/kilauea_utm_30m.nc")}, kilauea_anchor());
+  options.bathymetry = data("hawaii/etopo5_npacific_hawaii_0to360.nc");
+  options.src_srs = "EPSG:4326";  // for the ETOPO grid, which has no CRS of its own
+  run_quietly(options);
+  return options.out.string();
+}
+
 template <class T>
 Raster<T> read_raster(const std::string& path, GDALDataType type, int overview) {
   auto dataset = terrain::detail::open_raster(path);

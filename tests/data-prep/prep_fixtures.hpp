@@ -29,6 +29,11 @@ PrepReport run_quietly(const PrepOptions& options);
 // returns the package directory.
 std::string prepare_lanjaron_with_land_cover(const std::string& test_name);
 
+// Kilauea's 30 m DEM with the ETOPO5 topography-bathymetry under it (the coastal demo's terrain,
+// anchored at kilauea_anchor()), prepared into a fresh package for `test_name`; returns it.
+inline GeodeticPosition kilauea_anchor() { return {19.30, -155.20, 0.0}; }
+std::string prepare_kilauea_coast(const std::string& test_name);
+
 template <class T>
 struct Raster {
   int width = 0;

@@ -5,7 +5,7 @@
 // waves; an oblique view across the shore has no gap between land and sea; a scene without sea
 // or without an [ocean] table builds no ocean.
 
-#include "data-prep/prep.hpp"
+#include "data-prep/prep_fixtures.hpp"
 #include "gl/context.hpp"
 #include "lcc/material_table.hpp"
 #include "lcc/material_class.hpp"
@@ -26,22 +26,11 @@
 namespace littoral::render {
 namespace {
 
-constexpr GeodeticPosition kAnchor{19.30, -155.20, 0.0};
+const GeodeticPosition kAnchor = prep::test::kilauea_anchor();
 
 class WaterGLTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    const std::filesystem::path dir = test::fresh_output_dir("water_package");
-    prep::PrepOptions options;
-    options.dems = {(test::data_dir() / "kilauea/kilauea_utm_30m.nc").string()};
-    options.bathymetry = (test::data_dir() / "hawaii/etopo5_npacific_hawaii_0to360.nc").string();
-    options.src_srs = "EPSG:4326";
-    options.anchor = kAnchor;
-    options.out = dir / "package";
-    prep::Progress quiet(false);
-    prep::run_prep(options, quiet);
-    package_ = new std::string(options.out.string());
-  }
+  static void SetUpTestSuite() { package_ = new std::string(prep::test::prepare_kilauea_coast("water_package")); }
   static void TearDownTestSuite() { delete package_; }
   void SetUp() override { context_ = gl::create_headless_context(); }
 

@@ -4,7 +4,7 @@
 // where the mount is; the still water's depth and the sea level from the package; only what
 // the plan asks for is built.
 
-#include "data-prep/prep.hpp"
+#include "data-prep/prep_fixtures.hpp"
 #include "scene/plan.hpp"
 #include "support/test_paths.hpp"
 #include "terrain/geoid.hpp"
@@ -18,22 +18,11 @@
 namespace littoral::world {
 namespace {
 
-constexpr GeodeticPosition kAnchor{19.30, -155.20, 0.0};
+const GeodeticPosition kAnchor = prep::test::kilauea_anchor();
 
 class WorldTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    const std::filesystem::path dir = test::fresh_output_dir("world_package");
-    prep::PrepOptions options;
-    options.dems = {(test::data_dir() / "kilauea/kilauea_utm_30m.nc").string()};
-    options.bathymetry = (test::data_dir() / "hawaii/etopo5_npacific_hawaii_0to360.nc").string();
-    options.src_srs = "EPSG:4326";
-    options.anchor = kAnchor;
-    options.out = dir / "package";
-    prep::Progress quiet(false);
-    prep::run_prep(options, quiet);
-    package_ = new std::string(options.out.string());
-  }
+  static void SetUpTestSuite() { package_ = new std::string(prep::test::prepare_kilauea_coast("world_package")); }
   static void TearDownTestSuite() { delete package_; }
 
   // A patrol boat under way west over 690 m of water, a barge, a camera on the patrol boat.
