@@ -76,6 +76,7 @@ nlohmann::json source_record(const Input& input, const std::string& licence) {
   nlohmann::json record = {
       {"role", input.role}, {"path", s.path}, {"sha256", sha256_of(s.path)},
       {"licence", licence}, {"crs", s.crs_name}, {"crs_from_src_srs", input.src_srs_given},
+      {"crs_from_cf_axes", s.crs_inferred},
       {"width_px", s.width_px}, {"height_px", s.height_px}, {"data_type", s.data_type},
       {"native_resolution_m", s.native_resolution_m}};
   if (input.role == "dem" || input.role == "bathymetry") {

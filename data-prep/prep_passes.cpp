@@ -28,7 +28,7 @@ std::string number(double value) {
 DatasetPtr select_band(const Input& input, bool to_metres) {
   const auto& source = input.source;
   std::vector<std::string> args = {"-of", "VRT", "-b", std::to_string(source.band)};
-  if (input.src_srs_given) args.insert(args.end(), {"-a_srs", source.crs_definition});
+  if (input.src_srs_given || source.crs_inferred) args.insert(args.end(), {"-a_srs", source.crs_definition});
   const double scale = source.scale * source.metres_per_unit;
   const double offset = source.offset * source.metres_per_unit;
   if (to_metres && (scale != 1.0 || offset != 0.0)) {

@@ -67,13 +67,16 @@ detail::RasterSource open_source(const DemSource& terrain, const geo::SceneFrame
 }
 
 // Warps the chosen band into the grid described by `info`, raw values, NaN for nodata.
-DatasetPtr warp(GDALDataset& dataset, const DemInfo& info, const DemSource& terrain,
-                const geo::SceneFrame& frame) {
+DatasetPtr warp(const detail::RasterSource& source_raster, const DemInfo& info,
+                const DemSource& terrain, const geo::SceneFrame& frame) {
+  GDALDataset& dataset = *source_raster.dataset;
   GdalErrorCapture errors;
   // Select the band (and override the CRS) through a virtual dataset, then warp it.
   std::vector<std::string> translate_args = {"-of", "VRT", "-b", std::to_string(terrain.band)};
   if (terrain.src_srs) {
     translate_args.insert(translate_args.end(), {"-a_srs", *terrain.src_srs});
+  } else if (source_raster.crs_inferred) {
+    translate_args.insert(translate_args.end(), {"-a_srs", source_raster.crs_definition});
   }
   auto translate_argv = detail::to_argv(translate_args);
   GDALTranslateOptions* translate_options = GDALTranslateOptionsNew(translate_argv.data(), nullptr);
@@ -117,7 +120,7 @@ DemInfo probe_dem(const DemSource& terrain, const geo::SceneFrame& frame) {
 DemGrid read_dem(const DemSource& terrain, const geo::SceneFrame& frame) {
   detail::RasterSource source = open_source(terrain, frame);
   const DemInfo info = probe(source, terrain);
-  DatasetPtr warped = warp(*source.dataset, info, terrain, frame);
+  DatasetPtr warped = warp(source, info, terrain, frame);
 
   DemGrid grid;
   grid.width = info.grid_width;

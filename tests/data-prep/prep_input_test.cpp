@@ -2,10 +2,12 @@
 
 #include "core/error.hpp"
 #include "data-prep/prep_fixtures.hpp"
+#include "terrain/raster_fixtures.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace littoral::prep::test {
@@ -54,12 +56,37 @@ TEST(PrepInputTest, CorruptFileIsRefused) {
   EXPECT_THAT(refusal(options), HasSubstr("corrupt.tif: cannot be read as a raster"));
 }
 
+// A projected grid with no CRS (a GeoTIFF in metres, nothing saying what they are) is refused.
 TEST(PrepInputTest, NoCrsAsksForSrcSrs) {
-  const auto options = options_for("no_crs", {data("gulf_of_guinea/srtm15_20m_holes.grd")},
-                                   {5.0, 5.0, 0.0});
+  const std::filesystem::path dir = littoral::test::fresh_output_dir("prep/no_crs_input");
+  const littoral::test::RasterSpec spec{8, 8, {450000.0, 30.0, 0.0, 4090000.0, 0.0, -30.0}, "",
+                                        GDT_Float32, {}, 1.0, 0.0, ""};
+  littoral::test::write_geotiff(dir / "no_crs.tif", spec, std::vector<double>(64, 800.0));
+  const auto options = options_for("no_crs", {(dir / "no_crs.tif").string()}, lanjaron_anchor());
   const std::string message = refusal(options);
-  EXPECT_THAT(message, HasSubstr("srtm15_20m_holes.grd: has no coordinate reference system"));
+  EXPECT_THAT(message, HasSubstr("no_crs.tif: has no coordinate reference system"));
   EXPECT_THAT(message, HasSubstr("--src-srs"));
+}
+
+// A netCDF grid without a CRS whose axes are CF/COARDS longitude and latitude in degrees (GMT's
+// grids, ETOPO, GEBCO) is read as geographic WGS 84, as it would be with --src-srs EPSG:4326:
+// the same package, and the manifest says where its CRS came from.
+TEST(PrepInputTest, CfLongitudeLatitudeGridWithoutCrsIsWgs84) {
+  auto inferred = options_for("cf_inferred", {data("gulf_of_guinea/srtm15_20m_holes.grd")}, {5.0, 5.0, 0.0});
+  auto given = options_for("cf_given", {data("gulf_of_guinea/srtm15_20m_holes.grd")}, {5.0, 5.0, 0.0});
+  given.src_srs = "EPSG:4326";
+  const PrepReport a = run_quietly(inferred), b = run_quietly(given);
+  EXPECT_EQ(a.width_px, b.width_px);
+  EXPECT_EQ(a.height_px, b.height_px);
+  const Raster<float> ea = read_float((inferred.out / "elevation.tif").string());
+  const Raster<float> eb = read_float((given.out / "elevation.tif").string());
+  ASSERT_EQ(ea.values.size(), eb.values.size());
+  for (std::size_t i = 0; i < ea.values.size(); ++i) {
+    ASSERT_TRUE(ea.values[i] == eb.values[i] || (std::isnan(ea.values[i]) && std::isnan(eb.values[i]))) << i;
+  }
+  EXPECT_TRUE(a.manifest["sources"][0]["crs_from_cf_axes"].get<bool>());
+  EXPECT_FALSE(b.manifest["sources"][0]["crs_from_cf_axes"].get<bool>());
+  EXPECT_TRUE(b.manifest["sources"][0]["crs_from_src_srs"].get<bool>());
 }
 
 TEST(PrepInputTest, LandCoverThatDoesNotOverlapTheDemIsRefused) {

@@ -178,6 +178,22 @@ TEST(DemReaderTest, MissingCrsAsksForSrcSrs) {
   EXPECT_FLOAT_EQ(grid.heights_m[grid.index(grid.width / 2, grid.height / 2)], 800.0f);
 }
 
+// The ETOPO5 grid carries no CRS but CF longitude and latitude axes in degrees: it is read as
+// WGS 84, node for node what src_srs = "EPSG:4326" gives.
+TEST(DemReaderTest, CfLongitudeLatitudeGridIsReadAsWgs84) {
+  const geo::SceneFrame frame({19.30, -155.20, 0.0});
+  DemSource inferred = config((test::data_dir() / "hawaii/etopo5_npacific_hawaii_0to360.nc").string());
+  inferred.window = LocalWindow{-50000.0, -50000.0, 50000.0, 50000.0};
+  DemSource given = inferred;
+  given.src_srs = "EPSG:4326";
+  const DemGrid a = read_dem(inferred, frame), b = read_dem(given, frame);
+  ASSERT_EQ(a.heights_m.size(), b.heights_m.size());
+  EXPECT_GT(a.count_with_data(), a.heights_m.size() / 2);
+  for (std::size_t i = 0; i < a.heights_m.size(); ++i) {
+    ASSERT_TRUE(a.heights_m[i] == b.heights_m[i] || (std::isnan(a.heights_m[i]) && std::isnan(b.heights_m[i]))) << i;
+  }
+}
+
 TEST(DemReaderTest, BrokenAndTruncatedRastersNameTheFile) {
   const std::filesystem::path dir = test::fresh_output_dir("dem_reader_broken");
   std::ofstream(dir / "not_a_raster.tif") << "this is not a GeoTIFF\n";

@@ -1,9 +1,13 @@
 #include "terrain/detail/raster_source.hpp"
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
+#include <string_view>
 #include <limits>
 #include <memory>
 
@@ -12,10 +16,38 @@ namespace {
 
 using TransformPtr = std::unique_ptr<OGRCoordinateTransformation>;
 
+// Whether a netCDF grid's axes are CF/COARDS longitude and latitude in degrees (GMT's grids,
+// ETOPO, GEBCO): a variable with units degrees_east and one with degrees_north (or their CF
+// spellings), as GDAL's netCDF driver lists them ("lon#units=degrees_east").
+bool has_cf_lon_lat_axes(GDALDataset& dataset) {
+  constexpr std::array<std::string_view, 6> kEast{"degrees_east", "degree_east", "degree_e",
+                                                  "degrees_e", "degreee", "degreese"};
+  constexpr std::array<std::string_view, 6> kNorth{"degrees_north", "degree_north", "degree_n",
+                                                   "degrees_n", "degreen", "degreesn"};
+  bool east = false, north = false;
+  for (char** item = dataset.GetMetadata(); item && *item; ++item) {
+    const std::string entry(*item);
+    const std::size_t units = entry.find("#units=");
+    if (units == std::string::npos) continue;
+    std::string value = entry.substr(units + 7);
+    std::transform(value.begin(), value.end(), value.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    east = east || std::find(kEast.begin(), kEast.end(), value) != kEast.end();
+    north = north || std::find(kNorth.begin(), kNorth.end(), value) != kNorth.end();
+  }
+  return east && north;
+}
+
 OGRSpatialReference source_srs(GDALDataset& dataset, const std::string& path,
-                               const std::optional<std::string>& src_srs) {
+                               const std::optional<std::string>& src_srs, bool& inferred) {
+  inferred = false;
   if (src_srs) return traditional_srs(*src_srs, path, "src_srs");
   const OGRSpatialReference* srs = dataset.GetSpatialRef();
+  if ((!srs || srs->IsEmpty()) && has_cf_lon_lat_axes(dataset)) {
+    inferred = true;
+    log::info("{}: no CRS, but CF longitude and latitude axes in degrees: read as WGS 84 (EPSG:4326)", path);
+    return traditional_srs("EPSG:4326", path, "src_srs");
+  }
   if (!srs || srs->IsEmpty()) {
     throw DataError(path,
                     "has no coordinate reference system; give the CRS of its coordinates as "
@@ -159,7 +191,7 @@ RasterSource open_raster_source(const std::string& path, int band,
   if (source.dataset->GetGeoTransform(source.geotransform.data()) != CE_None) {
     throw DataError(path, "has no geotransform (pixel-to-coordinate mapping)");
   }
-  const OGRSpatialReference src = source_srs(*source.dataset, path, src_srs);
+  const OGRSpatialReference src = source_srs(*source.dataset, path, src_srs, source.crs_inferred);
   const char* name = src.GetName();
   source.crs_name = name ? name : "unnamed";
   char* wkt = nullptr;

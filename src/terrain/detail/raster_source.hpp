@@ -24,7 +24,10 @@ struct RasterSource {
   int height_px = 0;
   int band_count = 0;
   std::string crs_name;
-  std::string crs_definition;   // WKT of the CRS used (the file's, or src_srs)
+  std::string crs_definition;   // WKT of the CRS used (the file's, src_srs, or inferred)
+  // The file has no CRS but CF longitude and latitude axes in degrees: read as WGS 84 (the
+  // warps then assign crs_definition, as they do src_srs).
+  bool crs_inferred = false;
   std::string data_type;
   std::optional<double> nodata;
   double scale = 1.0;           // raw value * scale + offset = value in `unit`
