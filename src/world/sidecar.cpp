@@ -1,6 +1,7 @@
 #include "world/sidecar.hpp"
 
 #include "core/version.hpp"
+#include "geo/camera_model.hpp"
 #include "output/range_statistics.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -34,6 +35,43 @@ json pose_json(const geo::SceneFrame& frame, const geo::SensorPose& pose,
       {"forward_enu", vector_json(pose.forward())},
       {"up_enu", vector_json(pose.camera_to_enu[1])},
   };
+}
+
+// A 4 x 4 transform, row by row.
+json matrix_json(const glm::dmat4& m) {
+  json rows = json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});
+  return rows;
+}
+
+// The camera as OpenCV and ROS consume it: CameraInfo's K, D, R, P and the camera-to-frame
+// extrinsics in the scene's ENU frame, ECEF, the map frame and the anchor's UTM zone.
+json camera_json(const geo::SceneFrame& frame, const geo::PinholeIntrinsics& intrinsics,
+                 const geo::SensorPose& pose) {
+  const geo::CameraInfo info = geo::camera_info(intrinsics);
+  const geo::CameraExtrinsics e = geo::camera_extrinsics(frame, pose);
+  return {{"convention",
+           "OpenCV pinhole / ROS sensor_msgs/CameraInfo: camera x right, y down, z forward; pixel "
+           "(u, v) centres at integer coordinates, (0, 0) the top-left pixel's centre; matrices "
+           "row-major; extrinsics map camera coordinates to the frame's (p_frame = T p_camera)"},
+          {"width", info.width},
+          {"height", info.height},
+          {"distortion_model", info.distortion_model},
+          {"D", info.D},
+          {"K", info.K},
+          {"R", info.R},
+          {"P", info.P},
+          {"extrinsics",
+           {{"enu", {{"frame", "east-north-up at the anchor"}, {"matrix", matrix_json(e.enu)}}},
+            {"ecef", {{"frame", "EPSG:4978"}, {"matrix", matrix_json(e.ecef)}}},
+            {"map",
+             {{"frame", "the scene's transverse Mercator at the anchor: grid east, grid north, up"},
+              {"matrix", matrix_json(e.map)}}},
+            {"utm",
+             {{"frame", "EPSG:" + std::to_string(e.utm_epsg) + " (UTM zone " + e.utm_zone +
+                            "): grid east, grid north, height above the ellipsoid"},
+              {"epsg", e.utm_epsg},
+              {"matrix", matrix_json(e.utm)}}}}}};
 }
 
 // What the terrain was: the package, or the DEM with its datum and offset (and land cover).
@@ -204,7 +242,8 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
         {"focal_length_px", intrinsics.focal_length_px()},
         {"near_m", sensor.near_m},
         {"max_range_m", sensor.max_range_m},
-        {"pose", pose_json(scene_frame, pose, sensor.attitude)}}},
+        {"pose", pose_json(scene_frame, pose, sensor.attitude)},
+        {"camera", camera_json(scene_frame, intrinsics, pose)}}},
       {"sun", {{"azimuth_deg", scene.sun.azimuth_deg}, {"elevation_deg", scene.sun.elevation_deg}}},
       {"terrain", terrain_record(scene.terrain, world.plan())},
       {"render",

@@ -130,6 +130,12 @@ TEST(CliTest, RenderWritesExrPngAndSidecar) {
   EXPECT_FALSE(sidecar["render"].contains("render_time_ms"));
   EXPECT_FALSE(sidecar["render"].contains("triangles"));
   EXPECT_DOUBLE_EQ(sidecar["time_s"].get<double>(), 0.0);
+  // The camera as OpenCV / ROS CameraInfo have it (geo/camera_model.hpp holds the closed forms).
+  const nlohmann::json& camera = sidecar["sensor"]["camera"];
+  EXPECT_EQ(camera["distortion_model"], "plumb_bob");
+  EXPECT_DOUBLE_EQ(camera["K"][2].get<double>(), 15.5);  // 32 px wide: (32 - 1) / 2
+  EXPECT_EQ(camera["extrinsics"]["utm"]["epsg"], 32630);  // Lanjaron: UTM zone 30 north
+  EXPECT_EQ(camera["extrinsics"]["ecef"]["matrix"].size(), 4u);
 }
 
 TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
