@@ -18,7 +18,6 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <regex>
 #include <sstream>
 
 namespace littoral::app {
@@ -29,13 +28,19 @@ std::map<std::string, std::vector<std::string>> printed_passes(const std::filesy
   const Result result = run_cli({"plan", scene.string()});
   EXPECT_EQ(result.code, kExitSuccess) << result.err;
   std::map<std::string, std::vector<std::string>> passes;
-  const std::regex line(R"(^  ([A-Za-z0-9_-]+): \d+ x \d+ px, passes:([a-z ]*);)");
   std::istringstream lines(result.out);
   for (std::string text; std::getline(lines, text);) {
-    std::smatch m;
-    if (!std::regex_search(text, m, line)) continue;
-    std::istringstream words(m[2].str());
-    for (std::string word; words >> word;) passes[m[1].str()].push_back(word);
+    // "  NAME: ..." with NAME a sensor's name; the passes run from "passes:" to the next ';'.
+    if (text.rfind("  ", 0) != 0 || text.size() < 3 || text[2] == ' ') continue;
+    const std::size_t colon = text.find(": ");
+    const std::size_t start = text.find(" px, passes:");
+    if (colon == std::string::npos || start == std::string::npos || start < colon) continue;
+    const std::size_t first = start + std::string(" px, passes:").size();
+    const std::size_t end = text.find(';', first);
+    if (end == std::string::npos) continue;
+    const std::string name = text.substr(2, colon - 2);
+    std::istringstream words(text.substr(first, end - first));
+    for (std::string word; words >> word;) passes[name].push_back(word);
   }
   return passes;
 }
