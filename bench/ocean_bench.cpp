@@ -1,4 +1,4 @@
-// Error against run time of the FFT ocean (issue: FFT ocean). For N in {64 .. 1024} and 1 to 3
+// Error against run time of the FFT ocean (docs/design.md, "Ocean"). For N in {64 .. 1024} and 1 to 3
 // cascades of a JONSWAP sea (U10 = 10 m/s, fetch 100 km, deep water, choppiness 1, velocities
 // on), per frame:
 //   work_ms   the cascades' evaluation on one thread (spectrum evolution + FFTs), median;

@@ -1,5 +1,5 @@
 #pragma once
-// Material properties per sensor mode (issue: land cover, item 1): for every material class of
+// Material properties per sensor mode (docs/design.md, "Land cover: LCC-indexed splatting"): for every material class of
 // lcc/material_class.hpp its visual albedo and roughness, an apparent-temperature model,
 // emissivity per IR band, reflectance at the laser line and Blinn-Phong parameters, read from a
 // CSV table (data/materials/materials.csv is built in; its README documents every column and
