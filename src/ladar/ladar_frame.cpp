@@ -5,11 +5,43 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace littoral::ladar {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+struct SampleLabel {
+  float material = kNaN;
+  float incidence_deg = kNaN;
+};
+
+float incidence_deg(const glm::dvec3& direction, const glm::dvec3& normal) {
+  const double cosine = std::clamp(std::abs(glm::dot(direction, normal)), 0.0, 1.0);
+  return static_cast<float>(std::acos(cosine) * 180.0 / std::numbers::pi);
+}
+
+void allocate(EchoImages& echo, std::size_t detectors) {
+  for (auto* image : {&echo.ideal_range_m, &echo.intensity, &echo.number, &echo.material, &echo.incidence_deg}) {
+    image->assign(detectors, kNaN);
+  }
+}
+
+void store(EchoImages& images, std::size_t pixel, const Echo& echo, std::span<const SampleLabel> labels) {
+  images.ideal_range_m[pixel] = echo.ideal_range_m;
+  images.intensity[pixel] = echo.intensity_w_m2;
+  images.number[pixel] = static_cast<float>(echo.number);
+  if (echo.tag < 0) return;
+  images.material[pixel] = labels[static_cast<std::size_t>(echo.tag)].material;
+  images.incidence_deg[pixel] = labels[static_cast<std::size_t>(echo.tag)].incidence_deg;
+}
+
+}  // namespace
 
 FrameGeometry frame_geometry(const SignalModel& model, const geo::SensorPose& pose,
                              const glm::dvec3& sun_direction_enu) {
@@ -51,16 +83,19 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
   LadarImages images;
   images.subsamples = n;
   const std::size_t detectors = static_cast<std::size_t>(detector.width_px) * detector.height_px;
-  for (auto* image : {&images.range_m, &images.intensity, &images.passive, &images.valid}) {
+  for (auto* image : {&images.range_m, &images.intensity, &images.passive, &images.valid, &images.returns}) {
     image->assign(detectors, 0.0f);
   }
+  allocate(images.chosen, detectors);
   if (n > 1) {
     for (auto* image : {&images.first_m, &images.strongest_m, &images.last_m}) {
       image->assign(detectors, 0.0f);
     }
+    for (EchoImages* echo : {&images.first, &images.strongest, &images.last}) allocate(*echo, detectors);
   }
   parallel_for(static_cast<std::size_t>(detector.height_px), [&](std::size_t row) {
     std::array<SampleSignal, 64> signals;
+    std::array<SampleLabel, 64> labels;
     for (int column = 0; column < detector.width_px; ++column) {
       std::size_t count = 0;
       for (int sy = 0; sy < n; ++sy) {
@@ -77,7 +112,10 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
           s.blend = lcc::surface_blend(gbuffer.surface, gbuffer.blend, index);
           const double cos_alpha = glm::dot(s.direction, forward);
           s.solid_angle_sr = cos_alpha * cos_alpha * cos_alpha / (focal * focal);
-          signals[count++] = model.sample(s, beam, frame);
+          labels[count] = {surface[3], incidence_deg(s.direction, s.normal)};
+          signals[count] = model.sample(s, beam, frame);
+          signals[count].tag = static_cast<int>(count);
+          ++count;
         }
       }
       const std::size_t pixel = row * detector.width_px + static_cast<std::size_t>(column);
@@ -89,10 +127,16 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
       images.intensity[pixel] = reading.intensity_w_m2;
       images.passive[pixel] = reading.passive_w_m2;
       images.valid[pixel] = reading.valid ? 1.0f : 0.0f;
+      images.returns[pixel] = static_cast<float>(reading.returns);
+      if (!reading.valid) continue;
+      store(images.chosen, pixel, reading.chosen, labels);
       if (n > 1) {
         images.first_m[pixel] = reading.first_m;
         images.strongest_m[pixel] = reading.strongest_m;
         images.last_m[pixel] = reading.last_m;
+        store(images.first, pixel, reading.first, labels);
+        store(images.strongest, pixel, reading.strongest, labels);
+        store(images.last, pixel, reading.last, labels);
       }
     }
   });

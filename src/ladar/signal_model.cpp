@@ -112,6 +112,9 @@ struct Candidate {
   double measured_w_m2 = 0.0;
   bool detected = false;
   double reported_m = NAN;
+  double dominant_w_m2 = -1.0;
+  int tag = -1;
+  int number = 0;
 };
 
 // Surface samples sorted by range, in range bins `gap` deep, each starting at its nearest sample:
@@ -138,6 +141,10 @@ std::size_t group_returns(std::span<const SampleSignal> samples, double gap,
     }
     Candidate& c = out[groups - 1];
     c.laser_w_m2 += surface[i].laser_w_m2;
+    if (surface[i].laser_w_m2 > c.dominant_w_m2) {
+      c.dominant_w_m2 = surface[i].laser_w_m2;
+      c.tag = surface[i].tag;
+    }
     weighted += surface[i].laser_w_m2 * surface[i].range_m;
     plain += surface[i].range_m;
     ++members;
@@ -176,13 +183,18 @@ DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, Rando
     if (strongest < 0 || c.measured_w_m2 > candidates[static_cast<std::size_t>(strongest)].measured_w_m2) {
       strongest = static_cast<int>(k);
     }
-    ++reading.returns;
+    c.number = ++reading.returns;
   }
   if (reading.returns == 0) {
     reading.intensity_w_m2 = static_cast<float>(candidates[static_cast<std::size_t>(loudest)].measured_w_m2);
     return reading;
   }
   const auto at = [&](int k) { return candidates[static_cast<std::size_t>(k)]; };
+  const auto echo = [&](int k) {
+    const Candidate& c = candidates[static_cast<std::size_t>(k)];
+    return Echo{static_cast<float>(c.reported_m), static_cast<float>(c.range_m),
+                static_cast<float>(c.measured_w_m2), c.number, c.tag};
+  };
   reading.valid = true;
   reading.first_m = static_cast<float>(at(first).reported_m);
   reading.last_m = static_cast<float>(at(last).reported_m);
@@ -191,6 +203,10 @@ DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, Rando
                      : config_.range_return == LadarReturn::kStrongest ? strongest
                                                                        : last;
   reading.range_m = static_cast<float>(at(chosen).reported_m);
+  reading.first = echo(first);
+  reading.strongest = echo(strongest);
+  reading.last = echo(last);
+  reading.chosen = echo(chosen);
   reading.intensity_w_m2 = static_cast<float>(at(chosen).measured_w_m2);
   return reading;
 }

@@ -43,6 +43,18 @@ struct SampleSignal {
   double range_m = NAN;   // NaN: no surface
   double laser_w_m2 = 0.0;
   double passive_w_m2 = 0.0;
+  int tag = -1;           // the caller's label of the sample; a return carries its dominant
+                          // sample's (the one giving most of its laser signal)
+};
+
+// One detected return of a detector.
+struct Echo {
+  float range_m = NAN;        // measured, with noise
+  float ideal_range_m = NAN;  // noise-free: the range bin's signal-weighted mean; NaN for a
+                              // false alarm (no surface)
+  float intensity_w_m2 = 0.0f;
+  int number = 0;             // 1-based among the detector's detected returns, nearest first
+  int tag = -1;               // the dominant sample's tag; -1 for a false alarm
 };
 
 struct DetectorReading {
@@ -56,6 +68,7 @@ struct DetectorReading {
   float passive_w_m2 = 0.0f;    // the noise-free passive background of the detector
   bool valid = false;
   int returns = 0;              // detected returns
+  Echo chosen, first, strongest, last;  // with valid; the same return may fill several
 };
 
 // The per-frame state: where the sensor is and what lights the scene.

@@ -70,21 +70,40 @@ std::vector<std::pair<std::string, const std::vector<float>*>> scalar_channels(
   if (images.has_mwir()) channels.emplace_back("mwir", &images.mwir);
   if (images.has_lwir()) channels.emplace_back("lwir", &images.lwir);
   if (images.has_ladar()) {
-    const ladar::LadarImages& ladar = images.ladar;
-    channels.emplace_back("ladar.range", &ladar.range_m);
-    channels.emplace_back("ladar.intensity", &ladar.intensity);
-    channels.emplace_back("ladar.passive", &ladar.passive);
-    channels.emplace_back("ladar.valid", &ladar.valid);
-    if (ladar.has_returns()) {
-      channels.emplace_back("ladar.first", &ladar.first_m);
-      channels.emplace_back("ladar.strongest", &ladar.strongest_m);
-      channels.emplace_back("ladar.last", &ladar.last_m);
+    for (const LadarChannel& channel : ladar_channels(images.ladar)) {
+      channels.emplace_back(channel.name, channel.image);
     }
   }
   return channels;
 }
 
 }  // namespace
+
+std::vector<LadarChannel> ladar_channels(const ladar::LadarImages& ladar) {
+  constexpr const char* kNone = "NaN where the detector has no such return";
+  std::vector<LadarChannel> channels{
+      {"ladar.range", &ladar.range_m, "m, measured (with noise)", "NaN: no detection"},
+      {"ladar.intensity", &ladar.intensity, "W/m^2 at the aperture, measured", ""},
+      {"ladar.passive", &ladar.passive, "W/m^2 at the aperture, noise-free", ""},
+      {"ladar.valid", &ladar.valid, "1: detected, 0: not", ""},
+      {"ladar.returns", &ladar.returns, "detected returns of the detector", ""}};
+  const auto echo = [&](const std::string& prefix, const ladar::EchoImages& e, bool with_range,
+                        const std::vector<float>* range) {
+    if (with_range) channels.push_back({prefix, range, "m, measured (with noise)", kNone});
+    channels.push_back({prefix + ".ideal_range", &e.ideal_range_m, "m, noise-free range of the return's surface", kNone});
+    if (with_range) channels.push_back({prefix + ".intensity", &e.intensity, "W/m^2 at the aperture, measured", kNone});
+    channels.push_back({prefix + ".number", &e.number, "return number, 1 = nearest detected", kNone});
+    channels.push_back({prefix + ".material", &e.material, "material code of the dominant sample", kNone});
+    channels.push_back({prefix + ".incidence", &e.incidence_deg, "deg between the ray and the surface normal", kNone});
+  };
+  echo("ladar", ladar.chosen, false, nullptr);
+  if (ladar.has_returns()) {
+    echo("ladar.first", ladar.first, true, &ladar.first_m);
+    echo("ladar.strongest", ladar.strongest, true, &ladar.strongest_m);
+    echo("ladar.last", ladar.last, true, &ladar.last_m);
+  }
+  return channels;
+}
 
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
                const std::string& description) {

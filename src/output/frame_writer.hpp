@@ -1,8 +1,9 @@
 #pragma once
 // Writes one sensor frame through OpenImageIO: a float32 OpenEXR with every image as channels
 // ("R", "G", "B" linear visual radiance; "range" in metres, NaN where nothing is seen; for a
-// ladar the layer "ladar": range, intensity, passive, valid and, with subsamples, first,
-// strongest and last), PNG previews (colour-coded range with a legend bar; sRGB visual; ladar
+// ladar the layer "ladar": range, intensity, passive, valid, the return count and the chosen
+// return's labels and, with subsamples, the first, strongest and last returns with theirs;
+// docs/outputs.md), PNG previews (colour-coded range with a legend bar; sRGB visual; ladar
 // range and log intensity) and the JSON sidecar. A frame's
 // files are written all or nothing (atomic_files.hpp).
 
@@ -20,6 +21,16 @@
 #include <vector>
 
 namespace littoral::output {
+
+// The ladar's EXR channels in channel order, with the unit and the no-value convention the
+// sidecar states for each.
+struct LadarChannel {
+  std::string name;
+  const std::vector<float>* image;
+  const char* unit;
+  const char* missing;
+};
+std::vector<LadarChannel> ladar_channels(const ladar::LadarImages& ladar);
 
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
                const std::string& description);

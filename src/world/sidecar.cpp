@@ -2,6 +2,7 @@
 
 #include "core/version.hpp"
 #include "geo/camera_model.hpp"
+#include "output/frame_writer.hpp"
 #include "output/range_statistics.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -211,14 +212,10 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
     channels.push_back({{"name", "lwir"}, {"unit", "W m^-2 sr^-1"}, {"band_um", {8.0, 12.0}}});
   }
   if (images.has_ladar()) {
-    channels.push_back({{"name", "ladar.range"}, {"unit", "m"}, {"no_detection", "NaN"}});
-    channels.push_back({{"name", "ladar.intensity"}, {"unit", "W/m^2 at the aperture"}});
-    channels.push_back({{"name", "ladar.passive"}, {"unit", "W/m^2 at the aperture"}});
-    channels.push_back({{"name", "ladar.valid"}, {"unit", "1: detected, 0: not"}});
-    if (images.ladar.has_returns()) {
-      for (const char* name : {"ladar.first", "ladar.strongest", "ladar.last"}) {
-        channels.push_back({{"name", name}, {"unit", "m"}, {"no_detection", "NaN"}});
-      }
+    for (const output::LadarChannel& channel : output::ladar_channels(images.ladar)) {
+      json entry = {{"name", channel.name}, {"unit", channel.unit}};
+      if (*channel.missing) entry["no_value"] = channel.missing;
+      channels.push_back(std::move(entry));
     }
   }
   json document = {
