@@ -19,7 +19,7 @@ from pathlib import Path
 # order as src/CMakeLists.txt; data-prep lives beside src/ but is a module like the others.
 LAYERS = [
     "core", "geo", "radiometry", "lcc", "terrain", "package", "data-prep", "clipmap", "ocean",
-    "ladar", "vessel", "output", "scene", "world", "gl", "render", "app",
+    "ladar", "vessel", "output", "points", "scene", "world", "gl", "render", "app",
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)
 

@@ -8,6 +8,7 @@
 #include "data-prep/progress.hpp"
 #include "output/atomic_files.hpp"
 #include "output/frame_writer.hpp"
+#include "points/frame_points.hpp"
 #include "render/frame_renderer.hpp"
 #include "world/sidecar.hpp"
 
@@ -55,6 +56,18 @@ FrameRange frames_to_render(const Scene& scene, const RenderRequest& request) {
   return shard_frames(range, shard);
 }
 
+// For each material code the boat whose part it is (each part has a code of its own).
+points::BoatOfMaterial boat_of_material(const world::World& world) {
+  points::BoatOfMaterial boats(256, -1);
+  const auto& looks = world.appearance().boats;
+  for (std::size_t boat = 0; boat < looks.size(); ++boat) {
+    for (const int code : looks[boat].part_codes) {
+      if (code >= 0 && code < 256) boats[static_cast<std::size_t>(code)] = static_cast<std::int16_t>(boat);
+    }
+  }
+  return boats;
+}
+
 void create_output_directory(const std::filesystem::path& out_dir) {
   std::error_code error;
   std::filesystem::create_directories(out_dir, error);
@@ -77,6 +90,10 @@ void render_command(const RenderRequest& request, std::ostream& out) {
   render::FrameRenderer& renderer = session.renderer();
   create_output_directory(request.out_dir);
   TimingLog timings(request.timings);
+  std::optional<points::FramePointWriter> point_writer;
+  if (session.plan().points.in) {
+    point_writer.emplace(scene_read.points, session.world().frame(), boat_of_material(session.world()));
+  }
   if (frames.size() == 0) log::info("this shard has no frames to render");
 
   prep::Progress progress(!request.quiet && frames.size() > 1);
@@ -91,6 +108,12 @@ void render_command(const RenderRequest& request, std::ostream& out) {
       const auto paths = output::write_frame(files, request.out_dir, sensor.name, k, f.images,
                                              scene_read.output, sidecar);
       written.insert(written.end(), paths.begin(), paths.end());
+      if (point_writer && f.images.has_ladar()) {
+        const double time_s = session.world().time_s();
+        const auto cloud = point_writer->points(f.images.ladar, geo::intrinsics_of(f.posed), f.pose, time_s);
+        const auto point_paths = point_writer->write(files, request.out_dir, sensor.name, k, time_s, cloud);
+        written.insert(written.end(), point_paths.begin(), point_paths.end());
+      }
       timings.add(k, session.world().time_s(), f, renderer, render::milliseconds_since(write_start));
     }
     files.commit();

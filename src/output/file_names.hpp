@@ -15,5 +15,7 @@ inline constexpr const char* kMwirPngSuffix = "_mwir.png";
 inline constexpr const char* kLwirPngSuffix = "_lwir.png";
 inline constexpr const char* kLadarRangePngSuffix = "_ladar_range.png";
 inline constexpr const char* kLadarIntensityPngSuffix = "_ladar_intensity.png";
+inline constexpr const char* kPointsLasSuffix = "_points.las";
+inline constexpr const char* kPointsPlySuffix = "_points.ply";
 
 }  // namespace littoral::output

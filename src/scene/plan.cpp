@@ -42,6 +42,8 @@ std::vector<std::string> sensor_files(const Scene& scene, const SensorConfig& co
     files.push_back(frame_file_name(sensor, 0, kLadarIntensityPngSuffix));
   }
   if (out.sidecar) files.push_back(frame_file_name(sensor, 0, kSidecarSuffix));
+  if (config.ladar && scene.points.las) files.push_back(frame_file_name(sensor, 0, kPointsLasSuffix));
+  if (config.ladar && scene.points.ply) files.push_back(frame_file_name(sensor, 0, kPointsPlySuffix));
   return files;
 }
 
@@ -280,6 +282,13 @@ void plan_sensors(const Scene& scene, Plan& plan) {
   plan.exr = {output.exr, output.exr ? "float32 channels per image" : "output.exr = false"};
   plan.png = {output.png, output.png ? "previews" : "output.png = false"};
   plan.sidecar = {output.sidecar, output.sidecar ? "JSON per frame" : "output.sidecar = false"};
+  const points::PointsConfig& points = scene.points;
+  const std::string formats = std::string(points.las ? "LAS 1.4" : "") + (points.las && points.ply ? " and " : "") +
+                              (points.ply ? "PLY" : "");
+  plan.points = !points.any() ? Decision{false, "output.points is empty"}
+                : !plan.ladar.in ? Decision{false, "output.points asks for " + formats + " but no sensor is a ladar"}
+                                 : Decision{true, formats + " per ladar frame, one point per detected return, in " +
+                                                      points::to_string(points.crs)};
   for (const SensorConfig& sensor : scene.sensors) {
     SensorPlan s;
     s.name = sensor.name;
@@ -384,6 +393,7 @@ std::vector<Plan::Entry> Plan::entries() const {
   e.push_back({"output.exr", exr});
   e.push_back({"output.png", png});
   e.push_back({"output.sidecar", sidecar});
+  e.push_back({"output.points", points});
   return e;
 }
 

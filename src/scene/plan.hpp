@@ -111,6 +111,7 @@ struct Plan {
   OceanPlan ocean;
   BoatsPlan boats;
   Decision exr, png, sidecar;
+  Decision points;  // LAS / PLY point clouds of the ladars' frames
   std::vector<SensorPlan> sensors;
 
   // Every decision by name ("terrain.geoid", "pass.water" ...), in or out, for printing.

@@ -12,6 +12,7 @@
 #include "ladar/ladar_config.hpp"
 #include "lcc/infrared_config.hpp"
 #include "output/output_config.hpp"
+#include "points/points_config.hpp"
 #include "terrain/dem_source.hpp"
 #include "vessel/boat_config.hpp"
 
@@ -166,6 +167,7 @@ struct Scene {
   std::vector<BoatConfig> boats;
   FramesConfig frames;  // one frame at time_s unless the scene has a [frames] table
   OutputConfig output;
+  points::PointsConfig points;  // output.points, output.points_crs, scene.epoch_utc
 };
 
 }  // namespace littoral

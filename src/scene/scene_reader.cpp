@@ -7,6 +7,8 @@
 #include "core/error.hpp"
 #include "lcc/material_class.hpp"
 #include "lcc/material_table.hpp"
+#include "points/gps_time.hpp"
+#include "points/point_crs.hpp"
 #include "vessel/appearance.hpp"
 #include "vessel/fleet.hpp"
 
@@ -342,10 +344,32 @@ RenderConfig read_render(TomlTableReader& root) {
   return render;
 }
 
-OutputConfig read_output(TomlTableReader& root) {
+// output.points and output.points_crs; the CRS's EPSG code checked against PROJ's registry.
+points::PointsConfig read_points(TomlTableReader& table) {
+  points::PointsConfig config;
+  if (auto names = table.optional_string_array("points", "a list drawn from \"las\", \"ply\"")) {
+    for (const std::string& name : *names) {
+      bool& format = name == "las" ? config.las : name == "ply" ? config.ply : config.las;
+      if (name != "las" && name != "ply") table.fail_value("points", "a list drawn from \"las\", \"ply\"");
+      if (format) table.fail_value("points", "a list without repeats");
+      format = true;
+    }
+  }
+  constexpr const char* kCrs = "\"utm\", \"ecef\", \"enu\", \"local\" or \"EPSG:<code>\"";
+  if (auto text = table.optional_string("points_crs", kCrs)) {
+    const auto crs = points::parse_crs(*text);
+    if (!crs) table.fail_value("points_crs", kCrs);
+    if (!points::crs_known(*crs)) table.fail_value("points_crs", std::string(kCrs) + " in PROJ's EPSG registry");
+    config.crs = *crs;
+  }
+  return config;
+}
+
+OutputConfig read_output(TomlTableReader& root, points::PointsConfig& points) {
   OutputConfig output;
   auto table = root.optional_table("output");
   if (!table) return output;
+  points = read_points(*table);
   if (auto names = table->optional_string_array("images", "a list of image names")) {
     output.images.clear();
     for (const std::string& name : *names) {
@@ -411,6 +435,10 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
   scene.seed = static_cast<std::uint64_t>(
       header.integer_or("seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
   scene.time_s = header.number_or("time_s", 0.0, {0.0, 1.0e9, "seconds"});
+  scene.points.epoch_utc = header.optional_string("epoch_utc", "a UTC instant \"YYYY-MM-DDThh:mm:ssZ\"");
+  if (scene.points.epoch_utc && !points::gps_seconds_of_utc(*scene.points.epoch_utc)) {
+    header.fail_value("epoch_utc", "a UTC instant \"YYYY-MM-DDThh:mm:ssZ\" from 1980-01-06 on");
+  }
   TomlTableReader anchor = header.table("anchor", "a table {lat_deg, lon_deg, height_m}");
   scene.anchor = read_geodetic(anchor);
   anchor.finish();
@@ -466,7 +494,7 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
     scene.frames.count = static_cast<int>(count);
     frames->finish();
   }
-  scene.output = read_output(root);
+  scene.output = read_output(root, scene.points);
   root.finish();
   return scene;
 }

@@ -1,5 +1,5 @@
 // Scenarios from the command line: a moving ladar over the real Lanjaron DTM rendered whole and
-// in three shards gives the same files byte for byte (frames, sidecars, noise); --frames picks
+// in three shards gives the same files byte for byte (frames, sidecars, point clouds, noise); --frames picks
 // frames; bad selections are refused before anything is written (not even the terrain
 // package); --timings writes its CSV.
 
@@ -17,7 +17,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// Six frames at 2 Hz of a ladar flying north-east over the anchor, with noise and subsamples.
+// Six frames at 2 Hz of a ladar flying north-east over the anchor, with noise and subsamples,
+// writing point clouds.
 std::filesystem::path scenario(const std::string& directory) {
   return small_scene(directory,
                      "position = { lat_deg = 36.958, lon_deg = -3.459, height_m = 4500.0 }\n"
@@ -29,7 +30,8 @@ std::filesystem::path scenario(const std::string& directory) {
                      "position = { lat_deg = 36.960, lon_deg = -3.455, height_m = 3200.0 }\n"
                      "orientation = { heading_deg = 40.0, pitch_deg = -55.0 }\n"
                      "[sensor.ladar]\nsubsamples = 2\nnoise_sigma_w_m2 = 1e-8\n"
-                     "[frames]\nrate_hz = 2.0\nduration_s = 3.0\n");
+                     "[frames]\nrate_hz = 2.0\nduration_s = 3.0\n"
+                     "[output]\npoints = [\"las\", \"ply\"]\n");
 }
 
 std::set<std::string> names_in(const std::filesystem::path& dir) {
@@ -58,7 +60,7 @@ TEST(ScenarioTest, ShardsTogetherAreByteIdenticalToOneRun) {
     ASSERT_EQ(r.code, kExitSuccess) << shard << ": " << r.err;
   }
   const std::set<std::string> names = names_in(whole);
-  EXPECT_EQ(names.size(), 6u * 6u);  // exr, range, visual and two ladar PNGs, sidecar
+  EXPECT_EQ(names.size(), 6u * 8u);  // exr, range, visual and two ladar PNGs, sidecar, LAS, PLY
   EXPECT_EQ(names_in(sharded), names);
   for (const std::string& name : names) {
     EXPECT_TRUE(bytes_of(whole / name) == bytes_of(sharded / name)) << name << " differs";

@@ -1,0 +1,82 @@
+#include "points/classification.hpp"
+
+#include "lcc/material_class.hpp"
+#include "lcc/material_table.hpp"
+
+#include <cmath>
+
+namespace littoral::points {
+namespace {
+
+using lcc::Material;
+
+std::uint8_t class_of(Material m) {
+  switch (m) {
+    case Material::kSeaWater:
+    case Material::kInlandWater: return 9;
+    case Material::kUrbanDense:
+    case Material::kUrbanSparse:
+    case Material::kIndustrial: return 6;
+    case Material::kRoadRail: return 11;
+    case Material::kBareRock:
+    case Material::kBareSoil:
+    case Material::kSand:
+    case Material::kSnowIce: return 2;
+    case Material::kCropland:
+    case Material::kGrassland:
+    case Material::kWetland:
+    case Material::kSparseVegetation:
+    case Material::kUrbanGreen: return 3;
+    case Material::kPermanentCrops:
+    case Material::kShrubland: return 4;
+    case Material::kBroadleafForest:
+    case Material::kNeedleleafForest:
+    case Material::kMixedForest:
+    case Material::kMangrove: return 5;
+    case Material::kVesselHull: return kClassVessel;
+  }
+  return kClassUnclassified;
+}
+
+const char* asprs_name(std::uint8_t c) {
+  switch (c) {
+    case 2: return "ground";
+    case 3: return "low vegetation";
+    case 4: return "medium vegetation";
+    case 5: return "high vegetation";
+    case 6: return "building";
+    case 9: return "water";
+    case 11: return "road surface";
+    case 18: return "high noise";
+    case kClassVessel: return "vessel (user class)";
+    default: return "unclassified";
+  }
+}
+
+}  // namespace
+
+std::uint8_t asprs_class(float material) {
+  if (!(material >= 0.0f && material <= 255.0f)) return kClassHighNoise;
+  const int code = static_cast<int>(std::lround(material));
+  if (code >= lcc::kFirstExtraMaterial && code <= lcc::kLastExtraMaterial) return kClassVessel;
+  for (const lcc::MaterialInfo& info : lcc::materials()) {
+    if (static_cast<int>(info.material) == code) return class_of(info.material);
+  }
+  return kClassUnclassified;
+}
+
+std::string classification_table() {
+  std::string csv = "material_code,material,asprs_class,asprs_name\n";
+  for (const lcc::MaterialInfo& info : lcc::materials()) {
+    const std::uint8_t c = class_of(info.material);
+    csv += std::to_string(static_cast<int>(info.material)) + ',' + std::string(info.name) + ',' +
+           std::to_string(c) + ',' + asprs_name(c) + '\n';
+  }
+  csv += std::to_string(lcc::kFirstExtraMaterial) + '-' + std::to_string(lcc::kLastExtraMaterial) +
+         ",boat parts," + std::to_string(kClassVessel) + ',' + asprs_name(kClassVessel) + '\n';
+  csv += "none,no surface (false alarm)," + std::to_string(kClassHighNoise) + ",high noise\n";
+  csv += "other,no land-cover class," + std::to_string(kClassUnclassified) + ",unclassified\n";
+  return csv;
+}
+
+}  // namespace littoral::points

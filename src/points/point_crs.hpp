@@ -1,0 +1,49 @@
+#pragma once
+// The coordinates of ladar points in the CRS a scene asks for (points_config.hpp), and that CRS
+// as OGC WKT2 (ISO 19162:2019) for the files' headers. From the scene's ENU frame through the
+// geodetic position (geo/scene_frame.hpp): UTM with GeographicLib (Karney 2011, exact to
+// nanometres within a zone), ECEF and the map frame exactly, other EPSG CRSs through PROJ
+// (GDAL's OGRCoordinateTransformation from EPSG:4979). Heights are ellipsoidal wherever the
+// CRS has no vertical axis of its own (its WKT is promoted to 3D so that readers know).
+
+#include "geo/scene_frame.hpp"
+#include "points/points_config.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <memory>
+#include <string>
+
+namespace littoral::points {
+
+// Whether PROJ knows the CRS (always, but for an EPSG code outside its registry).
+bool crs_known(const CrsConfig& crs);
+
+class PointTransform {
+ public:
+  // Throws InputError naming `crs` when PROJ does not know its EPSG code.
+  PointTransform(const CrsConfig& crs, const geo::SceneFrame& frame);
+  ~PointTransform();
+  PointTransform(PointTransform&&) noexcept;
+  PointTransform& operator=(PointTransform&&) = delete;
+
+  // A point given in the scene's ENU frame, in the CRS: easting, northing, height for projected
+  // CRSs; longitude, latitude (degrees), height for a geographic one; X, Y, Z for ECEF and ENU.
+  glm::dvec3 operator()(const glm::dvec3& enu_m) const;
+
+  const std::string& wkt() const { return wkt_; }
+  const std::string& name() const { return name_; }  // "EPSG:32630", "ENU at ..."
+  bool geographic() const { return geographic_; }    // degrees in x and y
+
+ private:
+  struct Proj;
+  CrsConfig crs_;
+  const geo::SceneFrame& frame_;
+  int utm_zone_ = 0;
+  bool north_ = true;
+  std::string wkt_, name_;
+  bool geographic_ = false;
+  std::unique_ptr<Proj> proj_;
+};
+
+}  // namespace littoral::points

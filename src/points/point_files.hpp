@@ -1,0 +1,44 @@
+#pragma once
+// A ladar frame's points as files (docs/outputs.md, "Point clouds"):
+//  - LAS 1.4 (ASPRS LAS Specification 1.4 R15), point data record format 6: a 375-byte header
+//    (global encoding: adjusted standard GPS time, CRS as WKT; legacy point counts zero as the
+//    format requires), the VLRs "LASF_Projection" 2112 (OGC WKT2 of the CRS), "LASF_Spec" 4
+//    (extra bytes: range, ideal range, intensity in W/m^2, incidence, material, boat, row,
+//    column), "littoral" 1 (the material-to-class table, CSV) and "littoral" 2 (the intensity
+//    scale, the CRS's name, the time's epoch, as JSON); scale 0.1 mm (1e-9 degree for a
+//    geographic CRS) and offsets at the points' centre, so quantisation stays below 0.06 mm;
+//  - PLY, binary little endian, the same fields as properties (CRS and scale in comments).
+// Deterministic: the same points give the same bytes (the file's creation day is the frame's
+// GPS day). Plain C++.
+
+#include "points/ladar_points.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace littoral::points {
+
+struct PointFileInfo {
+  std::string crs_wkt;
+  std::string crs_name;
+  std::string epoch;             // how GPS time relates to scene time, in words
+  std::uint16_t source_id = 0;   // file and point source id: the frame number mod 65536
+  std::string sensor;
+  int frame = 0;
+  double gps_time_s = 0.0;       // the frame's (its creation day)
+  bool geographic = false;       // x, y in degrees
+};
+
+// Intensity counts: the frame's largest measured intensity is 65535, zero or negative is 0.
+double intensity_scale(std::span<const LadarPoint> points);
+
+std::vector<std::uint8_t> las_bytes(std::span<const LadarPoint> points, const PointFileInfo& info);
+std::vector<std::uint8_t> ply_bytes(std::span<const LadarPoint> points, const PointFileInfo& info);
+
+// Writes `bytes` to `path`; throws RuntimeFailure naming the file.
+void write_bytes(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+
+}  // namespace littoral::points
