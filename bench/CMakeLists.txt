@@ -22,3 +22,7 @@ littoral_apply_warnings(bench_ladar)
 add_executable(bench_vessel vessel_bench.cpp)
 target_link_libraries(bench_vessel PRIVATE littoral::vessel)
 littoral_apply_warnings(bench_vessel)
+
+add_executable(bench_points points_bench.cpp)
+target_link_libraries(bench_points PRIVATE littoral::points littoral::output)
+littoral_apply_warnings(bench_points)

@@ -100,6 +100,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                      "write each frame's stage times (ms) and triangles to this CSV file");
   add_platform_option(*render, platform);
 
+  PointsRequest points_request;
+  std::string point_formats = "las";
+  CLI::App* points = app.add_subcommand("points", "point clouds (LAS, PLY) of ladar frames rendered earlier");
+  points->add_option("frames", points_request.frames, "frames: each one's .exr or .json")->required();
+  points->add_option("--out", points_request.out_dir, "output directory (created if missing)")->required();
+  points->add_option("--crs", points_request.crs, "utm, ecef, enu, local or EPSG:<code>; default: the scene's");
+  points->add_option("--format", point_formats, "las, ply or las,ply (default las)")
+      ->check(CLI::IsMember({"las", "ply", "las,ply", "ply,las"}));
+
   FlyRequest fly_request;
   CLI::App* fly = app.add_subcommand("fly", "fly a scene's sensor in a window (GLFW)");
   fly->add_option("scene", fly_request.scene_file, "scene file (TOML)")->required();
@@ -147,6 +156,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       render_request.platform = platform;
       render_request.quiet = quiet;
       render_command(render_request, out);
+    }
+    if (points->parsed()) {
+      points_request.las = point_formats.find("las") != std::string::npos;
+      points_request.ply = point_formats.find("ply") != std::string::npos;
+      points_command(points_request, out);
     }
     if (fly->parsed()) {
       fly_request.quiet = quiet;

@@ -37,6 +37,19 @@ struct RenderRequest {
 // clipmap); prints each file written.
 void render_command(const RenderRequest& request, std::ostream& out);
 
+struct PointsRequest {
+  std::vector<std::filesystem::path> frames;  // each frame's .exr or .json
+  std::filesystem::path out_dir;
+  std::optional<std::string> crs;  // --crs; default: the scene's output.points_crs
+  bool las = true;                 // --format las,ply
+  bool ply = false;
+};
+
+// `littoral points FRAME... --out DIR [--crs CRS] [--format las,ply]`: the point clouds of ladar
+// frames rendered earlier (docs/outputs.md), byte for byte those a render with output.points
+// writes; every frame is read and checked before any file is written, and all are written or none.
+void points_command(const PointsRequest& request, std::ostream& out);
+
 struct FlyRequest {
   std::filesystem::path scene_file;
   std::string sensor;                              // default: the scene's first

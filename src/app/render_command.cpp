@@ -56,18 +56,6 @@ FrameRange frames_to_render(const Scene& scene, const RenderRequest& request) {
   return shard_frames(range, shard);
 }
 
-// For each material code the boat whose part it is (each part has a code of its own).
-points::BoatOfMaterial boat_of_material(const world::World& world) {
-  points::BoatOfMaterial boats(256, -1);
-  const auto& looks = world.appearance().boats;
-  for (std::size_t boat = 0; boat < looks.size(); ++boat) {
-    for (const int code : looks[boat].part_codes) {
-      if (code >= 0 && code < 256) boats[static_cast<std::size_t>(code)] = static_cast<std::int16_t>(boat);
-    }
-  }
-  return boats;
-}
-
 void create_output_directory(const std::filesystem::path& out_dir) {
   std::error_code error;
   std::filesystem::create_directories(out_dir, error);
@@ -92,7 +80,7 @@ void render_command(const RenderRequest& request, std::ostream& out) {
   TimingLog timings(request.timings);
   std::optional<points::FramePointWriter> point_writer;
   if (session.plan().points.in) {
-    point_writer.emplace(scene_read.points, session.world().frame(), boat_of_material(session.world()));
+    point_writer.emplace(scene_read.points, session.world().frame(), session.world().boat_of_material());
   }
   if (frames.size() == 0) log::info("this shard has no frames to render");
 

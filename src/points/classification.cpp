@@ -3,6 +3,7 @@
 #include "lcc/material_class.hpp"
 #include "lcc/material_table.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace littoral::points {
@@ -56,13 +57,17 @@ const char* asprs_name(std::uint8_t c) {
 }  // namespace
 
 std::uint8_t asprs_class(float material) {
+  static const std::array<std::uint8_t, 256> table = [] {
+    std::array<std::uint8_t, 256> t;
+    t.fill(kClassUnclassified);
+    for (int code = lcc::kFirstExtraMaterial; code <= lcc::kLastExtraMaterial; ++code) {
+      t[static_cast<std::size_t>(code)] = kClassVessel;
+    }
+    for (const lcc::MaterialInfo& info : lcc::materials()) t[static_cast<std::size_t>(info.material)] = class_of(info.material);
+    return t;
+  }();
   if (!(material >= 0.0f && material <= 255.0f)) return kClassHighNoise;
-  const int code = static_cast<int>(std::lround(material));
-  if (code >= lcc::kFirstExtraMaterial && code <= lcc::kLastExtraMaterial) return kClassVessel;
-  for (const lcc::MaterialInfo& info : lcc::materials()) {
-    if (static_cast<int>(info.material) == code) return class_of(info.material);
-  }
-  return kClassUnclassified;
+  return table[static_cast<std::size_t>(std::lround(material))];
 }
 
 std::string classification_table() {

@@ -1,6 +1,7 @@
 #include "points/ladar_points.hpp"
 
 #include "core/check.hpp"
+#include "core/parallel.hpp"
 #include "points/classification.hpp"
 
 #include <algorithm>
@@ -34,8 +35,10 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
     echoes = {{&images.range_m, &images.chosen}};
   }
   const double focal = intrinsics.focal_length_px();
-  std::vector<LadarPoint> points;
-  for (int row = 0; row < height; ++row) {
+  std::vector<std::vector<LadarPoint>> rows(static_cast<std::size_t>(height));
+  parallel_for(rows.size(), [&](std::size_t r) {
+    std::vector<LadarPoint>& points = rows[r];
+    const int row = static_cast<int>(r);
     for (int column = 0; column < width; ++column) {
       const std::size_t pixel = static_cast<std::size_t>(row) * width + column;
       if (images.valid[pixel] == 0.0f) continue;
@@ -53,7 +56,7 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
         seen[seen_count++] = number;
         LadarPoint p;
         p.range_m = (*view.range)[pixel];
-        p.position = crs(pose.position_enu + static_cast<double>(p.range_m) * ray);
+        p.position = pose.position_enu + static_cast<double>(p.range_m) * ray;  // ENU until below
         p.gps_time_s = gps_time_s;
         p.ideal_range_m = e.ideal_range_m[pixel];
         p.intensity_w_m2 = e.intensity[pixel];
@@ -72,8 +75,13 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
         points.push_back(p);
       }
     }
-  }
+  });
+  std::vector<LadarPoint> points;
+  for (const std::vector<LadarPoint>& row : rows) points.insert(points.end(), row.begin(), row.end());
+  std::vector<glm::dvec3> positions(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
+  crs.transform(positions);
+  for (std::size_t i = 0; i < points.size(); ++i) points[i].position = positions[i];
   return points;
 }
-
 }  // namespace littoral::points

@@ -185,26 +185,34 @@ std::vector<std::uint8_t> las_bytes(std::span<const LadarPoint> points, const Po
   vlr_header(b, "littoral", 2, about.size(), "intensity scale, CRS, time, JSON");
   b.text(about, about.size());
   b.put_at<std::uint32_t>(offset_field, static_cast<std::uint32_t>(out.size()));
-  // Point records, format 6 (table 15), then the extra bytes in descriptor order.
+  // Point records, format 6 (table 15), then the extra bytes in descriptor order, each field
+  // copied to its offset in the record.
+  const std::size_t first = out.size();
+  out.resize(first + points.size() * (kFormat6Size + kExtraBytes));
+  std::uint8_t* record = out.data() + first;
   for (const LadarPoint& p : points) {
-    for (int axis = 0; axis < 3; ++axis) b.put<std::int32_t>(quantise(p.position[axis], q.offset[axis], q.scale[axis]));
+    const auto put = [&](std::size_t offset, auto value) { std::memcpy(record + offset, &value, sizeof value); };
+    for (int axis = 0; axis < 3; ++axis) {
+      put(4 * static_cast<std::size_t>(axis), quantise(p.position[axis], q.offset[axis], q.scale[axis]));
+    }
     const double counts = std::clamp(std::round(p.intensity_w_m2 * counts_per_w), 0.0, 65535.0);
-    b.put<std::uint16_t>(static_cast<std::uint16_t>(counts));
-    b.put<std::uint8_t>(static_cast<std::uint8_t>(p.return_number | (p.number_of_returns << 4)));
-    b.put<std::uint8_t>(0);  // classification flags, scanner channel, scan direction, edge
-    b.put<std::uint8_t>(p.classification);
-    b.put<std::uint8_t>(0);  // user data
-    b.put<std::int16_t>(static_cast<std::int16_t>(std::lround(p.scan_angle_deg / 0.006)));
-    b.put<std::uint16_t>(info.source_id);
-    b.put<double>(p.gps_time_s);
-    b.put<float>(p.range_m);
-    b.put<float>(p.ideal_range_m);
-    b.put<float>(p.intensity_w_m2);
-    b.put<float>(p.incidence_deg);
-    b.put<std::uint8_t>(p.material);
-    b.put<std::int16_t>(p.boat);
-    b.put<std::uint16_t>(p.row);
-    b.put<std::uint16_t>(p.column);
+    put(12, static_cast<std::uint16_t>(counts));
+    put(14, static_cast<std::uint8_t>(p.return_number | (p.number_of_returns << 4)));
+    put(15, std::uint8_t{0});  // classification flags, scanner channel, scan direction, edge
+    put(16, p.classification);
+    put(17, std::uint8_t{0});  // user data
+    put(18, static_cast<std::int16_t>(std::lround(p.scan_angle_deg / 0.006)));
+    put(20, info.source_id);
+    put(22, p.gps_time_s);
+    put(30, p.range_m);
+    put(34, p.ideal_range_m);
+    put(38, p.intensity_w_m2);
+    put(42, p.incidence_deg);
+    put(46, p.material);
+    put(47, p.boat);
+    put(49, p.row);
+    put(51, p.column);
+    record += kFormat6Size + kExtraBytes;
   }
   return out;
 }

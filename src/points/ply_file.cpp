@@ -9,13 +9,6 @@
 namespace littoral::points {
 namespace {
 
-template <typename T>
-void put(std::vector<std::uint8_t>& out, T value) {
-  std::uint8_t raw[sizeof(T)];
-  std::memcpy(raw, &value, sizeof(T));  // little endian, as the header says
-  out.insert(out.end(), raw, raw + sizeof(T));
-}
-
 // A comment line must not break the header: newlines become spaces.
 std::string one_line(std::string text) {
   for (char& c : text) {
@@ -44,20 +37,24 @@ std::vector<std::uint8_t> ply_bytes(std::span<const LadarPoint> points, const Po
     header += std::string("property uchar ") + name + "\n";
   }
   header += "property short boat\nend_header\n";
-  std::vector<std::uint8_t> out(header.begin(), header.end());
-  out.reserve(out.size() + points.size() * 58);
+  constexpr std::size_t kRecord = 4 * 8 + 5 * 4 + 2 * 2 + 4 + 2;
+  std::vector<std::uint8_t> out(header.size() + points.size() * kRecord);
+  std::memcpy(out.data(), header.data(), header.size());
+  std::uint8_t* record = out.data() + header.size();
   for (const LadarPoint& p : points) {
-    for (int axis = 0; axis < 3; ++axis) put<double>(out, p.position[axis]);
-    put<double>(out, p.gps_time_s);
-    for (const float value : {p.range_m, p.ideal_range_m, p.intensity_w_m2, p.incidence_deg, p.scan_angle_deg}) {
-      put<float>(out, value);
-    }
-    put<std::uint16_t>(out, p.row);
-    put<std::uint16_t>(out, p.column);
-    for (const std::uint8_t value : {p.return_number, p.number_of_returns, p.classification, p.material}) {
-      put<std::uint8_t>(out, value);
-    }
-    put<std::int16_t>(out, p.boat);
+    std::size_t at = 0;
+    const auto put = [&](auto value) {  // little endian, as the header says
+      std::memcpy(record + at, &value, sizeof value);
+      at += sizeof value;
+    };
+    for (int axis = 0; axis < 3; ++axis) put(p.position[axis]);
+    put(p.gps_time_s);
+    for (const float value : {p.range_m, p.ideal_range_m, p.intensity_w_m2, p.incidence_deg, p.scan_angle_deg}) put(value);
+    put(p.row);
+    put(p.column);
+    for (const std::uint8_t value : {p.return_number, p.number_of_returns, p.classification, p.material}) put(value);
+    put(p.boat);
+    record += kRecord;
   }
   return out;
 }

@@ -1,12 +1,17 @@
 #include "points/point_crs.hpp"
 
+#include "core/check.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
+#include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/UTMUPS.hpp>
 #include <cpl_error.h>
 #include <ogr_spatialref.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 namespace littoral::points {
 
@@ -71,6 +76,12 @@ bool crs_known(const CrsConfig& crs) {
 PointTransform::PointTransform(const CrsConfig& crs, const geo::SceneFrame& frame)
     : crs_(crs), frame_(frame) {
   const GeodeticPosition& a = frame.anchor();
+  std::vector<double> rotation(9);  // row-major, ENU at the anchor to ECEF
+  GeographicLib::Geocentric::WGS84().Forward(a.lat_deg, a.lon_deg, a.height_m, anchor_ecef_.x, anchor_ecef_.y,
+                                             anchor_ecef_.z, rotation);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) enu_to_ecef_[c][r] = rotation[static_cast<std::size_t>(3 * r + c)];
+  }
   switch (crs.kind) {
     case CrsKind::kUtm: {
       utm_zone_ = GeographicLib::UTMUPS::StandardZone(a.lat_deg, a.lon_deg);
@@ -122,11 +133,37 @@ PointTransform::PointTransform(const CrsConfig& crs, const geo::SceneFrame& fram
 PointTransform::~PointTransform() = default;
 PointTransform::PointTransform(PointTransform&&) noexcept = default;
 
+void PointTransform::transform(std::span<glm::dvec3> points) const {
+  if (crs_.kind == CrsKind::kEnu) return;
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (points.size() + kChunk - 1) / kChunk;
+  if (crs_.kind != CrsKind::kEpsg) {
+    parallel_for(chunks, [&](std::size_t c) {
+      for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) points[i] = (*this)(points[i]);
+    });
+    return;
+  }
+  LITTORAL_CHECK(points.size() < 2147483647u, "fewer than 2^31 points a frame");
+  std::vector<double> x(points.size()), y(points.size()), z(points.size());
+  parallel_for(chunks, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) {
+      const GeodeticPosition g = frame_.enu_to_geodetic(points[i]);
+      x[i] = g.lon_deg;
+      y[i] = g.lat_deg;
+      z[i] = g.height_m;
+    }
+  });
+  if (!points.empty() && !proj_->transform->Transform(static_cast<int>(points.size()), x.data(), y.data(), z.data())) {
+    throw RuntimeFailure("PROJ cannot transform the points to " + name_);
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = {x[i], y[i], z[i]};
+}
+
 glm::dvec3 PointTransform::operator()(const glm::dvec3& enu_m) const {
   if (crs_.kind == CrsKind::kEnu) return enu_m;
+  if (crs_.kind == CrsKind::kEcef) return anchor_ecef_ + enu_to_ecef_ * enu_m;
   const GeodeticPosition g = frame_.enu_to_geodetic(enu_m);
   switch (crs_.kind) {
-    case CrsKind::kEcef: return frame_.to_ecef(g);
     case CrsKind::kLocal: {
       const LocalPosition local = frame_.to_local(g);
       return {local.x_m, local.y_m, local.z_m};

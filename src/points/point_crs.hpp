@@ -9,9 +9,11 @@
 #include "geo/scene_frame.hpp"
 #include "points/points_config.hpp"
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include <memory>
+#include <span>
 #include <string>
 
 namespace littoral::points {
@@ -30,6 +32,8 @@ class PointTransform {
   // A point given in the scene's ENU frame, in the CRS: easting, northing, height for projected
   // CRSs; longitude, latitude (degrees), height for a geographic one; X, Y, Z for ECEF and ENU.
   glm::dvec3 operator()(const glm::dvec3& enu_m) const;
+  // The same for many points in place, on every core (PROJ in one call for all of them).
+  void transform(std::span<glm::dvec3> enu_m) const;
 
   const std::string& wkt() const { return wkt_; }
   const std::string& name() const { return name_; }  // "EPSG:32630", "ENU at ..."
@@ -44,6 +48,8 @@ class PointTransform {
   std::string wkt_, name_;
   bool geographic_ = false;
   std::unique_ptr<Proj> proj_;
+  glm::dvec3 anchor_ecef_{0.0};
+  glm::dmat3 enu_to_ecef_{1.0};  // ENU is ECEF turned and moved: an exact affine map
 };
 
 }  // namespace littoral::points

@@ -3,5 +3,5 @@
 littoral_module(world
   SOURCES still_water.cpp world.cpp sidecar.cpp
   DEPENDS littoral::core littoral::geo littoral::terrain littoral::package littoral::clipmap
-          littoral::ocean littoral::ladar littoral::vessel littoral::output littoral::scene
+          littoral::ocean littoral::ladar littoral::vessel littoral::output littoral::points littoral::scene
           nlohmann_json::nlohmann_json)

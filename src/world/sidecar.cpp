@@ -4,6 +4,8 @@
 #include "geo/camera_model.hpp"
 #include "output/frame_writer.hpp"
 #include "output/range_statistics.hpp"
+#include "points/gps_time.hpp"
+#include "points/points_config.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <cmath>
@@ -36,6 +38,21 @@ json pose_json(const geo::SceneFrame& frame, const geo::SensorPose& pose,
       {"forward_enu", vector_json(pose.forward())},
       {"up_enu", vector_json(pose.camera_to_enu[1])},
   };
+}
+
+// What the frame's point clouds are made with (the scene's output.points_crs and epoch, the
+// GPS time, the boats' material codes), so that `littoral points` can make them later.
+json points_record(const World& world, double time_s) {
+  const points::PointsConfig& config = world.scene().points;
+  json boats = json::array();
+  const points::BoatOfMaterial of_material = world.boat_of_material();
+  for (std::size_t code = 0; code < of_material.size(); ++code) {
+    if (of_material[code] >= 0) boats.push_back({code, of_material[code]});
+  }
+  return {{"crs", points::to_string(config.crs)},
+          {"epoch_utc", config.epoch_utc ? json(*config.epoch_utc) : json(nullptr)},
+          {"gps_time_s", points::adjusted_gps_time(config.epoch_utc, time_s)},
+          {"boat_of_material", boats}};
 }
 
 // A 4 x 4 transform, row by row.
@@ -253,7 +270,10 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
   };
   if (world.ocean()) document["ocean"] = ocean_record(world);
   if (world.fleet()) document["boats"] = boats_record(world.ground_truth());
-  if (record.ladar) document["ladar"] = ladar_record(*record.ladar);
+  if (record.ladar) {
+    document["ladar"] = ladar_record(*record.ladar);
+    document["points"] = points_record(world, time_s);
+  }
   if (images.has_range()) {
     const output::RangeStatistics statistics = output::range_statistics(images);
     document["range_statistics"] = {{"valid_pixels", statistics.valid_pixels},

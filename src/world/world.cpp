@@ -178,4 +178,14 @@ GroundTruth World::ground_truth() const {
   return truth;
 }
 
+points::BoatOfMaterial World::boat_of_material() const {
+  points::BoatOfMaterial boats(256, -1);
+  for (std::size_t boat = 0; boat < appearance_.boats.size(); ++boat) {
+    for (const int code : appearance_.boats[boat].part_codes) {
+      if (code >= 0 && code < 256) boats[static_cast<std::size_t>(code)] = static_cast<std::int16_t>(boat);
+    }
+  }
+  return boats;
+}
+
 }  // namespace littoral::world

@@ -15,6 +15,7 @@
 #include "scene/scene.hpp"
 #include "terrain/dem_reader.hpp"
 #include "terrain/terrain_mesh.hpp"
+#include "points/ladar_points.hpp"
 #include "vessel/appearance.hpp"
 #include "vessel/fleet.hpp"
 #include "world/ground_truth.hpp"
@@ -63,6 +64,9 @@ class World {
   const vessel::Fleet* fleet() const { return fleet_.get(); }
   // The material table every sensor sees: the built-in classes and the boats' parts.
   const vessel::FleetAppearance& appearance() const { return appearance_; }
+  // For each material code the index of the boat whose part it is (-1: none; each part has a
+  // code of its own): the point clouds' boat labels.
+  points::BoatOfMaterial boat_of_material() const;
 
   // Brings the world to scene time `t_s`: the fleet to its last physics step at or before it
   // (restarting from the start when t goes back), then the ocean's every band at t_s.

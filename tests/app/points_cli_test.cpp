@@ -1,16 +1,17 @@
 // Point clouds from a render over the real Lanjaron DTM: the LAS points in ECEF are the EXR's
 // ladar ranges along each pixel's ray through the sidecar's OpenCV camera (K and its ECEF
 // extrinsics, GeographicLib's geocentric conversion), to a millimetre; the PLY holds the same
-// points; a bad CRS is refused before anything is written.
+// points; a bad CRS is refused before anything is written; `littoral points` refuses frames it
+// cannot use (no sidecar, not a ladar, another version, an unknown CRS) and writes nothing.
 
 #include "app/cli_support.hpp"
 #include "points/las_test_reader.hpp"
 
 #include <OpenImageIO/imageio.h>
-#include <glm/mat4x4.hpp>
-#include <glm/vec4.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 namespace littoral::app {
 namespace {
@@ -87,6 +88,48 @@ TEST(PointsCliTest, AnUnknownCrsIsRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("points_crs"));
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(PointsCliTest, ConvertingRefusesFramesItCannotUseAndWritesNothing) {
+  use_fresh_cache("points_convert_cache");
+  const auto scene = nadir_scene("points_convert", "points = [\"las\"]\n");
+  const auto rendered = test::fresh_output_dir("points_convert_render");
+  ASSERT_EQ(run_cli({"-q", "render", scene.string(), "--out", rendered.string()}).code, kExitSuccess);
+  // A passive sensor's frame beside it.
+  const auto passive_scene = small_scene("points_passive");
+  const auto passive = test::fresh_output_dir("points_passive_render");
+  ASSERT_EQ(run_cli({"-q", "render", passive_scene.string(), "--out", passive.string()}).code, kExitSuccess);
+  // A sidecar from another version.
+  const auto old_dir = test::fresh_output_dir("points_old");
+  std::filesystem::copy_file(rendered / "nadir_000000.exr", old_dir / "nadir_000000.exr");
+  nlohmann::json old = read_json(rendered / "nadir_000000.json");
+  old["software"]["version"] = "0.0.1";
+  std::ofstream(old_dir / "nadir_000000.json") << old.dump();
+  const std::filesystem::path good = rendered / "nadir_000000.exr";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{good.string(), (rendered / "missing_000000.exr").string()}, "no sidecar"},
+      {{good.string(), (passive / "nadir_000000.exr").string()}, "not a ladar frame"},
+      {{(old_dir / "nadir_000000.exr").string()}, "written by littoral \"0.0.1\""},
+      {{good.string(), "--crs", "EPSG:999999"}, "--crs EPSG:999999"},
+  };
+  for (const auto& [frames, message] : cases) {
+    const auto out = test::fresh_output_dir("points_convert_out") / "never";
+    std::vector<std::string> args{"-q", "points", "--out", out.string()};
+    args.insert(args.end(), frames.begin(), frames.end());
+    const Result r = run_cli(args);
+    EXPECT_EQ(r.code, kExitBadInput) << message;
+    EXPECT_THAT(r.err, HasSubstr(message));
+    EXPECT_FALSE(std::filesystem::exists(out)) << message;
+  }
+  // Another CRS than the render's: UTM coordinates, the same points.
+  const auto utm = test::fresh_output_dir("points_convert_utm");
+  ASSERT_EQ(run_cli({"-q", "points", good.string(), "--out", utm.string(), "--crs", "EPSG:25830"}).code, kExitSuccess);
+  const auto a = points::test::parse_las(points::test::file_bytes(rendered / "nadir_000000_points.las"));
+  const auto b = points::test::parse_las(points::test::file_bytes(utm / "nadir_000000_points.las"));
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t k = 0; k < a.points.size(); ++k) {
+    EXPECT_LT(std::hypot(a.points[k].x - b.points[k].x, a.points[k].y - b.points[k].y), 0.01);  // WGS 84 vs ETRS89
+  }
 }
 
 }  // namespace

@@ -65,6 +65,16 @@ TEST(ScenarioTest, ShardsTogetherAreByteIdenticalToOneRun) {
   for (const std::string& name : names) {
     EXPECT_TRUE(bytes_of(whole / name) == bytes_of(sharded / name)) << name << " differs";
   }
+  // The point clouds again from the frames' EXRs and sidecars: the same bytes.
+  const auto again = test::fresh_output_dir("scenario_points_again");
+  std::vector<std::string> args{"-q", "points", "--out", again.string(), "--format", "las,ply"};
+  for (int k = 0; k < 6; ++k) args.push_back((whole / ("nadir_00000" + std::to_string(k) + ".exr")).string());
+  const Result points = run_cli(args);
+  ASSERT_EQ(points.code, kExitSuccess) << points.err;
+  EXPECT_EQ(names_in(again).size(), 12u);
+  for (const std::string& name : names_in(again)) {
+    EXPECT_TRUE(bytes_of(again / name) == bytes_of(whole / name)) << name << " differs from the render's";
+  }
   // The sensor moved: first and last sidecars have different poses and times.
   const nlohmann::json first = read_json(whole / "nadir_000000.json");
   const nlohmann::json last = read_json(whole / "nadir_000005.json");
