@@ -6,7 +6,7 @@
 //    (extra bytes: range, ideal range, intensity in W/m^2, incidence, material, boat, row,
 //    column), "littoral" 1 (the material-to-class table, CSV) and "littoral" 2 (the intensity
 //    scale, the CRS's name, the time's epoch, as JSON); scale 0.1 mm (1e-9 degree for a
-//    geographic CRS) and offsets at the points' centre, so quantisation stays below 0.06 mm;
+//    geographic CRS) and offsets at the points' centre, so quantisation stays within 0.05 mm an axis;
 //  - PLY, binary little endian, the same fields as properties (CRS and scale in comments).
 // Deterministic: the same points give the same bytes (the file's creation day is the frame's
 // GPS day). Plain C++.

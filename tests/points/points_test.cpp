@@ -237,9 +237,9 @@ TEST(LasFileTest, HeaderVlrsAndPointsFollowTheLas14Layout) {
   ASSERT_NE(las.vlr("littoral", 2), nullptr);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const test::LasPoint& p = las.points[k];
-    EXPECT_LT(std::abs(p.x - points[k].position.x), 6e-5);
-    EXPECT_LT(std::abs(p.y - points[k].position.y), 6e-5);
-    EXPECT_LT(std::abs(p.z - points[k].position.z), 6e-5);
+    EXPECT_LT(std::abs(p.x - points[k].position.x), 5.01e-5);
+    EXPECT_LT(std::abs(p.y - points[k].position.y), 5.01e-5);
+    EXPECT_LT(std::abs(p.z - points[k].position.z), 5.01e-5);
     EXPECT_EQ(p.return_number, points[k].return_number);
     EXPECT_EQ(p.number_of_returns, points[k].number_of_returns);
     EXPECT_EQ(p.classification, points[k].classification);
@@ -249,8 +249,8 @@ TEST(LasFileTest, HeaderVlrsAndPointsFollowTheLas14Layout) {
     EXPECT_EQ(test::at<std::uint16_t>(p.extra, 21), points[k].column);
     for (int axis = 0; axis < 3; ++axis) {
       const double value = axis == 0 ? p.x : axis == 1 ? p.y : p.z;
-      EXPECT_GE(value, las.min(axis) - 6e-5);
-      EXPECT_LE(value, las.max(axis) + 6e-5);
+      EXPECT_GE(value, las.min(axis) - 5.01e-5);
+      EXPECT_LE(value, las.max(axis) + 5.01e-5);
     }
   }
   EXPECT_EQ(las.points[1].intensity, 65535);  // the frame's brightest
