@@ -7,13 +7,16 @@
 #include "scene/scene_reader.hpp"
 #include "data-prep/progress.hpp"
 #include "output/atomic_files.hpp"
+#include "output/file_names.hpp"
 #include "output/frame_writer.hpp"
 #include "points/frame_points.hpp"
+#include "points/height_raster.hpp"
 #include "render/frame_renderer.hpp"
 #include "world/sidecar.hpp"
 
 #include <chrono>
 #include <fstream>
+#include <set>
 #include <system_error>
 
 namespace littoral::app {
@@ -56,6 +59,23 @@ FrameRange frames_to_render(const Scene& scene, const RenderRequest& request) {
   return shard_frames(range, shard);
 }
 
+// Stages the frame's range as a height raster; says once per sensor when its view is oblique.
+std::filesystem::path write_height(output::AtomicFileSet& files, const std::filesystem::path& out_dir,
+                                   const geo::SceneFrame& frame, const render::SensorFrame& f, int k,
+                                   std::set<std::string>& warned) {
+  constexpr double kNearNadirDeg = 30.0;
+  const double off_nadir = points::off_nadir_deg(frame, f.pose);
+  if (off_nadir > kNearNadirDeg && warned.insert(f.sensor->name).second) {
+    log::warn(f.sensor->name + " looks " + std::to_string(static_cast<int>(off_nadir)) +
+              " deg off nadir: its height rasters have holes behind relief and coarser cells far away");
+  }
+  const auto path = out_dir / output::frame_file_name(f.sensor->name, k, output::kHeightTiffSuffix);
+  const points::HeightRaster raster = points::height_raster(f.images.range_m, geo::intrinsics_of(f.posed), f.pose, frame);
+  points::write_height_geotiff(files.stage(path), raster,
+                               "littoral " + f.sensor->name + " frame " + std::to_string(k) + ": mean height and range per cell");
+  return path;
+}
+
 void create_output_directory(const std::filesystem::path& out_dir) {
   std::error_code error;
   std::filesystem::create_directories(out_dir, error);
@@ -78,6 +98,7 @@ void render_command(const RenderRequest& request, std::ostream& out) {
   render::FrameRenderer& renderer = session.renderer();
   create_output_directory(request.out_dir);
   TimingLog timings(request.timings);
+  std::set<std::string> warned_oblique;  // sensors told once that their view is far from nadir
   std::optional<points::FramePointWriter> point_writer;
   if (session.plan().points.in) {
     point_writer.emplace(scene_read.points, session.world().frame(), session.world().boat_of_material());
@@ -101,6 +122,9 @@ void render_command(const RenderRequest& request, std::ostream& out) {
         const auto cloud = point_writer->points(f.images.ladar, geo::intrinsics_of(f.posed), f.pose, time_s);
         const auto point_paths = point_writer->write(files, request.out_dir, sensor.name, k, time_s, cloud);
         written.insert(written.end(), point_paths.begin(), point_paths.end());
+      }
+      if (session.plan().geotiff.in && f.images.has_range()) {
+        written.push_back(write_height(files, request.out_dir, session.world().frame(), f, k, warned_oblique));
       }
       timings.add(k, session.world().time_s(), f, renderer, render::milliseconds_since(write_start));
     }

@@ -17,5 +17,6 @@ inline constexpr const char* kLadarRangePngSuffix = "_ladar_range.png";
 inline constexpr const char* kLadarIntensityPngSuffix = "_ladar_intensity.png";
 inline constexpr const char* kPointsLasSuffix = "_points.las";
 inline constexpr const char* kPointsPlySuffix = "_points.ply";
+inline constexpr const char* kHeightTiffSuffix = "_height.tif";
 
 }  // namespace littoral::output

@@ -33,6 +33,7 @@ struct PointsConfig {
   // UTC of scene time 0, "YYYY-MM-DDThh:mm:ssZ"; without it scene time t is GPS time
   // 1e9 s + t (adjusted standard GPS time t; 2011-09-14T01:46:25Z at t = 0).
   std::optional<std::string> epoch_utc;
+  bool geotiff = false;  // output.geotiff: each frame's range as a height raster (height_raster.hpp)
 
   bool any() const { return las || ply; }
 };

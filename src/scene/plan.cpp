@@ -44,6 +44,7 @@ std::vector<std::string> sensor_files(const Scene& scene, const SensorConfig& co
   if (out.sidecar) files.push_back(frame_file_name(sensor, 0, kSidecarSuffix));
   if (config.ladar && scene.points.las) files.push_back(frame_file_name(sensor, 0, kPointsLasSuffix));
   if (config.ladar && scene.points.ply) files.push_back(frame_file_name(sensor, 0, kPointsPlySuffix));
+  if (scene.points.geotiff && out.wants(ImageKind::kRange)) files.push_back(frame_file_name(sensor, 0, kHeightTiffSuffix));
   return files;
 }
 
@@ -289,6 +290,10 @@ void plan_sensors(const Scene& scene, Plan& plan) {
                 : !plan.ladar.in ? Decision{false, "output.points asks for " + formats + " but no sensor is a ladar"}
                                  : Decision{true, formats + " per ladar frame, one point per detected return, in " +
                                                       points::to_string(points.crs)};
+  plan.geotiff = !points.geotiff ? Decision{false, "output.geotiff = false"}
+                 : !output.wants(ImageKind::kRange)
+                     ? Decision{false, "output.geotiff asks for heights but output.images has no \"range\""}
+                     : Decision{true, "each frame's range binned into a UTM height raster (COG), for views near nadir"};
   for (const SensorConfig& sensor : scene.sensors) {
     SensorPlan s;
     s.name = sensor.name;
@@ -394,6 +399,7 @@ std::vector<Plan::Entry> Plan::entries() const {
   e.push_back({"output.png", png});
   e.push_back({"output.sidecar", sidecar});
   e.push_back({"output.points", points});
+  e.push_back({"output.geotiff", geotiff});
   return e;
 }
 

@@ -111,7 +111,8 @@ struct Plan {
   OceanPlan ocean;
   BoatsPlan boats;
   Decision exr, png, sidecar;
-  Decision points;  // LAS / PLY point clouds of the ladars' frames
+  Decision points;   // LAS / PLY point clouds of the ladars' frames
+  Decision geotiff;  // each frame's range as a height raster
   std::vector<SensorPlan> sensors;
 
   // Every decision by name ("terrain.geoid", "pass.water" ...), in or out, for printing.

@@ -370,6 +370,7 @@ OutputConfig read_output(TomlTableReader& root, points::PointsConfig& points) {
   auto table = root.optional_table("output");
   if (!table) return output;
   points = read_points(*table);
+  points.geotiff = table->boolean_or("geotiff", false);
   if (auto names = table->optional_string_array("images", "a list of image names")) {
     output.images.clear();
     for (const std::string& name : *names) {

@@ -2,16 +2,21 @@
 // ladar ranges along each pixel's ray through the sidecar's OpenCV camera (K and its ECEF
 // extrinsics, GeographicLib's geocentric conversion), to a millimetre; the PLY holds the same
 // points; a bad CRS is refused before anything is written; `littoral points` refuses frames it
-// cannot use (no sidecar, not a ladar, another version, an unknown CRS) and writes nothing.
+// cannot use (no sidecar, not a ladar, another version, an unknown CRS) and writes nothing; a
+// nadir frame's points lie on the DTM as GDAL samples it, and its height raster is georeferenced.
 
 #include "app/cli_support.hpp"
 #include "points/las_test_reader.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <gdal_priv.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <memory>
 
 namespace littoral::app {
 namespace {
@@ -130,6 +135,80 @@ TEST(PointsCliTest, ConvertingRefusesFramesItCannotUseAndWritesNothing) {
   for (std::size_t k = 0; k < a.points.size(); ++k) {
     EXPECT_LT(std::hypot(a.points[k].x - b.points[k].x, a.points[k].y - b.points[k].y), 0.01);  // WGS 84 vs ETRS89
   }
+}
+
+// The DTM's height at a map position (bilinear, GDAL's own sampling: the 25 m grid's cells).
+double dtm_height(GDALDataset& dtm, double x, double y) {
+  double gt[6];
+  dtm.GetGeoTransform(gt);
+  const double u = (x - gt[0]) / gt[1] - 0.5, v = (y - gt[3]) / gt[5] - 0.5;
+  const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+  float z[4];
+  if (dtm.GetRasterBand(1)->RasterIO(GF_Read, i, j, 2, 2, z, 2, 2, GDT_Float32, 0, 0) != CE_None) return NAN;
+  const double a = u - i, b = v - j;
+  return (1 - b) * ((1 - a) * z[0] + a * z[1]) + b * ((1 - a) * z[2] + a * z[3]);
+}
+
+TEST(PointsCliTest, NadirPointsLieOnTheDtmAndTheHeightRasterIsGeoreferenced) {
+  use_fresh_cache("points_dtm_cache");
+  // The reference renderer draws the DTM's own 25 m triangles; noise-free ranges.
+  const auto scene = small_scene("points_dtm", "resolution_m = 100.0\n",
+                                 "resolution_m = 25.0\n[render]\nterrain = \"reference\"\n");
+  std::string text;
+  {
+    std::ifstream in(scene);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text += "[sensor.ladar]\nrange_sigma_m = 0.0\n[output]\npoints = [\"las\"]\ngeotiff = true\n";
+  std::ofstream(scene) << text;
+  const auto out = test::fresh_output_dir("points_dtm_out");
+  const Result r = run_cli({"-q", "render", scene.string(), "--out", out.string()});
+  ASSERT_EQ(r.code, kExitSuccess) << r.err;
+  GDALAllRegister();
+  const std::unique_ptr<GDALDataset> dtm(
+      GDALDataset::Open((test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+  ASSERT_TRUE(dtm);
+  // EPSG:32630 (WGS 84) to the DTM's EPSG:25830 (ETRS89): PROJ's null transformation.
+  const auto las = points::test::parse_las(points::test::file_bytes(out / "nadir_000000_points.las"));
+  ASSERT_GT(las.points.size(), 500u);
+  std::vector<double> errors;
+  for (const points::test::LasPoint& p : las.points) errors.push_back(std::abs(p.z - dtm_height(*dtm, p.x, p.y)));
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2], p95 = errors[errors.size() * 95 / 100];
+  RecordProperty("dtm_median_m", std::to_string(median));
+  RecordProperty("dtm_p95_m", std::to_string(p95));
+  EXPECT_LT(median, 0.5);  // the mesh's triangles against bilinear interpolation, plus the warp
+  EXPECT_LT(p95, 2.0);
+  // The height raster: a COG in the anchor's UTM zone, two bands, NaN where no point fell.
+  const std::unique_ptr<GDALDataset> tif(
+      GDALDataset::Open((out / "nadir_000000_height.tif").c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+  ASSERT_TRUE(tif);
+  EXPECT_EQ(tif->GetRasterCount(), 2);
+  EXPECT_STREQ(tif->GetSpatialRef()->GetAuthorityCode(nullptr), "32630");
+  double gt[6];
+  tif->GetGeoTransform(gt);
+  // The median footprint: ranges near 2.9 km (4.5 km over a valley floor near 1.6 km) over a
+  // focal length of 16 / tan 20 deg = 44 px, about 66 m.
+  EXPECT_GT(gt[1], 50.0);
+  EXPECT_LT(gt[1], 80.0);
+  const int w = tif->GetRasterXSize(), h = tif->GetRasterYSize();
+  std::vector<float> heights(static_cast<std::size_t>(w) * h);
+  ASSERT_EQ(tif->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, w, h, heights.data(), w, h, GDT_Float32, 0, 0), CE_None);
+  std::size_t filled = 0;
+  double worst = 0.0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const float value = heights[static_cast<std::size_t>(y) * w + x];
+      if (std::isnan(value)) continue;
+      ++filled;
+      // A cell's mean lies within the relief of the cell: the DTM at its centre, give or take
+      // the slope across half a cell.
+      const double centre = dtm_height(*dtm, gt[0] + (x + 0.5) * gt[1], gt[3] + (y + 0.5) * gt[5]);
+      worst = std::max(worst, std::abs(value - centre));
+    }
+  }
+  EXPECT_GT(filled, static_cast<std::size_t>(w * h) / 2);
+  EXPECT_LT(worst, 0.75 * gt[1]);  // slopes under 37 deg a half cell either way
 }
 
 }  // namespace
