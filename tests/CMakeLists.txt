@@ -31,7 +31,7 @@ littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection
 littoral_test(scene_test SOURCES scene/scene_reader_test.cpp scene/plan_test.cpp scene/scene_doc_test.cpp
               scene/sensors_test.cpp DEPENDS littoral::scene)
 littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp geo/trajectory_test.cpp
-              geo/camera_model_test.cpp
+              geo/camera_model_test.cpp geo/lens_distortion_test.cpp
               DEPENDS littoral::geo GDAL::GDAL)
 littoral_test(terrain_test SOURCES terrain/dem_reader_test.cpp terrain/geoid_test.cpp
               terrain/terrain_mesh_test.cpp DEPENDS littoral::terrain)
@@ -68,7 +68,7 @@ littoral_test(render_gltest GL SOURCES render/reference_renderer_gltest.cpp
               DEPENDS littoral::render OpenImageIO::OpenImageIO)
 # The command line renders, so its tests need GL.
 littoral_test(app_test GL SOURCES app/cli_test.cpp app/scenario_test.cpp app/fly_gltest.cpp
-              app/plan_passes_gltest.cpp app/points_cli_test.cpp
+              app/plan_passes_gltest.cpp app/points_cli_test.cpp app/lens_gltest.cpp
               DEPENDS littoral::app OpenImageIO::OpenImageIO)
 littoral_test(flight_controls_test SOURCES app/flight_controls_test.cpp DEPENDS littoral::app)
 

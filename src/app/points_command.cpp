@@ -77,7 +77,8 @@ Frame read_frame(const std::filesystem::path& given, const std::optional<std::st
     f.sensor = sensor.at("name");
     f.index = sidecar.at("frame");
     f.time_s = sidecar.at("time_s");
-    f.intrinsics = {sensor.at("width_px"), sensor.at("height_px"), sensor.at("fov_x_deg")};
+    f.intrinsics = {sensor.at("width_px"), sensor.at("height_px"), sensor.at("fov_x_deg"),
+                    sensor.at("camera").at("D").get<geo::DistortionCoefficients>()};
     f.pose = pose_of(sensor);
     const json& record = sidecar.at("points");
     const std::string crs_name = crs.value_or(record.at("crs").get<std::string>());

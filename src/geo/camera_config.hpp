@@ -6,6 +6,7 @@
 
 #include "core/positions.hpp"
 
+#include <array>
 #include <variant>
 
 namespace littoral::geo {
@@ -16,6 +17,7 @@ struct CameraConfig {
   double fov_x_deg = 60.0;  // full horizontal field of view of the pinhole camera
   double near_m = 1.0;      // nothing nearer than this is seen
   double max_range_m = 100000.0;  // nothing farther than this is seen
+  std::array<double, 5> distortion{};  // k1, k2, p1, p2, k3 (lens_distortion.hpp); zeros: none
   // The fixed pose; with a trajectory, its first keyframe's.
   std::variant<GeodeticPosition, LocalPosition> position;
   Attitude attitude;

@@ -33,6 +33,7 @@ CameraInfo camera_info(const PinholeIntrinsics& intrinsics) {
   const double f = intrinsics.focal_length_px();
   const double cx = 0.5 * intrinsics.width_px - 0.5, cy = 0.5 * intrinsics.height_px - 0.5;
   c.K = {f, 0.0, cx, 0.0, f, cy, 0.0, 0.0, 1.0};
+  c.D = intrinsics.distortion;
   c.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
   c.P = {f, 0.0, cx, 0.0, 0.0, f, cy, 0.0, 0.0, 0.0, 1.0, 0.0};
   return c;

@@ -5,7 +5,9 @@
 #include <GeographicLib/Math.hpp>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <type_traits>
 #include <variant>
 
@@ -61,11 +63,42 @@ SensorPose make_sensor_pose(const SceneFrame& frame, const CameraConfig& sensor)
 }
 
 PinholeIntrinsics intrinsics_of(const CameraConfig& sensor) {
-  return {sensor.width_px, sensor.height_px, sensor.fov_x_deg};
+  return {sensor.width_px, sensor.height_px, sensor.fov_x_deg, sensor.distortion};
 }
+
+std::optional<PinholeIntrinsics> lens_base_intrinsics(const PinholeIntrinsics& lens, double max_scale) {
+  const double f = lens.focal_length_px();
+  const double cx = 0.5 * lens.width_px, cy = 0.5 * lens.height_px;
+  double reach_x = 0.0, reach_y = 0.0;  // the largest |x| and |y| of the undistorted border
+  const auto visit = [&](double u, double v) {
+    const auto p = undistort(lens.distortion, {(u - cx) / f, (v - cy) / f});
+    if (!p) return false;
+    reach_x = std::max(reach_x, std::abs(p->x));
+    reach_y = std::max(reach_y, std::abs(p->y));
+    return true;
+  };
+  for (int u = 0; u <= lens.width_px; ++u) {
+    if (!visit(u, 0.0) || !visit(u, lens.height_px)) return std::nullopt;
+  }
+  for (int v = 0; v <= lens.height_px; ++v) {
+    if (!visit(0.0, v) || !visit(lens.width_px, v)) return std::nullopt;
+  }
+  PinholeIntrinsics base;
+  base.width_px = 2 * static_cast<int>(std::ceil(reach_x * f)) + 2;
+  base.height_px = 2 * static_cast<int>(std::ceil(reach_y * f)) + 2;
+  if (base.width_px > max_scale * lens.width_px || base.height_px > max_scale * lens.height_px) return std::nullopt;
+  base.fov_x_deg = 2.0 * std::atan(0.5 * base.width_px / f) * 180.0 / std::numbers::pi;
+  return base;
+}
+
 
 glm::dvec3 pixel_ray(const PinholeIntrinsics& intrinsics, const SensorPose& pose, glm::dvec2 uv) {
   const double f = intrinsics.focal_length_px();
+  if (is_distorted(intrinsics.distortion)) {  // OpenCV's normalized coordinates: y down
+    const glm::dvec2 distorted((uv.x - 0.5 * intrinsics.width_px) / f, (uv.y - 0.5 * intrinsics.height_px) / f);
+    const glm::dvec2 p = undistort(intrinsics.distortion, distorted).value_or(distorted);
+    return glm::normalize(pose.camera_to_enu * glm::dvec3(p.x, -p.y, -1.0));
+  }
   const glm::dvec3 camera_direction(uv.x - 0.5 * intrinsics.width_px,
                                     0.5 * intrinsics.height_px - uv.y, -f);
   return glm::normalize(pose.camera_to_enu * camera_direction);
@@ -75,6 +108,10 @@ glm::dvec2 project_direction(const PinholeIntrinsics& intrinsics, const SensorPo
                              const glm::dvec3& direction_enu) {
   const glm::dvec3 c = glm::transpose(pose.camera_to_enu) * direction_enu;
   const double f = intrinsics.focal_length_px();
+  if (is_distorted(intrinsics.distortion)) {
+    const glm::dvec2 p = distort(intrinsics.distortion, {c.x / -c.z, -c.y / -c.z});
+    return {0.5 * intrinsics.width_px + f * p.x, 0.5 * intrinsics.height_px + f * p.y};
+  }
   return {0.5 * intrinsics.width_px + f * c.x / -c.z, 0.5 * intrinsics.height_px - f * c.y / -c.z};
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/positions.hpp"
 #include "geo/camera_config.hpp"
+#include "geo/lens_distortion.hpp"
 #include "geo/scene_frame.hpp"
 
 #include <glm/mat3x3.hpp>
@@ -13,12 +14,15 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <optional>
+
 namespace littoral::geo {
 
 struct PinholeIntrinsics {
   int width_px = 0;
   int height_px = 0;
-  double fov_x_deg = 0.0;  // full horizontal field of view, (0, 180)
+  double fov_x_deg = 0.0;  // full horizontal field of view of the pinhole, (0, 180)
+  DistortionCoefficients distortion{};  // lens_distortion.hpp; zeros: an ideal pinhole
 
   double focal_length_px() const;  // width / (2 tan(fov_x / 2))
   double fov_y_deg() const;        // square pixels
@@ -43,14 +47,23 @@ SensorPose make_sensor_pose(const SceneFrame& frame, const GeodeticPosition& pos
 SensorPose make_sensor_pose(const SceneFrame& frame, const CameraConfig& camera);
 PinholeIntrinsics intrinsics_of(const CameraConfig& camera);
 
-// Unit direction (ENU) through image point (u, v) in pixels from the top-left corner.
+// The pinhole camera (no distortion, the same focal length, square pixels, centred) whose image
+// holds the undistorted ray of every pixel of `lens` with a pixel to spare; nullopt when a
+// border pixel does not undistort or the base would exceed `max_scale` times the lens's image
+// on either axis.
+std::optional<PinholeIntrinsics> lens_base_intrinsics(const PinholeIntrinsics& lens, double max_scale = 3.0);
+
+// Unit direction (ENU) through image point (u, v) in pixels from the top-left corner, through
+// the lens's distortion where it has one (the ray whose distorted image is (u, v)).
 glm::dvec3 pixel_ray(const PinholeIntrinsics& intrinsics, const SensorPose& pose, glm::dvec2 uv);
 
-// Image point (u, v) of a camera-relative ENU direction; only meaningful in front of the camera.
+// Image point (u, v) of a camera-relative ENU direction, distorted by the lens; only meaningful
+// in front of the camera.
 glm::dvec2 project_direction(const PinholeIntrinsics& intrinsics, const SensorPose& pose,
                              const glm::dvec3& direction_enu);
 
-// World-to-clip for camera-relative ENU positions (the camera at the origin): rotation into the
+// World-to-clip of the pinhole (the distortion left out: a distorted sensor is drawn through
+// its lens_base_intrinsics and resampled) for camera-relative ENU positions (the camera at the origin): rotation into the
 // camera frame, then a reversed-Z perspective with an infinite far plane for clip depth in
 // [0, 1] (glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)): depth = near / distance along -z.
 glm::dmat4 camera_relative_view_projection(const PinholeIntrinsics& intrinsics,

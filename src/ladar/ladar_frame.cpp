@@ -75,7 +75,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
   LITTORAL_CHECK(gbuffer.range_m.size() == samples && gbuffer.surface.size() == 4 * samples,
                  "range and surface for every sample");
 
-  const geo::PinholeIntrinsics grid{gbuffer.width, gbuffer.height, detector.fov_x_deg};
+  const geo::PinholeIntrinsics grid{gbuffer.width, gbuffer.height, detector.fov_x_deg, detector.distortion};
   const double focal = grid.focal_length_px();
   const glm::dvec3 forward = pose.forward();
   const GaussianBeam beam = model.beam(frame.beam_axis_enu);

@@ -4,6 +4,7 @@
 #include "core/log.hpp"
 #include "gl/gl_info.hpp"
 #include "ladar/ladar_frame.hpp"
+#include "output/lens_remap.hpp"
 #include "lcc/material_class.hpp"
 #include "render/boat_pass.hpp"
 #include "render/clipmap_land_pass.hpp"
@@ -141,6 +142,15 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   return images;
 }
 
+output::FrameImages FrameRenderer::draw_through_lens(const SensorView& view, SensorFrame& frame) {
+  if (!geo::is_distorted(view.intrinsics.distortion)) return draw(view, frame);
+  SensorView base = view;
+  const auto base_intrinsics = geo::lens_base_intrinsics(view.intrinsics);
+  LITTORAL_CHECK(base_intrinsics.has_value(), "a lens the scene reader checked");
+  base.intrinsics = *base_intrinsics;
+  return output::remap_through_lens(draw(base, frame), base.intrinsics, view.intrinsics);
+}
+
 const ladar::SignalModel& FrameRenderer::ladar_model(const SensorConfig& sensor) {
   auto found = ladars_.find(sensor.name);
   if (found == ladars_.end()) {
@@ -167,7 +177,7 @@ void FrameRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
     sampled.read_surface = true;
     SensorFrame scratch;
     scratch.sensor = frame.sensor;
-    fine = draw(sampled, scratch);
+    fine = draw_through_lens(sampled, scratch);
     gbuffer_images = &fine;
     gbuffer_ms = scratch.timings.total_ms();
   }
@@ -231,7 +241,7 @@ SensorFrame FrameRenderer::render(const SensorConfig& sensor, int frame_index, s
   SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};
   view.time_s = t;
   view.read_surface = plan_->sensor(sensor.name).gbuffer || keep_surface_;
-  frame.images = draw(view, frame);
+  frame.images = draw_through_lens(view, frame);
   // The ocean's evaluation at the frame's time is part of its update (as its uploads are).
   frame.clipmap.update_ms += frame.ocean_ms;
   frame.timings.cpu_ms = frame.clipmap.update_ms;

@@ -87,6 +87,8 @@ class FrameRenderer {
  private:
   void build_land();
   output::FrameImages draw(const SensorView& view, SensorFrame& frame);
+  // draw() through the sensor's lens: the pinhole base drawn and resampled (output/lens_remap.hpp).
+  output::FrameImages draw_through_lens(const SensorView& view, SensorFrame& frame);
   void run_ladar(const SensorView& view, int frame_index, SensorFrame& frame);
   void run_infrared(const SensorView& view, SensorFrame& frame) const;
   const ladar::SignalModel& ladar_model(const SensorConfig& sensor);

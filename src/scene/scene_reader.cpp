@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "lcc/material_class.hpp"
 #include "lcc/material_table.hpp"
+#include "geo/sensor_pose.hpp"
 #include "points/gps_time.hpp"
 #include "points/point_crs.hpp"
 #include "vessel/appearance.hpp"
@@ -119,6 +120,20 @@ bool is_valid_name(const std::string& name) {
   });
 }
 
+// sensor.distortion = {k1, k2, p1, p2, k3} (OpenCV's plumb_bob; each optional, 0 by default):
+// a lens whose image border undistorts and whose pinhole base stays within 3 times the image.
+void read_distortion(TomlTableReader& sensor, SensorConfig& config) {
+  auto table = sensor.optional_table("distortion");
+  if (!table) return;
+  const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};
+  for (std::size_t i = 0; i < 5; ++i) config.distortion[i] = table->number_or(names[i], 0.0, {-10.0, 10.0, ""});
+  table->finish();
+  if (!geo::lens_base_intrinsics(geo::intrinsics_of(config))) {
+    sensor.fail_value("distortion", "a lens whose image border undistorts (Newton's method converges) and "
+                                    "whose pinhole base image is at most 3 times the sensor's: weaker coefficients");
+  }
+}
+
 SensorConfig read_sensor(TomlTableReader& table, const std::filesystem::path& scene_dir) {
   SensorConfig sensor;
   sensor.name = table.string("name", "a sensor name of letters, digits, '_' and '-'");
@@ -133,6 +148,7 @@ SensorConfig read_sensor(TomlTableReader& table, const std::filesystem::path& sc
   if (sensor.max_range_m <= sensor.near_m) {
     table.fail_value("max_range_m", "a range beyond near_m = " + std::to_string(sensor.near_m));
   }
+  read_distortion(table, sensor);
   if (auto follow = table.optional_table("follow")) {
     if (table.has("position") || table.has("keyframe")) {
       table.fail_value(table.has("position") ? "position" : "keyframe",
@@ -345,8 +361,7 @@ RenderConfig read_render(TomlTableReader& root) {
 }
 
 // output.points and output.points_crs; the CRS's EPSG code checked against PROJ's registry.
-points::PointsConfig read_points(TomlTableReader& table) {
-  points::PointsConfig config;
+void read_points(TomlTableReader& table, points::PointsConfig& config) {
   if (auto names = table.optional_string_array("points", "a list drawn from \"las\", \"ply\"")) {
     for (const std::string& name : *names) {
       bool& format = name == "las" ? config.las : name == "ply" ? config.ply : config.las;
@@ -362,15 +377,14 @@ points::PointsConfig read_points(TomlTableReader& table) {
     if (!points::crs_known(*crs)) table.fail_value("points_crs", std::string(kCrs) + " in PROJ's EPSG registry");
     config.crs = *crs;
   }
-  return config;
+  config.geotiff = table.boolean_or("geotiff", false);
 }
 
 OutputConfig read_output(TomlTableReader& root, points::PointsConfig& points) {
   OutputConfig output;
   auto table = root.optional_table("output");
   if (!table) return output;
-  points = read_points(*table);
-  points.geotiff = table->boolean_or("geotiff", false);
+  read_points(*table, points);  // scene.epoch_utc already in `points`
   if (auto names = table->optional_string_array("images", "a list of image names")) {
     output.images.clear();
     for (const std::string& name : *names) {

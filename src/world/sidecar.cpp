@@ -214,7 +214,7 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
   const RenderRecord& render = record.render;
   const int frame = record.frame;
   const double time_s = world.time_s();
-  const geo::PinholeIntrinsics intrinsics{sensor.width_px, sensor.height_px, sensor.fov_x_deg};
+  const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(sensor);
   json channels = json::array();
   if (images.has_visual()) {
     channels.push_back({{"name", "R,G,B"}, {"unit", "linear relative radiance"}});

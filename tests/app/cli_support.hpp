@@ -5,6 +5,8 @@
 #include "app/cli.hpp"
 #include "support/test_paths.hpp"
 
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
@@ -48,6 +50,19 @@ inline std::filesystem::path small_scene(const std::string& directory, const std
 inline nlohmann::json read_json(const std::filesystem::path& path) {
   std::ifstream file(path);
   return nlohmann::json::parse(file);
+}
+
+// One channel of a frame's EXR by name, and the image's width.
+inline std::vector<float> exr_channel(const std::filesystem::path& path, const std::string& name, int& width) {
+  auto in = OIIO::ImageInput::open(path.string());
+  EXPECT_TRUE(in) << path;
+  const OIIO::ImageSpec& spec = in->spec();
+  width = spec.width;
+  const int channel = spec.channelindex(name);
+  EXPECT_GE(channel, 0) << name;
+  std::vector<float> values(static_cast<std::size_t>(spec.width) * spec.height);
+  in->read_image(0, 0, channel, channel + 1, OIIO::TypeDesc::FLOAT, values.data());
+  return values;
 }
 
 // Each test that renders through the clipmap gets a cache of its own.

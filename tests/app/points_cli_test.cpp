@@ -8,7 +8,6 @@
 #include "app/cli_support.hpp"
 #include "points/las_test_reader.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gdal_priv.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -27,18 +26,6 @@ std::filesystem::path nadir_scene(const std::string& directory, const std::strin
   return small_scene(directory, "orientation = { pitch_deg = -90.0 }\n",
                      "orientation = { heading_deg = 20.0, pitch_deg = -70.0 }\n"
                      "[sensor.ladar]\n[output]\n" + output);
-}
-
-std::vector<float> exr_channel(const std::filesystem::path& path, const std::string& name, int& width) {
-  auto in = OIIO::ImageInput::open(path.string());
-  EXPECT_TRUE(in) << path;
-  const OIIO::ImageSpec& spec = in->spec();
-  width = spec.width;
-  const int channel = spec.channelindex(name);
-  EXPECT_GE(channel, 0) << name;
-  std::vector<float> values(static_cast<std::size_t>(spec.width) * spec.height);
-  in->read_image(0, 0, channel, channel + 1, OIIO::TypeDesc::FLOAT, values.data());
-  return values;
 }
 
 TEST(PointsCliTest, LasPointsInEcefAreTheExrRangesThroughTheSidecarsCamera) {

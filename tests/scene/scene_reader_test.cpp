@@ -75,6 +75,14 @@ TEST_P(SceneValidationTest, NamesFileLineKeyValueAndExpectation) {
 }
 
 const BadCase kBadCases[] = {
+    {"point_format", "[[sensor]]", "[output]\npoints = [\"laz\"]\n\n[[sensor]]", "output.points", "points =",
+     {"a list drawn from \"las\", \"ply\""}},
+    {"point_crs_unknown", "[[sensor]]", "[output]\npoints_crs = \"EPSG:999999\"\n\n[[sensor]]",
+     "output.points_crs", "points_crs", {"EPSG:999999", "in PROJ's EPSG registry"}},
+    {"epoch_not_utc", "name = \"minimal\"\n", "name = \"minimal\"\nepoch_utc = \"2026-06-21 10:00\"\n",
+     "scene.epoch_utc", "epoch_utc", {"a UTC instant \"YYYY-MM-DDThh:mm:ssZ\" from 1980-01-06 on"}},
+    {"lens_too_strong", "name = \"camera\"", "name = \"camera\"\ndistortion = { k1 = -3.0 }",
+     "sensor[0].distortion", "distortion", {"whose image border undistorts"}},
     {"unknown_key_with_suggestion", "[terrain]\n", "[terrain]\nresolutoin_m = 30.0\n",
      "terrain.resolutoin_m", "resolutoin_m",
      {"unknown key 'terrain.resolutoin_m'", "did you mean 'terrain.resolution_m'?"}},
@@ -206,6 +214,10 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.name, "every-key");
   EXPECT_EQ(scene.seed, 42u);
   EXPECT_DOUBLE_EQ(scene.time_s, 12.5);
+  EXPECT_EQ(scene.points.epoch_utc, "2026-06-21T10:00:00Z");
+  EXPECT_TRUE(scene.points.las && scene.points.ply && scene.points.geotiff);
+  EXPECT_EQ(scene.points.crs.epsg, 25830);
+  EXPECT_EQ(scene.sensors.front().distortion, (std::array<double, 5>{-0.1, 0.01, 0.001, -0.001, 0.0}));
   EXPECT_DOUBLE_EQ(scene.anchor.height_m, 10.0);
   EXPECT_EQ(scene.terrain.src_srs, "EPSG:3042");
   EXPECT_EQ(scene.terrain.vertical_datum, VerticalDatum::kEgm96);
