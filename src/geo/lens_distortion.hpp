@@ -6,7 +6,8 @@
 //   y' = y (1 + k1 r^2 + k2 r^4 + k3 r^6) + p1 (r^2 + 2 y^2) + 2 p2 x y
 // and the pixel is (cx + f x', cy + f y'). Undistorting inverts it by Newton's method on the
 // 2 x 2 Jacobian. A distorted sensor is rendered as a pinhole image that covers every ray of
-// its pixels (sensor_pose.hpp, lens_base_intrinsics) and resampled (render/lens_remap.hpp). Plain C++.
+// its pixels (sensor_pose.hpp, lens_base_intrinsics) and resampled (output/lens_remap.hpp).
+// Plain C++.
 
 #include <glm/vec2.hpp>
 

@@ -63,9 +63,10 @@ glm::dvec2 project_direction(const PinholeIntrinsics& intrinsics, const SensorPo
                              const glm::dvec3& direction_enu);
 
 // World-to-clip of the pinhole (the distortion left out: a distorted sensor is drawn through
-// its lens_base_intrinsics and resampled) for camera-relative ENU positions (the camera at the origin): rotation into the
-// camera frame, then a reversed-Z perspective with an infinite far plane for clip depth in
-// [0, 1] (glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)): depth = near / distance along -z.
+// its lens_base_intrinsics and resampled) for camera-relative ENU positions (the camera at the
+// origin): rotation into the camera frame, then a reversed-Z perspective with an infinite far
+// plane for clip depth in [0, 1] (glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)):
+// depth = near / distance along -z.
 glm::dmat4 camera_relative_view_projection(const PinholeIntrinsics& intrinsics,
                                            const SensorPose& pose, double near_m);
 
