@@ -35,7 +35,7 @@ littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp
               DEPENDS littoral::geo GDAL::GDAL)
 littoral_test(terrain_test SOURCES terrain/dem_reader_test.cpp terrain/geoid_test.cpp
               terrain/terrain_mesh_test.cpp DEPENDS littoral::terrain)
-littoral_test(points_test SOURCES points/points_test.cpp DEPENDS littoral::points littoral::lcc)
+littoral_test(points_test SOURCES points/points_test.cpp points/fitted_map_test.cpp DEPENDS littoral::points littoral::lcc)
 littoral_test(ladar_test SOURCES ladar/beam_test.cpp ladar/signal_model_test.cpp
               ladar/ladar_frame_test.cpp DEPENDS littoral::ladar)
 littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp vessel/fleet_test.cpp vessel/autopilot_test.cpp

@@ -3,6 +3,7 @@
 #include "core/check.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "points/fitted_map.hpp"
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/UTMUPS.hpp>
@@ -11,6 +12,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <mutex>
+#include <optional>
 #include <vector>
 
 namespace littoral::points {
@@ -19,6 +22,7 @@ struct PointTransform::Proj {
   OGRSpatialReference geographic;  // EPSG:4979, longitude, latitude, ellipsoidal height
   OGRSpatialReference target;
   std::unique_ptr<OGRCoordinateTransformation> transform;
+  std::mutex mutex;  // a PROJ transformation is not to be used by two threads at once
 };
 
 namespace {
@@ -134,8 +138,21 @@ PointTransform::~PointTransform() = default;
 PointTransform::PointTransform(PointTransform&&) noexcept = default;
 
 void PointTransform::transform(std::span<glm::dvec3> points) const {
-  if (crs_.kind == CrsKind::kEnu) return;
+  const bool affine = crs_.kind == CrsKind::kEnu || crs_.kind == CrsKind::kEcef;
+  if (affine || points.size() < kFitMinimum) return transform_exactly(points);
+  const double horizontal = geographic_ ? kFitTolerance_deg : kFitTolerance_m;
+  const std::optional<FittedMap> fitted = FittedMap::fit(
+      [this](std::span<glm::dvec3> p) { transform_exactly(p); }, points, {horizontal, horizontal, kFitTolerance_m});
+  if (!fitted) return transform_exactly(points);
   constexpr std::size_t kChunk = 4096;
+  parallel_for((points.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) points[i] = (*fitted)(points[i]);
+  });
+}
+
+void PointTransform::transform_exactly(std::span<glm::dvec3> points) const {
+  if (crs_.kind == CrsKind::kEnu) return;
+  constexpr std::size_t kChunk = 256;  // an exact transform costs about a microsecond
   const std::size_t chunks = (points.size() + kChunk - 1) / kChunk;
   if (crs_.kind != CrsKind::kEpsg) {
     parallel_for(chunks, [&](std::size_t c) {
@@ -153,6 +170,7 @@ void PointTransform::transform(std::span<glm::dvec3> points) const {
       z[i] = g.height_m;
     }
   });
+  const std::lock_guard lock(proj_->mutex);
   if (!points.empty() && !proj_->transform->Transform(static_cast<int>(points.size()), x.data(), y.data(), z.data())) {
     throw RuntimeFailure("PROJ cannot transform the points to " + name_);
   }
@@ -178,6 +196,7 @@ glm::dvec3 PointTransform::operator()(const glm::dvec3& enu_m) const {
     default: break;
   }
   double x = g.lon_deg, y = g.lat_deg, z = g.height_m;
+  const std::lock_guard lock(proj_->mutex);
   if (!proj_->transform->Transform(1, &x, &y, &z)) {
     throw RuntimeFailure("PROJ cannot transform a point to " + name_);
   }

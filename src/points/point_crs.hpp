@@ -21,6 +21,7 @@ namespace littoral::points {
 // Whether PROJ knows the CRS (always, but for an EPSG code outside its registry).
 bool crs_known(const CrsConfig& crs);
 
+// Safe to use from several threads at once.
 class PointTransform {
  public:
   // Throws InputError naming `crs` when PROJ does not know its EPSG code.
@@ -32,8 +33,16 @@ class PointTransform {
   // A point given in the scene's ENU frame, in the CRS: easting, northing, height for projected
   // CRSs; longitude, latitude (degrees), height for a geographic one; X, Y, Z for ECEF and ENU.
   glm::dvec3 operator()(const glm::dvec3& enu_m) const;
-  // The same for many points in place, on every core (PROJ in one call for all of them).
+  // The same for many points in place, on every core. For the CRSs that are not an affine map
+  // of ENU, a frame's worth of points (kFitMinimum or more) goes through a FittedMap of the
+  // exact transform over their extent, checked to kFitTolerance (fitted_map.hpp), and through the
+  // exact transform (PROJ in one call for all of them) where that check fails.
   void transform(std::span<glm::dvec3> enu_m) const;
+  static constexpr std::size_t kFitMinimum = 4096;
+  static constexpr double kFitTolerance_m = 1e-5;         // a fifth of the LAS files' half step
+  static constexpr double kFitTolerance_deg = 1e-10;      // 11 um of latitude
+  // The exact transform of every point, whatever their number.
+  void transform_exactly(std::span<glm::dvec3> enu_m) const;
 
   const std::string& wkt() const { return wkt_; }
   const std::string& name() const { return name_; }  // "EPSG:32630", "ENU at ..."
