@@ -61,11 +61,12 @@ double height_rms_m(const output::FrameImages& images, const render::SensorView&
                     const geo::SceneFrame& frame, const terrain::DemGrid& dem) {
   double sum = 0.0;
   std::size_t count = 0;
+  const geo::PixelRays pixel_ray(view.intrinsics, view.pose);
   for (int y = 0; y < images.height; ++y) {
     for (int x = 0; x < images.width; ++x) {
       const float range = images.range_m[static_cast<std::size_t>(y) * images.width + x];
       if (std::isnan(range)) continue;
-      const glm::dvec3 ray = geo::pixel_ray(view.intrinsics, view.pose, glm::dvec2(x + 0.5, y + 0.5));
+      const glm::dvec3 ray = pixel_ray(glm::dvec2(x + 0.5, y + 0.5));
       const glm::dvec3 point = view.pose.position_enu + double{range} * ray;
       const LocalPosition map = frame.to_local(frame.enu_to_geodetic(point));
       const double ground = dem_height(dem, map.x_m, map.y_m);

@@ -92,16 +92,23 @@ std::optional<PinholeIntrinsics> lens_base_intrinsics(const PinholeIntrinsics& l
 }
 
 
-glm::dvec3 pixel_ray(const PinholeIntrinsics& intrinsics, const SensorPose& pose, glm::dvec2 uv) {
-  const double f = intrinsics.focal_length_px();
-  if (is_distorted(intrinsics.distortion)) {  // OpenCV's normalized coordinates: y down
-    const glm::dvec2 distorted((uv.x - 0.5 * intrinsics.width_px) / f, (uv.y - 0.5 * intrinsics.height_px) / f);
-    const glm::dvec2 p = undistort(intrinsics.distortion, distorted).value_or(distorted);
-    return glm::normalize(pose.camera_to_enu * glm::dvec3(p.x, -p.y, -1.0));
+PixelRays::PixelRays(const PinholeIntrinsics& intrinsics, const SensorPose& pose)
+    : intrinsics_(intrinsics), pose_(pose), focal_px_(intrinsics.focal_length_px()),
+      distorted_(is_distorted(intrinsics.distortion)) {}
+
+glm::dvec3 PixelRays::operator()(glm::dvec2 uv) const {
+  const double f = focal_px_;
+  if (distorted_) {  // OpenCV's normalized coordinates: y down
+    const glm::dvec2 distorted((uv.x - 0.5 * intrinsics_.width_px) / f, (uv.y - 0.5 * intrinsics_.height_px) / f);
+    const glm::dvec2 p = undistort(intrinsics_.distortion, distorted).value_or(distorted);
+    return glm::normalize(pose_.camera_to_enu * glm::dvec3(p.x, -p.y, -1.0));
   }
-  const glm::dvec3 camera_direction(uv.x - 0.5 * intrinsics.width_px,
-                                    0.5 * intrinsics.height_px - uv.y, -f);
-  return glm::normalize(pose.camera_to_enu * camera_direction);
+  const glm::dvec3 camera_direction(uv.x - 0.5 * intrinsics_.width_px, 0.5 * intrinsics_.height_px - uv.y, -f);
+  return glm::normalize(pose_.camera_to_enu * camera_direction);
+}
+
+glm::dvec3 pixel_ray(const PinholeIntrinsics& intrinsics, const SensorPose& pose, glm::dvec2 uv) {
+  return PixelRays(intrinsics, pose)(uv);
 }
 
 glm::dvec2 project_direction(const PinholeIntrinsics& intrinsics, const SensorPose& pose,

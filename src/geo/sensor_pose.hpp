@@ -57,6 +57,19 @@ std::optional<PinholeIntrinsics> lens_base_intrinsics(const PinholeIntrinsics& l
 // the lens's distortion where it has one (the ray whose distorted image is (u, v)).
 glm::dvec3 pixel_ray(const PinholeIntrinsics& intrinsics, const SensorPose& pose, glm::dvec2 uv);
 
+// pixel_ray for the many pixels of one image: the focal length worked out once.
+class PixelRays {
+ public:
+  PixelRays(const PinholeIntrinsics& intrinsics, const SensorPose& pose);
+  glm::dvec3 operator()(glm::dvec2 uv) const;
+
+ private:
+  const PinholeIntrinsics& intrinsics_;
+  const SensorPose& pose_;
+  double focal_px_;
+  bool distorted_;
+};
+
 // Image point (u, v) of a camera-relative ENU direction, distorted by the lens; only meaningful
 // in front of the camera.
 glm::dvec2 project_direction(const PinholeIntrinsics& intrinsics, const SensorPose& pose,

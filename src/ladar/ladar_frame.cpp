@@ -93,6 +93,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
     }
     for (EchoImages* echo : {&images.first, &images.strongest, &images.last}) allocate(*echo, detectors);
   }
+  const geo::PixelRays pixel_ray(grid, pose);
   parallel_for(static_cast<std::size_t>(detector.height_px), [&](std::size_t row) {
     std::array<SampleSignal, 64> signals;
     std::array<SampleLabel, 64> labels;
@@ -104,7 +105,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
           const std::size_t index = static_cast<std::size_t>(y) * gbuffer.width + x;
           SurfaceSample s;
           s.range_m = gbuffer.range_m[index];
-          s.direction = geo::pixel_ray(grid, pose, glm::dvec2(x + 0.5, y + 0.5));
+          s.direction = pixel_ray(glm::dvec2(x + 0.5, y + 0.5));
           const float* surface = &gbuffer.surface[4 * index];
           s.normal = glm::dvec3(surface[0], surface[1], surface[2]);
           const double length = glm::length(s.normal);

@@ -106,47 +106,50 @@ double SignalModel::measure(double mean_w_m2, const RandomKey& key) const {
 
 namespace {
 
+// Trivial, so that a detector's 64 slots cost nothing until a return opens one (kNoReturn).
 struct Candidate {
-  double range_m = NAN;
-  double laser_w_m2 = 0.0;
-  double measured_w_m2 = 0.0;
-  bool detected = false;
-  double reported_m = NAN;
-  double dominant_w_m2 = -1.0;
-  int tag = -1;
-  int number = 0;
+  double range_m;
+  double laser_w_m2;
+  double measured_w_m2;
+  bool detected;
+  double reported_m;
+  double dominant_w_m2;
+  int tag;
+  int number;
 };
+constexpr Candidate kNoReturn{NAN, 0.0, 0.0, false, NAN, -1.0, -1, 0};
 
 // Surface samples sorted by range, in range bins `gap` deep, each starting at its nearest sample:
 // a continuous slope gives a train of returns (its first at the nearest surface) rather than one
 // return at its mean range.
 std::size_t group_returns(std::span<const SampleSignal> samples, double gap,
                           std::array<Candidate, kMaxSamples>& out) {
-  std::array<SampleSignal, kMaxSamples> surface;
+  std::array<const SampleSignal*, kMaxSamples> surface;  // pointers: nothing to initialise
   std::size_t count = 0;
   for (const SampleSignal& s : samples) {
-    if (!std::isnan(s.range_m)) surface[count++] = s;
+    if (!std::isnan(s.range_m)) surface[count++] = &s;
   }
   std::sort(surface.begin(), surface.begin() + static_cast<std::ptrdiff_t>(count),
-            [](const SampleSignal& a, const SampleSignal& b) { return a.range_m < b.range_m; });
+            [](const SampleSignal* a, const SampleSignal* b) { return a->range_m < b->range_m; });
   std::size_t groups = 0;
   double weighted = 0.0, plain = 0.0, start = 0.0;
   std::size_t members = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    if (i == 0 || surface[i].range_m - start > gap) {
-      ++groups;
+    const SampleSignal& sample = *surface[i];
+    if (i == 0 || sample.range_m - start > gap) {
+      out[groups++] = kNoReturn;
       weighted = plain = 0.0;
       members = 0;
-      start = surface[i].range_m;
+      start = sample.range_m;
     }
     Candidate& c = out[groups - 1];
-    c.laser_w_m2 += surface[i].laser_w_m2;
-    if (surface[i].laser_w_m2 > c.dominant_w_m2) {
-      c.dominant_w_m2 = surface[i].laser_w_m2;
-      c.tag = surface[i].tag;
+    c.laser_w_m2 += sample.laser_w_m2;
+    if (sample.laser_w_m2 > c.dominant_w_m2) {
+      c.dominant_w_m2 = sample.laser_w_m2;
+      c.tag = sample.tag;
     }
-    weighted += surface[i].laser_w_m2 * surface[i].range_m;
-    plain += surface[i].range_m;
+    weighted += sample.laser_w_m2 * sample.range_m;
+    plain += sample.range_m;
     ++members;
     c.range_m = c.laser_w_m2 > 0.0 ? weighted / c.laser_w_m2 : plain / static_cast<double>(members);
   }
@@ -159,9 +162,12 @@ DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, Rando
   LITTORAL_CHECK(!samples.empty() && samples.size() <= kMaxSamples, "1 to 64 samples a detector");
   double passive = 0.0;
   for (const SampleSignal& s : samples) passive += s.passive_w_m2;
-  std::array<Candidate, kMaxSamples> candidates{};
+  std::array<Candidate, kMaxSamples> candidates;  // slots [0, count) set below
   std::size_t count = group_returns(samples, range_resolution_m(), candidates);
-  if (count == 0) count = 1;  // nothing seen: the noise alone may still cross the threshold
+  if (count == 0) {  // nothing seen: the noise alone may still cross the threshold
+    candidates[0] = kNoReturn;
+    count = 1;
+  }
 
   DetectorReading reading;
   reading.passive_w_m2 = static_cast<float>(passive);

@@ -182,9 +182,10 @@ std::vector<float> infrared_frame(const InfraredBand& band, std::span<const floa
                                   const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose) {
   const int width = intrinsics.width_px, height = intrinsics.height_px;
   std::vector<glm::dvec3> rays(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  const geo::PixelRays pixel_ray(intrinsics, pose);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      rays[static_cast<std::size_t>(y) * width + x] = geo::pixel_ray(intrinsics, pose, glm::dvec2(x + 0.5, y + 0.5));
+      rays[static_cast<std::size_t>(y) * width + x] = pixel_ray(glm::dvec2(x + 0.5, y + 0.5));
     }
   }
   return infrared_image(band, range_m, surface, blend, rays, pose.geodetic.height_m);

@@ -28,11 +28,12 @@ HeightRaster height_raster(std::span<const float> range_m, const geo::PinholeInt
   raster.epsg = std::stoi(utm.name().substr(5));
   std::vector<glm::dvec3> points;
   std::vector<float> ranges;
+  const geo::PixelRays pixel_ray(intrinsics, pose);
   for (int row = 0; row < intrinsics.height_px; ++row) {
     for (int column = 0; column < intrinsics.width_px; ++column) {
       const float range = range_m[static_cast<std::size_t>(row) * intrinsics.width_px + column];
       if (std::isnan(range)) continue;
-      const glm::dvec3 ray = geo::pixel_ray(intrinsics, pose, {column + 0.5, row + 0.5});
+      const glm::dvec3 ray = pixel_ray({column + 0.5, row + 0.5});
       points.push_back(pose.position_enu + static_cast<double>(range) * ray);
       ranges.push_back(range);
     }
