@@ -2,7 +2,8 @@
 // flash-ladar frame with subsamples (first, strongest and last returns; a third of the
 // detectors with three distinct returns) seen from 3 km over the Lanjaron anchor. Median
 // milliseconds of 7 runs each of: the frame's EXR, ladar PNGs and sidecar (output::write_frame),
-// its points in each CRS, the LAS and PLY bytes, and the LAS written. CSV on stdout:
+// its points in each CRS, the LAS and PLY bytes, the LAS written, and the frame's files with the
+// LAS as a render writes them (the points on a second thread). CSV on stdout:
 //   case,crs,points,median_ms
 //   bench_points [OUT_DIR]   (scripts/bench-points.sh)
 
@@ -80,8 +81,12 @@ output::FrameImages three_return_frame(int size) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::filesystem::path out = argc > 1 ? argv[1] : std::filesystem::temp_directory_path() / "littoral_bench_points";
+  const std::filesystem::path out =
+      (argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::temp_directory_path() / "littoral_bench_points") /
+      "frames";
+  std::filesystem::remove_all(out);  // the last run's frames
   std::filesystem::create_directories(out);
+  int next_frame = 0;  // each run writes new files, as a render does (not over the last run's)
   const geo::SceneFrame frame({36.958, -3.459, 0.0});
   const geo::PinholeIntrinsics intrinsics{256, 256, 30.0};
   const geo::SensorPose pose = geo::make_sensor_pose(frame, {36.95, -3.465, 3000.0}, {30.0, -60.0, 0.0});
@@ -93,7 +98,7 @@ int main(int argc, char** argv) {
   std::cout << "case,crs,points,median_ms\n";
   const double frame_ms = median_ms([&] {
     output::AtomicFileSet files;
-    output::write_frame(files, out, "ladar", 0, images, config, sidecar);
+    output::write_frame(files, out, "ladar", next_frame++, images, config, sidecar);
     files.commit();
   });
   std::cout << "frame_files,-,0," << frame_ms << '\n';
@@ -113,11 +118,20 @@ int main(int argc, char** argv) {
     std::cout << "ply_bytes," << name << "," << cloud.size() << ',' << median_ms([&] { bytes = points::ply_bytes(cloud, info); }) << '\n';
     const double write_ms = median_ms([&] {
       output::AtomicFileSet files;
-      writer.write(files, out, "ladar", 0, 0.0, writer.points(images.ladar, intrinsics, pose, 0.0));
+      writer.write(files, out, "ladar", next_frame++, 0.0, writer.points(images.ladar, intrinsics, pose, 0.0));
       files.commit();
     });
     std::cout << "points_las_written," << name << "," << cloud.size() << ',' << write_ms << '\n';
     std::cout << "# " << name << ": LAS (points + file) / frame files = " << write_ms / frame_ms << '\n';
+    // As `littoral render` writes them: the frame's files with the points made and written on a
+    // second thread meanwhile.
+    const double together_ms = median_ms([&] {
+      output::AtomicFileSet files;
+      points::write_sensor_frame(files, out, "ladar", next_frame++, {images, sidecar, intrinsics, pose, 0.0}, config, &writer);
+      files.commit();
+    });
+    std::cout << "frame_files_and_las," << name << ',' << cloud.size() << ',' << together_ms << '\n';
+    std::cout << "# " << name << ": frame files with LAS / without = " << together_ms / frame_ms << '\n';
   }
   return 0;
 }

@@ -18,6 +18,7 @@ AtomicFileSet::~AtomicFileSet() {
 }
 
 std::filesystem::path AtomicFileSet::stage(const std::filesystem::path& final_path) {
+  const std::lock_guard lock(mutex_);
   const std::string name = ".partial-" + std::to_string(::getpid()) + "-" +
                            std::to_string(entries_.size()) + "-" + final_path.filename().string();
   entries_.push_back({final_path.parent_path() / name, final_path});

@@ -5,6 +5,7 @@
 // no file is ever left half-written under its final name.
 
 #include <filesystem>
+#include <mutex>
 #include <vector>
 
 namespace littoral::output {
@@ -17,7 +18,8 @@ class AtomicFileSet {
   ~AtomicFileSet();
 
   // The temporary path to write `final_path` to. It keeps the extension (writers choose the
-  // format by it) and lives in the same directory (so the rename is atomic).
+  // format by it) and lives in the same directory (so the rename is atomic). Threads writing
+  // the files of one set may stage at the same time.
   std::filesystem::path stage(const std::filesystem::path& final_path);
 
   // Renames every staged file into place; throws RuntimeFailure naming the file that failed.
@@ -28,6 +30,7 @@ class AtomicFileSet {
     std::filesystem::path temporary;
     std::filesystem::path final_path;
   };
+  std::mutex mutex_;
   std::vector<Entry> entries_;
   bool committed_ = false;
 };

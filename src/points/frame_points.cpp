@@ -3,6 +3,8 @@
 #include "output/file_names.hpp"
 #include "points/gps_time.hpp"
 
+#include <future>
+
 namespace littoral::points {
 
 FramePointWriter::FramePointWriter(const PointsConfig& config, const geo::SceneFrame& frame,
@@ -31,12 +33,31 @@ std::vector<std::filesystem::path> FramePointWriter::write(output::AtomicFileSet
   info.gps_time_s = adjusted_gps_time(config_.epoch_utc, time_s);
   info.geographic = crs_.geographic();
   std::vector<std::filesystem::path> written;
-  const auto stage = [&](const char* suffix, const std::vector<std::uint8_t>& bytes) {
+  const auto stage = [&](const char* suffix, const PointFileLayout& layout) {
     written.push_back(directory / output::frame_file_name(sensor, frame, suffix));
-    write_bytes(files.stage(written.back()), bytes);
+    write_points_file(files.stage(written.back()), layout);
   };
-  if (config_.las) stage(output::kPointsLasSuffix, las_bytes(points, info));
-  if (config_.ply) stage(output::kPointsPlySuffix, ply_bytes(points, info));
+  if (config_.las) stage(output::kPointsLasSuffix, las_layout(points, info));
+  if (config_.ply) stage(output::kPointsPlySuffix, ply_layout(points, info));
+  return written;
+}
+
+std::vector<std::filesystem::path> write_sensor_frame(output::AtomicFileSet& files, const std::filesystem::path& directory,
+                                                      const std::string& sensor, int frame, const SensorFrameFiles& data,
+                                                      const output::OutputConfig& output, const FramePointWriter* points) {
+  std::future<std::vector<std::filesystem::path>> point_paths;
+  if (points && data.images.has_ladar()) {
+    point_paths = std::async(std::launch::async, [&] {
+      const auto cloud = points->points(data.images.ladar, data.intrinsics, data.pose, data.time_s);
+      return points->write(files, directory, sensor, frame, data.time_s, cloud);
+    });
+  }
+  std::vector<std::filesystem::path> written =
+      output::write_frame(files, directory, sensor, frame, data.images, output, data.sidecar);
+  if (point_paths.valid()) {  // (an exception above waits for the points in the future's destructor)
+    const std::vector<std::filesystem::path> more = point_paths.get();
+    written.insert(written.end(), more.begin(), more.end());
+  }
   return written;
 }
 

@@ -5,6 +5,7 @@
 // at all. The same images give the same bytes, in a render or in `littoral points`.
 
 #include "output/atomic_files.hpp"
+#include "output/frame_writer.hpp"
 #include "points/ladar_points.hpp"
 #include "points/point_crs.hpp"
 #include "points/point_files.hpp"
@@ -38,5 +39,20 @@ class FramePointWriter {
   PointTransform crs_;
   BoatOfMaterial boats_;
 };
+
+// What `littoral render` writes for one sensor's frame: its files (output::write_frame) and, for
+// a ladar frame when `points` is given, its point clouds, made and written on a second thread
+// while the images are compressed (their cost hides behind the EXR's where a core is free).
+// Returns the final paths, the frame's files first.
+struct SensorFrameFiles {
+  const output::FrameImages& images;
+  const nlohmann::json& sidecar;
+  const geo::PinholeIntrinsics& intrinsics;
+  const geo::SensorPose& pose;
+  double time_s = 0.0;
+};
+std::vector<std::filesystem::path> write_sensor_frame(output::AtomicFileSet& files, const std::filesystem::path& directory,
+                                                      const std::string& sensor, int frame, const SensorFrameFiles& data,
+                                                      const output::OutputConfig& output, const FramePointWriter* points);
 
 }  // namespace littoral::points

@@ -17,6 +17,27 @@ struct EchoView {
   const ladar::EchoImages* echo;
 };
 
+// Which of the echo views give a detector its points: those with a return, each return number
+// once (first, strongest and last coincide where a detector saw one return).
+struct DetectorReturns {
+  std::array<std::size_t, 3> view{};
+  std::size_t count = 0;
+};
+
+DetectorReturns detector_returns(const std::vector<EchoView>& echoes, std::size_t pixel) {
+  DetectorReturns r;
+  std::array<int, 3> seen{};
+  for (std::size_t v = 0; v < echoes.size(); ++v) {
+    const float number = echoes[v].echo->number[pixel];
+    if (!(number >= 1.0f)) continue;  // NaN: no such return
+    const int n = static_cast<int>(number);
+    if (std::find(seen.begin(), seen.begin() + r.count, n) != seen.begin() + r.count) continue;
+    seen[r.count] = n;
+    r.view[r.count++] = v;
+  }
+  return r;
+}
+
 }  // namespace
 
 std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
@@ -34,37 +55,48 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
   } else {
     echoes = {{&images.range_m, &images.chosen}};
   }
+  const auto detected = [&](std::size_t pixel) {
+    return images.valid[pixel] == 0.0f ? DetectorReturns{} : detector_returns(echoes, pixel);
+  };
+  // The points of each row start where the rows above end: one count, one allocation, every
+  // row filled in place on its own core.
+  std::vector<std::size_t> row_start(static_cast<std::size_t>(height) + 1, 0);
+  parallel_for(static_cast<std::size_t>(height), [&](std::size_t row) {
+    std::size_t count = 0;
+    for (std::size_t pixel = row * width; pixel < (row + 1) * width; ++pixel) count += detected(pixel).count;
+    row_start[row + 1] = count;
+  });
+  for (std::size_t row = 0; row < static_cast<std::size_t>(height); ++row) row_start[row + 1] += row_start[row];
+  std::vector<float> scan_angle_deg(static_cast<std::size_t>(width));
   const double focal = intrinsics.focal_length_px();
-  std::vector<std::vector<LadarPoint>> rows(static_cast<std::size_t>(height));
-  parallel_for(rows.size(), [&](std::size_t r) {
-    std::vector<LadarPoint>& points = rows[r];
-    const int row = static_cast<int>(r);
+  for (int column = 0; column < width; ++column) {
+    scan_angle_deg[static_cast<std::size_t>(column)] =
+        static_cast<float>(std::atan((column + 0.5 - 0.5 * width) / focal) * 180.0 / std::numbers::pi);
+  }
+  const geo::PixelRays pixel_ray(intrinsics, pose);
+  std::vector<LadarPoint> points(row_start.back());
+  std::vector<glm::dvec3> positions(points.size());  // ENU, then the CRS's
+  parallel_for(static_cast<std::size_t>(height), [&](std::size_t r) {
+    std::size_t next = row_start[r];
     for (int column = 0; column < width; ++column) {
-      const std::size_t pixel = static_cast<std::size_t>(row) * width + column;
-      if (images.valid[pixel] == 0.0f) continue;
-      const glm::dvec2 uv(column + 0.5, row + 0.5);
-      const glm::dvec3 ray = geo::pixel_ray(intrinsics, pose, uv);
-      std::array<int, 3> seen{};  // the numbers of the returns written for this detector
-      std::size_t seen_count = 0;
-      for (const EchoView& view : echoes) {
+      const std::size_t pixel = r * width + static_cast<std::size_t>(column);
+      const DetectorReturns returns = detected(pixel);
+      if (returns.count == 0) continue;
+      const glm::dvec3 ray = pixel_ray({column + 0.5, static_cast<double>(r) + 0.5});
+      for (std::size_t k = 0; k < returns.count; ++k) {
+        const EchoView& view = echoes[returns.view[k]];
         const ladar::EchoImages& e = *view.echo;
-        if (!(e.number[pixel] >= 1.0f)) continue;  // NaN: no such return
-        const int number = static_cast<int>(e.number[pixel]);
-        if (std::find(seen.begin(), seen.begin() + seen_count, number) != seen.begin() + seen_count) {
-          continue;
-        }
-        seen[seen_count++] = number;
-        LadarPoint p;
+        LadarPoint& p = points[next];
         p.range_m = (*view.range)[pixel];
-        p.position = pose.position_enu + static_cast<double>(p.range_m) * ray;  // ENU until below
+        positions[next++] = pose.position_enu + static_cast<double>(p.range_m) * ray;
         p.gps_time_s = gps_time_s;
         p.ideal_range_m = e.ideal_range_m[pixel];
         p.intensity_w_m2 = e.intensity[pixel];
         p.incidence_deg = e.incidence_deg[pixel];
-        p.scan_angle_deg = static_cast<float>(std::atan((uv.x - 0.5 * width) / focal) * 180.0 / std::numbers::pi);
-        p.row = static_cast<std::uint16_t>(row);
+        p.scan_angle_deg = scan_angle_deg[static_cast<std::size_t>(column)];
+        p.row = static_cast<std::uint16_t>(r);
         p.column = static_cast<std::uint16_t>(column);
-        p.return_number = static_cast<std::uint8_t>(std::min(number, 15));
+        p.return_number = static_cast<std::uint8_t>(std::min(static_cast<int>(e.number[pixel]), 15));
         p.number_of_returns = static_cast<std::uint8_t>(std::clamp(static_cast<int>(images.returns[pixel]), 1, 15));
         p.classification = asprs_class(e.material[pixel]);
         const float material = e.material[pixel];
@@ -72,16 +104,14 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
           p.material = static_cast<std::uint8_t>(std::lround(material));
           if (!boat_of_material.empty()) p.boat = boat_of_material[p.material];
         }
-        points.push_back(p);
       }
     }
   });
-  std::vector<LadarPoint> points;
-  for (const std::vector<LadarPoint>& row : rows) points.insert(points.end(), row.begin(), row.end());
-  std::vector<glm::dvec3> positions(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
   crs.transform(positions);
-  for (std::size_t i = 0; i < points.size(); ++i) points[i].position = positions[i];
+  constexpr std::size_t kChunk = 4096;
+  parallel_for((points.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) points[i].position = positions[i];
+  });
   return points;
 }
 }  // namespace littoral::points

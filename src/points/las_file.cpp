@@ -119,6 +119,33 @@ std::int32_t quantise(double value, double offset, double scale) {
   return static_cast<std::int32_t>(std::lround((value - offset) / scale));
 }
 
+// One point's record, format 6 (table 15), then the extra bytes in descriptor order, each field
+// copied to its offset in the record.
+void point_record(const LadarPoint& p, const Quantisation& q, double counts_per_w, std::uint16_t source_id,
+                  std::uint8_t* record) {
+  const auto put = [&](std::size_t offset, auto value) { std::memcpy(record + offset, &value, sizeof value); };
+  for (int axis = 0; axis < 3; ++axis) {
+    put(4 * static_cast<std::size_t>(axis), quantise(p.position[axis], q.offset[axis], q.scale[axis]));
+  }
+  const double counts = std::clamp(std::round(p.intensity_w_m2 * counts_per_w), 0.0, 65535.0);
+  put(12, static_cast<std::uint16_t>(counts));
+  put(14, static_cast<std::uint8_t>(p.return_number | (p.number_of_returns << 4)));
+  put(15, std::uint8_t{0});  // classification flags, scanner channel, scan direction, edge
+  put(16, p.classification);
+  put(17, std::uint8_t{0});  // user data
+  put(18, static_cast<std::int16_t>(std::lround(p.scan_angle_deg / 0.006)));
+  put(20, source_id);
+  put(22, p.gps_time_s);
+  put(30, p.range_m);
+  put(34, p.ideal_range_m);
+  put(38, p.intensity_w_m2);
+  put(42, p.incidence_deg);
+  put(46, p.material);
+  put(47, p.boat);
+  put(49, p.row);
+  put(51, p.column);
+}
+
 }  // namespace
 
 double intensity_scale(std::span<const LadarPoint> points) {
@@ -127,20 +154,21 @@ double intensity_scale(std::span<const LadarPoint> points) {
   return peak > 0.0f ? static_cast<double>(peak) / 65535.0 : 1.0;
 }
 
-std::vector<std::uint8_t> las_bytes(std::span<const LadarPoint> points, const PointFileInfo& info) {
+PointFileLayout las_layout(std::span<const LadarPoint> points, const PointFileInfo& info) {
   const Quantisation q = quantisation(points, info.geographic);
-  const double counts_per_w = 1.0 / intensity_scale(points);
+  const double w_per_count = intensity_scale(points);
+  const double counts_per_w = 1.0 / w_per_count;
   const std::string wkt = info.crs_wkt + '\0';
   const std::string table = classification_table();
   const std::string about =
-      nlohmann::json{{"intensity_w_m2_per_count", intensity_scale(points)},
+      nlohmann::json{{"intensity_w_m2_per_count", w_per_count},
                      {"crs", info.crs_name},
                      {"gps_time", info.epoch},
                      {"sensor", info.sensor},
                      {"frame", info.frame}}
           .dump();
   std::vector<std::uint8_t> out;
-  out.reserve(kHeaderSize + 4096 + points.size() * (kFormat6Size + kExtraBytes));
+  out.reserve(kHeaderSize + 4096);
   Bytes b(out);
   // Header (LAS 1.4 R15, table 3).
   b.text("LASF", 4);
@@ -185,36 +213,17 @@ std::vector<std::uint8_t> las_bytes(std::span<const LadarPoint> points, const Po
   vlr_header(b, "littoral", 2, about.size(), "intensity scale, CRS, time, JSON");
   b.text(about, about.size());
   b.put_at<std::uint32_t>(offset_field, static_cast<std::uint32_t>(out.size()));
-  // Point records, format 6 (table 15), then the extra bytes in descriptor order, each field
-  // copied to its offset in the record.
-  const std::size_t first = out.size();
-  out.resize(first + points.size() * (kFormat6Size + kExtraBytes));
-  std::uint8_t* record = out.data() + first;
-  for (const LadarPoint& p : points) {
-    const auto put = [&](std::size_t offset, auto value) { std::memcpy(record + offset, &value, sizeof value); };
-    for (int axis = 0; axis < 3; ++axis) {
-      put(4 * static_cast<std::size_t>(axis), quantise(p.position[axis], q.offset[axis], q.scale[axis]));
+  PointFileLayout layout;
+  layout.head = std::move(out);
+  layout.record_size = kFormat6Size + kExtraBytes;
+  layout.count = points.size();
+  layout.records = [points, q, counts_per_w, source_id = info.source_id](std::size_t first, std::size_t end,
+                                                                          std::uint8_t* record) {
+    for (std::size_t i = first; i < end; ++i, record += kFormat6Size + kExtraBytes) {
+      point_record(points[i], q, counts_per_w, source_id, record);
     }
-    const double counts = std::clamp(std::round(p.intensity_w_m2 * counts_per_w), 0.0, 65535.0);
-    put(12, static_cast<std::uint16_t>(counts));
-    put(14, static_cast<std::uint8_t>(p.return_number | (p.number_of_returns << 4)));
-    put(15, std::uint8_t{0});  // classification flags, scanner channel, scan direction, edge
-    put(16, p.classification);
-    put(17, std::uint8_t{0});  // user data
-    put(18, static_cast<std::int16_t>(std::lround(p.scan_angle_deg / 0.006)));
-    put(20, info.source_id);
-    put(22, p.gps_time_s);
-    put(30, p.range_m);
-    put(34, p.ideal_range_m);
-    put(38, p.intensity_w_m2);
-    put(42, p.incidence_deg);
-    put(46, p.material);
-    put(47, p.boat);
-    put(49, p.row);
-    put(51, p.column);
-    record += kFormat6Size + kExtraBytes;
-  }
-  return out;
+  };
+  return layout;
 }
 
 }  // namespace littoral::points

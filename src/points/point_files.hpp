@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,10 +36,28 @@ struct PointFileInfo {
 // Intensity counts: the frame's largest measured intensity is 65535, zero or negative is 0.
 double intensity_scale(std::span<const LadarPoint> points);
 
-std::vector<std::uint8_t> las_bytes(std::span<const LadarPoint> points, const PointFileInfo& info);
-std::vector<std::uint8_t> ply_bytes(std::span<const LadarPoint> points, const PointFileInfo& info);
+// A point file: its head (header and VLRs) and its fixed-size records, made on demand so that
+// the file is written in blocks that stay in cache rather than assembled whole in memory. The
+// layouts refer to the points they were made from, which must outlive them.
+struct PointFileLayout {
+  std::vector<std::uint8_t> head;
+  std::size_t record_size = 0, count = 0;
+  std::function<void(std::size_t first, std::size_t end, std::uint8_t* out)> records;  // [first, end)
+};
 
-// Writes `bytes` to `path`; throws RuntimeFailure naming the file.
-void write_bytes(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+PointFileLayout las_layout(std::span<const LadarPoint> points, const PointFileInfo& info);
+PointFileLayout ply_layout(std::span<const LadarPoint> points, const PointFileInfo& info);
+
+// The whole file in memory, and the file written; write_points_file throws RuntimeFailure
+// naming the file.
+std::vector<std::uint8_t> file_bytes(const PointFileLayout& layout);
+void write_points_file(const std::filesystem::path& path, const PointFileLayout& layout);
+
+inline std::vector<std::uint8_t> las_bytes(std::span<const LadarPoint> points, const PointFileInfo& info) {
+  return file_bytes(las_layout(points, info));
+}
+inline std::vector<std::uint8_t> ply_bytes(std::span<const LadarPoint> points, const PointFileInfo& info) {
+  return file_bytes(ply_layout(points, info));
+}
 
 }  // namespace littoral::points
