@@ -4,6 +4,7 @@
 #include "scene/scene.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/parallel.hpp"
 #include "core/version.hpp"
 
 #include <CLI/CLI.hpp>
@@ -76,6 +77,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "log warnings and errors only");
+  unsigned threads = 0;
+  app.add_option("--threads", threads,
+                 "threads for the CPU stages (ladar signal model, infrared, point clouds); default: every "
+                 "hardware thread. The results are the same for any number")
+      ->check(CLI::Range(1u, 256u));
 
   Platform platform = Platform::kAuto;
   CLI::App* info = app.add_subcommand("info", "print the OpenGL context and its limits");
@@ -90,14 +96,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   RenderRequest render_request;
   CLI::App* render = app.add_subcommand("render", "render a scene's sensors to images");
   render->add_option("scene", render_request.scene_file, "scene file (TOML)")->required();
-  render->add_option("--out", render_request.out_dir, "output directory (created if missing)")
-      ->required();
+  render->add_option("--out", render_request.out_dir, "output directory (created if missing)");
   render->add_option("--frames", render_request.frames,
                      "frames A:B (A to B - 1), A:, :B or A; default: all the scene's frames");
   render->add_option("--shard", render_request.shard,
                      "i/N: render block i (from 0) of N of the selected frames");
   render->add_option("--timings", render_request.timings,
                      "write each frame's stage times (ms) and triangles to this CSV file");
+  render->add_flag("--no-write{false}", render_request.write,
+                   "render every frame but write no frame files (with --timings: the render's own cost)");
   add_platform_option(*render, platform);
 
   PointsRequest points_request;
@@ -150,6 +157,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   try {
     log::set_level(quiet ? "warn" : log_level);
+    set_parallel_threads(threads);
     if (info->parsed()) info_command(platform, out);
     if (plan->parsed()) plan_command(scene_file, plan_json, out);
     if (render->parsed()) {

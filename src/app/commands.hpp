@@ -30,6 +30,7 @@ struct RenderRequest {
   std::optional<std::string> frames;  // --frames A:B (core/frame_selection.hpp)
   std::optional<std::string> shard;   // --shard i/N
   std::optional<std::filesystem::path> timings;  // --timings FILE: per-frame costs, CSV
+  bool write = true;  // --no-write: render every frame and write no frame files (timing runs)
 };
 
 // `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR, frame by frame

@@ -1,9 +1,11 @@
 #pragma once
-// parallel_for: runs body(i) for i in [0, count) on all hardware threads, in contiguous chunks.
+// parallel_for: runs body(i) for i in [0, count) on the process's threads (all hardware threads
+// unless set_parallel_threads() says otherwise: `littoral --threads N`), in contiguous chunks.
 // Each index is processed exactly once and independently, so results do not depend on the
 // thread count. The first exception thrown by a body is rethrown on the calling thread.
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <mutex>
@@ -12,10 +14,21 @@
 
 namespace littoral {
 
+namespace detail {
+inline std::atomic<unsigned> parallel_threads{0};  // 0: every hardware thread
+}  // namespace detail
+
+// The threads each parallel_for uses from now on; 0 for every hardware thread.
+inline void set_parallel_threads(unsigned threads) { detail::parallel_threads = threads; }
+inline unsigned parallel_threads() {
+  const unsigned set = detail::parallel_threads;
+  return set > 0 ? set : std::max(1u, std::thread::hardware_concurrency());
+}
+
 template <typename Body>
 void parallel_for(std::size_t count, Body&& body) {
   const std::size_t threads =
-      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(count, 1));
+      std::clamp<std::size_t>(parallel_threads(), 1, std::max<std::size_t>(count, 1));
   if (threads <= 1) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;

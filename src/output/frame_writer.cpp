@@ -25,11 +25,32 @@ namespace OIIO = OIIO_NAMESPACE;
 
 constexpr const char* kLegendFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-void save(OIIO::ImageBuf& buffer, const std::filesystem::path& path) {
-  if (!buffer.write(path.string(), OIIO::TypeDesc::UINT8)) {
-    throw RuntimeFailure("cannot write " + path.string() + ": " + buffer.geterror());
+// A float image filled in place and written as 8-bit through an ImageBuf that wraps it (an
+// ImageBuf's setpixel() costs more than the PNG encoding itself).
+class Canvas {
+ public:
+  Canvas(int width, int height, int channels)
+      : spec_(width, height, channels, OIIO::TypeDesc::FLOAT),
+        pixels_(static_cast<std::size_t>(width) * height * channels, 0.0f),
+        buffer_(spec_, pixels_.data()) {}
+  float* at(int x, int y) {
+    return &pixels_[(static_cast<std::size_t>(y) * spec_.width + x) * static_cast<std::size_t>(spec_.nchannels)];
   }
-}
+  void fill(std::span<const float> colour) {
+    for (std::size_t p = 0; p < pixels_.size(); p += colour.size()) std::copy(colour.begin(), colour.end(), &pixels_[p]);
+  }
+  OIIO::ImageBuf& buffer() { return buffer_; }
+  void save(const std::filesystem::path& path) {
+    if (!buffer_.write(path.string(), OIIO::TypeDesc::UINT8)) {
+      throw RuntimeFailure("cannot write " + path.string() + ": " + buffer_.geterror());
+    }
+  }
+
+ private:
+  OIIO::ImageSpec spec_;
+  std::vector<float> pixels_;
+  OIIO::ImageBuf buffer_;
+};
 
 std::string metres_label(double value) {
   char text[32];
@@ -38,13 +59,13 @@ std::string metres_label(double value) {
 }
 
 // Bar from max (top) to min (bottom) with five labels, drawn into the columns right of `width`.
-void draw_legend(OIIO::ImageBuf& canvas, int width, int height, double min_m, double max_m) {
+void draw_legend(Canvas& canvas, int width, int height, double min_m, double max_m) {
   const int bar_x0 = width + 8, bar_x1 = width + 24;
   const int top = std::min(12, height / 8), bottom = height - 1 - top;
   for (int y = top; y <= bottom; ++y) {
     const double t = bottom == top ? 0.0 : static_cast<double>(bottom - y) / (bottom - top);
     const auto colour = jet(t);
-    for (int x = bar_x0; x < bar_x1; ++x) canvas.setpixel(x, y, colour.data());
+    for (int x = bar_x0; x < bar_x1; ++x) std::copy(colour.begin(), colour.end(), canvas.at(x, y));
   }
   const int font_px = std::clamp(height / 24, 9, 16);
   if (height < 4 * font_px) return;  // too small for readable labels
@@ -54,9 +75,9 @@ void draw_legend(OIIO::ImageBuf& canvas, int width, int height, double min_m, do
     const double t = static_cast<double>(i) / (kLabels - 1);
     const int y = bottom - static_cast<int>(std::lround(t * (bottom - top)));
     const std::string label = metres_label(min_m + t * (max_m - min_m));
-    if (!OIIO::ImageBufAlgo::render_text(canvas, bar_x1 + 4, y + font_px / 2, label, font_px,
+    if (!OIIO::ImageBufAlgo::render_text(canvas.buffer(), bar_x1 + 4, y + font_px / 2, label, font_px,
                                          kLegendFont, white)) {
-      log::warn("range legend labels left out: {}", canvas.geterror());
+      log::warn("range legend labels left out: {}", canvas.buffer().geterror());
       return;
     }
   }
@@ -106,7 +127,7 @@ std::vector<LadarChannel> ladar_channels(const ladar::LadarImages& ladar) {
 }
 
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
-               const std::string& description) {
+               const std::string& description, ExrCompression compression) {
   std::vector<std::string> names;
   if (images.has_visual()) names.insert(names.end(), {"R", "G", "B"});
   const auto scalars = scalar_channels(images);
@@ -125,7 +146,7 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
                        OIIO::TypeDesc::FLOAT);
   spec.channelnames = names;
   spec.alpha_channel = -1;
-  spec.attribute("compression", "zip");
+  spec.attribute("compression", to_string(compression));
   spec.attribute("ImageDescription", description);
   // OpenImageIO stamps the wall-clock time where DateTime is unset: the same frame must give the
   // same bytes (determinism, shards), so it is the EXIF "unknown" date (the sidecar has the
@@ -150,20 +171,20 @@ void write_range_png(const std::filesystem::path& path, int width, int height,
                      std::span<const float> range_m, double min_m, double max_m) {
   LITTORAL_CHECK(range_m.size() == static_cast<std::size_t>(width) * height, "a range image");
   constexpr int kLegendWidth = 112;
-  OIIO::ImageBuf canvas(OIIO::ImageSpec(width + kLegendWidth, height, 3, OIIO::TypeDesc::FLOAT));
+  Canvas canvas(width + kLegendWidth, height, 3);
   const float background[3] = {0.12f, 0.12f, 0.12f};
-  OIIO::ImageBufAlgo::fill(canvas, background);
+  canvas.fill(background);
   const double span = std::max(max_m - min_m, 1e-6);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const float range = range_m[static_cast<std::size_t>(y) * width + x];
       const std::array<float, 3> black{0.0f, 0.0f, 0.0f};
       const auto colour = std::isnan(range) ? black : jet((range - min_m) / span);
-      canvas.setpixel(x, y, colour.data());
+      std::copy(colour.begin(), colour.end(), canvas.at(x, y));
     }
   }
   draw_legend(canvas, width, height, min_m, max_m);
-  save(canvas, path);
+  canvas.save(path);
 }
 
 void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
@@ -178,46 +199,45 @@ void write_intensity_png(const std::filesystem::path& path, int width, int heigh
                  "an intensity image");
   const auto [log_lo, log_hi] = intensity_scale(intensity);
   const double log_span = log_hi - log_lo;
-  OIIO::ImageBuf canvas(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+  Canvas canvas(width, height, 1);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const float value = intensity[static_cast<std::size_t>(y) * width + x];
       const float grey = value > 0.0f ? static_cast<float>(std::clamp(
                                             (std::log10(value) - log_lo) / log_span, 0.0, 1.0))
                                       : 0.0f;
-      canvas.setpixel(x, y, &grey);
+      *canvas.at(x, y) = grey;
     }
   }
-  save(canvas, path);
+  canvas.save(path);
 }
 
 void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
                         std::span<const float> radiance) {
   const auto [lo, hi] = radiance_scale(radiance);
   const double span = hi - lo;
-  OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width, images.height, 1, OIIO::TypeDesc::FLOAT));
+  Canvas canvas(images.width, images.height, 1);
   for (int y = 0; y < images.height; ++y) {
     for (int x = 0; x < images.width; ++x) {
       const float grey = static_cast<float>(std::clamp(
           (radiance[static_cast<std::size_t>(y) * images.width + x] - lo) / span, 0.0, 1.0));
-      canvas.setpixel(x, y, &grey);
+      *canvas.at(x, y) = grey;
     }
   }
-  save(canvas, path);
+  canvas.save(path);
 }
 
 void write_visual_png(const std::filesystem::path& path, const FrameImages& images) {
   LITTORAL_CHECK(images.has_visual(), "no visual image");
-  OIIO::ImageBuf canvas(OIIO::ImageSpec(images.width, images.height, 3, OIIO::TypeDesc::FLOAT));
+  Canvas canvas(images.width, images.height, 3);
   for (int y = 0; y < images.height; ++y) {
     for (int x = 0; x < images.width; ++x) {
       const float* linear = &images.visual_rgb[(static_cast<std::size_t>(y) * images.width + x) * 3];
-      const float encoded[3] = {srgb_encode(linear[0]), srgb_encode(linear[1]),
-                                srgb_encode(linear[2])};
-      canvas.setpixel(x, y, encoded);
+      float* encoded = canvas.at(x, y);
+      for (int c = 0; c < 3; ++c) encoded[c] = srgb_encode(linear[c]);
     }
   }
-  save(canvas, path);
+  canvas.save(path);
 }
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& document) {
@@ -246,7 +266,9 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
     written.push_back(directory / frame_file_name(sensor, frame, suffix));
     return files.stage(written.back());
   };
-  if (output.exr) write_exr(stage(kExrSuffix), images, sensor + " frame " + std::to_string(frame));
+  if (output.exr) {
+    write_exr(stage(kExrSuffix), images, sensor + " frame " + std::to_string(frame), output.exr_compression);
+  }
   if (output.png && images.has_range()) {
     const auto [min_m, max_m] = range_preview_scale(output, range_statistics(images));
     write_range_png(stage(kRangePngSuffix), images, min_m, max_m);

@@ -33,7 +33,7 @@ struct LadarChannel {
 std::vector<LadarChannel> ladar_channels(const ladar::LadarImages& ladar);
 
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
-               const std::string& description);
+               const std::string& description, ExrCompression compression = ExrCompression::kZip);
 
 // Colour-coded range from min_m (blue) to max_m (red), black where there is no return, with a
 // legend bar labelled in metres to the right of the image.

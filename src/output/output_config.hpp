@@ -14,6 +14,14 @@ enum class ImageKind { kRange, kVisual, kMwir, kLwir };
 inline constexpr std::array<std::string_view, 4> kImageNames{"range", "visual", "mwir", "lwir"};
 inline const char* to_string(ImageKind kind) { return kImageNames[static_cast<std::size_t>(kind)].data(); }
 
+// OpenEXR's lossless compressions (docs/outputs.md, "EXR compression": size and speed measured):
+// none, run lengths, zlib per scanline or per 16 scanlines, wavelet (PIZ). The lossy ones (PXR24
+// rounds float32 to 24 bits, B44 and DWA are for half floats and pictures) would change the
+// ranges and labels the EXR carries, so a scene cannot ask for them.
+enum class ExrCompression { kNone, kRle, kZips, kZip, kPiz };
+inline constexpr std::array<std::string_view, 5> kExrCompressionNames{"none", "rle", "zips", "zip", "piz"};
+inline const char* to_string(ExrCompression c) { return kExrCompressionNames[static_cast<std::size_t>(c)].data(); }
+
 struct OutputConfig {
   std::vector<ImageKind> images{ImageKind::kRange, ImageKind::kVisual};
   bool exr = true;
@@ -21,6 +29,11 @@ struct OutputConfig {
   bool sidecar = true;
   std::optional<double> range_png_min_m;  // colour scale of the range preview; default: data
   std::optional<double> range_png_max_m;
+  ExrCompression exr_compression = ExrCompression::kZip;
+  // Frames written off the render thread (frame_queue.hpp): writer threads (0: on the render
+  // thread) and the frames at most waiting or being written.
+  int writer_threads = 1;
+  int queue_frames = 2;
 
   bool wants(ImageKind kind) const {
     for (const ImageKind image : images) {

@@ -410,6 +410,13 @@ OutputConfig read_output(TomlTableReader& root, points::PointsConfig& points) {
   if (!output.exr && !output.png) {
     table->fail_value("png", "true when exr is false (a render must write some image)");
   }
+  output.exr_compression = static_cast<output::ExrCompression>(
+      table->choice("exr_compression", output::kExrCompressionNames, static_cast<std::size_t>(output.exr_compression)));
+  output.writer_threads = static_cast<int>(table->integer_or("writer_threads", output.writer_threads, 0, 16));
+  output.queue_frames = static_cast<int>(table->integer_or("queue_frames", std::max(output.queue_frames, output.writer_threads), 1, 64));
+  if (output.queue_frames < output.writer_threads) {
+    table->fail_value("queue_frames", "at least writer_threads (" + std::to_string(output.writer_threads) + ")");
+  }
   table->finish();
   return output;
 }

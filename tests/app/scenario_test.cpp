@@ -1,7 +1,7 @@
 // Scenarios from the command line: a moving ladar over the real Lanjaron DTM rendered whole and
 // in three shards gives the same files byte for byte (frames, sidecars, point clouds, noise); --frames picks
 // frames; bad selections are refused before anything is written (not even the terrain
-// package); --timings writes its CSV.
+// package); --timings writes its CSV; writer threads and the EXR compression change no value.
 
 #include "app/cli_support.hpp"
 
@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <fstream>
 #include <set>
 
@@ -81,6 +82,45 @@ TEST(ScenarioTest, ShardsTogetherAreByteIdenticalToOneRun) {
   EXPECT_DOUBLE_EQ(last["time_s"].get<double>(), 2.5);
   EXPECT_NE(first["sensor"]["pose"]["geodetic"], last["sensor"]["pose"]["geodetic"]);
   EXPECT_EQ(first["scenario"]["frame_count"], 6);
+}
+
+// Writer threads and the queue change when files are written, never what: frames written on
+// the render thread and by three writers are the same bytes, printed in frame order. A lossless
+// EXR compression other than zip keeps every channel's values.
+TEST(ScenarioTest, WriterThreadsAndCompressionChangeNoValue) {
+  use_fresh_cache("scenario_writers_cache");
+  const auto render = [](const std::string& output_keys, const std::string& out_name) {
+    const auto scene = scenario("scenario_writers");
+    std::ofstream(scene, std::ios::app) << output_keys;
+    const auto out = test::fresh_output_dir(out_name);
+    const Result r = run_cli({"-q", "render", scene.string(), "--out", out.string()});
+    EXPECT_EQ(r.code, kExitSuccess) << r.err;
+    return std::make_pair(out, r.out);
+  };
+  const auto [inline_dir, inline_printed] = render("writer_threads = 0\n", "scenario_writers_inline");
+  const auto [queued_dir, queued_printed] = render("writer_threads = 3\nqueue_frames = 5\n", "scenario_writers_three");
+  const std::set<std::string> names = names_in(inline_dir);
+  EXPECT_EQ(names.size(), 6u * 8u);
+  EXPECT_EQ(names_in(queued_dir), names);
+  for (const std::string& name : names) {
+    EXPECT_TRUE(bytes_of(inline_dir / name) == bytes_of(queued_dir / name)) << name << " differs";
+  }
+  std::string expected_order = inline_printed;
+  for (std::size_t at = 0; (at = expected_order.find(inline_dir.string(), at)) != std::string::npos;) {
+    expected_order.replace(at, inline_dir.string().size(), queued_dir.string());
+  }
+  EXPECT_EQ(queued_printed, expected_order) << "files printed in the same (frame) order";
+  const auto [piz_dir, piz_printed] = render("exr_compression = \"piz\"\n", "scenario_writers_piz");
+  for (const char* channel : {"range", "ladar.range", "ladar.intensity", "ladar.last.material"}) {
+    int width = 0;
+    const auto zip = exr_channel(inline_dir / "nadir_000003.exr", channel, width);
+    const auto piz = exr_channel(piz_dir / "nadir_000003.exr", channel, width);
+    ASSERT_EQ(zip.size(), piz.size());
+    EXPECT_TRUE(std::equal(zip.begin(), zip.end(), piz.begin(), [](float a, float b) {
+      return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+    })) << channel;
+  }
+  EXPECT_FALSE(bytes_of(inline_dir / "nadir_000003.exr") == bytes_of(piz_dir / "nadir_000003.exr"));
 }
 
 TEST(ScenarioTest, FramesOptionPicksFramesAndTimingsAreWritten) {

@@ -1,13 +1,17 @@
 // A ladar frame from a synthetic G-buffer: the beam profile recovered from the image of a flat
 // Lambertian wall (least-squares fit of the Gaussian width), the focal-plane solid angles
 // summing to the field of view's, mixed pixels at an edge giving first and last returns, and
-// the same bytes whatever the thread count (against detectors evaluated one by one).
+// a frame equal to its detectors evaluated one by one, and the same bits on one, two and four
+// threads.
 
 #include "ladar/ladar_frame.hpp"
+
+#include "core/parallel.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -193,6 +197,36 @@ TEST(LadarFrameTest, FrameEqualsDetectorsEvaluatedOneByOne) {
       EXPECT_EQ(r.intensity_w_m2, images.intensity[p]);
     }
   }
+}
+
+// The signal model spreads its detector rows over the process's threads: any number of them
+// gives the same images, bit for bit (noise included).
+TEST(LadarFrameTest, TheSameImagesOnOneTwoAndFourThreads) {
+  Scene s = wall(2, 300.0, 10.0);
+  s.sensor.ladar->noise_sigma_w_m2 = 1e-7;
+  s.sensor.ladar->range_sigma_m = 0.2;
+  s.sensor.ladar->threshold_w_m2 = 2e-7;
+  const SignalModel model(s.sensor, *s.sensor.ladar, lcc::MaterialTable::builtin());
+  const auto bits = [](const ladar::LadarImages& images) {
+    std::vector<std::vector<float>> all{images.range_m, images.intensity, images.passive, images.valid,
+                                        images.returns, images.first_m, images.strongest_m, images.last_m};
+    for (const EchoImages* e : {&images.chosen, &images.first, &images.strongest, &images.last}) {
+      for (const auto* v : {&e->ideal_range_m, &e->intensity, &e->number, &e->material, &e->incidence_deg}) all.push_back(*v);
+    }
+    std::vector<std::uint32_t> out;
+    for (const std::vector<float>& image : all) {
+      for (const float value : image) out.push_back(std::bit_cast<std::uint32_t>(value));
+    }
+    return out;
+  };
+  set_parallel_threads(1);
+  const std::vector<std::uint32_t> one = bits(simulate(s, model));
+  for (const unsigned threads : {2u, 4u}) {
+    set_parallel_threads(threads);
+    EXPECT_TRUE(bits(simulate(s, model)) == one) << threads << " threads";
+  }
+  set_parallel_threads(0);
+  EXPECT_GT(one.size(), 20u * 48u * 36u);
 }
 
 }  // namespace

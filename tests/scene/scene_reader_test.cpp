@@ -79,6 +79,10 @@ const BadCase kBadCases[] = {
      {"a list drawn from \"las\", \"ply\""}},
     {"point_crs_unknown", "[[sensor]]", "[output]\npoints_crs = \"EPSG:999999\"\n\n[[sensor]]",
      "output.points_crs", "points_crs", {"EPSG:999999", "in PROJ's EPSG registry"}},
+    {"exr_compression_lossy", "[[sensor]]", "[output]\nexr_compression = \"pxr24\"\n\n[[sensor]]",
+     "output.exr_compression", "exr_compression", {"pxr24", "none", "zips", "piz"}},
+    {"queue_shallower_than_writers", "[[sensor]]", "[output]\nwriter_threads = 4\nqueue_frames = 2\n\n[[sensor]]",
+     "output.queue_frames", "queue_frames", {"= 2", "at least writer_threads (4)"}},
     {"epoch_not_utc", "name = \"minimal\"\n", "name = \"minimal\"\nepoch_utc = \"2026-06-21 10:00\"\n",
      "scene.epoch_utc", "epoch_utc", {"a UTC instant \"YYYY-MM-DDThh:mm:ssZ\" from 1980-01-06 on"}},
     {"lens_too_strong", "name = \"camera\"", "name = \"camera\"\ndistortion = { k1 = -3.0 }",
@@ -248,6 +252,9 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_FALSE(scene.output.wants(ImageKind::kVisual));
   EXPECT_FALSE(scene.output.png);
   EXPECT_DOUBLE_EQ(*scene.output.range_png_max_m, 9000.0);
+  EXPECT_EQ(scene.output.exr_compression, output::ExrCompression::kPiz);
+  EXPECT_EQ(scene.output.writer_threads, 2);
+  EXPECT_EQ(scene.output.queue_frames, 3);
   EXPECT_EQ(scene.render.terrain, TerrainRenderer::kReference);
   EXPECT_EQ(scene.render.clipmap_n, 511);
   EXPECT_EQ(scene.render.clipmap_levels, 7);
