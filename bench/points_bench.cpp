@@ -3,7 +3,8 @@
 // detectors with three distinct returns) seen from 3 km over the Lanjaron anchor. Median
 // milliseconds of 7 runs each of: the frame's EXR, ladar PNGs and sidecar (output::write_frame),
 // its points in each CRS, the LAS and PLY bytes, the LAS written, and the frame's files with the
-// LAS as a render writes them (the points on a second thread). CSV on stdout:
+// LAS as a render writes them (the points on a second thread) in turn with the files alone, nine
+// runs each. CSV on stdout:
 //   case,crs,points,median_ms
 //   bench_points [OUT_DIR]   (scripts/bench-points.sh)
 
@@ -124,14 +125,25 @@ int main(int argc, char** argv) {
     std::cout << "points_las_written," << name << "," << cloud.size() << ',' << write_ms << '\n';
     std::cout << "# " << name << ": LAS (points + file) / frame files = " << write_ms / frame_ms << '\n';
     // As `littoral render` writes them: the frame's files with the points made and written on a
-    // second thread meanwhile.
-    const double together_ms = median_ms([&] {
-      output::AtomicFileSet files;
-      points::write_sensor_frame(files, out, "ladar", next_frame++, {images, sidecar, intrinsics, pose, 0.0}, config, &writer);
-      files.commit();
-    });
-    std::cout << "frame_files_and_las," << name << ',' << cloud.size() << ',' << together_ms << '\n';
-    std::cout << "# " << name << ": frame files with LAS / without = " << together_ms / frame_ms << '\n';
+    // second thread meanwhile, against the files alone, run in turn (the VM's speed drifts).
+    std::vector<double> alone, together;
+    for (int run = 0; run < 9; ++run) {
+      alone.push_back(median_ms([&] {
+        output::AtomicFileSet files;
+        output::write_frame(files, out, "ladar", next_frame++, images, config, sidecar);
+        files.commit();
+      }, 1));
+      together.push_back(median_ms([&] {
+        output::AtomicFileSet files;
+        points::write_sensor_frame(files, out, "ladar", next_frame++, {images, sidecar, intrinsics, pose, 0.0}, config, &writer);
+        files.commit();
+      }, 1));
+    }
+    std::sort(alone.begin(), alone.end());
+    std::sort(together.begin(), together.end());
+    std::cout << "frame_files_in_turn," << name << ",0," << alone[4] << '\n';
+    std::cout << "frame_files_and_las_in_turn," << name << ',' << cloud.size() << ',' << together[4] << '\n';
+    std::cout << "# " << name << ": frame files with LAS / without, in turn = " << together[4] / alone[4] << '\n';
   }
   return 0;
 }

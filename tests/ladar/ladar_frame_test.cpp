@@ -73,6 +73,15 @@ Scene wall(int subsamples, double distance, double step = 0.0) {
   return s;
 }
 
+// The edge of wall(), 2 x 2 subsamples, with intensity and range noise and a threshold.
+Scene noisy_edge() {
+  Scene s = wall(2, 300.0, 10.0);
+  s.sensor.ladar->noise_sigma_w_m2 = 1e-7;
+  s.sensor.ladar->range_sigma_m = 0.2;
+  s.sensor.ladar->threshold_w_m2 = 2e-7;
+  return s;
+}
+
 ladar::LadarImages simulate(const Scene& s, const SignalModel& model) {
   const GBuffer gbuffer{s.detector.width_px * s.sensor.ladar->subsamples,
                         s.detector.height_px * s.sensor.ladar->subsamples, s.range, s.surface, {}};
@@ -162,10 +171,7 @@ TEST(LadarFrameTest, MixedPixelsAtAnEdgeReportFirstAndLastReturns) {
 }
 
 TEST(LadarFrameTest, FrameEqualsDetectorsEvaluatedOneByOne) {
-  Scene s = wall(2, 300.0, 10.0);
-  s.sensor.ladar->noise_sigma_w_m2 = 1e-7;
-  s.sensor.ladar->range_sigma_m = 0.2;
-  s.sensor.ladar->threshold_w_m2 = 2e-7;
+  const Scene s = noisy_edge();
   const SignalModel model(s.sensor, *s.sensor.ladar, lcc::MaterialTable::builtin());
   const ladar::LadarImages images = simulate(s, model);
   const FrameGeometry frame = frame_geometry(model, s.pose, glm::dvec3(0.0, 0.0, -1.0));
@@ -202,10 +208,7 @@ TEST(LadarFrameTest, FrameEqualsDetectorsEvaluatedOneByOne) {
 // The signal model spreads its detector rows over the process's threads: any number of them
 // gives the same images, bit for bit (noise included).
 TEST(LadarFrameTest, TheSameImagesOnOneTwoAndFourThreads) {
-  Scene s = wall(2, 300.0, 10.0);
-  s.sensor.ladar->noise_sigma_w_m2 = 1e-7;
-  s.sensor.ladar->range_sigma_m = 0.2;
-  s.sensor.ladar->threshold_w_m2 = 2e-7;
+  const Scene s = noisy_edge();
   const SignalModel model(s.sensor, *s.sensor.ladar, lcc::MaterialTable::builtin());
   const auto bits = [](const ladar::LadarImages& images) {
     std::vector<std::vector<float>> all{images.range_m, images.intensity, images.passive, images.valid,
