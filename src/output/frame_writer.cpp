@@ -25,14 +25,16 @@ namespace OIIO = OIIO_NAMESPACE;
 
 constexpr const char* kLegendFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-// A float image filled in place and written as 8-bit through an ImageBuf that wraps it (an
-// ImageBuf's setpixel() costs more than the PNG encoding itself).
+// A float image filled in place and written as 8-bit through an ImageBuf that wraps its pixels
+// (rather than pixel by pixel through ImageBuf::setpixel; the PNG's zlib remains the cost).
 class Canvas {
  public:
   Canvas(int width, int height, int channels)
       : spec_(width, height, channels, OIIO::TypeDesc::FLOAT),
         pixels_(static_cast<std::size_t>(width) * height * channels, 0.0f),
         buffer_(spec_, pixels_.data()) {}
+  Canvas(const Canvas&) = delete;  // the buffer wraps this canvas's own pixels
+  Canvas& operator=(const Canvas&) = delete;
   float* at(int x, int y) {
     return &pixels_[(static_cast<std::size_t>(y) * spec_.width + x) * static_cast<std::size_t>(spec_.nchannels)];
   }
