@@ -5,12 +5,12 @@
 // nodes and its checks) instead of one each.
 // The polynomial is the least-squares fit on a 6 x 6 x 6 tensor grid of Chebyshev nodes over
 // the points' bounding box: the Chebyshev products T_i(x) T_j(y) T_k(z) are orthogonal on that
-// grid (Mason & Handscomb 2003, "Chebyshev Polynomials", section 6.3), so each coefficient is a
-// plain weighted sum and no system is solved. Over a few kilometres the map's fourth-order terms
-// are below a micrometre (the transverse Mercator series, Karney 2011, is ~x^4 / R^3); the fit is
-// nevertheless used only where its error, measured against the exact map between the nodes and
-// at a sample of the points themselves, is within a tolerance — otherwise the caller is told to
-// transform exactly. Plain C++.
+// grid (discrete orthogonality at the zeros of T_6; Mason & Handscomb 2003, "Chebyshev
+// Polynomials"), so each coefficient is a plain weighted sum and no system is solved. Over a
+// few kilometres the map's fourth-order terms are below a micrometre (the transverse Mercator
+// series, Karney 2011, is ~x^4 / R^3); the fit is nevertheless used only where its error,
+// measured against the exact map between the nodes and at a sample of the points themselves, is
+// within a tolerance — otherwise the caller is told to transform exactly. Plain C++.
 
 #include <glm/vec3.hpp>
 
