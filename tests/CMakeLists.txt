@@ -43,7 +43,7 @@ littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp ve
               DEPENDS littoral::vessel)
 littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::world littoral::dataprep)
-littoral_test(output_test SOURCES output/frame_writer_test.cpp output/frame_queue_test.cpp DEPENDS littoral::output
+littoral_test(output_test SOURCES output/frame_writer_test.cpp output/frame_queue_test.cpp output/frame_check_test.cpp DEPENDS littoral::output
               OpenImageIO::OpenImageIO)
 littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS littoral::gl)
 littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltest.cpp
@@ -78,6 +78,16 @@ add_test(NAME LittoralBinary.MisspelledKeyExitsTwo
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/binary
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/misspelled_key_test.cmake)
 set_tests_properties(LittoralBinary.MisspelledKeyExitsTwo PROPERTIES LABELS unit)
+
+# The binary in a batch: determinism over threads and shards, --resume, SIGTERM, a full disk
+# (tests/app/batch_runs_test.sh). They render through GL, so they are labelled "gl".
+foreach(case determinism resume interrupt disk-full)
+  add_test(NAME LittoralBatch.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/batch_runs_test.sh $<TARGET_FILE:littoral> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR}/test-output/batch/${case} ${case})
+  set_tests_properties(LittoralBatch.${case} PROPERTIES LABELS gl
+                       ENVIRONMENT "LITTORAL_SHADER_DIR=${PROJECT_SOURCE_DIR}/shaders")
+endforeach()
 
 # The prep tests share package directories within a suite (built once in SetUpTestSuite), and
 # CTest runs each test in its own process: they take a lock so that two never run at once.

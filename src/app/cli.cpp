@@ -9,7 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cstdlib>
 #include <map>
+#include <string_view>
 
 namespace littoral::app {
 namespace {
@@ -79,8 +82,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.add_flag("-q,--quiet", quiet, "log warnings and errors only");
   unsigned threads = 0;
   app.add_option("--threads", threads,
-                 "threads for the CPU stages (ladar signal model, infrared, point clouds); default: every "
-                 "hardware thread. The results are the same for any number")
+                 "threads for the CPU stages (ladar signal model, infrared, point clouds, DEM warps); "
+                 "default: every hardware thread. The results are the same for any number")
+      ->envname("LITTORAL_THREADS")
       ->check(CLI::Range(1u, 256u));
 
   Platform platform = Platform::kAuto;
@@ -105,6 +109,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                      "write each frame's stage times (ms) and triangles to this CSV file");
   render->add_flag("--no-write{false}", render_request.write,
                    "render every frame but write no frame files (with --timings: the render's own cost)");
+  render->add_flag("--resume", render_request.resume,
+                   "skip the frames whose files are all in --out and complete (checked against their sidecars)");
   add_platform_option(*render, platform);
 
   PointsRequest points_request;
@@ -151,6 +157,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
+    const char* env_threads = std::getenv("LITTORAL_THREADS");
+    const bool threads_argument = std::any_of(argv + 1, argv + argc, [](const char* arg) {
+      return std::string_view(arg).starts_with("--threads");
+    });
+    if (env_threads && !threads_argument && std::string_view(error.what()).starts_with("--threads")) {
+      err << "error: the environment's LITTORAL_THREADS=" << env_threads
+          << " is not a thread count from 1 to 256 (--threads)\n";
+      return kExitBadInput;
+    }
     const int code = app.exit(error, out, err);
     return code == 0 ? kExitSuccess : kExitBadInput;
   }
@@ -183,6 +198,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   } catch (const InputError& error) {
     err << "error: " << error.what() << '\n';
     return kExitBadInput;
+  } catch (const Interrupted& error) {
+    err << "stopped: " << error.what() << '\n';
+    return 128 + error.signal();
   } catch (const std::exception& error) {
     err << "failure: " << error.what() << '\n';
     return kExitFailure;

@@ -31,6 +31,7 @@ struct RenderRequest {
   std::optional<std::string> shard;   // --shard i/N
   std::optional<std::filesystem::path> timings;  // --timings FILE: per-frame costs, CSV
   bool write = true;  // --no-write: render every frame and write no frame files (timing runs)
+  bool resume = false;  // --resume: skip the frames whose files are all in place and complete
 };
 
 // `littoral render SCENE --out DIR`: renders every sensor of the scene into DIR, frame by frame

@@ -1,6 +1,7 @@
 #include "app/commands.hpp"
 #include "app/gl_platform.hpp"
 #include "app/session.hpp"
+#include "app/stop_signals.hpp"
 #include "core/error.hpp"
 #include "core/frame_selection.hpp"
 #include "core/log.hpp"
@@ -8,12 +9,14 @@
 #include "data-prep/progress.hpp"
 #include "output/atomic_files.hpp"
 #include "output/file_names.hpp"
+#include "output/frame_check.hpp"
 #include "output/frame_queue.hpp"
 #include "points/frame_points.hpp"
 #include "points/height_raster.hpp"
 #include "render/frame_renderer.hpp"
 #include "world/sidecar.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -38,7 +41,7 @@ class TimingLog {
     if (!file_) throw RuntimeFailure("cannot write " + path->string());
     file_ << "frame,time_s,sensor,update_ms,draw_ms,read_back_ms,ladar_gbuffer_ms,"
              "ladar_signal_ms,write_ms,triangles,water_levels_ms,ocean_ms,ocean_upload_ms,"
-             "water_triangles,fleet_ms,regions_drawn,regions_culled,index_bytes\n";
+             "water_triangles,fleet_ms,regions_drawn,regions_culled,index_bytes,gpu_bytes\n";
   }
   Row row(int frame, double time_s, const render::SensorFrame& f, const render::FrameRenderer& renderer) const {
     if (!file_.is_open()) return {};
@@ -49,7 +52,8 @@ class TimingLog {
     after << ',' << f.triangles << ',' << f.clipmap.water.levels_ms << ',' << f.ocean_ms << ','
           << f.clipmap.water.fields_ms << ',' << f.clipmap.water.draw.triangles << ',' << f.fleet_ms << ','
           << f.clipmap.regions_drawn + f.clipmap.water.draw.regions_drawn << ','
-          << f.clipmap.regions_culled + f.clipmap.water.draw.regions_culled << ',' << renderer.index_bytes() << '\n';
+          << f.clipmap.regions_culled + f.clipmap.water.draw.regions_culled << ',' << renderer.index_bytes() << ','
+          << renderer.gpu_bytes() << '\n';
     return {before.str(), after.str()};
   }
   void add(const Row& row, double write_ms) {
@@ -89,16 +93,6 @@ void warn_if_oblique(const geo::SceneFrame& frame, const render::SensorFrame& f,
   }
 }
 
-// Stages the frame's range as a height raster.
-std::filesystem::path write_height(output::AtomicFileSet& files, const std::filesystem::path& out_dir,
-                                   const geo::SceneFrame& frame, const render::SensorFrame& f, int k) {
-  const auto path = out_dir / output::frame_file_name(f.sensor->name, k, output::kHeightTiffSuffix);
-  const points::HeightRaster raster = points::height_raster(f.images.range_m, geo::intrinsics_of(f.posed), f.pose, frame);
-  points::write_height_geotiff(files.stage(path), raster,
-                               "littoral " + f.sensor->name + " frame " + std::to_string(k) + ": mean height and range per cell");
-  return path;
-}
-
 void create_output_directory(const std::filesystem::path& out_dir) {
   std::error_code error;
   std::filesystem::create_directories(out_dir, error);
@@ -108,76 +102,180 @@ void create_output_directory(const std::filesystem::path& out_dir) {
   }
 }
 
+// The selected frames that --resume leaves to render: those with a file missing or incomplete.
+std::vector<int> frames_left(const FrameRange& frames, const RenderRequest& request, const Plan& plan) {
+  std::vector<int> left;
+  std::vector<output::SensorFiles> sensors;
+  for (const SensorPlan& sensor : plan.sensors) sensors.push_back({sensor.name, sensor.file_suffixes});
+  std::string first_reason;
+  for (int k = frames.begin; k < frames.end; ++k) {
+    const output::FrameStatus status =
+        request.resume ? output::check_frame(request.out_dir, sensors, k) : output::FrameStatus{};
+    if (status.complete) continue;
+    if (left.empty() && request.resume) first_reason = status.reason;
+    left.push_back(k);
+  }
+  if (request.resume) {
+    log::info("resume: {} of {} frames complete in {}{}", frames.size() - static_cast<int>(left.size()),
+              frames.size(), request.out_dir.string(),
+              left.empty() ? std::string() : "; rendering " + std::to_string(left.size()) + " from frame " +
+                                                 std::to_string(left.front()) + " (" + first_reason + ")");
+  }
+  return left;
+}
+
+// What a run that stopped part way kept: "3 of 20 frames written, ...; the first frame not
+// written is 7 (render again with --resume to finish)".
+std::string frames_kept(const std::vector<int>& frames, std::size_t committed) {
+  std::string message = std::to_string(committed) + " of " + std::to_string(frames.size()) +
+                        " frames written, each one's files complete";
+  if (committed < frames.size()) {
+    message += "; the first frame not written is " + std::to_string(frames[committed]) +
+               " (render again with --resume to finish)";
+  }
+  return message;
+}
+
+// A failure's message with what the run kept, the file names it staged under (".partial-...")
+// replaced by their final ones, and the output's free space where it is nearly full.
+[[noreturn]] void failed_after(const std::exception& error, const RenderRequest& request,
+                               const std::vector<int>& frames, std::size_t committed) {
+  std::string message = output::AtomicFileSet::final_names(error.what());
+  std::error_code ignored;
+  const std::filesystem::space_info space = std::filesystem::space(request.out_dir, ignored);
+  constexpr std::uintmax_t kNearlyFull = 256u << 20;
+  if (request.write && !ignored && space.available < kNearlyFull) {
+    message += " (the output's file system has " + std::to_string(space.available >> 10) + " KiB free)";
+  }
+  throw RuntimeFailure(message + "; " + frames_kept(frames, committed));
+}
+
+// Every sensor's frame k, rendered on the render thread with its sidecar and timing row.
+std::shared_ptr<std::vector<SensorOutput>> render_frame(Session& session, int k, const TimingLog& timings,
+                                                         std::set<std::string>& warned_oblique) {
+  auto outputs = std::make_shared<std::vector<SensorOutput>>();
+  render::FrameRenderer& renderer = session.renderer();
+  for (const SensorConfig& sensor : session.scene().sensors) {
+    SensorOutput& o = outputs->emplace_back();
+    o.frame = renderer.render(sensor, k);
+    o.sidecar = world::frame_sidecar(session.world(), renderer.frame_record(o.frame));
+    o.time_s = session.world().time_s();
+    o.timing = timings.row(k, o.time_s, o.frame, renderer);
+    if (session.plan().geotiff.in && o.frame.images.has_range()) {
+      warn_if_oblique(session.world().frame(), o.frame, warned_oblique);
+    }
+  }
+  return outputs;
+}
+
+// The writing of the run's frames, one queue job a frame: staging every sensor's files (on a
+// writer thread), then, once committed in frame order, the timing rows, the printed file list
+// and the progress bar.
+class FrameWriting {
+ public:
+  FrameWriting(const RenderRequest& request, Session& session, std::ostream& out, std::size_t frames)
+      : request_(request), session_(session), out_(out), timings_(request.timings), frames_(frames),
+        progress_(!request.quiet && frames > 1) {
+    if (session.plan().points.in) {
+      point_writer_.emplace(session.scene().points, session.world().frame(), session.world().boat_of_material());
+    }
+    progress_.begin("render " + std::to_string(frames) + " frames");
+  }
+  FrameWriting(const FrameWriting&) = delete;
+  FrameWriting& operator=(const FrameWriting&) = delete;
+
+  const TimingLog& timings() const { return timings_; }
+  void end_progress() { progress_.end(); }
+  std::size_t committed() const { return committed_; }
+
+  output::FrameJob job(int k, std::shared_ptr<std::vector<SensorOutput>> outputs) {
+    auto written = std::make_shared<std::vector<std::filesystem::path>>();
+    output::FrameJob job;
+    job.stage = [this, k, outputs, written](output::AtomicFileSet& files) {
+      if (request_.write) stage(files, k, *outputs, *written);
+    };
+    job.committed = [this, outputs, written] {
+      for (const SensorOutput& o : *outputs) timings_.add(o.timing, o.write_ms);
+      for (const auto& path : *written) out_ << path.string() << '\n';
+      ++committed_;
+      progress_.update(static_cast<double>(committed_) / static_cast<double>(frames_));
+    };
+    return job;
+  }
+
+ private:
+  void stage(output::AtomicFileSet& files, int k, std::vector<SensorOutput>& outputs,
+             std::vector<std::filesystem::path>& written) const {
+    for (SensorOutput& o : outputs) {
+      const auto start = std::chrono::steady_clock::now();
+      const render::SensorFrame& f = o.frame;
+      points::SensorFrameFiles data{f.images, o.sidecar, geo::intrinsics_of(f.posed), f.pose, o.time_s};
+      if (session_.plan().geotiff.in) data.height_frame = &session_.world().frame();
+      const auto paths = points::write_sensor_frame(files, request_.out_dir, f.sensor->name, k, data,
+                                                    session_.scene().output, point_writer_ ? &*point_writer_ : nullptr);
+      written.insert(written.end(), paths.begin(), paths.end());
+      o.write_ms = render::milliseconds_since(start);
+    }
+  }
+
+  const RenderRequest& request_;
+  Session& session_;
+  std::ostream& out_;
+  TimingLog timings_;
+  std::optional<points::FramePointWriter> point_writer_;
+  std::size_t frames_;
+  prep::Progress progress_;
+  std::atomic<std::size_t> committed_ = 0;
+};
+
+void log_frame_rate(const output::OutputConfig& output, bool write, std::size_t frames, double seconds) {
+  const int writers = output.writer_threads;
+  log::info("{} frames in {:.3f} s: {:.2f} frames/s ({})", frames, seconds, static_cast<double>(frames) / seconds,
+            !write         ? std::string("nothing written")
+            : writers == 0 ? std::string("written on the render thread")
+                           : std::to_string(writers) + (writers == 1 ? " writer thread" : " writer threads"));
+}
+
 }  // namespace
 
 // Everything that can fail on bad input (scene, frame selection, DEM, shaders, GL) happens
 // before the output directory is touched. Each frame's files (every sensor's) are then written
 // together or not at all, in frame order, by the scene's writer threads while the next frames
-// render (output/frame_queue.hpp): a render that fails keeps the frames finished before the
-// failure.
+// render (output/frame_queue.hpp): a render that fails, or that SIGINT or SIGTERM stops, keeps
+// the frames finished before it, and --resume renders only the frames not yet complete.
 void render_command(const RenderRequest& request, std::ostream& out) {
   if (request.write && request.out_dir.empty()) throw InputError("littoral render: --out DIR is required (or --no-write)");
+  if (request.resume && !request.write) throw InputError("littoral render: --resume needs --out DIR, not --no-write");
   Scene scene = read_scene(request.scene_file);
-  const FrameRange frames = frames_to_render(scene, request);  // before preparing any terrain
+  const FrameRange selected = frames_to_render(scene, request);  // before preparing any terrain
   Session session(std::move(scene), [&] { return make_context(request.platform); }, request.quiet);
-  const Scene& scene_read = session.scene();
-  const geo::SceneFrame& scene_frame = session.world().frame();
-  render::FrameRenderer& renderer = session.renderer();
   if (request.write) create_output_directory(request.out_dir);
-  TimingLog timings(request.timings);
-  std::set<std::string> warned_oblique;  // sensors told once that their view is far from nadir
-  std::optional<points::FramePointWriter> point_writer;
-  if (session.plan().points.in) {
-    point_writer.emplace(scene_read.points, scene_frame, session.world().boat_of_material());
-  }
-  const bool geotiff = session.plan().geotiff.in;
-  if (frames.size() == 0) log::info("this shard has no frames to render");
+  if (selected.size() == 0) log::info("this shard has no frames to render");
+  const std::vector<int> frames = frames_left(selected, request, session.plan());
 
-  prep::Progress progress(!request.quiet && frames.size() > 1);
-  progress.begin("render " + std::to_string(frames.size()) + " frames");
-  output::FrameQueue queue(scene_read.output.writer_threads, scene_read.output.queue_frames);
+  std::set<std::string> warned_oblique;  // sensors told once that their view is far from nadir
+  FrameWriting writing(request, session, out, frames.size());
+  const StopSignals stop;
+  output::FrameQueue queue(session.scene().output.writer_threads, session.scene().output.queue_frames);
   const auto run_start = std::chrono::steady_clock::now();
-  for (int k = frames.begin; k < frames.end; ++k) {
-    auto outputs = std::make_shared<std::vector<SensorOutput>>();
-    for (const SensorConfig& sensor : scene_read.sensors) {
-      SensorOutput& o = outputs->emplace_back();
-      o.frame = renderer.render(sensor, k);
-      o.sidecar = world::frame_sidecar(session.world(), renderer.frame_record(o.frame));
-      o.time_s = session.world().time_s();
-      o.timing = timings.row(k, o.time_s, o.frame, renderer);
-      if (geotiff && o.frame.images.has_range()) warn_if_oblique(scene_frame, o.frame, warned_oblique);
+  try {
+    for (const int k : frames) {
+      if (stop.received()) break;
+      queue.submit(writing.job(k, render_frame(session, k, writing.timings(), warned_oblique)));
     }
-    auto written = std::make_shared<std::vector<std::filesystem::path>>();
-    output::FrameJob job;
-    job.stage = [&, k, outputs, written](output::AtomicFileSet& files) {
-      if (!request.write) return;
-      for (SensorOutput& o : *outputs) {
-        const auto start = std::chrono::steady_clock::now();
-        const render::SensorFrame& f = o.frame;
-        const auto paths = points::write_sensor_frame(
-            files, request.out_dir, f.sensor->name, k, {f.images, o.sidecar, geo::intrinsics_of(f.posed), f.pose, o.time_s},
-            scene_read.output, point_writer ? &*point_writer : nullptr);
-        written->insert(written->end(), paths.begin(), paths.end());
-        if (geotiff && f.images.has_range()) written->push_back(write_height(files, request.out_dir, scene_frame, f, k));
-        o.write_ms = render::milliseconds_since(start);
-      }
-    };
-    job.committed = [&, k, outputs, written] {
-      for (const SensorOutput& o : *outputs) timings.add(o.timing, o.write_ms);
-      for (const auto& path : *written) out << path.string() << '\n';
-      progress.update(static_cast<double>(k - frames.begin + 1) / frames.size());
-    };
-    queue.submit(std::move(job));
+    queue.finish();
+    writing.end_progress();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& error) {
+    failed_after(error, request, frames, writing.committed());
   }
-  queue.finish();
-  progress.end();
-  if (frames.size() > 0) {
-    const double seconds = render::milliseconds_since(run_start) / 1000.0;
-    log::info("{} frames in {:.3f} s: {:.2f} frames/s ({})", frames.size(), seconds, frames.size() / seconds,
-              !request.write ? std::string("nothing written")
-                             : scene_read.output.writer_threads == 0
-                                 ? std::string("written on the render thread")
-                                 : std::to_string(scene_read.output.writer_threads) + " writer threads");
+  if (writing.committed() > 0) {
+    log_frame_rate(session.scene().output, request.write, writing.committed(),
+                   render::milliseconds_since(run_start) / 1000.0);
+  }
+  if (const int signal = stop.received()) {
+    throw Interrupted(signal, std::string(signal_name(signal)) + " received; " + frames_kept(frames, writing.committed()));
   }
 }
 

@@ -2,7 +2,8 @@
 // Typed errors. Bad user input (scene files, rasters, command-line values) is an InputError that
 // names the file, key or pixel and what was expected; the command line turns it into one message
 // and exit code 2. Anything else that fails at run time (no GL context, a disk that is full) is a
-// RuntimeFailure (exit code 1). Broken internal contracts are ContractError (see check.hpp).
+// RuntimeFailure (exit code 1); a run stopped by SIGINT or SIGTERM is Interrupted (128 + the
+// signal). Broken internal contracts are ContractError (see check.hpp).
 
 #include <filesystem>
 #include <stdexcept>
@@ -50,6 +51,17 @@ class DataError : public InputError {
 class RuntimeFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// A run stopped by a signal (SIGINT, SIGTERM) after finishing what it had in hand; the command
+// line exits with 128 + the signal's number, as a shell reports a process the signal killed.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal, const std::string& message) : std::runtime_error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
 };
 
 }  // namespace littoral

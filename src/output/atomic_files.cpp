@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <regex>
 #include <string>
 #include <system_error>
 
@@ -17,12 +18,33 @@ AtomicFileSet::~AtomicFileSet() {
   }
 }
 
+namespace {
+constexpr const char* kPartialPrefix = ".partial-";  // then "<pid>-<index>-<final name>"
+}  // namespace
+
 std::filesystem::path AtomicFileSet::stage(const std::filesystem::path& final_path) {
   const std::lock_guard lock(mutex_);
-  const std::string name = ".partial-" + std::to_string(::getpid()) + "-" +
+  const std::string name = kPartialPrefix + std::to_string(::getpid()) + "-" +
                            std::to_string(entries_.size()) + "-" + final_path.filename().string();
   entries_.push_back({final_path.parent_path() / name, final_path});
   return entries_.back().temporary;
+}
+
+std::uintmax_t AtomicFileSet::staged_bytes(const std::filesystem::path& final_path) const {
+  const std::lock_guard lock(mutex_);
+  for (const Entry& entry : entries_) {
+    if (entry.final_path != final_path) continue;
+    std::error_code error;
+    const std::uintmax_t bytes = std::filesystem::file_size(entry.temporary, error);
+    if (error) throw RuntimeFailure("writing " + final_path.string() + " produced no file: " + error.message());
+    return bytes;
+  }
+  throw RuntimeFailure(final_path.string() + " was not staged with this frame's files");
+}
+
+std::string AtomicFileSet::final_names(std::string message) {
+  static const std::regex temporary(std::string("\\") + kPartialPrefix + "[0-9]+-[0-9]+-");
+  return std::regex_replace(message, temporary, "");
 }
 
 void AtomicFileSet::commit() {

@@ -261,8 +261,7 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
                                                const std::filesystem::path& directory,
                                                const std::string& sensor, int frame,
                                                const FrameImages& images,
-                                               const OutputConfig& output,
-                                               const nlohmann::json& sidecar) {
+                                               const OutputConfig& output) {
   std::vector<std::filesystem::path> written;
   auto stage = [&](const char* suffix) {
     written.push_back(directory / frame_file_name(sensor, frame, suffix));
@@ -286,8 +285,20 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
     write_intensity_png(stage(kLadarIntensityPngSuffix), images.width, images.height,
                         ladar.intensity);
   }
-  if (output.sidecar) write_json(stage(kSidecarSuffix), sidecar);
   return written;
+}
+
+std::filesystem::path write_sidecar(AtomicFileSet& files, const std::filesystem::path& directory,
+                                    const std::string& sensor, int frame, nlohmann::json sidecar,
+                                    const std::vector<std::filesystem::path>& written) {
+  nlohmann::json listed = nlohmann::json::array();
+  for (const auto& path : written) {
+    listed.push_back({{"name", path.filename().string()}, {"bytes", files.staged_bytes(path)}});
+  }
+  sidecar["files"] = std::move(listed);
+  const auto path = directory / frame_file_name(sensor, frame, kSidecarSuffix);
+  write_json(files.stage(path), sidecar);
+  return path;
 }
 
 }  // namespace littoral::output

@@ -59,13 +59,21 @@ void write_json(const std::filesystem::path& path, const nlohmann::json& documen
 std::pair<double, double> range_preview_scale(const OutputConfig& output,
                                               const RangeStatistics& statistics);
 
-// Writes the files that `output` asks for into `directory` (which must exist) under temporary
-// names staged in `files`, and returns their final paths; files.commit() puts them in place.
+// Writes the images that `output` asks for (EXR, PNG previews) into `directory` (which must
+// exist) under temporary names staged in `files`, and returns their final paths;
+// files.commit() puts them in place.
 std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
                                                const std::filesystem::path& directory,
                                                const std::string& sensor, int frame,
                                                const FrameImages& images,
-                                               const OutputConfig& output,
-                                               const nlohmann::json& sidecar);
+                                               const OutputConfig& output);
+
+// Stages the sidecar last, once the sensor's other files of the frame (`written`, already staged
+// in `files`) are written: it lists them with their sizes under "files", so that a frame can be
+// checked complete later (frame_check.hpp), and as it is renamed after them, a sidecar in place
+// means its files are too. Returns its final path.
+std::filesystem::path write_sidecar(AtomicFileSet& files, const std::filesystem::path& directory,
+                                    const std::string& sensor, int frame, nlohmann::json sidecar,
+                                    const std::vector<std::filesystem::path>& written);
 
 }  // namespace littoral::output

@@ -2,6 +2,7 @@
 
 #include "output/file_names.hpp"
 #include "points/gps_time.hpp"
+#include "points/height_raster.hpp"
 
 #include <future>
 
@@ -52,12 +53,18 @@ std::vector<std::filesystem::path> write_sensor_frame(output::AtomicFileSet& fil
       return points->write(files, directory, sensor, frame, data.time_s, cloud);
     });
   }
-  std::vector<std::filesystem::path> written =
-      output::write_frame(files, directory, sensor, frame, data.images, output, data.sidecar);
+  std::vector<std::filesystem::path> written = output::write_frame(files, directory, sensor, frame, data.images, output);
+  if (data.height_frame && data.images.has_range()) {
+    written.push_back(directory / output::frame_file_name(sensor, frame, output::kHeightTiffSuffix));
+    const HeightRaster raster = height_raster(data.images.range_m, data.intrinsics, data.pose, *data.height_frame);
+    write_height_geotiff(files.stage(written.back()), raster,
+                         "littoral " + sensor + " frame " + std::to_string(frame) + ": mean height and range per cell");
+  }
   if (point_paths.valid()) {  // (an exception above waits for the points in the future's destructor)
     const std::vector<std::filesystem::path> more = point_paths.get();
     written.insert(written.end(), more.begin(), more.end());
   }
+  if (output.sidecar) written.push_back(output::write_sidecar(files, directory, sensor, frame, data.sidecar, written));
   return written;
 }
 

@@ -40,16 +40,19 @@ class FramePointWriter {
   BoatOfMaterial boats_;
 };
 
-// What `littoral render` writes for one sensor's frame: its files (output::write_frame) and, for
+// What `littoral render` writes for one sensor's frame: its images (output::write_frame); for
 // a ladar frame when `points` is given, its point clouds, made and written on a second thread
-// while the images are compressed (their cost hides behind the EXR's where a core is free).
-// Returns the final paths, the frame's files first.
+// while the images are compressed (their cost hides behind the EXR's where a core is free);
+// with `height_frame`, the range as a height raster (height_raster.hpp); and last the sidecar
+// (when the scene writes one), which lists the others with their sizes (output::write_sidecar).
+// Returns the final paths, the images first.
 struct SensorFrameFiles {
   const output::FrameImages& images;
   const nlohmann::json& sidecar;
   const geo::PinholeIntrinsics& intrinsics;
   const geo::SensorPose& pose;
   double time_s = 0.0;
+  const geo::SceneFrame* height_frame = nullptr;  // write the height raster in this frame
 };
 std::vector<std::filesystem::path> write_sensor_frame(output::AtomicFileSet& files, const std::filesystem::path& directory,
                                                       const std::string& sensor, int frame, const SensorFrameFiles& data,

@@ -94,7 +94,12 @@ FrameRenderer::FrameRenderer(world::World& world)
   record_.gl_vendor = info.vendor;
   record_.gl_renderer = info.renderer;
   record_.gl_version = info.version;
-  for (const auto& [kind, pass] : passes_) record_.gpu_bytes += pass->gpu_bytes();
+}
+
+std::size_t FrameRenderer::gpu_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& [kind, pass] : passes_) bytes += pass->gpu_bytes();
+  return bytes;
 }
 
 FrameRenderer::~FrameRenderer() = default;

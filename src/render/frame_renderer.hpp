@@ -79,6 +79,9 @@ class FrameRenderer {
   // Bytes of the level set's index buffers built so far (one per region shape drawn: they depend
   // on what was drawn before, so they go to the timings, never the sidecar).
   std::size_t index_bytes() const { return geometry_ ? geometry_->index_bytes() : 0; }
+  // GPU memory of the passes' level textures and buffers now (a figure of the run, not of the
+  // frame: it is in `--timings`, never in a sidecar, which must not depend on what came before).
+  std::size_t gpu_bytes() const;
   // The renderer, its GL and the GPU memory its passes hold, for the frame's record.
   const world::RenderRecord& record() const { return record_; }
   // What the sidecar of one of this renderer's frames is built from.

@@ -25,27 +25,28 @@ std::string format_metres(double value) {
   return text;
 }
 
-std::vector<std::string> sensor_files(const Scene& scene, const SensorConfig& config) {
+// The suffixes of the files a sensor writes per frame (output/file_names.hpp), in the order the
+// render stages them: the sidecar last.
+std::vector<std::string> sensor_file_suffixes(const Scene& scene, const SensorConfig& config) {
   using namespace output;
   const OutputConfig& out = scene.output;
-  const std::string& sensor = config.name;
-  std::vector<std::string> files;
-  if (out.exr) files.push_back(frame_file_name(sensor, 0, kExrSuffix));
+  std::vector<std::string> suffixes;
+  if (out.exr) suffixes.push_back(kExrSuffix);
   for (const auto& [kind, suffix] : {std::pair{ImageKind::kRange, kRangePngSuffix},
                                      std::pair{ImageKind::kVisual, kVisualPngSuffix},
                                      std::pair{ImageKind::kMwir, kMwirPngSuffix},
                                      std::pair{ImageKind::kLwir, kLwirPngSuffix}}) {
-    if (out.png && out.wants(kind)) files.push_back(frame_file_name(sensor, 0, suffix));
+    if (out.png && out.wants(kind)) suffixes.push_back(suffix);
   }
   if (out.png && config.ladar) {
-    files.push_back(frame_file_name(sensor, 0, kLadarRangePngSuffix));
-    files.push_back(frame_file_name(sensor, 0, kLadarIntensityPngSuffix));
+    suffixes.push_back(kLadarRangePngSuffix);
+    suffixes.push_back(kLadarIntensityPngSuffix);
   }
-  if (out.sidecar) files.push_back(frame_file_name(sensor, 0, kSidecarSuffix));
-  if (config.ladar && scene.points.las) files.push_back(frame_file_name(sensor, 0, kPointsLasSuffix));
-  if (config.ladar && scene.points.ply) files.push_back(frame_file_name(sensor, 0, kPointsPlySuffix));
-  if (scene.points.geotiff && out.wants(ImageKind::kRange)) files.push_back(frame_file_name(sensor, 0, kHeightTiffSuffix));
-  return files;
+  if (scene.points.geotiff && out.wants(ImageKind::kRange)) suffixes.push_back(kHeightTiffSuffix);
+  if (config.ladar && scene.points.las) suffixes.push_back(kPointsLasSuffix);
+  if (config.ladar && scene.points.ply) suffixes.push_back(kPointsPlySuffix);
+  if (out.sidecar) suffixes.push_back(kSidecarSuffix);
+  return suffixes;
 }
 
 // Land levels whose coarsest one reaches, from every sensor (every keyframe of a trajectory),
@@ -307,7 +308,8 @@ void plan_sensors(const Scene& scene, Plan& plan) {
     s.ladar = sensor.ladar.has_value();
     s.ladar_subsamples = sensor.ladar && sensor.ladar->subsamples > 1 ? sensor.ladar->subsamples : 0;
     s.gbuffer = (sensor.ladar && sensor.ladar->subsamples == 1) || plan.mwir.in || plan.lwir.in;
-    s.files = sensor_files(scene, sensor);
+    s.file_suffixes = sensor_file_suffixes(scene, sensor);
+    for (const std::string& suffix : s.file_suffixes) s.files.push_back(output::frame_file_name(sensor.name, 0, suffix));
     plan.sensors.push_back(std::move(s));
   }
 }

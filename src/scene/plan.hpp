@@ -98,7 +98,8 @@ struct SensorPlan {
   bool ladar = false;             // a flash ladar: G-buffer and signal model
   int ladar_subsamples = 0;       // a second G-buffer draw at this many samples a side (> 1)
   bool gbuffer = false;           // the G-buffer's surface is read back (ladar, infrared)
-  std::vector<std::string> files;  // written for frame 0, relative to the output directory
+  std::vector<std::string> file_suffixes;  // of the files written per frame (output/file_names.hpp)
+  std::vector<std::string> files;          // written for frame 0, relative to the output directory
 };
 
 struct Plan {

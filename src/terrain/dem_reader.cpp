@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/parallel.hpp"
 #include "terrain/detail/gdal_support.hpp"
 #include "terrain/detail/raster_source.hpp"
 #include "terrain/geoid.hpp"
@@ -91,7 +92,8 @@ DatasetPtr warp(const detail::RasterSource& source_raster, const DemInfo& info,
       "-te", std::to_string(info.window.x_min_m), std::to_string(info.window.y_min_m),
       std::to_string(info.window.x_max_m), std::to_string(info.window.y_max_m),
       "-ts", std::to_string(info.grid_width), std::to_string(info.grid_height),
-      "-r", resampling, "-et", "0", "-dstnodata", "nan", "-wo", "NUM_THREADS=ALL_CPUS"};
+      "-r", resampling, "-et", "0", "-dstnodata", "nan", "-wo",
+      "NUM_THREADS=" + std::to_string(parallel_threads())};  // the warp's output does not depend on it
   auto warp_argv = detail::to_argv(warp_args);
   GDALWarpAppOptions* warp_options = GDALWarpAppOptionsNew(warp_argv.data(), nullptr);
   GDALDatasetH source = GDALDataset::ToHandle(selected.get());

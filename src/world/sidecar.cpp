@@ -264,8 +264,7 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
        {{"renderer", render.renderer},
         {"gl_vendor", render.gl_vendor},
         {"gl_renderer", render.gl_renderer},
-        {"gl_version", render.gl_version},
-        {"gpu_bytes", render.gpu_bytes}}},
+        {"gl_version", render.gl_version}}},
       {"channels", channels},
   };
   if (world.ocean()) document["ocean"] = ocean_record(world);

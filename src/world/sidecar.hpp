@@ -26,7 +26,6 @@ struct RenderRecord {
   std::string gl_vendor;
   std::string gl_renderer;
   std::string gl_version;
-  std::size_t gpu_bytes = 0;  // GPU memory of the renderer's level textures and buffers
 };
 
 struct FrameRecord {

@@ -32,6 +32,27 @@ TEST(CliTest, UnknownCommandIsBadInput) {
   EXPECT_EQ(run_cli({}).code, kExitBadInput);
 }
 
+TEST(CliTest, ThreadsFromTheEnvironmentAreCheckedAndNamed) {
+  const std::string plan = (test::data_dir() / "demo/lanjaron.toml").string();
+  ::setenv("LITTORAL_THREADS", "0", 1);
+  const Result from_environment = run_cli({"plan", plan});
+  const Result from_argument = run_cli({"--threads", "0", "plan", plan});
+  ::setenv("LITTORAL_THREADS", "2", 1);
+  const Result good = run_cli({"plan", plan});
+  ::unsetenv("LITTORAL_THREADS");
+  EXPECT_EQ(from_environment.code, kExitBadInput);
+  EXPECT_THAT(from_environment.err, HasSubstr("LITTORAL_THREADS=0 is not a thread count from 1 to 256"));
+  EXPECT_EQ(from_argument.code, kExitBadInput);
+  EXPECT_THAT(from_argument.err, HasSubstr("--threads: Value 0 not in range 1 to 256"));
+  EXPECT_EQ(good.code, kExitSuccess) << good.err;
+}
+
+TEST(CliTest, ResumeNeedsAnOutputDirectory) {
+  const Result r = run_cli({"render", (test::data_dir() / "demo/lanjaron.toml").string(), "--no-write", "--resume"});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--resume needs --out DIR"));
+}
+
 TEST(CliTest, PlanOfTheDemo) {
   const Result result = run_cli({"plan", (test::data_dir() / "demo/lanjaron.toml").string()});
   EXPECT_EQ(result.code, kExitSuccess) << result.err;
@@ -142,7 +163,9 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   const std::filesystem::path cache = use_fresh_cache("cli_cache");
   const std::filesystem::path scene = small_scene("cli_cache_scene");
   const std::filesystem::path out = test::fresh_output_dir("cli_cache_out");
-  const Result first = run_cli({"-q", "render", scene.string(), "--out", (out / "a").string()});
+  const auto timings = out / "timings.csv";
+  const Result first =
+      run_cli({"-q", "render", scene.string(), "--out", (out / "a").string(), "--timings", timings.string()});
   ASSERT_EQ(first.code, kExitSuccess) << first.err;
   const Result plan = run_cli({"plan", scene.string()});
   ASSERT_EQ(plan.code, kExitSuccess) << plan.err;
@@ -162,7 +185,13 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   EXPECT_EQ(std::filesystem::last_write_time(package / "manifest.json"), prepared_at) << "reused";
   const nlohmann::json sidecar = read_json(out / "a/nadir_000000.json");
   EXPECT_THAT(sidecar["render"]["renderer"].get<std::string>(), HasSubstr("clipmap n=255"));
-  EXPECT_GT(sidecar["render"]["gpu_bytes"].get<std::size_t>(), 255u * 255u * 16u);
+  EXPECT_FALSE(sidecar["render"].contains("gpu_bytes")) << "a figure of the run: in --timings";
+  std::ifstream csv(timings);
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  ASSERT_EQ(header.substr(header.rfind(',') + 1), "gpu_bytes");
+  EXPECT_GT(std::stoull(row.substr(row.rfind(',') + 1)), 255u * 255u * 16u);
   EXPECT_EQ(read_json(out / "b/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
 
   // The same package named by a scene directly; and refused under another anchor.

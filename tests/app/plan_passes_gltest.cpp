@@ -48,8 +48,9 @@ std::map<std::string, std::vector<std::string>> printed_passes(const std::filesy
 class PlanPassesGLTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PlanPassesGLTest, PrintedPassesAreTheDrawnPasses) {
-  use_fresh_cache("plan_passes_cache");
+  // A cache of each scene's own: CTest runs the scenes side by side, and a fresh cache is emptied.
   const std::filesystem::path file = test::source_dir() / GetParam();
+  use_fresh_cache("plan_passes_cache_" + file.stem().string());
   const auto printed = printed_passes(file);
   Scene scene = read_scene(file);
   for (SensorConfig& sensor : scene.sensors) {

@@ -216,7 +216,10 @@ TEST_F(StreamerTest, OneStreamerOneBudgetForLandAndWater) {
   apply(start);
   EXPECT_EQ(start[0].first_current, 2);  // each layer's coarsest, in place
   EXPECT_EQ(start[1].first_current, 4);
-  EXPECT_EQ(streamer.counters().blocking_fills, 2u);
+  // One blocking fill a layer at most: while the land's coarsest level is read on this thread, an
+  // I/O thread may have brought the water's in already.
+  EXPECT_GE(streamer.counters().blocking_fills, 1u);
+  EXPECT_LE(streamer.counters().blocking_fills, 2u);
   std::vector<std::pair<int, int>> firsts;
   for (int k = 0; k < 12; ++k) {
     ASSERT_TRUE(streamer.wait_idle(30s));

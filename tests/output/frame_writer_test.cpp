@@ -79,18 +79,35 @@ TEST(FrameWriterTest, WriteFrameWritesWhatTheSceneAsks) {
   OutputConfig output;
   output.images = {ImageKind::kRange};
   AtomicFileSet files;
-  const auto written = write_frame(files, directory, "cam", 3, sample_images(false), output,
-                                   nlohmann::json{{"frame", 3}});
-  ASSERT_EQ(written.size(), 3u);
+  auto written = write_frame(files, directory, "cam", 3, sample_images(false), output);
+  ASSERT_EQ(written.size(), 2u);
   EXPECT_EQ(written[0].filename(), "cam_000003.exr");
   EXPECT_EQ(written[1].filename(), "cam_000003_range.png");
+  const std::uintmax_t exr_bytes = files.staged_bytes(written[0]);
+  written.push_back(write_sidecar(files, directory, "cam", 3, nlohmann::json{{"frame", 3}}, written));
   EXPECT_EQ(written[2].filename(), "cam_000003.json");
   for (const auto& path : written) EXPECT_FALSE(std::filesystem::exists(path)) << "before commit";
   files.commit();
   for (const auto& path : written) EXPECT_TRUE(std::filesystem::exists(path));
   EXPECT_EQ(files_in(directory), 3u);  // no temporaries left
   std::ifstream json(written[2]);
-  EXPECT_EQ(nlohmann::json::parse(json)["frame"], 3);
+  const nlohmann::json sidecar = nlohmann::json::parse(json);
+  EXPECT_EQ(sidecar["frame"], 3);
+  // The sidecar lists the frame's other files with their sizes.
+  ASSERT_EQ(sidecar["files"].size(), 2u);
+  EXPECT_EQ(sidecar["files"][0]["name"], "cam_000003.exr");
+  EXPECT_EQ(sidecar["files"][0]["bytes"].get<std::uintmax_t>(), exr_bytes);
+  EXPECT_EQ(std::filesystem::file_size(written[0]), exr_bytes);
+  EXPECT_EQ(sidecar["files"][1]["bytes"].get<std::uintmax_t>(), std::filesystem::file_size(written[1]));
+}
+
+TEST(FrameWriterTest, StagedNamesInMessagesBecomeFinalNames) {
+  AtomicFileSet files;
+  const auto temporary = files.stage("/out/cam_000003.exr");
+  EXPECT_EQ(AtomicFileSet::final_names("cannot write " + temporary.string() + ": disk full"),
+            "cannot write /out/cam_000003.exr: disk full");
+  EXPECT_THROW(files.staged_bytes("/out/cam_000003.exr"), RuntimeFailure) << "staged, not written";
+  EXPECT_THROW(files.staged_bytes("/out/other.exr"), RuntimeFailure) << "not staged";
 }
 
 TEST(FrameWriterTest, FailedSetLeavesNothingBehind) {
