@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <regex>
 #include <string>
 #include <system_error>
 
@@ -43,8 +42,21 @@ std::uintmax_t AtomicFileSet::staged_bytes(const std::filesystem::path& final_pa
 }
 
 std::string AtomicFileSet::final_names(std::string message) {
-  static const std::regex temporary(std::string("\\") + kPartialPrefix + "[0-9]+-[0-9]+-");
-  return std::regex_replace(message, temporary, "");
+  const std::string prefix = kPartialPrefix;
+  const auto digits_then_dash = [&](std::size_t at) {  // the end of "[0-9]+-" from `at`, or npos
+    const std::size_t end = message.find_first_not_of("0123456789", at);
+    return end != at && end != std::string::npos && message[end] == '-' ? end + 1 : std::string::npos;
+  };
+  for (std::size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at)) {
+    const std::size_t pid_end = digits_then_dash(at + prefix.size());
+    const std::size_t index_end = pid_end == std::string::npos ? pid_end : digits_then_dash(pid_end);
+    if (index_end == std::string::npos) {
+      at += prefix.size();
+      continue;
+    }
+    message.erase(at, index_end - at);
+  }
+  return message;
 }
 
 void AtomicFileSet::commit() {

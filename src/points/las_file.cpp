@@ -16,7 +16,6 @@ namespace littoral::points {
 namespace {
 
 constexpr std::size_t kHeaderSize = 375;
-constexpr std::size_t kVlrHeaderSize = 54;
 constexpr std::size_t kFormat6Size = 30;
 constexpr std::size_t kExtraBytesDescriptorSize = 192;
 

@@ -60,6 +60,14 @@ HullMesh read_obj_hull(const std::filesystem::path& path) {
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
     for (std::size_t k = 0; k + 2 < idx.size(); k += 3) {
+      for (std::size_t corner = k; corner < k + 3; ++corner) {
+        // tinyobjloader passes a face's vertex numbers through unchecked (1-based in the file).
+        if (idx[corner].vertex_index < 0 || static_cast<std::size_t>(idx[corner].vertex_index) >= mesh.vertices.size()) {
+          throw DataError(path, "face " + std::to_string(mesh.triangles.size() + 1) + " (after triangulation) uses vertex " +
+                                    std::to_string(idx[corner].vertex_index + 1) + ", but the file has " +
+                                    std::to_string(mesh.vertices.size()) + " vertices (v lines)");
+        }
+      }
       mesh.triangles.push_back({static_cast<std::uint32_t>(idx[k].vertex_index),
                                 static_cast<std::uint32_t>(idx[k + 1].vertex_index),
                                 static_cast<std::uint32_t>(idx[k + 2].vertex_index)});

@@ -82,6 +82,18 @@ TEST(HullTest, ObjHullIsReadTriangulatedAndChecked) {
     EXPECT_THAT(e.what(), HasSubstr("not watertight: 4 edge(s)"));
     EXPECT_THAT(e.what(), HasSubstr("v5 -> v1"));  // the stern face 4 1 5 8 is missing
   }
+  // Faces that name vertices the file does not have (found by fuzzing: solid_properties read
+  // past the vertex array): refused, naming the face and the vertex.
+  for (const char* face : {"f 4 1 5\nf 4 5 80\n", "f 4 1 5\nf 4 5 -20\n"}) {
+    const auto bad = test::write_text_file("obj_hull_index", "bad_index.obj", std::string(kBoxObj) + face);
+    try {
+      read_obj_hull(bad);
+      FAIL() << "a face with vertex numbers past the file's was accepted: " << face;
+    } catch (const DataError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("bad_index.obj: face "));
+      EXPECT_THAT(e.what(), HasSubstr("but the file has 8 vertices"));
+    }
+  }
   for (const char* name : {"missing.obj", "empty.obj"}) {
     const auto path = std::string(name) == "empty.obj"
                           ? test::write_text_file("obj_hull_empty", name, "# nothing\nv 0 0 0\n")
