@@ -268,6 +268,10 @@ void render_command(const RenderRequest& request, std::ostream& out) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& error) {
+    try {
+      queue.finish();  // a render that failed: the frames already queued are still written
+    } catch (...) {  // a writer that failed: the error above, or a later one, already said so
+    }
     failed_after(error, request, frames, writing.committed());
   }
   if (writing.committed() > 0) {

@@ -15,21 +15,14 @@ namespace {
 FrameStatus incomplete(std::string reason) { return {false, std::move(reason)}; }
 
 // The sidecar's list of the sensor's other files against what the scene writes, and their sizes.
-FrameStatus check_sidecar(const std::filesystem::path& directory, const std::filesystem::path& sidecar_path,
-                          const std::set<std::string>& expected, int frame) {
-  const std::string name = sidecar_path.filename().string();
-  nlohmann::json sidecar;
-  try {
-    std::ifstream file(sidecar_path);
-    sidecar = nlohmann::json::parse(file);
-  } catch (const nlohmann::json::exception& error) {
-    return incomplete(name + " is not readable JSON: " + error.what());
-  }
-  if (!sidecar.is_object() || sidecar.value("frame", -1) != frame || !sidecar.contains("files") ||
+FrameStatus check_listed(const std::filesystem::path& directory, const nlohmann::json& sidecar,
+                         const std::string& name, const std::set<std::string>& expected, int frame) {
+  const auto is_frame = [&] { return sidecar["frame"].is_number_integer() && sidecar["frame"].get<int>() == frame; };
+  if (!sidecar.is_object() || !sidecar.contains("frame") || !is_frame() || !sidecar.contains("files") ||
       !sidecar["files"].is_array()) {
     return incomplete(name + " is not frame " + std::to_string(frame) + "'s sidecar with its list of files");
   }
-  std::size_t listed = 0;
+  std::set<std::string> listed;
   for (const nlohmann::json& entry : sidecar["files"]) {
     const std::string file = entry.value("name", std::string());
     if (!expected.count(file)) return incomplete(name + " lists " + file + ", which this scene does not write");
@@ -40,10 +33,21 @@ FrameStatus check_sidecar(const std::filesystem::path& directory, const std::fil
       return incomplete(file + " has " + (error ? std::string("no") : std::to_string(bytes)) + " bytes, " + name +
                         " records " + std::to_string(recorded));
     }
-    ++listed;
+    listed.insert(file);
   }
-  if (listed + 1 != expected.size()) return incomplete(name + " does not list every file this scene writes");
+  if (listed.size() + 1 != expected.size()) return incomplete(name + " does not list every file this scene writes");
   return {true, ""};
+}
+
+FrameStatus check_sidecar(const std::filesystem::path& directory, const std::filesystem::path& sidecar_path,
+                          const std::set<std::string>& expected, int frame) {
+  const std::string name = sidecar_path.filename().string();
+  try {
+    std::ifstream file(sidecar_path);
+    return check_listed(directory, nlohmann::json::parse(file), name, expected, frame);
+  } catch (const nlohmann::json::exception& error) {  // not JSON, or entries of the wrong types
+    return incomplete(name + " is not a sidecar as littoral writes them: " + error.what());
+  }
 }
 
 }  // namespace

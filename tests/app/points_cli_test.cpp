@@ -151,6 +151,8 @@ TEST(PointsCliTest, NadirPointsLieOnTheDtmAndTheHeightRasterIsGeoreferenced) {
   const auto out = test::fresh_output_dir("points_dtm_out");
   const Result r = run_cli({"-q", "render", scene.string(), "--out", out.string()});
   ASSERT_EQ(r.code, kExitSuccess) << r.err;
+  // The height raster is among the files the sidecar lists: --resume finds the frame complete.
+  EXPECT_EQ(run_cli({"-q", "render", scene.string(), "--out", out.string(), "--resume"}).out, "");
   GDALAllRegister();
   const std::unique_ptr<GDALDataset> dtm(
       GDALDataset::Open((test::data_dir() / "lanjaron/cnig_mdt_lanjaron_25m.tif").c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));

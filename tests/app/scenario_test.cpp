@@ -66,6 +66,10 @@ TEST(ScenarioTest, ShardsTogetherAreByteIdenticalToOneRun) {
   for (const std::string& name : names) {
     EXPECT_TRUE(bytes_of(whole / name) == bytes_of(sharded / name)) << name << " differs";
   }
+  // Every frame complete as the plan expects it (point clouds included): --resume renders none.
+  const Result resumed = run_cli({"-q", "render", scene.string(), "--out", whole.string(), "--resume"});
+  ASSERT_EQ(resumed.code, kExitSuccess) << resumed.err;
+  EXPECT_EQ(resumed.out, "") << "a complete set renders nothing again";
   // The point clouds again from the frames' EXRs and sidecars: the same bytes.
   const auto again = test::fresh_output_dir("scenario_points_again");
   std::vector<std::string> args{"-q", "points", "--out", again.string(), "--format", "las,ply"};

@@ -55,7 +55,14 @@ TEST_F(FrameCheckTest, AFileOfAnotherSizeIsNamedWithBothSizes) {
 
 TEST_F(FrameCheckTest, ABrokenOrForeignSidecarIsNamed) {
   write("cam_000002.json", "{\"frame\": 2, \"fil");
-  EXPECT_THAT(check().reason, HasSubstr("cam_000002.json is not readable JSON"));
+  EXPECT_THAT(check().reason, HasSubstr("cam_000002.json is not a sidecar as littoral writes them"));
+  write_sidecar({{"frame", "2"}, {"files", nlohmann::json::array()}});
+  EXPECT_EQ(check().reason, "cam_000002.json is not frame 2's sidecar with its list of files");
+  write_sidecar({{"frame", 2}, {"files", {1, 2}}});  // entries of the wrong type
+  EXPECT_THAT(check().reason, HasSubstr("cam_000002.json is not a sidecar as littoral writes them"));
+  write_sidecar({{"frame", 2},
+                 {"files", {{{"name", "cam_000002.exr"}, {"bytes", 9}}, {{"name", "cam_000002.exr"}, {"bytes", 9}}}}});
+  EXPECT_EQ(check().reason, "cam_000002.json does not list every file this scene writes") << "one listed twice";
   write_sidecar({{"frame", 7}, {"files", nlohmann::json::array()}});
   EXPECT_EQ(check().reason, "cam_000002.json is not frame 2's sidecar with its list of files");
   write_sidecar({{"frame", 2}});  // written before sidecars listed their files
