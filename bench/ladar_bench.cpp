@@ -66,7 +66,8 @@ void frames(const Scene& base, const std::filesystem::path& out) {
       const auto write_start = std::chrono::steady_clock::now();
       output::AtomicFileSet files;
       const nlohmann::json sidecar = world::frame_sidecar(session->world(), renderer.frame_record(f));
-      output::write_frame(files, out, "ladar", i, f.images, scene.output, sidecar);
+      const auto written = output::write_frame(files, out, "ladar", i, f.images, scene.output);
+      output::write_sidecar(files, out, "ladar", i, sidecar, written);
       files.commit();
       const double write_ms = ms_since(write_start);
       if (i == 0) continue;

@@ -95,11 +95,16 @@ int main(int argc, char** argv) {
   output::OutputConfig config;
   config.images = {output::ImageKind::kRange};
   const nlohmann::json sidecar = {{"frame", 0}};
+  // The frame's images and sidecar, as `littoral render` writes them without point clouds.
+  const auto write_frame_files = [&](output::AtomicFileSet& files, int k) {
+    const auto written = output::write_frame(files, out, "ladar", k, images, config);
+    output::write_sidecar(files, out, "ladar", k, sidecar, written);
+  };
   std::cout << "# 256 x 256 ladar frame, subsamples 2, a third of the detectors with 3 returns\n";
   std::cout << "case,crs,points,median_ms\n";
   const double frame_ms = median_ms([&] {
     output::AtomicFileSet files;
-    output::write_frame(files, out, "ladar", next_frame++, images, config, sidecar);
+    write_frame_files(files, next_frame++);
     files.commit();
   });
   std::cout << "frame_files,-,0," << frame_ms << '\n';
@@ -130,7 +135,7 @@ int main(int argc, char** argv) {
     for (int run = 0; run < 9; ++run) {
       alone.push_back(median_ms([&] {
         output::AtomicFileSet files;
-        output::write_frame(files, out, "ladar", next_frame++, images, config, sidecar);
+        write_frame_files(files, next_frame++);
         files.commit();
       }, 1));
       together.push_back(median_ms([&] {
