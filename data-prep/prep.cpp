@@ -7,7 +7,6 @@
 #include "package/manifest.hpp"
 
 #include <cpl_vsi.h>
-#include <openssl/evp.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -47,34 +46,10 @@ void check_options(const PrepOptions& options) {
   }
 }
 
-std::string sha256_of(const std::string& path) {
-  VSILFILE* file = VSIFOpenL(path.c_str(), "rb");
-  if (!file) throw DataError(path, "cannot be read for its checksum");
-  EVP_MD_CTX* context = EVP_MD_CTX_new();
-  EVP_DigestInit_ex(context, EVP_sha256(), nullptr);
-  std::vector<unsigned char> buffer(1 << 20);
-  std::size_t count = 0;
-  while ((count = VSIFReadL(buffer.data(), 1, buffer.size(), file)) > 0) {
-    EVP_DigestUpdate(context, buffer.data(), count);
-  }
-  VSIFCloseL(file);
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  EVP_DigestFinal_ex(context, digest, &length);
-  EVP_MD_CTX_free(context);
-  std::string hex;
-  for (unsigned int i = 0; i < length; ++i) {
-    char byte[3];
-    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
-    hex += byte;
-  }
-  return hex;
-}
-
 nlohmann::json source_record(const Input& input, const std::string& licence) {
   const auto& s = input.source;
   nlohmann::json record = {
-      {"role", input.role}, {"path", s.path}, {"sha256", sha256_of(s.path)},
+      {"role", input.role}, {"path", s.path}, {"sha256", package::sha256_of(s.path)},
       {"licence", licence}, {"crs", s.crs_name}, {"crs_from_src_srs", input.src_srs_given},
       {"crs_from_cf_axes", s.crs_inferred},
       {"width_px", s.width_px}, {"height_px", s.height_px}, {"data_type", s.data_type},
@@ -209,6 +184,12 @@ PrepReport make_report(const PrepOptions& options, const Grid& grid, const geo::
   manifest.levels = level_sizes(elevation_cog, grid);
   manifest.has_classes = lcc != nullptr;
   if (legend) manifest.legend = legend->name;
+  for (const package::Layer layer : package::kLayers) {
+    const auto path = elevation_cog.parent_path() / package::layer_file(layer);
+    if (std::filesystem::exists(path)) {
+      manifest.files[static_cast<std::size_t>(layer)] = package::file_record(path.string());
+    }
+  }
   nlohmann::json& doc = manifest.document;
   doc["tool"] = {{"name", "littoral prep"}, {"version", kVersion}, {"git", kGitDescribe}};
   doc["created_utc"] = utc_now();

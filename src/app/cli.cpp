@@ -6,6 +6,7 @@
 #include "core/log.hpp"
 #include "core/parallel.hpp"
 #include "core/version.hpp"
+#include "package/file_check.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -86,6 +87,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                  "default: every hardware thread. The results are the same for any number")
       ->envname("LITTORAL_THREADS")
       ->check(CLI::Range(1u, 256u));
+  package::PackageCheck package_check = package::PackageCheck::kFull;
+  const std::map<std::string, package::PackageCheck> checks{{"full", package::PackageCheck::kFull},
+                                                            {"size", package::PackageCheck::kSize},
+                                                            {"none", package::PackageCheck::kNone}};
+  app.add_option("--package-check", package_check,
+                 "terrain package files against their manifest when opened: full (sizes, and "
+                 "SHA-256 of local files; default), size, or none")
+      ->envname("LITTORAL_PACKAGE_CHECK")
+      ->transform(CLI::CheckedTransformer(checks, CLI::ignore_case));
 
   Platform platform = Platform::kAuto;
   CLI::App* info = app.add_subcommand("info", "print the OpenGL context and its limits");
@@ -173,6 +183,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     log::set_level(quiet ? "warn" : log_level);
     set_parallel_threads(threads);
+    package::set_package_check(package_check);
     if (info->parsed()) info_command(platform, out);
     if (plan->parsed()) plan_command(scene_file, plan_json, out);
     if (render->parsed()) {

@@ -1,3 +1,3 @@
 littoral_module(package
-  SOURCES manifest.cpp package_reader.cpp
-  DEPENDS littoral::core littoral::terrain littoral::lcc GDAL::GDAL nlohmann_json::nlohmann_json)
+  SOURCES file_check.cpp manifest.cpp package_reader.cpp
+  DEPENDS littoral::core littoral::terrain littoral::lcc GDAL::GDAL nlohmann_json::nlohmann_json OpenSSL::Crypto)

@@ -42,6 +42,12 @@ nlohmann::json to_json(const PackageManifest& manifest) {
   document["levels"] = levels;
   document["layers"]["classes"]["present"] = manifest.has_classes;
   if (manifest.has_classes) document["layers"]["classes"]["legend"] = manifest.legend;
+  for (const Layer layer : kLayers) {
+    const auto& record = manifest.files[static_cast<std::size_t>(layer)];
+    if (!record) continue;
+    document["layers"][layer_name(layer)]["bytes"] = record->bytes;
+    document["layers"][layer_name(layer)]["sha256"] = record->sha256;
+  }
   return document;
 }
 
@@ -70,6 +76,14 @@ PackageManifest manifest_from_json(const nlohmann::json& document, const std::st
     const auto& classes = document.at("layers").at("classes");
     manifest.has_classes = classes.at("present").get<bool>();
     if (manifest.has_classes) manifest.legend = classes.at("legend").get<std::string>();
+    for (const Layer layer : kLayers) {
+      const auto& layers = document.at("layers");
+      if (!layers.contains(layer_name(layer))) continue;
+      const auto& entry = layers.at(layer_name(layer));
+      if (!entry.contains("bytes")) continue;
+      manifest.files[static_cast<std::size_t>(layer)] =
+          FileRecord{entry.at("bytes").get<std::uint64_t>(), entry.at("sha256").get<std::string>()};
+    }
     manifest.document = document;
     return manifest;
   } catch (const nlohmann::json::exception& e) {

@@ -7,13 +7,16 @@
 //   classes.tif    UInt8 material class (lcc/material_class.hpp), 255 = no class
 //   water.tif      UInt8 water mask: 0 land, 1 water, 255 no data
 // The manifest also records provenance, the nodata policy and how the water mask was decided;
-// the reader needs only the part parsed into PackageManifest.
+// the reader needs only the part parsed into PackageManifest, and each layer file's size and
+// SHA-256 against which the package is checked when opened (file_check.hpp).
 
 #include "core/positions.hpp"
+#include "package/file_check.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +48,9 @@ struct PackageManifest {
   std::vector<LevelSize> levels;             // level 0 = full resolution
   bool has_classes = false;
   std::string legend;                        // legend name; empty without classes
+  // Each layer file's size and SHA-256 (layers.<name>.bytes, .sha256); empty in packages
+  // prepared before the manifest carried them.
+  std::array<std::optional<FileRecord>, 3> files{};
   nlohmann::json document;                   // the whole manifest as written
 };
 

@@ -51,6 +51,13 @@ TerrainPackage TerrainPackage::open(const std::string& location) {
     throw DataError(manifest_path, std::string("is not valid JSON: ") + e.what());
   }
   package.manifest_ = manifest_from_json(document, manifest_path);
+  const PackageCheck check = package_check();
+  for (const Layer layer : kLayers) {
+    const auto& record = package.manifest_.files[static_cast<std::size_t>(layer)];
+    if (record && (layer != Layer::kClasses || package.manifest_.has_classes)) {
+      check_file(package.layer_path(layer), *record, check);
+    }
+  }
   return package;
 }
 

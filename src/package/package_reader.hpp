@@ -16,7 +16,8 @@ namespace littoral::package {
 
 class TerrainPackage {
  public:
-  // Throws DataError naming the location when the manifest is missing or unreadable.
+  // Throws DataError naming the location when the manifest is missing or unreadable, and naming
+  // the file when a layer file differs from the manifest's record of it (package_check()).
   static TerrainPackage open(const std::string& location);
 
   const PackageManifest& manifest() const { return manifest_; }

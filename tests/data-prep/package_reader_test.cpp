@@ -3,7 +3,10 @@
 
 #include "core/error.hpp"
 #include "data-prep/prep_fixtures.hpp"
+#include "package/file_check.hpp"
 #include "package/package_reader.hpp"
+
+#include <cpl_vsi.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -121,6 +124,78 @@ TEST_F(PackageReaderTest, BadRequestsAreNamed) {
   EXPECT_THROW(package::TerrainPackage::open(options_->out.parent_path().string()), DataError);
 }
 
+// A copy of the package, for damaging.
+std::filesystem::path copy_of(const std::filesystem::path& package, const std::string& name) {
+  const auto dir = littoral::test::fresh_output_dir("prep/" + name);
+  std::filesystem::copy(package, dir / "package", std::filesystem::copy_options::recursive);
+  return dir / "package";
+}
+
+void flip_byte(const std::filesystem::path& file, std::uintmax_t at) {
+  std::fstream stream(file, std::ios::in | std::ios::out | std::ios::binary);
+  stream.seekg(static_cast<std::streamoff>(at));
+  const char byte = static_cast<char>(stream.get() ^ 0x5a);
+  stream.seekp(static_cast<std::streamoff>(at));
+  stream.put(byte);
+}
+
+std::string open_error(const std::filesystem::path& package) {
+  try {
+    package::TerrainPackage::open(package.string());
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "opened";
+}
+
+TEST_F(PackageReaderTest, TheManifestRecordsEachLayerFilesSizeAndSha256) {
+  const auto package = package::TerrainPackage::open(options_->out.string());
+  for (const package::Layer layer : {package::Layer::kElevation, package::Layer::kWater}) {
+    const auto& record = package.manifest().files[static_cast<std::size_t>(layer)];
+    ASSERT_TRUE(record) << package::layer_name(layer);
+    const auto path = options_->out / package::layer_file(layer);
+    EXPECT_EQ(record->bytes, std::filesystem::file_size(path));
+    EXPECT_EQ(record->sha256, package::sha256_of(path.string()));
+    EXPECT_EQ(record->sha256.size(), 64u);
+    const auto& entry = package.manifest().document["layers"][package::layer_name(layer)];
+    EXPECT_EQ(entry["bytes"], record->bytes);
+  }
+  EXPECT_FALSE(package.manifest().files[static_cast<std::size_t>(package::Layer::kClasses)]);
+  // The SHA-256 of the empty input (FIPS 180-2 test vectors).
+  const auto empty = littoral::test::fresh_output_dir("prep/sha") / "empty";
+  std::ofstream(empty).close();
+  EXPECT_EQ(package::sha256_of(empty.string()),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+}
+
+TEST_F(PackageReaderTest, ADamagedOrShortenedLayerFileIsRefusedWithItsPath) {
+  const auto damaged = copy_of(options_->out, "damaged");
+  const auto elevation = damaged / "elevation.tif";
+  flip_byte(elevation, std::filesystem::file_size(elevation) / 2);
+  std::string error = open_error(damaged);
+  EXPECT_THAT(error, HasSubstr(elevation.string()));
+  EXPECT_THAT(error, HasSubstr("has SHA-256"));
+  EXPECT_THAT(error, HasSubstr("manifest records"));
+
+  const auto shortened = copy_of(options_->out, "shortened");
+  const auto water = shortened / "water.tif";
+  const auto bytes = std::filesystem::file_size(water);
+  std::filesystem::resize_file(water, bytes - 100);
+  error = open_error(shortened);
+  EXPECT_THAT(error, HasSubstr(water.string()));
+  EXPECT_THAT(error, HasSubstr("has " + std::to_string(bytes - 100) + " bytes; the package's manifest records " +
+                               std::to_string(bytes)));
+
+  // Checked by size only, the damaged copy opens and the shortened does not; unchecked, both.
+  package::set_package_check(package::PackageCheck::kSize);
+  EXPECT_EQ(open_error(damaged), "opened");
+  EXPECT_THAT(open_error(shortened), HasSubstr("bytes"));
+  package::set_package_check(package::PackageCheck::kNone);
+  EXPECT_EQ(open_error(shortened), "opened");
+  package::set_package_check(package::PackageCheck::kFull);
+  EXPECT_THAT(open_error(damaged), HasSubstr("has SHA-256"));
+}
+
 // nginx from Debian serving `root` on a loopback port for the life of the object.
 class Nginx {
  public:
@@ -218,6 +293,34 @@ TEST_F(PackageReaderTest, ServedOverHttpItReadsTheSameBytesAsFromDisk) {
     ASSERT_EQ(wa, wb) << "level " << level;
   }
   EXPECT_GT(over_http.bytes_read(), 0u);
+  CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", nullptr);
+}
+
+TEST_F(PackageReaderTest, OverHttpALayerFileIsCheckedBySize) {
+  setenv("no_proxy", "127.0.0.1", 1);
+  CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
+  const auto damaged = copy_of(options_->out, "served");
+  const auto elevation = damaged / "elevation.tif";
+  flip_byte(elevation, std::filesystem::file_size(elevation) / 2);
+  Nginx server(damaged.parent_path());
+  EXPECT_NO_THROW(package::TerrainPackage::open(server.url() + "/package"));  // same size
+  std::filesystem::resize_file(damaged / "water.tif", std::filesystem::file_size(damaged / "water.tif") - 1);
+  VSICurlClearCache();
+  try {
+    package::TerrainPackage::open(server.url() + "/package");
+    FAIL() << "opened";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/vsicurl/" + server.url() + "/package/water.tif"));
+    EXPECT_THAT(e.what(), HasSubstr("manifest records"));
+  }
+  std::filesystem::remove(damaged / "water.tif");
+  VSICurlClearCache();
+  try {
+    package::TerrainPackage::open(server.url() + "/package");
+    FAIL() << "opened";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("water.tif: cannot be reached"));
+  }
   CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", nullptr);
 }
 
