@@ -1,6 +1,7 @@
 #include "clipmap/level_set.hpp"
 
 #include "core/check.hpp"
+#include "core/log.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,12 +73,23 @@ double LevelSet::surface_under_viewer(double x_m, double y_m) {
       return static_cast<std::int64_t>(std::llround(land_->viewer_cells(map_m) * land_->cell_size_m(0) / s));
     };
     const std::pair<std::int64_t, std::int64_t> at{node(x_m), node(y_m)};
-    if (!ground_node_ || *ground_node_ != at) {
+    const auto now = std::chrono::steady_clock::now();
+    if ((!ground_node_ || *ground_node_ != at) && (!ground_retry_at_ || *ground_retry_at_ <= now)) {
       std::optional<Texel> cached;
       if (streamer_) cached = streamer_->cached_texel(coarsest, at.first, at.second, 0);
-      const Texel texel = cached ? *cached : land_->texel_at(coarsest, at.first, at.second);
-      ground_m_ = texel[3];
-      ground_node_ = at;
+      try {
+        const Texel texel = cached ? *cached : land_->texel_at(coarsest, at.first, at.second);
+        ground_m_ = texel[3];
+        ground_node_ = at;
+        ground_retry_at_.reset();
+      } catch (const std::exception& e) {
+        // Streaming never stops for a read that failed (streamer.hpp): the last ground height
+        // stands for a second, then the read is tried again.
+        if (!streamer_) throw;
+        land_->reopen_package();
+        ground_retry_at_ = now + std::chrono::seconds(1);
+        log::debug("streaming: the ground under the viewer cannot be read ({})", e.what());
+      }
     }
     ground = ground_m_;
   }

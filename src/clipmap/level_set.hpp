@@ -21,6 +21,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -114,6 +115,8 @@ class LevelSet {
   std::unique_ptr<LevelStreamer> streamer_;  // its layers: the land's (if any), then the water's
   std::optional<std::pair<std::int64_t, std::int64_t>> ground_node_;  // the ground's memo
   double ground_m_ = 0.0;
+  // Streaming: when the package could not be read for the ground, not before then.
+  std::optional<std::chrono::steady_clock::time_point> ground_retry_at_;
   LevelSetUpdate update_;
 };
 

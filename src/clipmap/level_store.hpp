@@ -146,6 +146,8 @@ class LevelStore {
     std::vector<NormalQuad> normals;    // empty for the water layer
   };
   Samples read_samples(int level, const SampleRect& rect);
+  // After a read failed: the next one opens the package's files afresh (WindowReader::reopen).
+  void reopen_package() { reader_.reopen(); }
   // Grows a level's delta bounds by texels that reached its texture another way (the streamer).
   void extend_bounds(int level, const Texel& t) { bounds_.at(static_cast<std::size_t>(level)).add(t); }
 

@@ -1,8 +1,10 @@
 #include "clipmap/streamer.hpp"
 
 #include "core/check.hpp"
+#include "core/log.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <utility>
 
@@ -22,6 +24,8 @@ struct LevelStreamer::Cache {
   std::optional<Int2> target;  // the level's n x n window's origin, last posted
   bool busy = false;           // an I/O thread is refreshing it
   std::optional<Clock::time_point> waiting_since;
+  int failures = 0;                         // refreshes failed in a row
+  std::optional<Clock::time_point> retry_at;  // not retried before then
 };
 
 // One layer: its render store and layout, a cache per level, what its textures hold, and an
@@ -105,17 +109,49 @@ bool LevelStreamer::needs_refresh(const Cache& cache) const {
 }
 
 LevelStreamer::Job LevelStreamer::next_job() const {
+  const Clock::time_point now = Clock::now();
   for (const Job& job : order_) {
     const Cache& cache = *layers_[static_cast<std::size_t>(job.layer)]->caches[static_cast<std::size_t>(job.level)];
-    if (!cache.busy && needs_refresh(cache)) return job;
+    if (!cache.busy && needs_refresh(cache) && (!cache.retry_at || *cache.retry_at <= now)) return job;
   }
   return {};
+}
+
+void LevelStreamer::record_failure(Cache& cache, const std::string& error) {
+  ++counters_.read_failures;
+  counters_.last_error = error;
+  ++cache.failures;
+  const double delay_s = std::min(4.0, 0.25 * std::ldexp(1.0, std::min(cache.failures, 8) - 1));
+  cache.retry_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(delay_s));
+  if (!failing_since_) {
+    failing_since_ = Clock::now();
+    ++counters_.outages;
+    log::warn("streaming: the terrain package cannot be read ({}); the levels it cannot read "
+              "are drawn coarser and retried", error);
+  }
+}
+
+void LevelStreamer::record_success(Cache& cache) {
+  cache.failures = 0;
+  cache.retry_at.reset();
+  const bool any_failing = std::any_of(layers_.begin(), layers_.end(), [](const auto& layer) {
+    return std::any_of(layer->caches.begin(), layer->caches.end(),
+                       [](const auto& c) { return c->failures > 0; });
+  });
+  if (failing_since_ && !any_failing) {
+    const double s = std::chrono::duration<double>(Clock::now() - *failing_since_).count();
+    log::info("streaming: the terrain package reads again after {:.1f} s ({} level reads failed so far)",
+              s, counters_.read_failures);
+    failing_since_.reset();
+  }
 }
 
 void LevelStreamer::io_loop(int thread) {
   std::unique_lock lock(mutex_);
   for (;;) {
-    work_.wait(lock, [&] { return stop_ || next_job().layer >= 0; });
+    // Timed, so that a level put off after a failure is retried when its delay is over.
+    while (!stop_ && next_job().layer < 0) work_.wait_for(lock, std::chrono::milliseconds(100));
     if (stop_) return;
     const Job job = next_job();
     const int level = job.level;
@@ -131,14 +167,27 @@ void LevelStreamer::io_loop(int thread) {
     // The package is read without the lock: the render thread goes on copying other levels.
     std::vector<LevelStore::Samples> samples;
     const std::uint64_t before = reader.counters().bytes_read;
-    for (const SampleRect& strip : strips) {
-      if (options_.read_delay_ms > 0.0) {
-        std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options_.read_delay_ms));
+    std::string error;
+    try {
+      for (const SampleRect& strip : strips) {
+        if (options_.read_delay_ms > 0.0) {
+          std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options_.read_delay_ms));
+        }
+        samples.push_back(reader.read_samples(level, strip));
       }
-      samples.push_back(reader.read_samples(level, strip));
+    } catch (const std::exception& e) {
+      error = e.what();
+      reader.reopen_package();
     }
     lock.lock();
     counters_.bytes_read += reader.counters().bytes_read - before;
+    if (!error.empty()) {  // the cache keeps what it held; the level is retried later
+      cache.busy = false;
+      record_failure(cache, error);
+      served_.notify_all();
+      continue;
+    }
+    record_success(cache);
     for (std::size_t k = 0; k < strips.size(); ++k) {
       const SampleRect& strip = strips[k];
       for (int j = 0; j < strip.height; ++j) {
@@ -265,11 +314,25 @@ std::vector<StreamUpdate> LevelStreamer::update(double x_m, double y_m, const st
     Cache& cache = *layer.caches[index];
     const bool coarsest = l == layer.spec.layout.level_count() - 1;
     if (!holds(cache, target, 0) && coarsest) {
+      // After a failure the coarsest level keeps its last texels until its retry is due.
+      if (layer.gpu_valid[index] && cache.retry_at && *cache.retry_at > Clock::now()) continue;
       lock.unlock();
       const std::size_t before = out[k].bytes;
-      fill_blocking(layer, l, target, out[k]);
+      std::string error;
+      try {
+        fill_blocking(layer, l, target, out[k]);
+      } catch (const std::exception& e) {
+        if (!layer.gpu_valid[index]) throw;  // nothing drawn yet and nothing coarser to draw
+        error = e.what();
+        layer.spec.store->reopen_package();
+      }
       bytes_total += out[k].bytes - before;
       lock.lock();
+      if (!error.empty()) {
+        record_failure(cache, error);
+        continue;
+      }
+      record_success(cache);
       ++counters_.blocking_fills;
       counters_.texels_uploaded += static_cast<std::uint64_t>(n_) * n_;
     } else if (!holds(cache, target, 0)) {

@@ -18,7 +18,13 @@
 // reads it itself (counted as a blocking fill), since there is no coarser level to fall back on.
 // Batch rendering does not stream (every frame complete and deterministic: LevelStore::update);
 // `littoral fly` does. The I/O threads' stores take each render store's layer, level offset and
-// sea-beyond-data setting. Plain C++ (threads), no GL.
+// sea-beyond-data setting. A read that fails (a server gone, a file answering 404 or 500, a
+// damaged tile) never stops the flight: the level stays at its last texels and is not current
+// (its coarser level fills its square), the thread reopens the package's files and the level is
+// retried after a delay that doubles from 0.25 s to 4 s, and the warning and the recovery are
+// logged once per outage. A layer's coarsest level that cannot be read keeps drawing its last
+// texels (at its far edge a strip may be stale) unless it never had any: then the error stands.
+// Plain C++ (threads), no GL.
 
 #include "clipmap/level_store.hpp"
 
@@ -28,6 +34,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -55,6 +62,9 @@ struct StreamCounters {
   std::uint64_t blocking_fills = 0;    // coarsest level read on the render thread
   std::uint64_t levels_deferred = 0;   // level updates put off by the byte budget
   std::uint64_t levels_waiting = 0;    // level updates whose cache did not hold the target yet
+  std::uint64_t read_failures = 0;     // level refreshes (I/O threads or blocking) that failed
+  std::uint64_t outages = 0;           // times reads began to fail after succeeding
+  std::string last_error;              // the last failure's message
   int queue_depth = 0;                 // levels whose cache was behind at the last update()
   // From a level being found waiting to its cache holding the target.
   std::uint64_t latency_count = 0;
@@ -127,6 +137,9 @@ class LevelStreamer {
   void io_loop(int thread);
   void copy_out(const Layer& layer, int level, const std::vector<SampleRect>& strips, StreamUpdate& out);
   void fill_blocking(const Layer& layer, int level, Int2 target, StreamUpdate& out);
+  // Under the lock: a refresh of `cache` failed / succeeded.
+  void record_failure(Cache& cache, const std::string& error);
+  void record_success(Cache& cache);
 
   StreamOptions options_;
   int n_;
@@ -138,6 +151,7 @@ class LevelStreamer {
   mutable std::condition_variable served_; // wait_idle() waits here
   bool stop_ = false;
   StreamCounters counters_;
+  std::optional<Clock::time_point> failing_since_;  // reads fail since then
   std::vector<std::thread> threads_;
 };
 

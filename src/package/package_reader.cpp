@@ -67,6 +67,11 @@ std::string TerrainPackage::layer_path(Layer layer) const {
 
 WindowReader::WindowReader(const TerrainPackage& package) : package_(&package) {}
 
+void WindowReader::reopen() {
+  for (auto& dataset : datasets_) dataset.reset();
+  if (remote_path(package_->location())) VSICurlPartialClearCache(package_->location().c_str());
+}
+
 GDALRasterBand& WindowReader::band(Layer layer, int level) {
   const auto index = static_cast<std::size_t>(layer);
   if (layer == Layer::kClasses && !package_->manifest().has_classes) {
@@ -105,7 +110,7 @@ void WindowReader::read(Layer layer, int level, const Window& window, void* out,
   GdalErrorCapture errors;
   if (source.RasterIO(GF_Read, x0, y0, x1 - x0, y1 - y0, first, x1 - x0, y1 - y0, type, pixel,
                       static_cast<GSpacing>(window.width) * pixel) != CE_None) {
-    throw DataError(package_->layer_path(layer), "reading level " + std::to_string(level) +
+    throw DataError(package_->layer_path(layer), "reading package level " + std::to_string(level) +
                                                      " failed: " + errors.text());
   }
   bytes_read_ += static_cast<std::uint64_t>(x1 - x0) * (y1 - y0) * pixel;

@@ -48,6 +48,10 @@ class WindowReader {
   void read_water(int level, const Window& window, std::span<std::uint8_t> out);
 
   std::uint64_t bytes_read() const { return bytes_read_; }
+  // Closes the datasets (and, for a remote package, drops GDAL's cached state of its files), so
+  // that the next read opens them afresh: after a read failed, since a server that went away
+  // may have come back.
+  void reopen();
 
  private:
   GDALRasterBand& band(Layer layer, int level);

@@ -1,19 +1,31 @@
 // Asynchronous level streaming from the real Lanjarón package: the wrapped textures the
 // streamer's uploads build equal direct reads at every current level after any walk (jumps and
 // negative coordinates included); slow I/O lowers the detail, never leaves a level without data;
-// the byte budget holds per update; counters add up.
+// the byte budget holds per update; counters add up; a package server that goes away lowers the
+// detail, never stops the flight, and the levels come back when it returns.
 
 #include "clipmap/streamer.hpp"
 #include "data-prep/prep_fixtures.hpp"
+#include "support/nginx.hpp"
 
+#include <cpl_conv.h>
+#include <gdal.h>
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <random>
+#include <thread>
 
 namespace littoral::clipmap {
 namespace {
 
 using namespace std::chrono_literals;
+
+// The HTTP test wants a package larger than GDAL's caches, so that a flight keeps reading from
+// the server: the /vsicurl/ region cache is sized when GDAL's file system starts (before any
+// test runs), hence an environment variable set before main.
+const bool kSmallCurlCache = setenv("CPL_VSIL_CURL_CACHE_SIZE", "32768", 0) == 0;
 
 class StreamerTest : public ::testing::Test {
  protected:
@@ -23,9 +35,13 @@ class StreamerTest : public ::testing::Test {
     options.lcc = prep::test::lanjaron_clc();
     options.legend = "corine";
     prep::test::run_quietly(options);
+    package_dir_ = new std::filesystem::path(options.out);
     package_ = new package::TerrainPackage(package::TerrainPackage::open(options.out.string()));
   }
-  static void TearDownTestSuite() { delete package_; }
+  static void TearDownTestSuite() {
+    delete package_;
+    delete package_dir_;
+  }
 
   // The renderer's textures, kept on the CPU: every upload applied.
   struct Mirror {
@@ -81,10 +97,12 @@ class StreamerTest : public ::testing::Test {
   }
 
   static package::TerrainPackage* package_;
+  static std::filesystem::path* package_dir_;
   const geo::SceneFrame frame_{prep::test::lanjaron_anchor()};
   std::mt19937 random_{11};
 };
 package::TerrainPackage* StreamerTest::package_ = nullptr;
+std::filesystem::path* StreamerTest::package_dir_ = nullptr;
 
 TEST_F(StreamerTest, CurrentLevelsEqualDirectReadsAfterAnyWalk) {
   const ClipmapLayout layout(63, 4);
@@ -250,6 +268,61 @@ TEST_F(StreamerTest, OneStreamerOneBudgetForLandAndWater) {
   }
   EXPECT_EQ(streamer.cache_bytes(),
             std::size_t{n + 32} * (n + 32) * ((sizeof(Texel) + kNormalQuadBytes + 1) * 3 + sizeof(Texel) * 5));
+}
+
+// The package over HTTP; the server stopped mid-flight and started again: no update throws,
+// what is reported current is right throughout, the finer levels wait while the server is away
+// (one outage, failed reads counted) and are all current again soon after it returns.
+TEST_F(StreamerTest, AServerThatGoesAwayLowersDetailAndRecovers) {
+  setenv("no_proxy", "127.0.0.1", 1);
+  CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
+  ASSERT_TRUE(kSmallCurlCache);
+  GDALSetCacheMax64(std::int64_t{300} << 10);   // about one decoded 256 x 256 tile
+  test::Nginx server(package_dir_->parent_path());
+  const auto remote = package::TerrainPackage::open(server.url() + "/" + package_dir_->filename().string());
+  const ClipmapLayout layout(63, 4);
+  LevelStore render_store(remote, frame_, layout), direct(*package_, frame_, layout);
+  LevelStreamer streamer(remote, frame_, layout, render_store, StreamOptions{});
+  Mirror mirror(63, 4);
+  double y = -8000.0;   // from the package's south edge northwards
+  // 8 finest cells a frame: level 0's cache needs new strips every frame or two; 12 frames stay
+  // within the coarsest level's cache (16 of its 200 m cells), which thus never needs the server.
+  auto fly = [&](int frames, const std::string& phase) {
+    int lowered = 0;
+    for (int frame = 0; frame < frames; ++frame) {
+      y += 200.0;
+      StreamUpdate update;
+      EXPECT_NO_THROW(update = streamer.update(0.0, y, 0)) << phase << " frame " << frame;
+      mirror.apply(update);
+      lowered += update.first_current > 0;
+      expect_current(layout, direct, mirror, 0.0, y, update.first_current, phase + " frame " + std::to_string(frame));
+      std::this_thread::sleep_for(20ms);
+    }
+    return lowered;
+  };
+  fly(5, "served");
+  ASSERT_TRUE(streamer.wait_idle(30s));
+  EXPECT_EQ(streamer.counters().read_failures, 0u);
+
+  server.stop();
+  EXPECT_GE(fly(12, "server away"), 6);
+  StreamCounters c = streamer.counters();
+  EXPECT_GT(c.read_failures, 0u);
+  EXPECT_EQ(c.outages, 1u);
+  EXPECT_THAT(c.last_error, ::testing::HasSubstr("/vsicurl/" + server.url()));
+
+  server.start();
+  int first = layout.level_count();
+  for (int k = 0; k < 100 && first > 0; ++k) {   // retries come at most 4 s apart
+    std::this_thread::sleep_for(100ms);
+    const StreamUpdate update = streamer.update(0.0, y, 0);
+    mirror.apply(update);
+    first = update.first_current;
+  }
+  EXPECT_EQ(first, 0);
+  expect_current(layout, direct, mirror, 0.0, y, 0, "recovered");
+  EXPECT_EQ(streamer.counters().outages, 1u);
+  CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", nullptr);
 }
 
 }  // namespace

@@ -1,28 +1,21 @@
 // The package reader: windows at every level from disk, and the same bytes over HTTP from a real
-// nginx on loopback (started by the test) through GDAL's /vsicurl/.
+// nginx on loopback (started by the test) through GDAL's /vsicurl/; layer files checked against
+// the manifest's sizes and SHA-256 on open.
 
 #include "core/error.hpp"
 #include "data-prep/prep_fixtures.hpp"
 #include "package/file_check.hpp"
 #include "package/package_reader.hpp"
+#include "support/nginx.hpp"
 
 #include <cpl_vsi.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <thread>
 
 namespace littoral::prep::test {
 namespace {
@@ -196,79 +189,7 @@ TEST_F(PackageReaderTest, ADamagedOrShortenedLayerFileIsRefusedWithItsPath) {
   EXPECT_THAT(open_error(damaged), HasSubstr("has SHA-256"));
 }
 
-// nginx from Debian serving `root` on a loopback port for the life of the object.
-class Nginx {
- public:
-  explicit Nginx(const std::filesystem::path& root) {
-    const auto dir = littoral::test::fresh_output_dir("prep/nginx");
-    port_ = free_port();
-    const auto conf = dir / "nginx.conf";
-    std::ofstream(conf) << "daemon off;\nmaster_process off;\nworker_processes 1;\n"
-                        << "error_log " << (dir / "error.log").string() << ";\n"
-                        << "pid " << (dir / "nginx.pid").string() << ";\n"
-                        << "events { worker_connections 64; }\nhttp {\n  access_log off;\n"
-                        << "  client_body_temp_path " << dir.string() << "/body;\n"
-                        << "  proxy_temp_path " << dir.string() << "/proxy;\n"
-                        << "  fastcgi_temp_path " << dir.string() << "/fastcgi;\n"
-                        << "  uwsgi_temp_path " << dir.string() << "/uwsgi;\n"
-                        << "  scgi_temp_path " << dir.string() << "/scgi;\n"
-                        << "  server { listen 127.0.0.1:" << port_ << "; root " << root.string()
-                        << "; }\n}\n";
-    pid_ = fork();
-    if (pid_ == 0) {
-      const std::string conf_text = conf.string(), prefix = dir.string() + "/",
-                        log = (dir / "startup.log").string();
-      execl("/usr/sbin/nginx", "nginx", "-p", prefix.c_str(), "-e", log.c_str(), "-c",
-            conf_text.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    for (int i = 0; i < 100 && !accepting(); ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    if (!accepting()) {
-      stop();
-      throw RuntimeFailure("nginx did not start on port " + std::to_string(port_) +
-                           " (is Debian's nginx installed? scripts/setup.sh installs it); see " +
-                           dir.string());
-    }
-  }
-  ~Nginx() { stop(); }
-  Nginx(const Nginx&) = delete;
-  Nginx& operator=(const Nginx&) = delete;
-  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_); }
-
- private:
-  static int free_port() {
-    const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    bind(socket_fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-    socklen_t length = sizeof address;
-    getsockname(socket_fd, reinterpret_cast<sockaddr*>(&address), &length);
-    close(socket_fd);
-    return ntohs(address.sin_port);
-  }
-  bool accepting() const {
-    const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(static_cast<std::uint16_t>(port_));
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    const bool ok = connect(socket_fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-    close(socket_fd);
-    return ok;
-  }
-  void stop() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-    }
-  }
-  int port_ = 0;
-  pid_t pid_ = -1;
-};
+using littoral::test::Nginx;
 
 TEST_F(PackageReaderTest, ServedOverHttpItReadsTheSameBytesAsFromDisk) {
   setenv("no_proxy", "127.0.0.1", 1);
