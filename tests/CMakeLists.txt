@@ -70,7 +70,7 @@ littoral_test(render_gltest GL SOURCES render/reference_renderer_gltest.cpp
 littoral_test(app_test GL SOURCES app/cli_test.cpp app/scenario_test.cpp app/fly_gltest.cpp
               app/plan_passes_gltest.cpp app/points_cli_test.cpp app/lens_gltest.cpp
               DEPENDS littoral::app OpenImageIO::OpenImageIO)
-littoral_test(flight_controls_test SOURCES app/flight_controls_test.cpp DEPENDS littoral::app)
+littoral_test(flight_controls_test SOURCES app/flight_controls_test.cpp app/fly_log_test.cpp DEPENDS littoral::app)
 
 # The installed binary itself: a misspelled key is exit code 2, names key and line, writes nothing.
 add_test(NAME LittoralBinary.MisspelledKeyExitsTwo
@@ -86,6 +86,16 @@ foreach(case determinism resume interrupt disk-full)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/batch_runs_test.sh $<TARGET_FILE:littoral> ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR}/test-output/batch/${case} ${case})
   set_tests_properties(LittoralBatch.${case} PROPERTIES LABELS gl
+                       ENVIRONMENT "LITTORAL_SHADER_DIR=${PROJECT_SOURCE_DIR}/shaders")
+endforeach()
+
+# The binary over a served package while the server fails: each case starts its own nginx on
+# loopback; they share one prepared package (a lock).
+foreach(case render-killed render-errors render-slow fly)
+  add_test(NAME LittoralStreamFaults.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/stream_faults_test.sh $<TARGET_FILE:littoral> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR}/test-output/stream-faults/${case} ${case})
+  set_tests_properties(LittoralStreamFaults.${case} PROPERTIES LABELS gl RESOURCE_LOCK stream_packages
                        ENVIRONMENT "LITTORAL_SHADER_DIR=${PROJECT_SOURCE_DIR}/shaders")
 endforeach()
 

@@ -138,6 +138,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   fly->add_option("--sensor", fly_request.sensor, "which sensor flies (default: the first)");
   fly->add_option("--script", fly_request.script, "scripted input instead of the keyboard");
   fly->add_option("--screenshots", fly_request.screenshots, "directory for screenshots (P)");
+  fly->add_option("--timings", fly_request.timings,
+                  "write each frame's times, level, resident memory and streaming counters to this CSV file");
 
   PrepRequest prep_request;
   CLI::App* prep = app.add_subcommand("prep", "build a terrain package from DEM and land-cover rasters");

@@ -57,11 +57,13 @@ struct FlyRequest {
   std::string sensor;                              // default: the scene's first
   std::optional<std::filesystem::path> script;     // scripted input (app/fly_script.hpp)
   std::optional<std::filesystem::path> screenshots;  // where P writes; default: here
+  std::optional<std::filesystem::path> timings;  // a CSV row a frame (app/fly_log.hpp)
   bool quiet = false;
 };
 
 // `littoral fly SCENE`: a GLFW window flying the scene's sensor (app/flight_controls.hpp for
-// the keys), switching sensor modes live; prints screenshot paths and the last pose.
+// the keys), switching sensor modes live; prints screenshot paths, the last pose, and the
+// frame times and streaming counters of the flight. SIGINT or SIGTERM ends it as Esc does.
 void fly_command(const FlyRequest& request, std::ostream& out);
 
 struct PrepRequest {

@@ -13,6 +13,8 @@
 
 #include <glm/vec2.hpp>
 
+#include <algorithm>
+
 #include <string_view>
 
 namespace littoral::app {
@@ -40,6 +42,7 @@ class FlightControls {
   const LocalPosition& position() const { return position_; }
   const Attitude& attitude() const { return attitude_; }
   double speed_m_s() const { return speed_m_s_; }
+  void set_speed(double m_s) { speed_m_s_ = std::clamp(m_s, 1.0, 2000.0); }
   bool altitude_hold() const { return altitude_hold_; }
   FlyMode mode() const { return mode_; }
 

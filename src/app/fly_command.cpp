@@ -1,7 +1,9 @@
 #include "app/commands.hpp"
 #include "app/flight_controls.hpp"
+#include "app/fly_log.hpp"
 #include "app/fly_script.hpp"
 #include "app/session.hpp"
+#include "app/stop_signals.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "scene/scene_reader.hpp"
@@ -140,14 +142,19 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
   Presenter presenter;
   if (request.screenshots) std::filesystem::create_directories(*request.screenshots);
 
+  FlyLog flight_log(request.timings);
+  const StopSignals stop;
+  const clipmap::LevelStreamer* streamer = renderer.levels() ? renderer.levels()->streamer() : nullptr;
   auto last = std::chrono::steady_clock::now();
+  const auto flight_start = last;
   int frames = 0;
   double clock_s = scene.time_s;  // the scene's time runs with the flight (the sea's waves)
   geo::SensorPose pose;
-  for (bool flying = true; flying && !window->should_close(); ++frames) {
+  for (bool flying = true; flying && !window->should_close() && !stop.received(); ++frames) {
     window->poll_events();
     ScriptFrame scripted;
     if (script && !script->next(scripted)) break;
+    if (scripted.speed_m_s > 0.0) controls.set_speed(scripted.speed_m_s);
     std::vector<int> presses = script ? scripted.presses : window->take_key_presses();
     const glm::dvec2 drag = script ? scripted.drag_px : window->take_drag();
     bool screenshot = false;
@@ -183,10 +190,18 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
       output::write_png(dir / name, image);
       out << (dir / name).string() << '\n';
     }
+    const auto frame_end = std::chrono::steady_clock::now();
+    flight_log.add(frames, {std::chrono::duration<double>(frame_end - flight_start).count(),
+                     std::chrono::duration<double, std::milli>(frame_end - frame_start).count(),
+                     f.clipmap.update_ms, f.clipmap.first_level,
+                     f.clipmap.detail_lowered || f.clipmap.water.detail_lowered, resident_mb(),
+                     streamer ? streamer->counters() : clipmap::StreamCounters{}});
   }
+  if (const int signal = stop.received()) log::info("fly: {} received: the flight ends here", signal_name(signal));
   out << "flew " << frames << " frames; last pose " << pose.geodetic.lat_deg << " N "
       << pose.geodetic.lon_deg << " E " << pose.geodetic.height_m << " m, heading "
-      << controls.attitude().heading_deg << '\n';
+      << controls.attitude().heading_deg << '\n'
+      << flight_log.summary();
 #endif
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Scripted input for `littoral fly --script FILE` (tests in Xvfb, reproducible demos): one
 // command a line, '#' starts a comment; every command runs for whole frames of 1/30 s.
-//   hold KEYS N     hold the keys (e.g. W, WA, E) for N frames
+//   hold KEYS N [DX DY]  hold the keys (e.g. W, WA, E) for N frames, dragging DX, DY pixels in
+//                   each (a turn: `hold W 1800 2 0` flies a circle)
+//   speed M         the flight speed from this frame on, m/s (1 to 2000)
 //   press KEY       press a key (as typed: W, 4, =, P, ...; "Esc" for Escape), then one frame
 //   drag DX DY      drag the mouse DX, DY pixels over one frame
 //   frames N        N frames without input
@@ -19,6 +21,7 @@ struct ScriptFrame {
   std::string held;         // keys held this frame (upper-case ASCII)
   std::vector<int> presses;  // keys pressed at its start
   glm::dvec2 drag_px{0.0};
+  double speed_m_s = 0.0;   // > 0: the speed from this frame on
 };
 
 class FlyScript {

@@ -147,7 +147,9 @@ std::string frames_kept(const std::vector<int>& frames, std::size_t committed) {
   if (request.write && !ignored && space.available < kNearlyFull) {
     message += " (the output's file system has " + std::to_string(space.available >> 10) + " KiB free)";
   }
-  throw RuntimeFailure(message + "; " + frames_kept(frames, committed));
+  message += "; " + frames_kept(frames, committed);
+  if (dynamic_cast<const InputError*>(&error)) throw InputError(message);
+  throw RuntimeFailure(message);
 }
 
 // Every sensor's frame k, rendered on the render thread with its sidecar and timing row.
@@ -265,13 +267,13 @@ void render_command(const RenderRequest& request, std::ostream& out) {
     }
     queue.finish();
     writing.end_progress();
-  } catch (const InputError&) {
-    throw;
   } catch (const std::exception& error) {
     try {
       queue.finish();  // a render that failed: the frames already queued are still written
     } catch (...) {  // a writer that failed: the error above, or a later one, already said so
     }
+    // Bad input found before any frame was kept is reported as it is (--resume would not help).
+    if (dynamic_cast<const InputError*>(&error) && writing.committed() == 0) throw;
     failed_after(error, request, frames, writing.committed());
   }
   if (writing.committed() > 0) {

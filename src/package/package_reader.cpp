@@ -3,11 +3,14 @@
 #include "core/check.hpp"
 #include "core/error.hpp"
 
+#include <cpl_conv.h>
 #include <cpl_vsi.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <utility>
 
 namespace littoral::package {
 namespace {
@@ -37,12 +40,30 @@ std::string read_text(const std::string& path) {
   return text;
 }
 
+// GDAL's network settings for a remote package, where the user (environment or --config) has
+// not chosen them: a read answered 429 or 5xx, or timed out, is retried 3 times (GDAL doubles
+// the delay from 0.5 s); connecting may take 10 s and one request 60 s (a 16 KiB chunk at
+// 100 kB/s takes 0.2 s); no directory listing is asked for, since a package names its files.
+void apply_http_defaults() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const auto& [key, value] : {std::pair{"GDAL_HTTP_MAX_RETRY", "3"},
+                                     std::pair{"GDAL_HTTP_RETRY_DELAY", "0.5"},
+                                     std::pair{"GDAL_HTTP_CONNECTTIMEOUT", "10"},
+                                     std::pair{"GDAL_HTTP_TIMEOUT", "60"},
+                                     std::pair{"GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR"}}) {
+      if (!CPLGetConfigOption(key, nullptr)) CPLSetConfigOption(key, value);
+    }
+  });
+}
+
 }  // namespace
 
 TerrainPackage TerrainPackage::open(const std::string& location) {
   terrain::detail::ensure_gdal_registered();
   TerrainPackage package;
   package.location_ = gdal_location(location);
+  if (remote_path(package.location_)) apply_http_defaults();
   const std::string manifest_path = package.location_ + "/" + kManifestFile;
   nlohmann::json document;
   try {
@@ -110,8 +131,11 @@ void WindowReader::read(Layer layer, int level, const Window& window, void* out,
   GdalErrorCapture errors;
   if (source.RasterIO(GF_Read, x0, y0, x1 - x0, y1 - y0, first, x1 - x0, y1 - y0, type, pixel,
                       static_cast<GSpacing>(window.width) * pixel) != CE_None) {
-    throw DataError(package_->layer_path(layer), "reading package level " + std::to_string(level) +
-                                                     " failed: " + errors.text());
+    // Remote: the server, the network or the bytes served failed, not necessarily the package.
+    const std::string what = package_->layer_path(layer) + ": reading package level " +
+                             std::to_string(level) + " failed: " + errors.text();
+    if (remote_path(package_->location())) throw RuntimeFailure(what);
+    throw DataError(package_->layer_path(layer), what.substr(package_->layer_path(layer).size() + 2));
   }
   bytes_read_ += static_cast<std::uint64_t>(x1 - x0) * (y1 - y0) * pixel;
 }

@@ -3,7 +3,8 @@
 // http(s) URL (read through GDAL's /vsicurl/) or any GDAL virtual path (/vsis3/..., /vsigs/...)
 // and reads windows of a layer at a level into caller buffers. A TerrainPackage is immutable and
 // shared; each I/O thread makes its own WindowReader, which holds its own GDAL dataset handles
-// (GDAL handles must not be shared between threads).
+// (GDAL handles must not be shared between threads). A remote package gets GDAL's retry and
+// timeout settings the user has not set (package_reader.cpp, docs/reliability.md).
 
 #include "package/manifest.hpp"
 #include "terrain/detail/gdal_support.hpp"
@@ -39,6 +40,8 @@ struct Window {
   int height = 0;
 };
 
+// A read that fails throws DataError naming the file and the package level, or RuntimeFailure
+// with the same message for a remote package (the server or the network may be at fault).
 class WindowReader {
  public:
   explicit WindowReader(const TerrainPackage& package);

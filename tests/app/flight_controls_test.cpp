@@ -73,8 +73,30 @@ TEST(FlyScriptTest, CommandsBecomeFramesOfInput) {
   EXPECT_EQ(frames[7].presses, std::vector<int>{27});
 }
 
+TEST(FlyScriptTest, HeldFramesCanTurnAndSpeedAppliesToTheNextFrame) {
+  const auto path = test::write_text_file("fly_script", "turn.script",
+                                          "frames 1\nspeed 300\nhold W 3 2 -0.5\nspeed 50\npress P\n");
+  FlyScript script = FlyScript::read(path);
+  std::vector<ScriptFrame> frames;
+  for (ScriptFrame f; script.next(f);) frames.push_back(f);
+  ASSERT_EQ(frames.size(), 5u);
+  EXPECT_EQ(frames[0].speed_m_s, 0.0);
+  EXPECT_EQ(frames[1].speed_m_s, 300.0);
+  EXPECT_EQ(frames[2].speed_m_s, 0.0);
+  for (int k = 1; k <= 3; ++k) {
+    EXPECT_EQ(frames[static_cast<std::size_t>(k)].held, "W");
+    EXPECT_EQ(frames[static_cast<std::size_t>(k)].drag_px, glm::dvec2(2.0, -0.5));
+  }
+  EXPECT_EQ(frames[4].speed_m_s, 50.0);
+  FlightControls controls({0.0, 0.0, 100.0}, {0.0, 0.0, 0.0});
+  controls.set_speed(5000.0);
+  EXPECT_EQ(controls.speed_m_s(), 2000.0);
+}
+
 TEST(FlyScriptTest, RefusesWhatItCannotRun) {
-  for (const char* text : {"hold W\n", "press\n", "jump 3\n", "frames 0\n", "press W now\n"}) {
+  for (const char* text : {"hold W\n", "press\n", "jump 3\n", "frames 0\n", "press W now\n",
+                           "hold W 3 2\n", "hold W 3 x y\n", "hold W 3 1 1 1\n", "speed 0\n",
+                           "speed 3000\n", "speed fast\n"}) {
     const auto path = test::write_text_file("fly_script", "bad.script", std::string("frames 1\n") + text);
     try {
       FlyScript::read(path);

@@ -9,6 +9,7 @@
 #include "support/nginx.hpp"
 
 #include <cpl_vsi.h>
+#include <gdal_priv.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -215,6 +216,54 @@ TEST_F(PackageReaderTest, ServedOverHttpItReadsTheSameBytesAsFromDisk) {
   }
   EXPECT_GT(over_http.bytes_read(), 0u);
   CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", nullptr);
+}
+
+// The byte offset and size of tile (0, 0) of the full-resolution elevation (GDAL's TIFF domain).
+std::pair<std::uintmax_t, std::uintmax_t> first_tile(const std::filesystem::path& cog) {
+  GDALDataset* dataset = GDALDataset::Open(cog.string().c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY);
+  EXPECT_NE(dataset, nullptr);
+  GDALRasterBand* band = dataset->GetRasterBand(1);
+  const std::uintmax_t offset = std::stoull(band->GetMetadataItem("BLOCK_OFFSET_0_0", "TIFF"));
+  const std::uintmax_t size = std::stoull(band->GetMetadataItem("BLOCK_SIZE_0_0", "TIFF"));
+  GDALClose(dataset);
+  return {offset, size};
+}
+
+// One tile's compressed bytes damaged (the file's size unchanged): locally the SHA-256 refuses
+// the package; checked by size, or served over HTTP, it opens and reading that tile fails,
+// naming the file (or URL) and the level; the tiles around it still read.
+TEST_F(PackageReaderTest, ADamagedTileFailsItsReadsWithTheFileAndLevel) {
+  const auto damaged = copy_of(options_->out, "tile");
+  const auto elevation = damaged / "elevation.tif";
+  const auto [offset, size] = first_tile(elevation);
+  ASSERT_GT(size, 64u);
+  for (std::uintmax_t at = offset + 16; at < offset + size; at += size / 8) flip_byte(elevation, at);
+  EXPECT_THAT(open_error(damaged), HasSubstr("has SHA-256"));
+  // GDAL's block (0, 0) is the first 256 x 256 cells of the first rows (the north-west).
+  const auto read_both = [](const package::TerrainPackage& package) {
+    package::WindowReader reader(package);
+    std::vector<float> cells(16 * 16);
+    const auto& full = package.manifest().levels[0];
+    reader.read_elevation(0, {full.width_px - 16, full.height_px - 16, 16, 16}, cells);  // another tile
+    EXPECT_FALSE(std::isnan(cells[0]));
+    reader.read_elevation(0, {8, 8, 16, 16}, cells);
+  };
+  package::set_package_check(package::PackageCheck::kSize);
+  try {
+    read_both(package::TerrainPackage::open(damaged.string()));
+    FAIL() << "the damaged tile read";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(elevation.string() + ": reading package level 0 failed"));
+  }
+  package::set_package_check(package::PackageCheck::kFull);
+  setenv("no_proxy", "127.0.0.1", 1);
+  Nginx server(damaged.parent_path());
+  try {
+    read_both(package::TerrainPackage::open(server.url() + "/package"));   // checked by size
+    FAIL() << "the damaged tile read";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/vsicurl/" + server.url() + "/package/elevation.tif: reading package level 0 failed"));
+  }
 }
 
 TEST_F(PackageReaderTest, OverHttpALayerFileIsCheckedBySize) {

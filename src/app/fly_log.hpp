@@ -1,0 +1,46 @@
+#pragma once
+// What a flight measured, frame by frame: its times, the finest level drawn, resident memory
+// and the streamer's counters (clipmap/streamer.hpp); written as CSV by `littoral fly
+// --timings FILE` and summed up at the end of every flight (medians, 99th percentiles and
+// maxima; the memory after the first minute against the last). The soak (scripts/soak.sh,
+// docs/reliability.md) reads both.
+
+#include "clipmap/streamer.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace littoral::app {
+
+struct FlyFrameRecord {
+  double wall_s = 0.0;       // since the flight began
+  double frame_ms = 0.0;     // render, display and swap
+  double update_ms = 0.0;    // the clipmap's level update (land and water) and upload
+  int first_level = 0;
+  bool lowered = false;      // streaming drew fewer levels than the height asks for
+  double rss_mb = 0.0;
+  clipmap::StreamCounters stream;
+};
+
+// The process's resident set size, MiB (Linux /proc/self/statm; 0 where it cannot be read).
+double resident_mb();
+
+class FlyLog {
+ public:
+  // Throws InputError naming `csv` when it cannot be created.
+  explicit FlyLog(const std::optional<std::filesystem::path>& csv);
+  void add(int frame, const FlyFrameRecord& record);
+  // Frames, times, memory and counters, on a few lines.
+  std::string summary() const;
+
+ private:
+  std::optional<std::filesystem::path> path_;
+  std::ofstream csv_;
+  std::vector<FlyFrameRecord> records_;
+};
+
+}  // namespace littoral::app
