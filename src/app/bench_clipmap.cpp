@@ -386,6 +386,10 @@ void bench_clipmap_command(const BenchOptions& options, std::ostream& out) {
     packages.push_back({"large", package::TerrainPackage::open(
                                      make_package(options.out / "packages/large", refined.string()).string())});
   }
+  if (options.packages_only) {
+    for (const BenchPackage& package : packages) out << package.package.location() << '\n';
+    return;
+  }
   const auto context = gl::create_headless_context();
   const gl::GlInfo info = gl::query_gl_info();
   const geo::SceneFrame frame(kAnchor);

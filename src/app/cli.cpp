@@ -163,6 +163,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                             "views to measure: low, cruise, high, nadir (default all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"low", "cruise", "high", "nadir"}));
+  bench_clipmap->add_flag("--packages-only", bench_options.packages_only,
+                          "prepare the demo and large packages (kept under --out) and print their paths; "
+                          "no measurement (the soak, scripts/soak.sh, flies over the large one)");
   bench_clipmap->add_flag("--quick", bench_options.quick,
                           "demo package, cruise altitude, n 63 and 127, 100 m/s only");
 

@@ -23,11 +23,14 @@ struct FlyFrameRecord {
   int first_level = 0;
   bool lowered = false;      // streaming drew fewer levels than the height asks for
   double rss_mb = 0.0;
+  double gdal_cache_mb = 0.0;   // GDAL's raster block cache in use
   clipmap::StreamCounters stream;
 };
 
 // The process's resident set size, MiB (Linux /proc/self/statm; 0 where it cannot be read).
 double resident_mb();
+// GDAL's raster block cache in use, MiB (bounded by GDAL_CACHEMAX).
+double gdal_cache_mb();
 
 class FlyLog {
  public:
@@ -40,7 +43,12 @@ class FlyLog {
  private:
   std::optional<std::filesystem::path> path_;
   std::ofstream csv_;
-  std::vector<FlyFrameRecord> records_;
+  // What the summary needs of each frame (a few bytes a frame, not the whole record).
+  std::vector<float> frame_ms_, update_ms_;
+  int frames_ = 0, lowered_ = 0;
+  double rss_max_mb_ = 0.0;
+  std::optional<double> rss_minute_mb_;
+  FlyFrameRecord last_;
 };
 
 }  // namespace littoral::app

@@ -1,19 +1,37 @@
 #include "app/stop_signals.hpp"
 
+#include <time.h>
+
 #include <atomic>
 
 namespace littoral::app {
 namespace {
 
 std::atomic<int> received_signal{0};
+std::atomic<long long> first_signal_ns{0};
 static_assert(std::atomic<int>::is_always_lock_free, "set from a signal handler");
+static_assert(std::atomic<long long>::is_always_lock_free, "set from a signal handler");
+
+// A second signal this soon after the first is the same request delivered twice (`timeout`
+// signals the command and then its process group), not someone insisting.
+constexpr long long kSameRequestNs = 500'000'000;
+
+long long monotonic_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  return static_cast<long long>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+}
 
 extern "C" void on_stop_signal(int signal) {
+  const long long now = monotonic_ns();
   int none = 0;
-  if (!received_signal.compare_exchange_strong(none, signal)) {  // the second: stop now
-    std::signal(signal, SIG_DFL);
-    std::raise(signal);
+  if (received_signal.compare_exchange_strong(none, signal)) {
+    first_signal_ns = now;
+    return;
   }
+  if (now - first_signal_ns < kSameRequestNs) return;
+  std::signal(signal, SIG_DFL);  // the second: stop now
+  std::raise(signal);
 }
 
 }  // namespace

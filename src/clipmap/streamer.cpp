@@ -167,7 +167,7 @@ void LevelStreamer::io_loop(int thread) {
     // The package is read without the lock: the render thread goes on copying other levels.
     std::vector<LevelStore::Samples> samples;
     const std::uint64_t before = reader.counters().bytes_read;
-    std::string error;
+    std::optional<std::string> error;
     try {
       for (const SampleRect& strip : strips) {
         if (options_.read_delay_ms > 0.0) {
@@ -181,9 +181,9 @@ void LevelStreamer::io_loop(int thread) {
     }
     lock.lock();
     counters_.bytes_read += reader.counters().bytes_read - before;
-    if (!error.empty()) {  // the cache keeps what it held; the level is retried later
+    if (error) {  // the cache keeps what it held; the level is retried later
       cache.busy = false;
-      record_failure(cache, error);
+      record_failure(cache, *error);
       served_.notify_all();
       continue;
     }
@@ -318,7 +318,7 @@ std::vector<StreamUpdate> LevelStreamer::update(double x_m, double y_m, const st
       if (layer.gpu_valid[index] && cache.retry_at && *cache.retry_at > Clock::now()) continue;
       lock.unlock();
       const std::size_t before = out[k].bytes;
-      std::string error;
+      std::optional<std::string> error;
       try {
         fill_blocking(layer, l, target, out[k]);
       } catch (const std::exception& e) {
@@ -328,8 +328,8 @@ std::vector<StreamUpdate> LevelStreamer::update(double x_m, double y_m, const st
       }
       bytes_total += out[k].bytes - before;
       lock.lock();
-      if (!error.empty()) {
-        record_failure(cache, error);
+      if (error) {
+        record_failure(cache, *error);
         continue;
       }
       record_success(cache);

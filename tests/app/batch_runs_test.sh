@@ -6,12 +6,14 @@
 #   resume       --resume renders exactly the frames with a file missing, truncated, or a sidecar
 #                that is not the frame's, and the set is then the whole run's
 #   interrupt    SIGTERM mid-run: exit 143, a message naming the first frame not written, every
-#                frame on disk complete, no temporaries; --resume finishes the set; two SIGTERMs:
-#                killed at once, and --resume completes the set
+#                frame on disk complete, no temporaries; --resume finishes the set; two SIGTERMs
+#                at once: the same clean stop; a second one 0.6 s later: killed at once, and
+#                --resume completes the set
 #   disk-full    a file-size limit (ulimit -f) and, where it can be mounted, a full tmpfs: exit 1,
 #                one message naming the file and the frames kept, no partial frame
 # Usage: batch_runs_test.sh LITTORAL SOURCE_DIR WORK_DIR CASE   (run by CTest, one test per case)
 set -euo pipefail
+source "$(dirname "$0")/frame_set_checks.sh"   # same_files, no_temporaries, frames_complete
 littoral=$1 source_dir=$2 work=$3 case=$4
 scene="$source_dir/data/demo/lanjaron_flight.toml"
 export LITTORAL_CACHE_DIR="$work/../batch-cache"  # the prepared package, shared by the cases
@@ -20,28 +22,6 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work"
 
 fail() { echo "FAIL ($case): $*" >&2; exit 1; }
 render() { "$littoral" -q "$@"; }
-
-# Every file of directory $1 is in $2 with the same bytes, and $2 has no other file.
-same_files() {
-  local a=$1 b=$2 name
-  diff <(ls -A "$a") <(ls -A "$b") >&2 || fail "$a and $b hold different files"
-  for name in $(ls -A "$a"); do cmp -s "$a/$name" "$b/$name" || fail "$name differs between $a and $b"; done
-}
-
-no_temporaries() {
-  if ls -A "$1" | grep -q '^\.partial-'; then fail "temporaries left in $1: $(ls -A "$1" | grep '^\.partial-')"; fi
-}
-
-# Each frame with a sidecar in $1 has all ten files of the scene (two sensors, five files each for
-# the ladar, four for the camera, plus nothing else).
-frames_complete() {
-  local dir=$1 k
-  for json in "$dir"/ladar_*.json; do
-    [ -e "$json" ] || continue
-    k=$(basename "$json" .json); k=${k#ladar_}
-    [ "$(ls "$dir" | grep -c "_${k}")" -eq 10 ] || fail "frame $k in $dir is not complete: $(ls "$dir" | grep "_${k}")"
-  done
-}
 
 case "$case" in
 determinism)
@@ -83,12 +63,24 @@ interrupt)
   [ "$(ls stopped | wc -l)" -lt 200 ] || fail "the run was not stopped early"
   render render "$scene" --out stopped --resume >/dev/null
   same_files whole stopped
-  # A second signal ends the run at once, like SIGKILL: temporaries may remain, and a frame caught
-  # while its files were being renamed is found incomplete by --resume and rendered again.
+  # One request delivered twice at once (as `timeout` does: the command, then its process group)
+  # is one request: the same clean stop.
+  "$littoral" render "$scene" --out twice >/dev/null 2>log.txt &
+  pid=$!
+  for _ in $(seq 1 600); do [ -e twice/camera_000001.json ] && break; sleep 0.1; done
+  kill -TERM $pid; kill -TERM $pid
+  code=0; wait $pid || code=$?
+  [ "$code" -eq 143 ] || fail "exit code $code after a doubled SIGTERM, not 143: $(cat log.txt)"
+  grep -q "SIGTERM received; [0-9]* of 20 frames written" log.txt || fail "a doubled SIGTERM did not stop cleanly: $(cat log.txt)"
+  no_temporaries twice
+  frames_complete twice
+  # A second signal half a second or more later ends the run at once, like SIGKILL (if the run
+  # has not stopped by then): temporaries may remain, and a frame caught while its files were
+  # being renamed is found incomplete by --resume and rendered again.
   "$littoral" render "$scene" --out killed >/dev/null 2>log.txt &
   pid=$!
   for _ in $(seq 1 600); do [ -e killed/camera_000001.json ] && break; sleep 0.1; done
-  kill -TERM $pid; kill -TERM $pid
+  kill -TERM $pid; sleep 0.6; kill -TERM $pid 2>/dev/null || true
   code=0; wait $pid || code=$?
   [ "$code" -eq 143 ] || fail "exit code $code after two SIGTERMs, not 143: $(cat log.txt)"
   render render "$scene" --out killed --resume >/dev/null

@@ -5,7 +5,8 @@
 # the server. Faults are switched by flag files the server's configuration tests on each request.
 #   render-killed  the server killed after the third frame of a synchronous render: exit 1, one
 #                  message naming the URL and the package level, the frames committed kept and
-#                  complete, no temporaries; the server back, --resume gives the served run's bytes
+#                  complete, no temporaries; the server back, --resume gives the served run's bytes;
+#                  a streamed render (render.clipmap_streaming) goes on to the last frame instead
 #   render-errors  the same with every request answered 500 (GDAL retries 3 times), then 404
 #   render-slow    a server throttled to 100 kB/s and 10 requests a second: the same bytes, slower
 #   fly            a scripted streamed flight: the server killed for 8 s and started again, then
@@ -14,6 +15,7 @@
 #                  the GL tests under Xvfb)
 # Usage: stream_faults_test.sh LITTORAL SOURCE_DIR WORK_DIR CASE   (run by CTest, one test per case)
 set -euo pipefail
+source "$(dirname "$0")/frame_set_checks.sh"   # same_files, no_temporaries, frames_complete
 littoral=$1 source_dir=$2 work=$3 case=$4
 flight="$source_dir/data/demo/lanjaron_flight.toml"
 packages="$work/../stream-packages"   # the prepared package, shared by the cases
@@ -82,20 +84,6 @@ served_scene() {
 served_scene "$port" served.toml
 served_scene "$slow_port" slow.toml
 
-same_files() {
-  local a=$1 b=$2 name
-  diff <(ls -A "$a") <(ls -A "$b") >&2 || fail "$a and $b hold different files"
-  for name in $(ls -A "$a"); do cmp -s "$a/$name" "$b/$name" || fail "$name differs between $a and $b"; done
-}
-frames_complete() {
-  local dir=$1 k
-  if ls -A "$dir" | grep -q '^\.partial-'; then fail "temporaries left in $dir"; fi
-  for json in "$dir"/ladar_*.json; do
-    [ -e "$json" ] || continue
-    k=$(basename "$json" .json); k=${k#ladar_}
-    [ "$(ls "$dir" | grep -c "_${k}")" -eq 10 ] || fail "frame $k in $dir is not complete: $(ls "$dir" | grep "_${k}")"
-  done
-}
 # Renders the served scene into $1 while `$2` (a command) breaks the server after frame 2 is
 # committed; expects exit 1 with the message, then mends the server with `$3` and resumes.
 render_broken() {
@@ -108,6 +96,7 @@ render_broken() {
   [ "$code" -eq 1 ] || fail "exit code $code with the server broken ($break_it), not 1: $(tail -2 "$out.log")"
   grep -q "^failure: /vsicurl/http://127.0.0.1:$port/lanjaron/[a-z]*\.tif: reading package level [0-9] failed: .*; [1-9][0-9]* of 20 frames written, each one's files complete; the first frame not written is [0-9]* (render again with --resume to finish)" "$out.log" ||
     fail "no message naming the URL, the level and the frames kept ($break_it): $(tail -1 "$out.log")"
+  no_temporaries "$out"
   frames_complete "$out"
   [ "$(ls "$out" | wc -l)" -lt 200 ] || fail "the render was not stopped by the server ($break_it)"
   eval "$mend_it"
@@ -120,6 +109,16 @@ case "$case" in
 render-killed)
   "$littoral" -q render served.toml --out whole >/dev/null
   render_broken killed stop_nginx start_nginx
+  { cat served.toml; printf '\n[render]\nclipmap_streaming = true\n'; } > streamed.toml
+  "$littoral" render streamed.toml --out streamed >/dev/null 2>streamed.log &
+  pid=$!
+  for _ in $(seq 1 600); do [ -e streamed/camera_000002.json ] && break; sleep 0.05; done
+  stop_nginx
+  code=0; wait $pid || code=$?
+  start_nginx
+  [ "$code" -eq 0 ] || fail "the streamed render stopped with exit $code: $(tail -2 streamed.log)"
+  [ "$(ls streamed | wc -l)" -eq 200 ] || fail "the streamed render wrote $(ls streamed | wc -l) files, not 200"
+  [ "$(grep -c "streaming: the terrain package cannot be read" streamed.log)" -le 1 ] || fail "more than one warning"
   ;;
 render-errors)
   "$littoral" -q render served.toml --out whole >/dev/null
@@ -146,7 +145,9 @@ fly)
   printf 'speed 300\nhold W 240 2 0\n' > flight.script   # a 40-degree arc, 10 m a frame
   "$littoral" fly served.toml --script flight.script --timings killed.csv >killed.out 2>killed.log &
   pid=$!
-  sleep 6; stop_nginx; sleep 8; start_nginx
+  # The server goes away once the flight has flown 30 frames, for 8 s.
+  for _ in $(seq 1 1200); do [ "$(wc -l < killed.csv 2>/dev/null || echo 0)" -gt 30 ] && break; sleep 0.1; done
+  stop_nginx; sleep 8; start_nginx
   code=0; wait $pid || code=$?
   [ "$code" -eq 0 ] || fail "the flight stopped with exit $code: $(tail -3 killed.log)"
   grep -q "flew 240 frames" killed.out || fail "the flight did not finish: $(cat killed.out)"
