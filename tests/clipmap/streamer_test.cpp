@@ -179,6 +179,9 @@ TEST_F(StreamerTest, EachUpdateKeepsToTheByteBudget) {
   mirror.apply(start);
   EXPECT_EQ(start.first_current, levels - 1);
   EXPECT_EQ(start.bytes, level_bytes);
+  // Level 2's cache may already hold its target during that first update (the I/O threads
+  // started with it): it is then put off by the budget, a deferral not counted below.
+  const std::uint64_t deferred_at_start = streamer.counters().levels_deferred;
   ASSERT_TRUE(streamer.wait_idle(30s));
   std::vector<int> firsts;
   std::uint64_t total = 0;
@@ -193,7 +196,7 @@ TEST_F(StreamerTest, EachUpdateKeepsToTheByteBudget) {
   EXPECT_EQ(firsts, (std::vector<int>{2, 1, 0, 0}));
   expect_current(layout, direct, mirror, 0.0, 0.0, 0, "filled");
   const StreamCounters c = streamer.counters();
-  EXPECT_EQ(c.levels_deferred, 2u);
+  EXPECT_EQ(c.levels_deferred - deferred_at_start, 2u);
   EXPECT_EQ(c.bytes_uploaded, total + level_bytes);   // the blocking fill of the coarsest
   EXPECT_EQ(c.texels_uploaded, std::uint64_t{levels} * n * n);
   EXPECT_EQ(streamer.cache_bytes_per_level(),
