@@ -24,11 +24,10 @@ long long monotonic_ns() {
 
 extern "C" void on_stop_signal(int signal) {
   const long long now = monotonic_ns();
+  long long unset = 0;
+  first_signal_ns.compare_exchange_strong(unset, now);  // the time first, should a signal nest here
   int none = 0;
-  if (received_signal.compare_exchange_strong(none, signal)) {
-    first_signal_ns = now;
-    return;
-  }
+  if (received_signal.compare_exchange_strong(none, signal)) return;
   if (now - first_signal_ns < kSameRequestNs) return;
   std::signal(signal, SIG_DFL);  // the second: stop now
   std::raise(signal);
@@ -38,6 +37,7 @@ extern "C" void on_stop_signal(int signal) {
 
 StopSignals::StopSignals() {
   received_signal = 0;
+  first_signal_ns = 0;
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
