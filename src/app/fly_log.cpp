@@ -1,5 +1,6 @@
 #include "app/fly_log.hpp"
 
+#include "app/bench_support.hpp"
 #include "core/error.hpp"
 
 #include <gdal.h>
@@ -11,18 +12,10 @@
 namespace littoral::app {
 namespace {
 
-// The q-quantile (nearest rank) of `values`.
-double quantile(std::vector<float> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(rank, values.size() - 1)];
-}
-
-std::string times_line(const char* name, const std::vector<float>& ms) {
+std::string times_line(const char* name, const std::vector<double>& ms) {
   char line[160];
-  std::snprintf(line, sizeof line, "%s ms: median %.1f, p99 %.1f, max %.1f", name,
-                quantile(ms, 0.5), quantile(ms, 0.99), ms.empty() ? 0.0 : double{*std::max_element(ms.begin(), ms.end())});
+  std::snprintf(line, sizeof line, "%s ms: median %.1f, p99 %.1f, max %.1f", name, median(ms),
+                percentile(ms, 0.99), *std::max_element(ms.begin(), ms.end()));
   return line;
 }
 
@@ -48,9 +41,8 @@ FlyLog::FlyLog(const std::optional<std::filesystem::path>& csv) : path_(csv) {
 }
 
 void FlyLog::add(int frame, const FlyFrameRecord& r) {
-  ++frames_;
-  frame_ms_.push_back(static_cast<float>(r.frame_ms));
-  update_ms_.push_back(static_cast<float>(r.update_ms));
+  frame_ms_.push_back(r.frame_ms);
+  update_ms_.push_back(r.update_ms);
   lowered_ += r.lowered;
   rss_max_mb_ = std::max(rss_max_mb_, r.rss_mb);
   if (!rss_minute_mb_ && r.wall_s >= 60.0) rss_minute_mb_ = r.rss_mb;
@@ -69,13 +61,14 @@ void FlyLog::add(int frame, const FlyFrameRecord& r) {
 }
 
 std::string FlyLog::summary() const {
-  if (frames_ == 0) return "no frames flown\n";
+  if (frame_ms_.empty()) return "no frames flown\n";
+  const auto frames = static_cast<int>(frame_ms_.size());
   const clipmap::StreamCounters& c = last_.stream;
   char line[2][400];
   std::snprintf(line[0], sizeof line[0],
                 "%d frames in %.1f s (%.1f a second), %d with streamed levels not yet there; resident "
                 "memory %.0f MiB at the end, %.0f MiB at most%s\n",
-                frames_, last_.wall_s, frames_ / std::max(last_.wall_s, 1e-9), lowered_, last_.rss_mb,
+                frames, last_.wall_s, frames / std::max(last_.wall_s, 1e-9), lowered_, last_.rss_mb,
                 rss_max_mb_,
                 rss_minute_mb_ ? (", " + std::to_string(static_cast<int>(*rss_minute_mb_ + 0.5)) + " MiB after the first minute").c_str() : "");
   std::snprintf(line[1], sizeof line[1],

@@ -43,9 +43,9 @@ class FlyLog {
  private:
   std::optional<std::filesystem::path> path_;
   std::ofstream csv_;
-  // What the summary needs of each frame (a few bytes a frame, not the whole record).
-  std::vector<float> frame_ms_, update_ms_;
-  int frames_ = 0, lowered_ = 0;
+  // What the summary needs of each frame (16 bytes a frame, not the whole record).
+  std::vector<double> frame_ms_, update_ms_;
+  int lowered_ = 0;
   double rss_max_mb_ = 0.0;
   std::optional<double> rss_minute_mb_;
   FlyFrameRecord last_;

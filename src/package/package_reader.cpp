@@ -132,10 +132,9 @@ void WindowReader::read(Layer layer, int level, const Window& window, void* out,
   if (source.RasterIO(GF_Read, x0, y0, x1 - x0, y1 - y0, first, x1 - x0, y1 - y0, type, pixel,
                       static_cast<GSpacing>(window.width) * pixel) != CE_None) {
     // Remote: the server, the network or the bytes served failed, not necessarily the package.
-    const std::string what = package_->layer_path(layer) + ": reading package level " +
-                             std::to_string(level) + " failed: " + errors.text();
-    if (remote_path(package_->location())) throw RuntimeFailure(what);
-    throw DataError(package_->layer_path(layer), what.substr(package_->layer_path(layer).size() + 2));
+    const std::string what = "reading package level " + std::to_string(level) + " failed: " + errors.text();
+    if (remote_path(package_->location())) throw RuntimeFailure(package_->layer_path(layer) + ": " + what);
+    throw DataError(package_->layer_path(layer), what);
   }
   bytes_read_ += static_cast<std::uint64_t>(x1 - x0) * (y1 - y0) * pixel;
 }
