@@ -70,17 +70,19 @@ stop_daemons() {
   [ -f "$work/slurmd.pid" ] && kill "$(cat "$work/slurmd.pid")" 2>/dev/null || true
   [ -f "$work/slurmctld.pid" ] && kill "$(cat "$work/slurmctld.pid")" 2>/dev/null || true
   [ -n "${munge_pid:-}" ] && kill "$munge_pid" 2>/dev/null || true
+  [ -n "${munge_dir:-}" ] && rm -rf "$munge_dir" || true
 }
 trap stop_daemons EXIT
 
-# munge: its own socket and key under WORK_DIR, run as the munge user as it insists.
-mkdir -p "$work/munge"
-dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
-chown -R munge:munge "$work/munge" && chmod 755 "$work/munge" && chmod 400 "$work/munge/munge.key"
-runuser -u munge -- munged --key-file="$work/munge/munge.key" --socket="$work/munge/munge.socket" \
-  --pid-file="$work/munge/munged.pid" --log-file="$work/munge/munged.log" --seed-file="$work/munge/seed"
-munge_pid=$(cat "$work/munge/munged.pid")
-echo "AuthInfo=socket=$work/munge/munge.socket" >> "$SLURM_CONF"
+# munge: its own socket and key, run as the munge user as it insists, in a directory of its own
+# under /tmp: the munge user cannot reach WORK_DIR when a parent of it is private (mode 700).
+munge_dir=$(mktemp -d /tmp/littoral-munge.XXXXXX)
+dd if=/dev/urandom of="$munge_dir/munge.key" bs=1024 count=1 status=none
+chown -R munge:munge "$munge_dir" && chmod 755 "$munge_dir" && chmod 400 "$munge_dir/munge.key"
+runuser -u munge -- munged --key-file="$munge_dir/munge.key" --socket="$munge_dir/munge.socket" \
+  --pid-file="$munge_dir/munged.pid" --log-file="$munge_dir/munged.log" --seed-file="$munge_dir/seed"
+munge_pid=$(cat "$munge_dir/munged.pid")
+echo "AuthInfo=socket=$munge_dir/munge.socket" >> "$SLURM_CONF"
 
 slurmctld -f "$SLURM_CONF"
 slurmd -f "$SLURM_CONF"
