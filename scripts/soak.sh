@@ -106,8 +106,16 @@ print(f"resident memory: {rss_minute:.1f} MiB after the first minute, {rss_max:.
       f"{f(last, 'rss_mb'):.1f} MiB at the end: growth {100 * (rss_max - rss_minute) / rss_minute:.1f} %; "
       f"GDAL's block cache {f(after_minute[0], 'gdal_cache_mb') if after_minute else 0:.1f} MiB after the first minute, "
       f"{max(f(r, 'gdal_cache_mb') for r in rows):.1f} MiB at most")
+if after_minute and "heap_mb" in rows[0]:
+    heap_minute, heap_max = f(after_minute[0], "heap_mb"), max(f(r, "heap_mb") for r in after_minute)
+    print(f"malloc's bytes in use: {heap_minute:.1f} MiB after the first minute, {heap_max:.1f} MiB at most after it, "
+          f"{f(last, 'heap_mb'):.1f} MiB at the end (the rest of the resident set: "
+          f"{rss_minute - heap_minute:.1f} MiB after the first minute, {f(last, 'rss_mb') - f(last, 'heap_mb'):.1f} MiB at the end)")
 print("resident memory by minute (MiB): " + ", ".join(
     f"{f(r, 'rss_mb'):.0f}" for r in rows if int(f(r, "wall_s") // 60) > int((f(r, "wall_s") - f(r, "frame_ms") / 1000) // 60)))
+if "heap_mb" in rows[0]:
+    print("malloc's bytes in use by minute (MiB): " + ", ".join(
+        f"{f(r, 'heap_mb'):.0f}" for r in rows if int(f(r, "wall_s") // 60) > int((f(r, "wall_s") - f(r, "frame_ms") / 1000) // 60)))
 print(f"frame ms: median {med_frame:.1f}, max {max(frame):.1f}; {len(slow)} frames over 3x the median, "
       f"{fills} of them with a blocking fill")
 print(f"level update ms: median {med_update:.2f}, p99 {sorted(update)[int(0.99 * (len(update) - 1))]:.2f}, max {max(update):.1f}")

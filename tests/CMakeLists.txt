@@ -22,7 +22,7 @@ endfunction()
 
 add_library(littoral_test_support STATIC support/test_paths.cpp)
 target_include_directories(littoral_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(littoral_test_support PUBLIC littoral::core)
+target_link_libraries(littoral_test_support PUBLIC littoral::core GTest::gtest)
 target_compile_definitions(littoral_test_support PRIVATE
   LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LITTORAL_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")

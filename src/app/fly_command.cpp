@@ -194,7 +194,8 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
     flight_log.add(frames, {std::chrono::duration<double>(frame_end - flight_start).count(),
                      std::chrono::duration<double, std::milli>(frame_end - frame_start).count(),
                      f.clipmap.update_ms, f.clipmap.first_level,
-                     f.clipmap.detail_lowered || f.clipmap.water.detail_lowered, resident_mb(), gdal_cache_mb(),
+                     f.clipmap.detail_lowered || f.clipmap.water.detail_lowered, resident_mb(), heap_mb(),
+                     gdal_cache_mb(),
                      streamer ? streamer->counters() : clipmap::StreamCounters{}});
   }
   if (const int signal = stop.received()) log::info("fly: {} received: the flight ends here", signal_name(signal));

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 
 #include <gdal.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +24,11 @@ std::string times_line(const char* name, const std::vector<double>& ms) {
 
 double gdal_cache_mb() { return static_cast<double>(GDALGetCacheUsed64()) / (1 << 20); }
 
+double heap_mb() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd) / (1 << 20);
+}
+
 double resident_mb() {
   std::FILE* file = std::fopen("/proc/self/statm", "r");
   if (!file) return 0.0;
@@ -36,7 +42,7 @@ FlyLog::FlyLog(const std::optional<std::filesystem::path>& csv) : path_(csv) {
   if (!csv) return;
   csv_.open(*csv);
   if (!csv_) throw InputError(csv->string() + ": cannot be created (--timings)");
-  csv_ << "frame,wall_s,frame_ms,update_ms,first_level,lowered,rss_mb,gdal_cache_mb,strips_served,bytes_read,"
+  csv_ << "frame,wall_s,frame_ms,update_ms,first_level,lowered,rss_mb,heap_mb,gdal_cache_mb,strips_served,bytes_read,"
           "blocking_fills,levels_waiting,levels_deferred,read_failures,outages,latency_ms_max\n";
 }
 
@@ -50,8 +56,9 @@ void FlyLog::add(int frame, const FlyFrameRecord& r) {
   if (!csv_.is_open()) return;
   const clipmap::StreamCounters& c = r.stream;
   char row[320];
-  std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%.3f,%d,%d,%.1f,%.1f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.1f\n", frame,
-                r.wall_s, r.frame_ms, r.update_ms, r.first_level, r.lowered ? 1 : 0, r.rss_mb, r.gdal_cache_mb,
+  std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%.3f,%d,%d,%.1f,%.1f,%.1f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.1f\n", frame,
+                r.wall_s, r.frame_ms, r.update_ms, r.first_level, r.lowered ? 1 : 0, r.rss_mb, r.heap_mb,
+                r.gdal_cache_mb,
                 static_cast<unsigned long long>(c.strips_served), static_cast<unsigned long long>(c.bytes_read),
                 static_cast<unsigned long long>(c.blocking_fills), static_cast<unsigned long long>(c.levels_waiting),
                 static_cast<unsigned long long>(c.levels_deferred), static_cast<unsigned long long>(c.read_failures),

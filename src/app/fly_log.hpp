@@ -23,12 +23,17 @@ struct FlyFrameRecord {
   int first_level = 0;
   bool lowered = false;      // streaming drew fewer levels than the height asks for
   double rss_mb = 0.0;
+  double heap_mb = 0.0;         // malloc's bytes in use (heap_mb below)
   double gdal_cache_mb = 0.0;   // GDAL's raster block cache in use
   clipmap::StreamCounters stream;
 };
 
 // The process's resident set size, MiB (Linux /proc/self/statm; 0 where it cannot be read).
 double resident_mb();
+// The bytes malloc has handed out and not had back, MiB, over every arena and its mapped
+// chunks (glibc mallinfo2): the part of the resident set that the process's own allocations
+// (and its libraries') hold, against mapped files, driver memory and malloc's free lists.
+double heap_mb();
 // GDAL's raster block cache in use, MiB (bounded by GDAL_CACHEMAX).
 double gdal_cache_mb();
 

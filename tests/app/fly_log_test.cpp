@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <vector>
 
 namespace littoral::app {
 namespace {
@@ -44,9 +45,18 @@ TEST(FlyLogTest, RowsAndSummary) {
   int rows = 0;
   std::getline(file, line);
   EXPECT_THAT(line, HasSubstr("frame,wall_s,frame_ms,update_ms"));
+  EXPECT_THAT(line, HasSubstr("rss_mb,heap_mb,gdal_cache_mb"));
   while (std::getline(file, line)) ++rows;
   EXPECT_EQ(rows, 101);
   EXPECT_GT(resident_mb(), 1.0);
+#ifndef __SANITIZE_ADDRESS__   // AddressSanitizer's allocator is not malloc's: mallinfo2 misses it
+  {
+    const double before = heap_mb();
+    std::vector<char> block(8 << 20, 1);   // a mapped chunk: malloc hands it out whole
+    EXPECT_GT(heap_mb(), before + 7.9);
+    EXPECT_LT(heap_mb(), resident_mb() + 1.0);
+  }
+#endif
   EXPECT_THROW(FlyLog(std::filesystem::path("/nonexistent/dir/flight.csv")), InputError);
 }
 

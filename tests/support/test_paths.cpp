@@ -2,6 +2,8 @@
 
 #include <fstream>
 
+#include <gtest/gtest.h>
+
 namespace littoral::test {
 
 std::filesystem::path source_dir() { return LITTORAL_SOURCE_DIR; }
@@ -23,7 +25,16 @@ std::filesystem::path fresh_output_dir(const std::string& name) {
 
 std::filesystem::path write_text_file(const std::string& directory, const std::string& name,
                                       const std::string& text) {
-  const std::filesystem::path path = fresh_output_dir(directory) / name;
+  // One directory per test: CTest runs the tests of one suite in parallel processes, and a
+  // shared directory made fresh by one would lose the file another has just written.
+  std::string owner = "outside-a-test";
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    owner = std::string(info->test_suite_name()) + "." + info->name();
+    for (char& c : owner) {
+      if (c == '/') c = '_';  // parameterised names
+    }
+  }
+  const std::filesystem::path path = fresh_output_dir(directory + "/" + owner) / name;
   std::ofstream(path) << text;
   return path;
 }

@@ -12,7 +12,8 @@ std::filesystem::path data_dir();  // the repository's data/
 std::filesystem::path output_dir(const std::string& name);
 // A fresh, empty directory under the build tree for one test.
 std::filesystem::path fresh_output_dir(const std::string& name);
-// Writes `text` to a file under a fresh directory and returns its path.
+// Writes `text` to a file under a fresh directory of the running test's own and returns
+// its path.
 std::filesystem::path write_text_file(const std::string& directory, const std::string& name,
                                       const std::string& text);
 
