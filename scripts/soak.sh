@@ -87,8 +87,19 @@ import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 f = lambda r, k: float(r[k])
 after_minute = [r for r in rows if f(r, "wall_s") >= 60.0]
-rss_minute = f(after_minute[0], "rss_mb") if after_minute else float("nan")
-rss_max = max(f(r, "rss_mb") for r in after_minute) if after_minute else float("nan")
+# Memory by minute of the flight: the highest and lowest resident set and the highest heap in
+# use (malloc's bytes) in each. The heap rises and falls by tens of MiB within a minute with the
+# strips in flight, so growth compares like with like: each later minute's peak against the
+# second minute's (the first fills the caches).
+minutes = {}
+for r in rows:
+    minutes.setdefault(int(f(r, "wall_s") // 60), []).append(r)
+rss_peaks = {m: max(f(r, "rss_mb") for r in rs) for m, rs in minutes.items()}
+rss_lows = {m: min(f(r, "rss_mb") for r in rs) for m, rs in minutes.items()}
+heap_peaks = {m: max(f(r, "heap_mb") for r in rs) for m, rs in minutes.items()} if "heap_mb" in rows[0] else {}
+later = [m for m in sorted(minutes) if m >= 1]
+rss_second = rss_peaks.get(1, float("nan"))
+rss_max = max((rss_peaks[m] for m in later), default=float("nan"))
 frame = [f(r, "frame_ms") for r in rows[1:]]
 update = [f(r, "update_ms") for r in rows[1:]]
 med_frame, med_update = statistics.median(frame), statistics.median(update)
@@ -102,20 +113,15 @@ dist_km = 10.0 * len(rows) / 1000.0
 print(open(sys.argv[2]).read().strip())
 print(f"flight: {len(rows)} frames, {dist_km:.0f} km at 300 m/s of scene time in {f(last, 'wall_s'):.0f} s of wall time "
       f"({dist_km * 1000 / f(last, 'wall_s'):.0f} m/s of wall time)")
-print(f"resident memory: {rss_minute:.1f} MiB after the first minute, {rss_max:.1f} MiB at most after it, "
-      f"{f(last, 'rss_mb'):.1f} MiB at the end: growth {100 * (rss_max - rss_minute) / rss_minute:.1f} %; "
+print(f"resident memory: peak {rss_second:.1f} MiB in the second minute, {rss_max:.1f} MiB at most after it "
+      f"(growth {100 * (rss_max - rss_second) / rss_second:.1f} %), {f(last, 'rss_mb'):.1f} MiB at the end; "
       f"GDAL's block cache {f(after_minute[0], 'gdal_cache_mb') if after_minute else 0:.1f} MiB after the first minute, "
       f"{max(f(r, 'gdal_cache_mb') for r in rows):.1f} MiB at most")
-if after_minute and "heap_mb" in rows[0]:
-    heap_minute, heap_max = f(after_minute[0], "heap_mb"), max(f(r, "heap_mb") for r in after_minute)
-    print(f"malloc's bytes in use: {heap_minute:.1f} MiB after the first minute, {heap_max:.1f} MiB at most after it, "
-          f"{f(last, 'heap_mb'):.1f} MiB at the end (the rest of the resident set: "
-          f"{rss_minute - heap_minute:.1f} MiB after the first minute, {f(last, 'rss_mb') - f(last, 'heap_mb'):.1f} MiB at the end)")
-print("resident memory by minute (MiB): " + ", ".join(
-    f"{f(r, 'rss_mb'):.0f}" for r in rows if int(f(r, "wall_s") // 60) > int((f(r, "wall_s") - f(r, "frame_ms") / 1000) // 60)))
-if "heap_mb" in rows[0]:
-    print("malloc's bytes in use by minute (MiB): " + ", ".join(
-        f"{f(r, 'heap_mb'):.0f}" for r in rows if int(f(r, "wall_s") // 60) > int((f(r, "wall_s") - f(r, "frame_ms") / 1000) // 60)))
+print("resident memory by minute, lowest-highest (MiB): " +
+      ", ".join(f"{rss_lows[m]:.0f}-{rss_peaks[m]:.0f}" for m in sorted(minutes)))
+if heap_peaks:
+    print("malloc's bytes in use by minute, highest (MiB): " + ", ".join(f"{heap_peaks[m]:.0f}" for m in sorted(minutes)) +
+          f"; the rest of the resident set at the end {f(last, 'rss_mb') - f(last, 'heap_mb'):.0f} MiB")
 print(f"frame ms: median {med_frame:.1f}, max {max(frame):.1f}; {len(slow)} frames over 3x the median, "
       f"{fills} of them with a blocking fill")
 print(f"level update ms: median {med_update:.2f}, p99 {sorted(update)[int(0.99 * (len(update) - 1))]:.2f}, max {max(update):.1f}")
