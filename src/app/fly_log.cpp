@@ -63,7 +63,7 @@ void FlyLog::add(int frame, const FlyFrameRecord& r) {
                 static_cast<unsigned long long>(c.blocking_fills), static_cast<unsigned long long>(c.levels_waiting),
                 static_cast<unsigned long long>(c.levels_deferred), static_cast<unsigned long long>(c.read_failures),
                 static_cast<unsigned long long>(c.outages), c.latency_ms_max);
-  csv_ << row;
+  csv_ << row << std::flush;  // a row a frame as it is flown (a soak is watched with tail -f)
   if (!csv_) throw RuntimeFailure(path_->string() + ": cannot be written (--timings)");
 }
 

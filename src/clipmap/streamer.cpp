@@ -80,6 +80,7 @@ LevelStreamer::~LevelStreamer() {
   }
   work_.notify_all();
   for (std::thread& thread : threads_) thread.join();
+  settle_outage(true);  // the flight ends: an outage that had ended is told so
 }
 
 std::vector<LevelStreamer::Job> LevelStreamer::coarse_first() const {
@@ -124,6 +125,7 @@ void LevelStreamer::record_failure(Cache& cache, const std::string& error) {
   const double delay_s = std::min(4.0, 0.25 * std::ldexp(1.0, std::min(cache.failures, 8) - 1));
   cache.retry_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(delay_s));
+  recovered_at_.reset();  // a read that succeeded meanwhile did not end the outage
   if (!failing_since_) {
     failing_since_ = Clock::now();
     ++counters_.outages;
@@ -139,19 +141,30 @@ void LevelStreamer::record_success(Cache& cache) {
     return std::any_of(layer->caches.begin(), layer->caches.end(),
                        [](const auto& c) { return c->failures > 0; });
   });
-  if (failing_since_ && !any_failing) {
-    const double s = std::chrono::duration<double>(Clock::now() - *failing_since_).count();
-    log::info("streaming: the terrain package reads again after {:.1f} s ({} level reads failed so far)",
-              s, counters_.read_failures);
-    failing_since_.reset();
-  }
+  if (failing_since_ && !any_failing && !recovered_at_) recovered_at_ = Clock::now();
+  settle_outage();
+}
+
+void LevelStreamer::settle_outage(bool last) {
+  // Reads can succeed from GDAL's caches while the server is still away: an outage ends when
+  // every level reads again and none fails for kOutageSettle after that.
+  constexpr auto kOutageSettle = std::chrono::seconds(5);  // longer than the longest retry delay
+  if (!failing_since_ || !recovered_at_ || (!last && Clock::now() - *recovered_at_ < kOutageSettle)) return;
+  const double s = std::chrono::duration<double>(*recovered_at_ - *failing_since_).count();
+  log::info("streaming: the terrain package reads again after {:.1f} s ({} level reads failed so far)",
+            s, counters_.read_failures);
+  failing_since_.reset();
+  recovered_at_.reset();
 }
 
 void LevelStreamer::io_loop(int thread) {
   std::unique_lock lock(mutex_);
   for (;;) {
     // Timed, so that a level put off after a failure is retried when its delay is over.
-    while (!stop_ && next_job().layer < 0) work_.wait_for(lock, std::chrono::milliseconds(100));
+    while (!stop_ && next_job().layer < 0) {
+      work_.wait_for(lock, std::chrono::milliseconds(100));
+      settle_outage();
+    }
     if (stop_) return;
     const Job job = next_job();
     const int level = job.level;

@@ -22,7 +22,8 @@
 // damaged tile) never stops the flight: the level stays at its last texels and is not current
 // (its coarser level fills its square), the thread reopens the package's files and the level is
 // retried after a delay that doubles from 0.25 s to 4 s, and the warning and the recovery are
-// logged once per outage. A layer's coarsest level that cannot be read keeps drawing its last
+// logged once per outage (it ends when no read has failed for 5 s after every level read again:
+// GDAL's caches answer some reads while the server is still away). A layer's coarsest level that cannot be read keeps drawing its last
 // texels (at its far edge a strip may be stale) unless it never had any: then the error stands.
 // Plain C++ (threads), no GL.
 
@@ -140,6 +141,9 @@ class LevelStreamer {
   // Under the lock: a refresh of `cache` failed / succeeded.
   void record_failure(Cache& cache, const std::string& error);
   void record_success(Cache& cache);
+  // Logs the end of an outage once no read has failed for a while after it (the lock held), or
+  // at once when `last` (the streamer stops).
+  void settle_outage(bool last = false);
 
   StreamOptions options_;
   int n_;
@@ -152,6 +156,7 @@ class LevelStreamer {
   bool stop_ = false;
   StreamCounters counters_;
   std::optional<Clock::time_point> failing_since_;  // reads fail since then
+  std::optional<Clock::time_point> recovered_at_;   // every level read again then (settle_outage)
   std::vector<std::thread> threads_;
 };
 

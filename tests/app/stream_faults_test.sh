@@ -143,14 +143,26 @@ render-slow)
 fly)
   if [ -z "${DISPLAY:-}" ]; then echo "skipped: no X display (CI runs this under Xvfb)"; exit 0; fi
   printf 'speed 300\nhold W 240 2 0\n' > flight.script   # a 40-degree arc, 10 m a frame
-  "$littoral" fly served.toml --script flight.script --timings killed.csv >killed.out 2>killed.log &
+  # The faulted flight circles until it is told to stop (SIGTERM ends a flight as Esc does),
+  # so that it outlasts the outage at any frame rate.
+  printf 'speed 300\nhold W 100000 2 0\n' > circle.script
+  "$littoral" fly served.toml --script circle.script --timings killed.csv >killed.out 2>killed.log &
   pid=$!
+  rows() { [ -f killed.csv ] && wc -l < killed.csv || echo 0; }
   # The server goes away once the flight has flown 30 frames, for 8 s.
-  for _ in $(seq 1 1200); do [ "$(wc -l < killed.csv 2>/dev/null || echo 0)" -gt 30 ] && break; sleep 0.1; done
+  for _ in $(seq 1 1200); do [ "$(rows)" -gt 30 ] && break; sleep 0.1; done
   stop_nginx; sleep 8; start_nginx
+  # Then the flight goes on until the outage has ended and every level is back, and 20 frames more.
+  for _ in $(seq 1 1200); do
+    grep -q "streaming: the terrain package reads again after" killed.log && [ "$(tail -1 killed.csv | cut -d, -f6)" = 0 ] && break
+    sleep 0.1
+  done
+  back=$(rows)
+  for _ in $(seq 1 600); do [ "$(rows)" -gt $((back + 20)) ] && break; sleep 0.1; done
+  kill -TERM $pid
   code=0; wait $pid || code=$?
   [ "$code" -eq 0 ] || fail "the flight stopped with exit $code: $(tail -3 killed.log)"
-  grep -q "flew 240 frames" killed.out || fail "the flight did not finish: $(cat killed.out)"
+  grep -q "^flew [0-9]* frames" killed.out || fail "the flight did not finish: $(cat killed.out)"
   [ "$(grep -c "streaming: the terrain package cannot be read" killed.log)" -eq 1 ] || fail "not one warning: $(grep streaming killed.log)"
   grep -q "streaming: the terrain package reads again after" killed.log || fail "no recovery: $(grep streaming killed.log)"
   grep -q "reads failed in 1 outages" killed.out || fail "the failures were not counted: $(cat killed.out)"
