@@ -27,7 +27,8 @@ target_compile_definitions(littoral_test_support PRIVATE
   LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LITTORAL_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
-littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection_test.cpp DEPENDS littoral::core)
+littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection_test.cpp core/image_files_test.cpp
+              DEPENDS littoral::core)
 littoral_test(scene_test SOURCES scene/scene_reader_test.cpp scene/plan_test.cpp scene/scene_doc_test.cpp
               scene/sensors_test.cpp DEPENDS littoral::scene)
 littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp geo/trajectory_test.cpp
@@ -78,6 +79,13 @@ add_test(NAME LittoralBinary.MisspelledKeyExitsTwo
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/binary
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/misspelled_key_test.cmake)
 set_tests_properties(LittoralBinary.MisspelledKeyExitsTwo PROPERTIES LABELS unit)
+
+# Commands that touch no image load no image library: OpenImageIO comes with the image module
+# (core/image_files.hpp), loaded by the first image read or written.
+add_test(NAME LittoralBinary.NoImageLibraryAtStart
+         COMMAND sh -c "LD_DEBUG=files \"$0\" --version 2>&1 | grep -q 'file=libc.so' && ! LD_DEBUG=files \"$0\" --version 2>&1 | grep -q OpenImageIO"
+                 $<TARGET_FILE:littoral>)
+set_tests_properties(LittoralBinary.NoImageLibraryAtStart PROPERTIES LABELS unit)
 
 # The binary in a batch: determinism over threads and shards, --resume, SIGTERM, a full disk
 # (tests/app/batch_runs_test.sh). They render through GL, so they are labelled "gl".

@@ -3,7 +3,11 @@ littoral_module(app
           info_command.cpp plan_command.cpp points_command.cpp prep_command.cpp render_command.cpp
           terrain_package.cpp
   DEPENDS littoral::core littoral::geo littoral::terrain littoral::output littoral::points littoral::scene littoral::world littoral::gl
-          littoral::render littoral::dataprep CLI11::CLI11 OpenImageIO::OpenImageIO)
+          littoral::render littoral::dataprep CLI11::CLI11)
+# The OpenImageIO version `info` prints is a header's macro; the library itself is loaded only
+# by the image module (core/image_files.hpp).
+target_include_directories(littoral_app PRIVATE
+  $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
 add_executable(littoral main.cpp)
 target_link_libraries(littoral PRIVATE littoral::app)
 littoral_apply_warnings(littoral)

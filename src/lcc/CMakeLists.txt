@@ -8,5 +8,4 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 littoral_module(lcc
   SOURCES material_class.cpp material_table.cpp infrared.cpp region_texture.cpp
           "${CMAKE_CURRENT_BINARY_DIR}/builtin_materials.cpp"
-  DEPENDS littoral::core littoral::geo littoral::radiometry glm::glm
-  PRIVATE_DEPENDS OpenImageIO::OpenImageIO)
+  DEPENDS littoral::core littoral::geo littoral::radiometry glm::glm)

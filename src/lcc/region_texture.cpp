@@ -3,8 +3,8 @@
 #include "core/check.hpp"
 #include "core/counter_rng.hpp"
 #include "core/error.hpp"
+#include "core/image_files.hpp"
 
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <array>
@@ -81,25 +81,21 @@ float Picture::at(double x, double y, int c) const {
 }
 
 Picture read_picture(const std::filesystem::path& path) {
-  auto input = OIIO::ImageInput::open(path.string());
-  if (!input) throw DataError(path, "cannot read the region image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.nchannels < 1 || spec.width < 8 || spec.height < 8) {
+  const image_files::ReadImage image = image_files::codec().read(path.string());
+  if (!image.opened) throw DataError(path, "cannot read the region image: " + image.error);
+  if (image.channels < 1 || image.width < 8 || image.height < 8) {
     throw DataError(path, "a region image needs at least 8 x 8 pixels and one channel, found " +
-                              std::to_string(spec.width) + " x " + std::to_string(spec.height));
+                              std::to_string(image.width) + " x " + std::to_string(image.height));
   }
-  std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, raw.data())) {
-    throw DataError(path, "cannot read the region image's pixels: " + input->geterror());
-  }
-  const bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
-                       spec.format.basetype == OIIO::TypeDesc::UINT16;
-  Picture picture{spec.width, spec.height, {}};
-  picture.rgb.resize(static_cast<std::size_t>(spec.width) * spec.height * 3);
+  if (!image.read) throw DataError(path, "cannot read the region image's pixels: " + image.error);
+  const std::vector<float>& raw = image.pixels;
+  const bool encoded = image.integer_encoded;
+  Picture picture{image.width, image.height, {}};
+  picture.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
   for (std::size_t p = 0; p < picture.rgb.size() / 3; ++p) {
     for (int c = 0; c < 3; ++c) {
-      const double v = raw[p * static_cast<std::size_t>(spec.nchannels) +
-                           static_cast<std::size_t>(std::min(c, spec.nchannels - 1))];
+      const double v = raw[p * static_cast<std::size_t>(image.channels) +
+                           static_cast<std::size_t>(std::min(c, image.channels - 1))];
       picture.rgb[3 * p + static_cast<std::size_t>(c)] =
           static_cast<float>(encoded ? srgb_decode(std::clamp(v, 0.0, 1.0)) : std::max(v, 0.0));
     }

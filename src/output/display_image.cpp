@@ -2,12 +2,10 @@
 
 #include "core/check.hpp"
 #include "core/error.hpp"
+#include "core/image_files.hpp"
 #include "core/log.hpp"
 #include "output/colormap.hpp"
 #include "output/range_statistics.hpp"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
 #include <array>
@@ -15,8 +13,6 @@
 
 namespace littoral::output {
 namespace {
-
-namespace OIIO = OIIO_NAMESPACE;
 
 constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
@@ -102,34 +98,35 @@ Rgb8Image display_image(const FrameImages& images, DisplayKind kind, int width, 
   LITTORAL_CHECK(can_display(images, kind), "the image to display");
   LITTORAL_CHECK(width > 0 && height > 0, "a display size");
   const auto [lo, hi] = scale_of(images, kind);
-  OIIO::ImageBuf canvas(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
+  std::vector<float> canvas(static_cast<std::size_t>(width) * height * 3, 0.0f);
   for (int y = 0; y < height; ++y) {
     const int sy = std::min(images.height - 1, y * images.height / height);
     for (int x = 0; x < width; ++x) {
       const int sx = std::min(images.width - 1, x * images.width / width);
       const auto c = colour(images, kind, static_cast<std::size_t>(sy) * images.width + sx, lo, hi);
-      canvas.setpixel(x, y, c.data());
+      std::copy(c.begin(), c.end(), &canvas[3 * (static_cast<std::size_t>(y) * width + x)]);
     }
   }
   const int font_px = std::clamp(height / 30, 10, 18);
   const float white[3] = {1.0f, 1.0f, 1.0f};
+  const image_files::ImageCodec& codec = image_files::codec();
   for (std::size_t i = 0; i < hud_lines.size(); ++i) {
     const int baseline = static_cast<int>(i + 1) * (font_px + 4);
-    if (!OIIO::ImageBufAlgo::render_text(canvas, 6, baseline, hud_lines[i], font_px, kFont, white)) {
-      log::warn("HUD text left out: {}", canvas.geterror());
+    std::string error;
+    if (!codec.render_text(canvas.data(), width, height, 3, 6, baseline, hud_lines[i], font_px, kFont, white, error)) {
+      log::warn("HUD text left out: {}", error);
       break;
     }
   }
   Rgb8Image out{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
-  canvas.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, out.rgb.data());
+  codec.to_8bit(canvas.data(), width, height, 3, out.rgb.data());
   return out;
 }
 
 void write_png(const std::filesystem::path& path, const Rgb8Image& image) {
-  OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8),
-                        const_cast<std::uint8_t*>(image.rgb.data()));
-  if (!buffer.write(path.string(), OIIO::TypeDesc::UINT8)) {
-    throw RuntimeFailure("cannot write " + path.string() + ": " + buffer.geterror());
+  std::string error;
+  if (!image_files::codec().write_8bit(path.string(), image.width, image.height, 3, image.rgb.data(), error)) {
+    throw RuntimeFailure("cannot write " + path.string() + ": " + error);
   }
 }
 

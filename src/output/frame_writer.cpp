@@ -2,14 +2,11 @@
 
 #include "core/check.hpp"
 #include "core/error.hpp"
+#include "core/image_files.hpp"
 #include "core/log.hpp"
 #include "output/file_names.hpp"
 #include "output/colormap.hpp"
 #include "output/display_image.hpp"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,37 +18,35 @@
 namespace littoral::output {
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
-
 constexpr const char* kLegendFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-// A float image filled in place and written as 8-bit through an ImageBuf that wraps its pixels
-// (rather than pixel by pixel through ImageBuf::setpixel; the PNG's zlib remains the cost).
+// A float image filled in place and written as 8-bit (the PNG's zlib remains the cost).
 class Canvas {
  public:
   Canvas(int width, int height, int channels)
-      : spec_(width, height, channels, OIIO::TypeDesc::FLOAT),
-        pixels_(static_cast<std::size_t>(width) * height * channels, 0.0f),
-        buffer_(spec_, pixels_.data()) {}
-  Canvas(const Canvas&) = delete;  // the buffer wraps this canvas's own pixels
-  Canvas& operator=(const Canvas&) = delete;
+      : width_(width), height_(height), channels_(channels),
+        pixels_(static_cast<std::size_t>(width) * height * channels, 0.0f) {}
   float* at(int x, int y) {
-    return &pixels_[(static_cast<std::size_t>(y) * spec_.width + x) * static_cast<std::size_t>(spec_.nchannels)];
+    return &pixels_[(static_cast<std::size_t>(y) * width_ + x) * static_cast<std::size_t>(channels_)];
   }
   void fill(std::span<const float> colour) {
     for (std::size_t p = 0; p < pixels_.size(); p += colour.size()) std::copy(colour.begin(), colour.end(), &pixels_[p]);
   }
-  OIIO::ImageBuf& buffer() { return buffer_; }
-  void save(const std::filesystem::path& path) {
-    if (!buffer_.write(path.string(), OIIO::TypeDesc::UINT8)) {
-      throw RuntimeFailure("cannot write " + path.string() + ": " + buffer_.geterror());
+  // Draws `text` with its baseline from (x, y); false with `error` set when it cannot.
+  bool text(int x, int y, const std::string& text, int font_px, const float* colour, std::string& error) {
+    return image_files::codec().render_text(pixels_.data(), width_, height_, channels_, x, y, text, font_px,
+                                            kLegendFont, colour, error);
+  }
+  void save(const std::filesystem::path& path) const {
+    std::string error;
+    if (!image_files::codec().write_8bit(path.string(), width_, height_, channels_, pixels_.data(), error)) {
+      throw RuntimeFailure("cannot write " + path.string() + ": " + error);
     }
   }
 
  private:
-  OIIO::ImageSpec spec_;
+  int width_, height_, channels_;
   std::vector<float> pixels_;
-  OIIO::ImageBuf buffer_;
 };
 
 std::string metres_label(double value) {
@@ -77,9 +72,9 @@ void draw_legend(Canvas& canvas, int width, int height, double min_m, double max
     const double t = static_cast<double>(i) / (kLabels - 1);
     const int y = bottom - static_cast<int>(std::lround(t * (bottom - top)));
     const std::string label = metres_label(min_m + t * (max_m - min_m));
-    if (!OIIO::ImageBufAlgo::render_text(canvas.buffer(), bar_x1 + 4, y + font_px / 2, label, font_px,
-                                         kLegendFont, white)) {
-      log::warn("range legend labels left out: {}", canvas.buffer().geterror());
+    std::string error;
+    if (!canvas.text(bar_x1 + 4, y + font_px / 2, label, font_px, white, error)) {
+      log::warn("range legend labels left out: {}", error);
       return;
     }
   }
@@ -144,28 +139,22 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
     }
     for (const auto& [name, image] : scalars) *out++ = (*image)[p];
   }
-  OIIO::ImageSpec spec(images.width, images.height, static_cast<int>(channels),
-                       OIIO::TypeDesc::FLOAT);
-  spec.channelnames = names;
-  spec.alpha_channel = -1;
-  spec.attribute("compression", to_string(compression));
-  spec.attribute("ImageDescription", description);
-  // OpenImageIO stamps the wall-clock time where DateTime is unset: the same frame must give the
-  // same bytes (determinism, shards), so it is the EXIF "unknown" date (the sidecar has the
-  // scene time).
-  spec.attribute("DateTime", "    :  :     :  :  ");
-  spec.attribute("littoral:range_units", "m (NaN: no surface)");
-  spec.attribute("littoral:visual_units", "linear relative radiance");
+  image_files::ExrImage exr{images.width, images.height, names, {}, interleaved.data()};
+  exr.attributes = {{"compression", to_string(compression)}, {"ImageDescription", description},
+                    // OpenImageIO stamps the wall-clock time where DateTime is unset: the same frame
+                    // must give the same bytes (determinism, shards), so it is the EXIF "unknown"
+                    // date (the sidecar has the scene time).
+                    {"DateTime", "    :  :     :  :  "},
+                    {"littoral:range_units", "m (NaN: no surface)"},
+                    {"littoral:visual_units", "linear relative radiance"}};
   if (images.has_ladar()) {
-    spec.attribute("littoral:ladar_units",
-                   "range m (NaN: no detection); intensity, passive W/m^2 at the aperture; "
-                   "valid 0/1");
+    exr.attributes.emplace_back("littoral:ladar_units",
+                                "range m (NaN: no detection); intensity, passive W/m^2 at the aperture; "
+                                "valid 0/1");
   }
-  auto writer = OIIO::ImageOutput::create(path.string());
-  if (!writer || !writer->open(path.string(), spec) ||
-      !writer->write_image(OIIO::TypeDesc::FLOAT, interleaved.data()) || !writer->close()) {
-    throw RuntimeFailure("cannot write " + path.string() + ": " +
-                         (writer ? writer->geterror() : OIIO::geterror()));
+  std::string error;
+  if (!image_files::codec().write_exr(path.string(), exr, error)) {
+    throw RuntimeFailure("cannot write " + path.string() + ": " + error);
   }
 }
 

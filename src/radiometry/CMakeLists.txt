@@ -2,5 +2,4 @@
 # reflectance of water, atmospheric transmission and path radiance, sky maps.
 littoral_module(radiometry
   SOURCES planck.cpp band.cpp fresnel.cpp atmosphere.cpp sky_map.cpp
-  DEPENDS littoral::core glm::glm
-  PRIVATE_DEPENDS OpenImageIO::OpenImageIO)
+  DEPENDS littoral::core glm::glm)

@@ -2,8 +2,8 @@
 
 #include "core/check.hpp"
 #include "core/error.hpp"
+#include "core/image_files.hpp"
 
-#include <OpenImageIO/imageio.h>
 
 #include <glm/geometric.hpp>
 
@@ -104,18 +104,15 @@ double SkyMap::hemispherical_mean(int channel) const {
 }
 
 SkyMap SkyMap::from_lat_long(const std::filesystem::path& path, int size, int channels) {
-  auto input = OIIO::ImageInput::open(path.string());
-  if (!input) throw DataError(path, "cannot read the sky image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width != 2 * spec.height || spec.height < 2) {
+  const image_files::ReadImage image = image_files::codec().read(path.string());
+  if (!image.opened) throw DataError(path, "cannot read the sky image: " + image.error);
+  if (image.width != 2 * image.height || image.height < 2) {
     throw DataError(path, "a latitude-longitude sky image must be twice as wide as high, found " +
-                              std::to_string(spec.width) + " x " + std::to_string(spec.height));
+                              std::to_string(image.width) + " x " + std::to_string(image.height));
   }
-  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    throw DataError(path, "cannot read the sky image's pixels: " + input->geterror());
-  }
-  const int w = spec.width, h = spec.height, n = spec.nchannels;
+  if (!image.read) throw DataError(path, "cannot read the sky image's pixels: " + image.error);
+  const std::vector<float>& pixels = image.pixels;
+  const int w = image.width, h = image.height, n = image.channels;
   return from_function(size, channels, [&](const glm::dvec3& d, float* out) {
     const double azimuth = std::atan2(d.x, d.y);  // clockwise from north
     const double zenith = std::acos(std::clamp(d.z, -1.0, 1.0));
