@@ -4,6 +4,7 @@
 #include "app/stop_signals.hpp"
 #include "core/error.hpp"
 #include "core/frame_selection.hpp"
+#include "core/image_files.hpp"
 #include "core/log.hpp"
 #include "scene/scene_reader.hpp"
 #include "data-prep/progress.hpp"
@@ -250,6 +251,8 @@ void render_command(const RenderRequest& request, std::ostream& out) {
   if (request.resume && !request.write) throw InputError("littoral render: --resume needs --out DIR, not --no-write");
   Scene scene = read_scene(request.scene_file);
   const FrameRange selected = frames_to_render(scene, request);  // before preparing any terrain
+  // The image library loads while the terrain and the GL context are prepared.
+  if (request.write && selected.size() > 0) image_files::load_in_background();
   Session session(std::move(scene), [&] { return make_context(request.platform); }, request.quiet);
   if (request.write) create_output_directory(request.out_dir);
   if (selected.size() == 0) log::info("this shard has no frames to render");

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
+#include <thread>
 
 namespace littoral::image_files {
 namespace {
@@ -44,6 +45,19 @@ const ImageCodec& load_codec(const std::vector<std::string>& paths) {
 const ImageCodec& codec() {
   static const ImageCodec& loaded = load_codec(module_candidates());
   return loaded;
+}
+
+void load_in_background() {
+  struct Loader {
+    std::thread thread{[] {
+      try {
+        codec();
+      } catch (const std::exception&) {  // told again by the first real use
+      }
+    }};
+    ~Loader() { thread.join(); }  // at exit, after the load
+  };
+  static Loader loader;
 }
 
 }  // namespace littoral::image_files

@@ -58,6 +58,9 @@ class ImageCodec {
 // The module's codec, loaded on the first call; throws RuntimeFailure naming every place looked
 // in when the module cannot be loaded.
 const ImageCodec& codec();
+// Loads the module on a thread of its own, for a command that will write images to start
+// without waiting for it (a load that fails is reported by the first codec() call).
+void load_in_background();
 // The codec of the first of `paths` that loads (what codec() does once, with its own places).
 const ImageCodec& load_codec(const std::vector<std::string>& paths);
 
