@@ -23,8 +23,9 @@
 // (its coarser level fills its square), the thread reopens the package's files and the level is
 // retried after a delay that doubles from 0.25 s to 4 s, and the warning and the recovery are
 // logged once per outage (it ends when no read has failed for 5 s after every level read again:
-// GDAL's caches answer some reads while the server is still away). A layer's coarsest level that cannot be read keeps drawing its last
-// texels (at its far edge a strip may be stale) unless it never had any: then the error stands.
+// GDAL's caches answer some reads while the server is still away). A layer's coarsest level
+// that cannot be read keeps drawing its last texels (at its far edge a strip may be stale)
+// unless it never had any: then the error stands.
 // Plain C++ (threads), no GL.
 
 #include "clipmap/level_store.hpp"
