@@ -5,7 +5,6 @@
 #include "core/error.hpp"
 #include "core/image_files.hpp"
 
-
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -4,7 +4,6 @@
 #include "core/error.hpp"
 #include "core/image_files.hpp"
 
-
 #include <glm/geometric.hpp>
 
 #include <algorithm>
