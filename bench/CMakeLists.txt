@@ -26,3 +26,7 @@ littoral_apply_warnings(bench_vessel)
 add_executable(bench_points points_bench.cpp)
 target_link_libraries(bench_points PRIVATE littoral::points littoral::output)
 littoral_apply_warnings(bench_points)
+
+add_executable(bench_sky_irradiance sky_irradiance_bench.cpp)
+target_link_libraries(bench_sky_irradiance PRIVATE littoral::radiometry)
+littoral_apply_warnings(bench_sky_irradiance)

@@ -129,6 +129,7 @@ littoral_test(ocean_test SOURCES ocean/spectrum_test.cpp ocean/sea_state_test.cp
   ocean/cascade_test.cpp ocean/ocean_surface_test.cpp DEPENDS littoral::ocean)
 littoral_test(radiometry_test SOURCES radiometry/planck_test.cpp radiometry/fresnel_test.cpp
               radiometry/atmosphere_test.cpp radiometry/sky_map_test.cpp
+              radiometry/sky_irradiance_test.cpp
               DEPENDS littoral::radiometry OpenImageIO::OpenImageIO)
 littoral_test(lcc_test SOURCES lcc/material_table_test.cpp lcc/infrared_test.cpp lcc/region_texture_test.cpp
               DEPENDS littoral::lcc littoral::dataprep OpenImageIO::OpenImageIO)

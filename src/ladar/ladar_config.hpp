@@ -24,6 +24,13 @@ struct LadarConfig {
   double scale_height_m = 1200.0;            // of the extinction (aerosol)
   std::optional<std::filesystem::path> atmosphere_table;  // CSV (radiometry/atmosphere.hpp)
   double default_reflectance = 0.3;          // Lambertian, where the terrain has no class
+  // The passive background's sky (passive_background.hpp): the thermal sky's hemispherical
+  // emissivity in the filter band (none: the [infrared] band's the line falls in), daylight's
+  // diffuse-to-direct ratio on a level surface, or a latitude-longitude map of the sky's
+  // in-band radiance that replaces both.
+  std::optional<double> sky_emissivity;
+  double sky_diffuse_ratio = 0.1;
+  std::optional<std::filesystem::path> sky_map;
   LadarNoise noise = LadarNoise::kGaussian;
   double noise_sigma_w_m2 = 2.0e-8;          // sigma2: irradiance noise at the aperture
   double threshold_w_m2 = 1.0e-7;            // detection threshold on the total irradiance

@@ -94,6 +94,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
     for (EchoImages* echo : {&images.first, &images.strongest, &images.last}) allocate(*echo, detectors);
   }
   const geo::PixelRays pixel_ray(grid, pose);
+  std::vector<PassiveTerms> row_passive(static_cast<std::size_t>(detector.height_px));
   parallel_for(static_cast<std::size_t>(detector.height_px), [&](std::size_t row) {
     std::array<SampleSignal, 64> signals;
     std::array<SampleLabel, 64> labels;
@@ -127,6 +128,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
       images.range_m[pixel] = reading.range_m;
       images.intensity[pixel] = reading.intensity_w_m2;
       images.passive[pixel] = reading.passive_w_m2;
+      row_passive[row] += reading.passive;
       images.valid[pixel] = reading.valid ? 1.0f : 0.0f;
       images.returns[pixel] = static_cast<float>(reading.returns);
       if (!reading.valid) continue;
@@ -141,6 +143,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
       }
     }
   });
+  for (const PassiveTerms& terms : row_passive) images.passive_sum += terms;  // in row order
   return images;
 }
 

@@ -2,6 +2,8 @@
 // The flash ladar's images of one frame (ladar_frame.hpp), at the detector resolution, row 0
 // the top row: what the signal model measured per detector. Plain data.
 
+#include "ladar/passive_background.hpp"
+
 #include <vector>
 
 namespace littoral::ladar {
@@ -33,6 +35,7 @@ struct LadarImages {
   std::vector<float> returns;       // detected returns per detector (0 where none)
   EchoImages chosen;                // the return in range_m
   EchoImages first, strongest, last;  // with subsamples > 1
+  PassiveTerms passive_sum;         // the passive image's sum over detectors, by source
 
   bool empty() const { return range_m.empty(); }
   bool has_returns() const { return !first_m.empty(); }

@@ -34,6 +34,10 @@ LadarSummary ladar_summary(const SignalModel& model, const geo::PinholeIntrinsic
   s.detected_fraction = static_cast<double>(s.detected_pixels) / pixels;
   s.mean_intensity_w_m2 = intensity / pixels;
   s.mean_passive_w_m2 = passive / pixels;
+  const PassiveTerms& sum = images.passive_sum;
+  s.mean_passive = {sum.sun / pixels, sum.sky / pixels, sum.emission / pixels, sum.path / pixels};
+  s.air_band_radiance_w_m2_sr = model.background().air_radiance();
+  s.sky_irradiance_level_w_m2 = model.background().sky_irradiance(glm::dvec3(0.0, 0.0, 1.0));
   return s;
 }
 

@@ -45,6 +45,10 @@ struct LadarSummary {
   double detected_fraction = 0.0;
   double mean_intensity_w_m2 = 0.0;
   double mean_passive_w_m2 = 0.0;
+  PassiveTerms mean_passive;  // by source: sun, sky, emission, path
+  // Derived: the air's radiance in the filter band, the sky's irradiance on a level surface.
+  double air_band_radiance_w_m2_sr = 0.0;
+  double sky_irradiance_level_w_m2 = 0.0;
 };
 
 LadarSummary ladar_summary(const SignalModel& model, const geo::PinholeIntrinsics& detector,

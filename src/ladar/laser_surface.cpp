@@ -32,7 +32,7 @@ const LaserMaterial& LaserSurfaces::material(int class_code) const {
 double LaserSurfaces::lobe(const LaserMaterial& m, double cos_half, double cos_light_half) const {
   double value = m.diffuse / std::numbers::pi;
   if (m.specular > 0.0 && cos_half > 0.0) {
-    const double fresnel = m.water ? water_.reflectance(std::clamp(cos_light_half, 0.0, 1.0)) : 1.0;
+    const double fresnel = specular_fresnel(m, cos_light_half);
     value += m.specular * fresnel * (m.shininess + 8.0) / (8.0 * std::numbers::pi) *
              std::pow(cos_half, m.shininess);
   }
@@ -55,6 +55,10 @@ double LaserSurfaces::brdf(int class_code, const glm::dvec3& n, const glm::dvec3
 
 double LaserSurfaces::monostatic_brdf(int class_code, double cos_incidence) const {
   return lobe(material(class_code), cos_incidence, 1.0);
+}
+
+double LaserSurfaces::specular_fresnel(const LaserMaterial& m, double cos_incidence) const {
+  return m.water ? water_.reflectance(std::clamp(cos_incidence, 0.0, 1.0)) : 1.0;
 }
 
 LaserMaterial LaserSurfaces::varied(int class_code, double variation) const {

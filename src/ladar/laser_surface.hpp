@@ -44,13 +44,16 @@ class LaserSurfaces {
   double monostatic_brdf(int class_code, double cos_incidence) const;
   double monostatic_brdf(const lcc::SurfaceBlend& blend, double cos_incidence) const;
 
+  // The class's material with its diffuse reflectance at region variation v.
+  LaserMaterial varied(int class_code, double variation) const;
+  // The weight of the specular lobe's reflection for cos(incidence) on the microfacet: water's
+  // Fresnel reflectance at the line, 1 for land.
+  double specular_fresnel(const LaserMaterial& m, double cos_incidence) const;
+
  private:
   double lobe(const LaserMaterial& m, double cos_half, double cos_light_half) const;
   double half_vector_lobe(const LaserMaterial& m, const glm::dvec3& n, const glm::dvec3& l,
                           const glm::dvec3& v) const;
-  // The class's material with its diffuse reflectance at region variation v.
-  LaserMaterial varied(int class_code, double variation) const;
-
   std::vector<LaserMaterial> by_code_;  // index: class code
   LaserMaterial default_;
   radiometry::FresnelTable water_;

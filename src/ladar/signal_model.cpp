@@ -18,14 +18,32 @@ constexpr double kSunTemperatureK = 5772.0;
 constexpr double kSunRadiusM = 6.957e8;
 constexpr double kAstronomicalUnitM = 1.495978707e11;
 constexpr std::size_t kMaxSamples = 64;  // subsamples <= 8
+constexpr int kSkyMapFace = 32;          // texels a side of a user's sky map, resampled
 
-radiometry::SlantPath make_atmosphere(const LadarConfig& config) {
+double filter_lo_m(const LadarConfig& c) { return (c.wavelength_um - 0.5e-3 * c.filter_width_nm) * 1e-6; }
+double filter_hi_m(const LadarConfig& c) { return (c.wavelength_um + 0.5e-3 * c.filter_width_nm) * 1e-6; }
+
+// Beer-Lambert's path radiance is the air's own band radiance: (1 - T) B_filter(T_air).
+radiometry::SlantPath make_atmosphere(const LadarConfig& config, double air_temperature_k) {
   if (config.atmosphere_table) {
     return radiometry::SlantPath(radiometry::AtmosphereTable::read_csv(*config.atmosphere_table));
   }
-  return radiometry::SlantPath(
-      radiometry::BeerLambert{config.extinction_per_km / 1000.0, config.scale_height_m, 0.0});
+  return radiometry::SlantPath(radiometry::BeerLambert{
+      config.extinction_per_km / 1000.0, config.scale_height_m,
+      radiometry::band_radiance(filter_lo_m(config), filter_hi_m(config), air_temperature_k)});
 }
+
+// The scene's conditions with the ladar's own sky keys on top.
+BackgroundConditions with_sky_keys(BackgroundConditions b, const LadarConfig& config) {
+  if (config.sky_emissivity) b.sky_emissivity = *config.sky_emissivity;
+  b.sky_diffuse_ratio = config.sky_diffuse_ratio;
+  if (config.sky_map && !b.sky) {
+    b.sky = std::make_shared<const radiometry::SkyMap>(
+        radiometry::SkyMap::from_lat_long(*config.sky_map, kSkyMapFace, 1));
+  }
+  return b;
+}
+
 
 double sun_band_irradiance(double wavelength_m, double filter_width_m) {
   const double radiance = radiometry::band_radiance(wavelength_m - 0.5 * filter_width_m,
@@ -38,7 +56,7 @@ double sun_band_irradiance(double wavelength_m, double filter_width_m) {
 }  // namespace
 
 SignalModel::SignalModel(const geo::CameraConfig& sensor, const LadarConfig& config,
-                         const lcc::MaterialTable& materials)
+                         const lcc::MaterialTable& materials, const BackgroundConditions& background)
     : config_(config),
       near_m_(sensor.near_m),
       max_range_m_(sensor.max_range_m),
@@ -50,7 +68,9 @@ SignalModel::SignalModel(const geo::CameraConfig& sensor, const LadarConfig& con
       photon_energy_j_(radiometry::kPlanck * radiometry::kLightSpeed /
                        (config_.wavelength_um * 1e-6)),
       surfaces_(materials, config_.wavelength_um * 1e-6, config_.default_reflectance),
-      atmosphere_(make_atmosphere(config_)) {}
+      atmosphere_(make_atmosphere(config_, background.air_temperature_k)),
+      background_(materials, filter_lo_m(config_), filter_hi_m(config_),
+                  with_sky_keys(background, config_)) {}
 
 double SignalModel::range_resolution_m() const {
   return 0.5 * radiometry::kLightSpeed * config_.pulse_width_ns * 1e-9;
@@ -59,12 +79,19 @@ double SignalModel::range_resolution_m() const {
 SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& beam,
                                  const FrameGeometry& frame) const {
   SampleSignal out;
-  const double eta = config_.optics_transmission;
+  const double scale = config_.optics_transmission * s.solid_angle_sr;  // radiance to W/m^2
   const double z_sensor = frame.sensor_altitude_m;
+  const glm::dvec3& sun = frame.sun_direction_enu;
+  const double sun_elevation = std::asin(std::clamp(sun.z, -1.0, 1.0));
   if (!(s.range_m >= near_m_ && s.range_m <= max_range_m_)) {
-    const double z_end = z_sensor + max_range_m_ * s.direction.z;
-    out.passive_w_m2 =
-        eta * atmosphere_.path(z_sensor, z_end, max_range_m_).path_radiance * s.solid_angle_sr;
+    if (s.direction.z > 0.0) {  // the sky, as the sky map holds it
+      const double level_sun = sun.z > 0.0 ? sun_w_m2_ * sun.z * atmosphere_.sun_transmission(0.0, sun_elevation) : 0.0;
+      out.passive.sky = scale * background_.sky_radiance(s.direction, background_.daylight_radiance(level_sun));
+    } else {
+      const double z_end = z_sensor + max_range_m_ * s.direction.z;
+      out.passive.path = scale * atmosphere_.path(z_sensor, z_end, max_range_m_).path_radiance;
+    }
+    out.passive_w_m2 = out.passive.total();
     return out;
   }
   const double range = s.range_m;
@@ -74,20 +101,22 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
   out.range_m = range;
   const double cos_incidence = glm::dot(s.normal, to_sensor);
   if (cos_incidence > 0.0) {
-    out.laser_w_m2 = eta * beam.intensity_w_sr(s.direction) *
+    out.laser_w_m2 = config_.optics_transmission * beam.intensity_w_sr(s.direction) *
                      surfaces_.monostatic_brdf(s.blend, cos_incidence) * cos_incidence *
                      s.solid_angle_sr * path.transmission * path.transmission / (range * range);
   }
-  double surface_radiance = 0.0;
-  const glm::dvec3& sun = frame.sun_direction_enu;
+  PassiveTerms leaving;
   const double cos_sun = glm::dot(s.normal, sun);
-  if (sun.z > 0.0 && cos_sun > 0.0 && cos_incidence > 0.0) {
-    const double elevation = std::asin(std::clamp(sun.z, -1.0, 1.0));
-    surface_radiance = sun_w_m2_ * atmosphere_.sun_transmission(z_target, elevation) * cos_sun *
-                       surfaces_.brdf(s.blend, s.normal, sun, to_sensor);
+  const double sun_here = sun.z > 0.0 ? sun_w_m2_ * atmosphere_.sun_transmission(z_target, sun_elevation) : 0.0;
+  if (cos_sun > 0.0 && cos_incidence > 0.0) {
+    leaving.sun = sun_here * cos_sun * surfaces_.brdf(s.blend, s.normal, sun, to_sensor);
   }
-  out.passive_w_m2 =
-      eta * (surface_radiance * path.transmission + path.path_radiance) * s.solid_angle_sr;
+  background_.add_surface(surfaces_, s.blend, s.normal, s.direction,
+                          background_.daylight_radiance(sun_here * std::max(0.0, sun.z)), leaving);
+  const double through = scale * path.transmission;
+  out.passive = {through * leaving.sun, through * leaving.sky, through * leaving.emission,
+                 scale * path.path_radiance};
+  out.passive_w_m2 = out.passive.total();
   return out;
 }
 
@@ -161,7 +190,11 @@ std::size_t group_returns(std::span<const SampleSignal> samples, double gap,
 DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, RandomKey key) const {
   LITTORAL_CHECK(!samples.empty() && samples.size() <= kMaxSamples, "1 to 64 samples a detector");
   double passive = 0.0;
-  for (const SampleSignal& s : samples) passive += s.passive_w_m2;
+  PassiveTerms terms;
+  for (const SampleSignal& s : samples) {
+    passive += s.passive_w_m2;
+    terms += s.passive;
+  }
   std::array<Candidate, kMaxSamples> candidates;  // slots [0, count) set below
   std::size_t count = group_returns(samples, range_resolution_m(), candidates);
   if (count == 0) {  // nothing seen: the noise alone may still cross the threshold
@@ -171,6 +204,7 @@ DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, Rando
 
   DetectorReading reading;
   reading.passive_w_m2 = static_cast<float>(passive);
+  reading.passive = terms;
   int first = -1, last = -1, strongest = -1, loudest = 0;
   for (std::size_t k = 0; k < count; ++k) {
     Candidate& c = candidates[k];

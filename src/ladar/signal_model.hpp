@@ -3,9 +3,13 @@
 // and per detector. A sample at range R along unit direction d, seeing a surface of normal n
 // and BRDF f, within solid angle Omega of the focal plane, gives at the receiver aperture
 //   laser    E_L = eta I(phi) f_mono cos(theta_i) Omega T(R)^2 / R^2            (W/m^2)
-//   passive  E_B = eta (E_sun T_sun cos(theta_s) f(s, -d) T(R) + L_path) Omega
+//   passive  E_B = eta ((L_sun + L_sky + L_emit) T(R) + L_path) Omega,
+//            L_sun = E_sun T_sun cos(theta_s) f(s, -d)
 // (I: beam intensity, beam.hpp; eta: optics transmission; T, L_path: the in-band atmosphere;
-// E_sun: the sun's in-band irradiance, a 5772 K blackbody at 1 au). Over a Lambertian plate
+// E_sun: the sun's in-band irradiance, a 5772 K blackbody at 1 au; L_sky and L_emit, the sky
+// reflected and the surface's own emission, passive_background.hpp; a ray that meets no surface
+// sees the sky's radiance above the horizon, the path radiance out to the maximum range below
+// it; the path radiance in Beer-Lambert mode is (1 - T) B_filter(T_air)). Over a Lambertian plate
 // this is the ladar range equation P = P_t rho A cos(theta) T^2 / (pi R^2) per unit beam.
 // A detector gathers its n x n samples into returns (range bins c tau / 2 deep, each from its
 // nearest sample: one return at the bin's signal-weighted mean range), adds the
@@ -20,6 +24,7 @@
 #include "ladar/ladar_config.hpp"
 #include "ladar/beam.hpp"
 #include "ladar/laser_surface.hpp"
+#include "ladar/passive_background.hpp"
 #include "radiometry/atmosphere.hpp"
 
 #include <glm/vec3.hpp>
@@ -43,6 +48,7 @@ struct SampleSignal {
   double range_m = NAN;   // NaN: no surface
   double laser_w_m2 = 0.0;
   double passive_w_m2 = 0.0;
+  PassiveTerms passive{};  // passive_w_m2 by source
   int tag = -1;           // the caller's label of the sample; a return carries its dominant
                           // sample's (the one giving most of its laser signal)
 };
@@ -66,6 +72,7 @@ struct DetectorReading {
                                 // candidate when nothing is detected); Gaussian noise can
                                 // make it negative
   float passive_w_m2 = 0.0f;    // the noise-free passive background of the detector
+  PassiveTerms passive;         // passive_w_m2 by source
   bool valid = false;
   int returns = 0;              // detected returns
   Echo chosen, first, strongest, last;  // with valid; the same return may fill several
@@ -82,10 +89,11 @@ inline constexpr std::uint64_t kLadarNoiseStream = 0x6c616461722d6e6fULL;  // "l
 
 class SignalModel {
  public:
-  // The ladar `config` at a camera of `sensor`'s field of view and clip distances. Throws
-  // DataError for a broken atmosphere table.
+  // The ladar `config` at a camera of `sensor`'s field of view and clip distances, under the
+  // scene's `background` (the config's sky keys override it). Throws DataError for a broken
+  // atmosphere table or sky map.
   SignalModel(const geo::CameraConfig& sensor, const LadarConfig& config,
-              const lcc::MaterialTable& materials);
+              const lcc::MaterialTable& materials, const BackgroundConditions& background = {});
 
   const LadarConfig& config() const { return config_; }
   double peak_power_w() const { return peak_power_w_; }
@@ -95,6 +103,7 @@ class SignalModel {
   double sun_band_irradiance_w_m2() const { return sun_w_m2_; }
   const LaserSurfaces& surfaces() const { return surfaces_; }
   const radiometry::SlantPath& atmosphere() const { return atmosphere_; }
+  const PassiveBackground& background() const { return background_; }
 
   GaussianBeam beam(const glm::dvec3& axis_enu) const {
     return GaussianBeam(peak_power_w_, beam_sigma_rad_, axis_enu);
@@ -122,6 +131,7 @@ class SignalModel {
   double peak_power_w_, beam_sigma_rad_, aperture_area_m2_, sun_w_m2_, photon_energy_j_;
   LaserSurfaces surfaces_;
   radiometry::SlantPath atmosphere_;
+  PassiveBackground background_;
 };
 
 // A Poisson deviate of mean `mean` >= 0 from the counter-based stream `key` (draws from

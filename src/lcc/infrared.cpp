@@ -18,20 +18,6 @@ constexpr double kSunTemperatureK = 5772.0;
 constexpr int kSkyFace = 32;  // texels a side of the procedural sky's faces
 constexpr double kSunAngularRadius = 6.957e8 / 1.495978707e11;
 
-// The quartic through values at x = -1, -1/2, 0, 1/2, 1, at x.
-double lagrange5(const std::array<double, 5>& value, double x) {
-  double sum = 0.0;
-  for (int i = 0; i < 5; ++i) {
-    const double xi = -1.0 + 0.5 * i;
-    double term = value[static_cast<std::size_t>(i)];
-    for (int j = 0; j < 5; ++j) {
-      if (j != i) term *= (x - (-1.0 + 0.5 * j)) / (xi - (-1.0 + 0.5 * j));
-    }
-    sum += term;
-  }
-  return sum;
-}
-
 // The band's procedural clear sky (radiometry/sky_map.hpp).
 std::shared_ptr<const radiometry::SkyMap> procedural_sky(const radiometry::SpectralBand& band,
                                                          double air_temperature_k, double emissivity) {
@@ -121,7 +107,7 @@ double InfraredBand::surface_radiance(int class_code, double cos_view, double co
     emissivity = water_.emissivity(std::clamp(cos_view, 0.0, 1.0));
     emitted = emissivity * c.planck;
   } else if (variation != 0.0 && c.temperature_contrast_k > 0.0) {  // B(T + c v)
-    emitted = emissivity * lagrange5(c.varied_planck, std::clamp(variation, -1.0, 1.0));
+    emitted = emissivity * radiometry::quartic_through_nodes(c.varied_planck, std::clamp(variation, -1.0, 1.0));
   }
   double reflected = c.water && water_sky ? *water_sky : sky_;
   if (cos_sun > 0.0) reflected += sun_at_ground_ * cos_sun / std::numbers::pi;

@@ -6,6 +6,7 @@
 #include "radiometry/planck.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -62,8 +63,16 @@ double MaterialProperties::emissivity(const radiometry::SpectralBand& band) cons
 }
 
 double MaterialProperties::laser_reflectance(double wavelength_m) const {
-  const double f = std::clamp((wavelength_m - 1.064e-6) / (1.55e-6 - 1.064e-6), 0.0, 1.0);
-  return reflectance_1064 + f * (reflectance_1550 - reflectance_1064);
+  // Piecewise linear in wavelength through the two laser lines and, by Kirchhoff, the thermal
+  // bands' 1 - emissivity at 4 and 10 um (a 3.8 or 10.6 um line reflects as the ground emits).
+  constexpr std::array<double, 4> kNodes{1.064e-6, 1.55e-6, 4.0e-6, 10.0e-6};
+  const std::array<double, 4> values{reflectance_1064, reflectance_1550, 1.0 - emissivity_mwir,
+                                     1.0 - emissivity_lwir};
+  const double w = std::clamp(wavelength_m, kNodes.front(), kNodes.back());
+  std::size_t k = 0;
+  while (k + 2 < kNodes.size() && w > kNodes[k + 1]) ++k;
+  const double f = (w - kNodes[k]) / (kNodes[k + 1] - kNodes[k]);
+  return values[k] + f * (values[k + 1] - values[k]);
 }
 
 MaterialTable MaterialTable::parse(std::string_view csv, const std::string& source) {

@@ -38,6 +38,8 @@ struct MaterialProperties {
 
   double temperature(double sun_elevation_deg) const;
   double emissivity(const radiometry::SpectralBand& band) const;  // MWIR or LWIR band
+  // Diffuse reflectance at a laser line: the 1.064 and 1.55 um columns, and beyond them towards
+  // 1 - emissivity of the MWIR (at 4 um) and LWIR (at 10 um) bands.
   double laser_reflectance(double wavelength_m) const;
 };
 

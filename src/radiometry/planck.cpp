@@ -102,4 +102,17 @@ double brightness_temperature(double lo_m, double hi_m, double radiance) {
   return t;
 }
 
+double quartic_through_nodes(const std::array<double, 5>& values, double v) {
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const double vi = -1.0 + 0.5 * i;
+    double term = values[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 5; ++j) {
+      if (j != i) term *= (v - (-1.0 + 0.5 * j)) / (vi - (-1.0 + 0.5 * j));
+    }
+    sum += term;
+  }
+  return sum;
+}
+
 }  // namespace littoral::radiometry

@@ -6,6 +6,8 @@
 // costs a few dozen operations, and stays finite from 1 K to 6000 K and beyond: a radiance too
 // small for a double is 0, never NaN or inf. CODATA 2018 constants. Plain C++.
 
+#include <array>
+
 namespace littoral::radiometry {
 
 inline constexpr double kPlanck = 6.62607015e-34;      // J s
@@ -24,5 +26,9 @@ double band_radiance(double lo_m, double hi_m, double temperature_k);
 // The temperature whose band radiance is `radiance` (inverse of band_radiance, by Newton on
 // log radiance): the brightness temperature of an IR measurement.
 double brightness_temperature(double lo_m, double hi_m, double radiance);
+
+// How the passes vary a class's band radiance across its region, B(T + c v) for v in [-1, 1]:
+// the quartic through its values at the five nodes v = -1, -1/2, 0, 1/2, 1, evaluated at v.
+double quartic_through_nodes(const std::array<double, 5>& values, double v);
 
 }  // namespace littoral::radiometry

@@ -50,6 +50,15 @@ glm::dvec3 SkyMap::texel_direction(int face, int i, int j, int size) {
   return glm::normalize(d);
 }
 
+double SkyMap::texel_solid_angle(int i, int j, int size) {
+  // The solid angle the face's corner rectangle [0, x] x [0, y] (at unit distance) subtends is
+  // atan(x y / sqrt(1 + x^2 + y^2)); a texel is the signed sum over its four corners.
+  const auto corner = [](double x, double y) { return std::atan2(x * y, std::sqrt(1.0 + x * x + y * y)); };
+  const double x0 = 2.0 * i / size - 1.0, x1 = 2.0 * (i + 1) / size - 1.0;
+  const double y0 = 2.0 * j / size - 1.0, y1 = 2.0 * (j + 1) / size - 1.0;
+  return corner(x1, y1) - corner(x0, y1) - corner(x1, y0) + corner(x0, y0);
+}
+
 SkyMap SkyMap::from_function(int size, int channels,
                              const std::function<void(const glm::dvec3&, float*)>& f) {
   LITTORAL_CHECK(size >= 2 && channels >= 1 && channels <= 4, "a sky map of 2+ texels, 1-4 channels");

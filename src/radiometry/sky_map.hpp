@@ -41,6 +41,8 @@ class SkyMap {
 
   // The unit direction through texel centre (i, j) of face k.
   static glm::dvec3 texel_direction(int face, int i, int j, int size);
+  // The exact solid angle (sr) of texel (i, j) of any face: the six faces' texels sum to 4 pi.
+  static double texel_solid_angle(int i, int j, int size);
 
  private:
   int size_ = 0;

@@ -156,10 +156,22 @@ output::FrameImages FrameRenderer::draw_through_lens(const SensorView& view, Sen
   return output::remap_through_lens(draw(base, frame), base.intrinsics, view.intrinsics);
 }
 
+// The scene's air and sun for a ladar; a ladar without its own sky emissivity takes the
+// [infrared] band's its line falls in (MWIR below 6 um, else LWIR: at 1-2 um the air's own
+// radiance is negligible whichever).
 const ladar::SignalModel& FrameRenderer::ladar_model(const SensorConfig& sensor) {
   auto found = ladars_.find(sensor.name);
   if (found == ladars_.end()) {
-    found = ladars_.emplace(sensor.name, ladar::SignalModel(sensor, *sensor.ladar, world_->appearance().materials))
+    const lcc::InfraredConfig& ir = world_->scene().infrared;
+    LadarConfig config = *sensor.ladar;
+    const bool mwir = config.wavelength_um >= 3.0 && config.wavelength_um < 6.0;
+    if (!config.sky_emissivity) config.sky_emissivity = mwir ? ir.sky_emissivity_mwir : ir.sky_emissivity_lwir;
+    ladar::BackgroundConditions background;
+    background.air_temperature_k = ir.air_temperature_k;
+    background.sun_direction_enu = lighting_.sun_direction_enu;
+    found = ladars_
+                .emplace(sensor.name, ladar::SignalModel(sensor, config, world_->appearance().materials,
+                                                         background))
                 .first;
   }
   return found->second;

@@ -37,6 +37,12 @@ LadarConfig read_ladar(TomlTableReader& table, const std::filesystem::path& scen
         table, "atmosphere_table", "a CSV atmosphere table (docs/scene-file.md)", scene_dir);
   }
   ladar.default_reflectance = table.number_or("default_reflectance", 0.3, {0.0, 1.0, ""});
+  ladar.sky_emissivity = table.optional_number("sky_emissivity", {0.0, 1.0, ""});
+  ladar.sky_diffuse_ratio = table.number_or("sky_diffuse_ratio", 0.1, {0.0, 10.0, ""});
+  if (table.has("sky_map")) {
+    ladar.sky_map = existing_file(
+        table, "sky_map", "a latitude-longitude image of the sky's in-band radiance", scene_dir);
+  }
   ladar.noise = static_cast<LadarNoise>(table.choice("noise", kNoiseNames, 0));
   ladar.noise_sigma_w_m2 = table.number_or("noise_sigma_w_m2", 2.0e-8, {0.0, 1.0e6, "W/m^2"});
   ladar.threshold_w_m2 = table.number_or("threshold_w_m2", 1.0e-7, {0.0, 1.0e6, "W/m^2"});

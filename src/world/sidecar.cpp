@@ -179,6 +179,12 @@ json ladar_record(const ladar::LadarSummary& s) {
                      {"range_sigma_m", c.range_sigma_m},
                      {"subsamples", c.subsamples},
                      {"range_return", return_name(c.range_return)}};
+  if (c.sky_map) {
+    parameters["sky_map"] = c.sky_map->string();
+  } else {
+    parameters["sky_emissivity"] = c.sky_emissivity ? json(*c.sky_emissivity) : json();
+    parameters["sky_diffuse_ratio"] = c.sky_diffuse_ratio;
+  }
   if (c.atmosphere_table) {
     parameters["atmosphere_table"] = c.atmosphere_table->string();
   } else {
@@ -195,12 +201,19 @@ json ladar_record(const ladar::LadarSummary& s) {
             {"range_resolution_m", s.range_resolution_m},
             {"aperture_area_m2", s.aperture_area_m2},
             {"sun_band_irradiance_w_m2", s.sun_band_irradiance_w_m2},
+            {"air_band_radiance_w_m2_sr", s.air_band_radiance_w_m2_sr},
+            {"sky_irradiance_level_w_m2", s.sky_irradiance_level_w_m2},
             {"detection_range_m_30pct_lambertian", range ? json(*range) : json()}}},
           {"statistics",
            {{"detected_pixels", s.detected_pixels},
             {"detected_fraction", s.detected_fraction},
             {"mean_intensity_w_m2", s.mean_intensity_w_m2},
-            {"mean_passive_w_m2", s.mean_passive_w_m2}}}};
+            {"mean_passive_w_m2", s.mean_passive_w_m2},
+            {"mean_passive_by_source_w_m2",
+             {{"sun", s.mean_passive.sun},
+              {"sky", s.mean_passive.sky},
+              {"emission", s.mean_passive.emission},
+              {"path", s.mean_passive.path}}}}}};
 }
 
 }  // namespace

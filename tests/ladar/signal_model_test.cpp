@@ -1,5 +1,7 @@
 // The ladar signal model against closed forms: the range equation over a Lambertian plate,
-// two-way Beer-Lambert, the cosine law, water's Fresnel lobe, the sun's in-band background;
+// two-way Beer-Lambert, the cosine law, water's Fresnel lobe, the sun's in-band background, the
+// passive background's sky (rho L under a uniform sky), emission (the Planck band integral of a
+// blackbody plate) and path radiance (B(T_air) as the transmission goes to 0);
 // detection probability against the Gaussian tail Q((T - S) / sigma2), range noise against
 // sigma3, Poisson counts; the extremes (grazing, zero and beyond-maximum range, sigma = 0,
 // threshold 0) stay finite and documented; returns split at the range resolution.
@@ -9,6 +11,7 @@
 #include "lcc/material_class.hpp"
 #include "radiometry/fresnel.hpp"
 #include "radiometry/planck.hpp"
+#include "radiometry/sky_map.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -83,7 +86,10 @@ TEST(SignalModelTest, LambertianPlateFollowsTheRangeEquation) {
     const double expected = 0.7 * beam.on_axis_intensity_w_sr() * 0.3 / kPi * kPixel / (range * range);
     EXPECT_NEAR(s.laser_w_m2, expected, 1e-12 * expected) << range;
     EXPECT_EQ(s.range_m, range);
-    EXPECT_EQ(s.passive_w_m2, 0.0);  // night, no path radiance
+    // Night, no path radiance: the plate's own emission and the thermal sky it reflects, at
+    // 1064 nm some e-47 of their peaks.
+    EXPECT_LT(s.passive_w_m2, 1e-20);
+    EXPECT_EQ(s.passive.sun + s.passive.path, 0.0);
   }
 }
 
@@ -176,9 +182,87 @@ TEST(SignalModelTest, SunlitPlateGivesTheInBandSolarBackground) {
   FrameGeometry noon = night();
   noon.sun_direction_enu = kUp;
   const SampleSignal s = model.sample(plate(1000.0), model.beam(kDown), noon);
-  EXPECT_NEAR(s.passive_w_m2, sun * 0.3 / kPi * kPixel, 1e-9 * s.passive_w_m2);
+  EXPECT_NEAR(s.passive.sun, sun * 0.3 / kPi * kPixel, 1e-9 * s.passive.sun);
+  // Scattered daylight: a uniform sky whose level irradiance is the diffuse ratio times the sun's.
+  EXPECT_NEAR(s.passive.sky, 0.1 * s.passive.sun, 1e-6 * s.passive.sun);
+  EXPECT_NEAR(s.passive_w_m2, s.passive.total(), 1e-12 * s.passive_w_m2);
   // The laser return does not depend on the sun.
   EXPECT_EQ(s.laser_w_m2, model.sample(plate(1000.0), model.beam(kDown), night()).laser_w_m2);
+}
+
+std::shared_ptr<const radiometry::SkyMap> uniform_sky(double radiance) {
+  return std::make_shared<const radiometry::SkyMap>(radiometry::SkyMap::from_function(
+      16, 1, [&](const glm::dvec3&, float* out) { out[0] = static_cast<float>(radiance); }));
+}
+
+TEST(SignalModelTest, LambertianPlateUnderAUniformSkyReflectsRhoTimesItsRadiance) {
+  LadarConfig config = noiseless();
+  config.optics_transmission = 0.8;
+  BackgroundConditions background;
+  background.sky = uniform_sky(2.5);  // W m^-2 sr^-1 in the filter band
+  const SignalModel model(sensor_with(config), config, materials(), background);
+  const SampleSignal level = model.sample(plate(800.0), model.beam(kDown), night());
+  EXPECT_NEAR(level.passive.sky, 0.8 * 0.3 * 2.5 * kPixel, 1e-6 * level.passive.sky);
+  // Tilted by 60 degrees it sees three quarters of the sky: (1 + cos 60) / 2.
+  const glm::dvec3 tilted(std::sin(kPi / 3.0), 0.0, std::cos(kPi / 3.0));
+  const SampleSignal s = model.sample(plate(800.0, tilted), model.beam(kDown), night());
+  EXPECT_NEAR(s.passive.sky, 0.75 * 0.8 * 0.3 * 2.5 * kPixel, 1e-6 * s.passive.sky);
+  // A ray that meets nothing above the horizon sees the sky itself.
+  SurfaceSample up = plate(NAN);
+  up.direction = glm::normalize(glm::dvec3(0.0, 1.0, 1.0));
+  EXPECT_NEAR(model.sample(up, model.beam(kDown), night()).passive.sky, 0.8 * 2.5 * kPixel, 1e-6 * kPixel);
+}
+
+TEST(SignalModelTest, BlackbodyPlateEmitsThePlanckBandIntegral) {
+  LadarConfig config = noiseless();
+  config.wavelength_um = 10.6;
+  config.filter_width_nm = 100.0;
+  config.default_reflectance = 0.0;  // no class: Lambertian of reflectance 0, a blackbody
+  config.sky_emissivity = 0.0;
+  const SignalModel model(sensor_with(config), config, materials());
+  SurfaceSample s = plate(600.0);
+  s.blend.temperature_k = 300.0;
+  const double planck = radiometry::band_radiance(10.55e-6, 10.65e-6, 300.0);
+  const SampleSignal signal = model.sample(s, model.beam(kDown), night());
+  EXPECT_NEAR(signal.passive.emission, planck * kPixel, 1e-9 * planck * kPixel);
+  EXPECT_NEAR(signal.passive_w_m2, planck * kPixel, 1e-9 * planck * kPixel);  // nothing else
+  // About 1.0 W m^-2 sr^-1: 300 K peaks near 9.7 um at ~9.9 W m^-2 sr^-1 um^-1.
+  EXPECT_GT(planck, 0.9);
+  EXPECT_LT(planck, 1.0);
+  // A class emits (1 - rho_d - k_s) B at its own temperature model (sand at night).
+  const int sand = static_cast<int>(lcc::Material::kSand);
+  const lcc::MaterialProperties& row = *materials().find(sand);
+  const SampleSignal grain = model.sample(plate(600.0, kUp, sand), model.beam(kDown), night());
+  const double night_elevation = std::asin(-0.2 / std::sqrt(1.04)) * 180.0 / kPi;
+  const double expected = (1.0 - row.laser_reflectance(10.6e-6) - row.specular) *
+                          radiometry::band_radiance(10.55e-6, 10.65e-6, row.temperature(night_elevation));
+  EXPECT_NEAR(grain.passive.emission, expected * kPixel, 1e-6 * expected * kPixel);
+}
+
+TEST(SignalModelTest, BeerLambertPathRadianceTendsToTheAirsBandRadiance) {
+  LadarConfig config = noiseless();
+  config.wavelength_um = 10.6;
+  config.filter_width_nm = 100.0;
+  config.scale_height_m = 1.0e5;
+  BackgroundConditions background;
+  background.air_temperature_k = 280.0;
+  const double air = radiometry::band_radiance(10.55e-6, 10.65e-6, 280.0);
+  FrameGeometry level = night();
+  level.sensor_altitude_m = 0.0;
+  SurfaceSample s = plate(2000.0, glm::dvec3(0.0, -1.0, 0.0));
+  s.direction = glm::dvec3(0.0, 1.0, 0.0);  // a horizontal path at sea level
+  for (const double per_km : {0.1, 1.0, 10.0, 100.0}) {
+    config.extinction_per_km = per_km;
+    const SignalModel model(sensor_with(config), config, materials(), background);
+    const SampleSignal signal = model.sample(s, model.beam(kDown), level);
+    const double tau = model.atmosphere().path(0.0, 0.0, 2000.0).transmission;
+    EXPECT_NEAR(signal.passive.path, (1.0 - tau) * air * kPixel, 1e-9 * air * kPixel) << per_km;
+  }
+  // At 100 per km the path is 200 optical depths: the plate is gone, the air alone remains.
+  config.extinction_per_km = 100.0;
+  const SignalModel opaque(sensor_with(config), config, materials(), background);
+  const SampleSignal signal = opaque.sample(s, opaque.beam(kDown), level);
+  EXPECT_NEAR(signal.passive_w_m2, air * kPixel, 1e-12 * air * kPixel);
 }
 
 TEST(SignalModelTest, DetectionRangeOfTheRangeEquation) {

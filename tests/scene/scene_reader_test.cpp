@@ -163,6 +163,12 @@ const BadCase kBadCases[] = {
     {"ladar_missing_table", "height_m = 4000.0 }",
      "height_m = 4000.0 }\n[sensor.ladar]\natmosphere_table = \"modtran.csv\"\n",
      "sensor[0].ladar.atmosphere_table", "atmosphere_table", {"no such file", "modtran.csv"}},
+    {"ladar_sky_emissivity", "height_m = 4000.0 }",
+     "height_m = 4000.0 }\n[sensor.ladar]\nsky_emissivity = 1.5\n", "sensor[0].ladar.sky_emissivity",
+     "sky_emissivity", {"= 1.5", "[0, 1]"}},
+    {"ladar_missing_sky_map", "height_m = 4000.0 }",
+     "height_m = 4000.0 }\n[sensor.ladar]\nsky_map = \"sky.exr\"\n", "sensor[0].ladar.sky_map",
+     "sky_map", {"no such file", "sky.exr"}},
     {"land_cover_region_px", "[[sensor]]", "[land_cover]\nregion_px = 100\n\n[[sensor]]",
      "land_cover.region_px", "region_px", {"= 100", "a power of two in [8, 1024]"}},
     {"land_cover_missing_image", "[[sensor]]",
@@ -272,6 +278,9 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(ladar.range_return, LadarReturn::kStrongest);
   EXPECT_EQ(ladar.subsamples, 2);
   EXPECT_TRUE(ladar.atmosphere_table->is_absolute());
+  EXPECT_DOUBLE_EQ(*ladar.sky_emissivity, 0.6);
+  EXPECT_DOUBLE_EQ(ladar.sky_diffuse_ratio, 0.2);
+  EXPECT_TRUE(ladar.sky_map->is_absolute());
   EXPECT_FALSE(scene.sensors[1].ladar.has_value());
   EXPECT_TRUE(std::filesystem::path(*scene.terrain.bathymetry).is_absolute());
   EXPECT_TRUE(scene.terrain.water_mask.has_value());
