@@ -44,7 +44,8 @@ littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp ve
               DEPENDS littoral::vessel)
 littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::world littoral::dataprep)
-littoral_test(output_test SOURCES output/frame_writer_test.cpp output/frame_queue_test.cpp output/frame_check_test.cpp DEPENDS littoral::output
+littoral_test(output_test SOURCES output/frame_writer_test.cpp output/frame_queue_test.cpp output/frame_check_test.cpp
+              output/infrared_tone_test.cpp DEPENDS littoral::output
               OpenImageIO::OpenImageIO)
 littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS littoral::gl)
 littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltest.cpp

@@ -180,7 +180,8 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
     const int w = window->framebuffer_width(), h = window->framebuffer_height();
     const output::Rgb8Image image = output::display_image(
         f.images, kind, w, h,
-        hud(controls, f, levels, render::milliseconds_since(frame_start), dt, pose));
+        hud(controls, f, levels, render::milliseconds_since(frame_start), dt, pose),
+        flown.output.infrared_display);
     presenter.show(image, w, h);
     window->swap_buffers();
     if (screenshot) {

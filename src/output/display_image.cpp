@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace littoral::output {
 namespace {
@@ -18,7 +19,7 @@ constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 // The colour of source pixel p, in display (sRGB-encoded) values.
 std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::size_t p,
-                            double lo, double hi) {
+                            double lo, double hi, const InfraredTone* tone) {
   const std::array<float, 3> black{0.0f, 0.0f, 0.0f};
   switch (kind) {
     case DisplayKind::kVisual: {
@@ -33,7 +34,7 @@ std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::si
     case DisplayKind::kMwir:
     case DisplayKind::kLwir: {
       const float v = kind == DisplayKind::kMwir ? images.mwir[p] : images.lwir[p];
-      const float g = static_cast<float>(std::clamp((v - lo) / std::max(hi - lo, 1e-9), 0.0, 1.0));
+      const float g = static_cast<float>(tone->grey(v));
       return {g, g, g};
     }
     case DisplayKind::kLadarIntensity: {
@@ -50,8 +51,7 @@ std::array<float, 3> colour(const FrameImages& images, DisplayKind kind, std::si
 std::pair<double, double> scale_of(const FrameImages& images, DisplayKind kind) {
   if (kind == DisplayKind::kLadarIntensity) return intensity_scale(images.ladar.intensity);
   if (kind == DisplayKind::kVisual) return {0.0, 1.0};
-  if (kind == DisplayKind::kMwir) return radiance_scale(images.mwir);
-  if (kind == DisplayKind::kLwir) return radiance_scale(images.lwir);
+  if (kind == DisplayKind::kMwir || kind == DisplayKind::kLwir) return {0.0, 1.0};  // a tone curve
   const RangeStatistics s = range_statistics(kind == DisplayKind::kRange
                                                  ? std::span<const float>(images.range_m)
                                                  : std::span<const float>(images.ladar.range_m));
@@ -59,14 +59,6 @@ std::pair<double, double> scale_of(const FrameImages& images, DisplayKind kind) 
 }
 
 }  // namespace
-
-std::pair<double, double> radiance_scale(std::span<const float> radiance) {
-  std::vector<float> sorted(radiance.begin(), radiance.end());
-  std::sort(sorted.begin(), sorted.end());
-  const double lo = sorted.empty() ? 0.0 : sorted[sorted.size() / 100];
-  const double hi = sorted.empty() ? 1.0 : sorted[sorted.size() * 99 / 100];
-  return {lo, hi > lo ? hi : lo + 1.0};
-}
 
 std::pair<double, double> intensity_scale(std::span<const float> intensity) {
   std::vector<float> positive;
@@ -94,18 +86,25 @@ bool can_display(const FrameImages& images, DisplayKind kind) {
 }
 
 Rgb8Image display_image(const FrameImages& images, DisplayKind kind, int width, int height,
-                        const std::vector<std::string>& hud_lines) {
+                        const std::vector<std::string>& hud_lines, const InfraredDisplay& infrared) {
   LITTORAL_CHECK(can_display(images, kind), "the image to display");
   LITTORAL_CHECK(width > 0 && height > 0, "a display size");
   const auto [lo, hi] = scale_of(images, kind);
+  std::optional<InfraredTone> tone;
+  if (kind == DisplayKind::kMwir) tone = InfraredTone::make(images.mwir, radiometry::mwir_band(), infrared);
+  if (kind == DisplayKind::kLwir) tone = InfraredTone::make(images.lwir, radiometry::lwir_band(), infrared);
+  const InfraredTone* curve = tone ? &*tone : nullptr;
   std::vector<float> canvas(static_cast<std::size_t>(width) * height * 3, 0.0f);
   for (int y = 0; y < height; ++y) {
     const int sy = std::min(images.height - 1, y * images.height / height);
     for (int x = 0; x < width; ++x) {
       const int sx = std::min(images.width - 1, x * images.width / width);
-      const auto c = colour(images, kind, static_cast<std::size_t>(sy) * images.width + sx, lo, hi);
+      const auto c = colour(images, kind, static_cast<std::size_t>(sy) * images.width + sx, lo, hi, curve);
       std::copy(c.begin(), c.end(), &canvas[3 * (static_cast<std::size_t>(y) * width + x)]);
     }
+  }
+  if (curve && width >= 2 * kInfraredLegendWidth) {
+    draw_infrared_legend(canvas, width, height, 3, width - kInfraredLegendWidth, *curve);
   }
   const int font_px = std::clamp(height / 30, 10, 18);
   const float white[3] = {1.0f, 1.0f, 1.0f};

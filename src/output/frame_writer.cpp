@@ -204,18 +204,24 @@ void write_intensity_png(const std::filesystem::path& path, int width, int heigh
 }
 
 void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
-                        std::span<const float> radiance) {
-  const auto [lo, hi] = radiance_scale(radiance);
-  const double span = hi - lo;
-  Canvas canvas(images.width, images.height, 1);
+                        std::span<const float> radiance, const radiometry::SpectralBand& band,
+                        const InfraredDisplay& display) {
+  LITTORAL_CHECK(radiance.size() == static_cast<std::size_t>(images.width) * images.height,
+                 "a radiance image");
+  const InfraredTone tone = InfraredTone::make(radiance, band, display);
+  const int width = images.width + kInfraredLegendWidth;
+  std::vector<float> canvas(static_cast<std::size_t>(width) * images.height, 0.12f);
   for (int y = 0; y < images.height; ++y) {
     for (int x = 0; x < images.width; ++x) {
-      const float grey = static_cast<float>(std::clamp(
-          (radiance[static_cast<std::size_t>(y) * images.width + x] - lo) / span, 0.0, 1.0));
-      *canvas.at(x, y) = grey;
+      canvas[static_cast<std::size_t>(y) * width + x] =
+          static_cast<float>(tone.grey(radiance[static_cast<std::size_t>(y) * images.width + x]));
     }
   }
-  canvas.save(path);
+  draw_infrared_legend(canvas, width, images.height, 1, images.width, tone);
+  std::string error;
+  if (!image_files::codec().write_8bit(path.string(), width, images.height, 1, canvas.data(), error)) {
+    throw RuntimeFailure("cannot write " + path.string() + ": " + error);
+  }
 }
 
 void write_visual_png(const std::filesystem::path& path, const FrameImages& images) {
@@ -264,8 +270,14 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
     write_range_png(stage(kRangePngSuffix), images, min_m, max_m);
   }
   if (output.png && images.has_visual()) write_visual_png(stage(kVisualPngSuffix), images);
-  if (output.png && images.has_mwir()) write_radiance_png(stage(kMwirPngSuffix), images, images.mwir);
-  if (output.png && images.has_lwir()) write_radiance_png(stage(kLwirPngSuffix), images, images.lwir);
+  if (output.png && images.has_mwir()) {
+    write_radiance_png(stage(kMwirPngSuffix), images, images.mwir, radiometry::mwir_band(),
+                       output.infrared_display);
+  }
+  if (output.png && images.has_lwir()) {
+    write_radiance_png(stage(kLwirPngSuffix), images, images.lwir, radiometry::lwir_band(),
+                       output.infrared_display);
+  }
   if (output.png && images.has_ladar()) {
     const ladar::LadarImages& ladar = images.ladar;
     const auto [min_m, max_m] = range_preview_scale(output, range_statistics(ladar.range_m));

@@ -47,9 +47,11 @@ void write_range_png(const std::filesystem::path& path, int width, int height,
 void write_intensity_png(const std::filesystem::path& path, int width, int height,
                          std::span<const float> intensity);
 
-// Grey, linear in radiance between its 1st and 99th percentiles (an IR image).
+// Grey through the frame's tone curve for `band` (infrared_tone.hpp), with a legend bar in
+// radiance and apparent temperature to the right of the image (an IR image).
 void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
-                        std::span<const float> radiance);
+                        std::span<const float> radiance, const radiometry::SpectralBand& band,
+                        const InfraredDisplay& display = {});
 
 void write_visual_png(const std::filesystem::path& path, const FrameImages& images);
 

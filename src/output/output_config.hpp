@@ -1,6 +1,7 @@
 #pragma once
 // Which images a frame has and which files it writes (docs/scene-file.md, "[output]"). Plain data.
 
+#include "output/infrared_tone.hpp"
 #include <array>
 #include <optional>
 #include <string_view>
@@ -29,6 +30,7 @@ struct OutputConfig {
   bool sidecar = true;
   std::optional<double> range_png_min_m;  // colour scale of the range preview; default: data
   std::optional<double> range_png_max_m;
+  InfraredDisplay infrared_display;  // how IR previews turn radiance to grey (infrared_tone.hpp)
   ExrCompression exr_compression = ExrCompression::kZip;
   // Frames written off the render thread (frame_queue.hpp): writer threads (0: on the render
   // thread) and the frames at most waiting or being written.

@@ -407,6 +407,20 @@ OutputConfig read_output(TomlTableReader& root, points::PointsConfig& points) {
       *output.range_png_max_m <= *output.range_png_min_m) {
     table->fail_value("range_png_max_m", "a value above range_png_min_m");
   }
+  output::InfraredDisplay& ir = output.infrared_display;
+  ir.gain = static_cast<output::InfraredGain>(table->choice("ir_gain", output::kInfraredGainNames, 0));
+  if (auto range = table->optional_number_array("ir_fixed_range_k", {1.0, 6000.0, "kelvin"}, 2)) {
+    if (range->size() != 2 || (*range)[1] <= (*range)[0]) {
+      table->fail_value("ir_fixed_range_k", "two rising temperatures [black, white] in kelvin");
+    }
+    if (ir.gain != output::InfraredGain::kFixed) {
+      table->fail_value("ir_fixed_range_k", "a range only beside ir_gain = \"fixed\"");
+    }
+    ir.fixed_min_k = (*range)[0];
+    ir.fixed_max_k = (*range)[1];
+  } else if (ir.gain == output::InfraredGain::kFixed) {
+    table->fail_value("ir_gain", "ir_fixed_range_k = [black, white] (kelvin) beside \"fixed\"");
+  }
   if (!output.exr && !output.png) {
     table->fail_value("png", "true when exr is false (a render must write some image)");
   }

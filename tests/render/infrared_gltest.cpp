@@ -89,7 +89,7 @@ TEST_F(InfraredGLTest, FlatGroundRadiatesItsClassPlanckRadiance) {
   EXPECT_GE(checked, 3);  // several CORINE classes on flat ground in view
   const std::filesystem::path out = test::output_dir("infrared_images");
   output::write_visual_png(out / "lanjaron_nadir_visual.png", f.images);
-  output::write_radiance_png(out / "lanjaron_nadir_lwir.png", f.images, f.images.lwir);
+  output::write_radiance_png(out / "lanjaron_nadir_lwir.png", f.images, f.images.lwir, radiometry::lwir_band());
 }
 
 TEST_F(InfraredGLTest, SwitchingBandsNeedsNoNewRenderer) {

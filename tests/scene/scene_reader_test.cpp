@@ -169,6 +169,10 @@ const BadCase kBadCases[] = {
     {"ladar_missing_sky_map", "height_m = 4000.0 }",
      "height_m = 4000.0 }\n[sensor.ladar]\nsky_map = \"sky.exr\"\n", "sensor[0].ladar.sky_map",
      "sky_map", {"no such file", "sky.exr"}},
+    {"ir_fixed_without_range", "[[sensor]]", "[output]\nir_gain = \"fixed\"\n\n[[sensor]]",
+     "output.ir_gain", "ir_gain", {"ir_fixed_range_k"}},
+    {"ir_range_without_fixed", "[[sensor]]", "[output]\nir_fixed_range_k = [300.0, 280.0]\n\n[[sensor]]",
+     "output.ir_fixed_range_k", "ir_fixed_range_k", {"two rising temperatures"}},
     {"land_cover_region_px", "[[sensor]]", "[land_cover]\nregion_px = 100\n\n[[sensor]]",
      "land_cover.region_px", "region_px", {"= 100", "a power of two in [8, 1024]"}},
     {"land_cover_missing_image", "[[sensor]]",
@@ -258,6 +262,9 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_FALSE(scene.output.wants(ImageKind::kVisual));
   EXPECT_FALSE(scene.output.png);
   EXPECT_DOUBLE_EQ(*scene.output.range_png_max_m, 9000.0);
+  EXPECT_EQ(scene.output.infrared_display.gain, output::InfraredGain::kFixed);
+  EXPECT_DOUBLE_EQ(scene.output.infrared_display.fixed_min_k, 275.0);
+  EXPECT_DOUBLE_EQ(scene.output.infrared_display.fixed_max_k, 315.0);
   EXPECT_EQ(scene.output.exr_compression, output::ExrCompression::kPiz);
   EXPECT_EQ(scene.output.writer_threads, 2);
   EXPECT_EQ(scene.output.queue_frames, 3);
