@@ -97,6 +97,10 @@ void draw_infrared_legend(std::span<float> canvas, int width, int height, int ch
   LITTORAL_CHECK(canvas.size() == static_cast<std::size_t>(width) * height * channels &&
                      x >= 0 && x + kInfraredLegendWidth <= width,
                  "a canvas with room for the legend");
+  for (int y = 0; y < height; ++y) {  // a dark panel, so that labels read over a white image
+    float* row = &canvas[(static_cast<std::size_t>(y) * width + x) * channels];
+    std::fill(row, row + static_cast<std::size_t>(kInfraredLegendWidth) * channels, 0.12f);
+  }
   const int font_px = std::clamp(height / 24, 9, 14);
   const int top = std::max(font_px + 6, height / 10), bottom = height - 1 - std::min(12, height / 10);
   for (int y = top; y <= bottom; ++y) {

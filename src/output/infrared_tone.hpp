@@ -48,9 +48,10 @@ class InfraredTone {
   std::vector<double> radiance_, grey_;  // knots, both strictly increasing
 };
 
-// The legend: a grey bar from black (bottom) to white (top) in columns [x, x + 14) of a float
-// canvas (`channels` a pixel, rows from the top) and labels to its right, "L  T K" at five greys,
-// radiance in W m^-2 sr^-1; labels are left out where the canvas is under 4 text lines high.
+// The legend on a dark panel in columns [x, x + kInfraredLegendWidth) of a float canvas
+// (`channels` a pixel, rows from the top): a grey bar from black (bottom) to white (top) and
+// labels to its right, "L  T" at five greys (radiance in W m^-2 sr^-1, apparent temperature in
+// K); labels are left out where the canvas is under 4 text lines high.
 inline constexpr int kInfraredLegendWidth = 150;  // pixels the bar and its labels need
 void draw_infrared_legend(std::span<float> canvas, int width, int height, int channels, int x,
                           const InfraredTone& tone);
