@@ -2,9 +2,13 @@
 // "wall" seen face on) reports the rendered range exactly with noise off and agrees with the
 // ray-ellipsoid range; the G-buffer's normals are the ground's; the beam profile is recovered
 // from the GPU image by a least-squares fit; at a cliff, subsampled detectors report the top
-// edge as first and the ground beyond it as last return; the same scene renders the same bytes twice.
+// edge as first and the ground beyond it as last return; the same scene renders the same bytes twice;
+// a 10.6 um ladar at night sees the ground's own emission and the thermal sky it reflects in the
+// ratio of their closed forms, and the frame's passive terms add up to its passive background.
 
 #include "gl/context.hpp"
+#include "lcc/material_class.hpp"
+#include "radiometry/planck.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/support/flat_package.hpp"
 #include "support/ray_surface.hpp"
@@ -102,6 +106,31 @@ TEST_F(LadarGLTest, NadirOverFlatGroundRecoversRangeAndBeam) {
   EXPECT_TRUE(frame.images.surface.empty());  // the G-buffer is not kept
   ASSERT_TRUE(frame.ladar.has_value());
   EXPECT_EQ(frame.ladar->detected_pixels, 48u * 48u);
+}
+
+TEST_F(LadarGLTest, ThermalLadarSeesTheGroundsEmissionAndTheSky) {
+  const package::TerrainPackage package = test::flat_package(
+      "ladar_thermal", kAnchor, 300, 400, std::vector<double>(300 * 400, kGround_m));
+  LadarConfig config = noiseless();
+  config.wavelength_um = 10.6;
+  config.filter_width_nm = 100.0;
+  const Scene scene = ladar_scene(package, config);
+  const SensorFrame frame = render(scene);
+  ASSERT_TRUE(frame.ladar.has_value());
+  const ladar::LadarSummary& s = *frame.ladar;
+  EXPECT_DOUBLE_EQ(*s.config.sky_emissivity, scene.infrared.sky_emissivity_lwir);  // the LWIR's
+  const ladar::PassiveTerms& terms = s.mean_passive;
+  EXPECT_NEAR(terms.total(), s.mean_passive_w_m2, 1e-6 * s.mean_passive_w_m2);
+  EXPECT_EQ(terms.sun, 0.0);  // night
+  EXPECT_EQ(terms.path, 0.0);  // no extinction
+  // Ground without land cover: Lambertian of the default reflectance 0.3, emissivity 0.7, at bare
+  // soil's temperature; level, so the sky it reflects is 0.3 E_sky(up) / pi.
+  const lcc::MaterialProperties& soil =
+      *lcc::MaterialTable::builtin().find(static_cast<int>(lcc::Material::kBareSoil));
+  const double planck = radiometry::band_radiance(10.55e-6, 10.65e-6, soil.temperature(-10.0));
+  const double expected = 0.7 * planck / (0.3 * s.sky_irradiance_level_w_m2 / std::numbers::pi);
+  EXPECT_NEAR(terms.emission / terms.sky, expected, 1e-3 * expected);
+  EXPECT_GT(terms.emission, 1e-9);  // about 0.7 W m^-2 sr^-1 over each detector's solid angle
 }
 
 TEST_F(LadarGLTest, CliffGivesFirstAndLastReturnsAndTheSameBytesTwice) {
