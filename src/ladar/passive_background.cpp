@@ -48,13 +48,8 @@ double PassiveBackground::band_radiance(double temperature_k) const {
   return radiometry::band_radiance(lo_m_, hi_m_, temperature_k);
 }
 
-double PassiveBackground::emitted(const LaserSurfaces& surfaces, int class_code, double variation,
-                                  double temperature_k, double cos_view,
-                                  double& reflected_specular) const {
-  const LaserMaterial m = surfaces.varied(class_code, variation);
-  const double fresnel = surfaces.specular_fresnel(m, cos_view);
-  reflected_specular = m.specular * fresnel;
-  const double emissivity = std::clamp(1.0 - m.diffuse - m.specular * fresnel, 0.0, 1.0);
+double PassiveBackground::emitted(int class_code, double variation, double temperature_k,
+                                  double emissivity) const {
   if (temperature_k > 0.0) return emissivity * band_radiance(temperature_k);
   const bool known = class_code >= 0 && static_cast<std::size_t>(class_code) < classes_.size() &&
                      classes_[static_cast<std::size_t>(class_code)].present;
@@ -75,11 +70,11 @@ void PassiveBackground::add_surface(const LaserSurfaces& surfaces, const lcc::Su
   const double mirror_sky = sky_radiance(mirror, daylight);
   const double diffuse_sky = sky_irradiance(normal, daylight) / std::numbers::pi;
   const auto one = [&](int code, double variation, double temperature_k, double weight) {
-    double specular = 0.0;
-    const double emission = emitted(surfaces, code, variation, temperature_k, cos_view, specular);
-    const double diffuse = surfaces.varied(code, variation).diffuse;
-    out.sky += weight * (diffuse * diffuse_sky + specular * mirror_sky);
-    out.emission += weight * emission;
+    const LaserMaterial m = surfaces.varied(code, variation);
+    const double specular = m.specular * surfaces.specular_fresnel(m, cos_view);
+    const double emissivity = std::clamp(1.0 - m.diffuse - specular, 0.0, 1.0);  // Kirchhoff
+    out.sky += weight * (m.diffuse * diffuse_sky + specular * mirror_sky);
+    out.emission += weight * emitted(code, variation, temperature_k, emissivity);
   };
   one(blend.primary, blend.variation, blend.temperature_k, 1.0 - blend.weight);
   if (blend.weight > 0.0) one(blend.second, blend.second_variation, 0.0, blend.weight);

@@ -85,8 +85,8 @@ class PassiveBackground {
     double contrast_k = 0.0;
     bool present = false;  // a row of the material table
   };
-  double emitted(const LaserSurfaces& surfaces, int class_code, double variation,
-                 double temperature_k, double cos_view, double& reflected_specular) const;
+  // eps B(T) of a class at its region variation, or at its own temperature where that is > 0.
+  double emitted(int class_code, double variation, double temperature_k, double emissivity) const;
 
   double lo_m_, hi_m_;
   double air_radiance_;

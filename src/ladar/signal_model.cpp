@@ -44,7 +44,6 @@ BackgroundConditions with_sky_keys(BackgroundConditions b, const LadarConfig& co
   return b;
 }
 
-
 double sun_band_irradiance(double wavelength_m, double filter_width_m) {
   const double radiance = radiometry::band_radiance(wavelength_m - 0.5 * filter_width_m,
                                                     wavelength_m + 0.5 * filter_width_m,
@@ -85,8 +84,10 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
   const double sun_elevation = std::asin(std::clamp(sun.z, -1.0, 1.0));
   if (!(s.range_m >= near_m_ && s.range_m <= max_range_m_)) {
     if (s.direction.z > 0.0) {  // the sky, as the sky map holds it
-      const double level_sun = sun.z > 0.0 ? sun_w_m2_ * sun.z * atmosphere_.sun_transmission(0.0, sun_elevation) : 0.0;
-      out.passive.sky = scale * background_.sky_radiance(s.direction, background_.daylight_radiance(level_sun));
+      const double level_sun =
+          sun.z > 0.0 ? sun_w_m2_ * sun.z * atmosphere_.sun_transmission(0.0, sun_elevation) : 0.0;
+      out.passive.sky =
+          scale * background_.sky_radiance(s.direction, background_.daylight_radiance(level_sun));
     } else {
       const double z_end = z_sensor + max_range_m_ * s.direction.z;
       out.passive.path = scale * atmosphere_.path(z_sensor, z_end, max_range_m_).path_radiance;
@@ -107,7 +108,8 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
   }
   PassiveTerms leaving;
   const double cos_sun = glm::dot(s.normal, sun);
-  const double sun_here = sun.z > 0.0 ? sun_w_m2_ * atmosphere_.sun_transmission(z_target, sun_elevation) : 0.0;
+  const double sun_here =
+      sun.z > 0.0 ? sun_w_m2_ * atmosphere_.sun_transmission(z_target, sun_elevation) : 0.0;
   if (cos_sun > 0.0 && cos_incidence > 0.0) {
     leaving.sun = sun_here * cos_sun * surfaces_.brdf(s.blend, s.normal, sun, to_sensor);
   }
