@@ -53,7 +53,9 @@ TEST(InfraredToneTest, CurvesRiseAndInvert) {
       const double g = tone.grey(lwir(t));
       EXPECT_GE(g, previous) << t;
       previous = g;
-      if (g > 0.0 && g < 1.0) EXPECT_NEAR(tone.radiance_at(g), lwir(t), 1e-9 * lwir(t)) << t;
+      if (g > 0.0 && g < 1.0) {
+        EXPECT_NEAR(tone.radiance_at(g), lwir(t), 1e-9 * lwir(t)) << t;
+      }
     }
   }
 }
