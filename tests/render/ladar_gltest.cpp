@@ -125,8 +125,8 @@ TEST_F(LadarGLTest, ThermalLadarSeesTheGroundsEmissionAndTheSky) {
   EXPECT_EQ(terms.path, 0.0);  // no extinction
   // Ground without land cover: Lambertian of the default reflectance 0.3, emissivity 0.7, at bare
   // soil's temperature; level, so the sky it reflects is 0.3 E_sky(up) / pi.
-  const lcc::MaterialProperties& soil =
-      *lcc::MaterialTable::builtin().find(static_cast<int>(lcc::Material::kBareSoil));
+  const lcc::MaterialTable table = lcc::MaterialTable::builtin();
+  const lcc::MaterialProperties& soil = *table.find(static_cast<int>(lcc::Material::kBareSoil));
   const double planck = radiometry::band_radiance(10.55e-6, 10.65e-6, soil.temperature(-10.0));
   const double expected = 0.7 * planck / (0.3 * s.sky_irradiance_level_w_m2 / std::numbers::pi);
   EXPECT_NEAR(terms.emission / terms.sky, expected, 1e-3 * expected);
