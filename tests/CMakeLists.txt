@@ -40,7 +40,7 @@ littoral_test(points_test SOURCES points/points_test.cpp points/fitted_map_test.
 littoral_test(ladar_test SOURCES ladar/beam_test.cpp ladar/signal_model_test.cpp
               ladar/ladar_frame_test.cpp DEPENDS littoral::ladar)
 littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp vessel/fleet_test.cpp vessel/autopilot_test.cpp
-              vessel/appearance_test.cpp vessel/gridded_water_test.cpp
+              vessel/appearance_test.cpp vessel/gridded_water_test.cpp vessel/wake_fleet_test.cpp
               DEPENDS littoral::vessel)
 littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::world littoral::dataprep)
@@ -126,6 +126,7 @@ littoral_test(clipmap_test LOCK dataprep SOURCES clipmap/layout_test.cpp clipmap
               data-prep/prep_fixtures.cpp
               DEPENDS littoral::clipmap littoral::dataprep)
 
+littoral_test(wake_test SOURCES wake/wave_particles_test.cpp DEPENDS littoral::wake littoral::ocean)
 littoral_test(ocean_test SOURCES ocean/spectrum_test.cpp ocean/sea_state_test.cpp
   ocean/cascade_test.cpp ocean/ocean_surface_test.cpp DEPENDS littoral::ocean)
 littoral_test(radiometry_test SOURCES radiometry/planck_test.cpp radiometry/fresnel_test.cpp

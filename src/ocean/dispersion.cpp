@@ -50,4 +50,26 @@ double group_speed(double k, double depth_m) {
   return 0.5 * phase_speed(k, depth_m) * (1.0 + shallow_factor);
 }
 
+double wavenumber_of_phase_speed(double c_mps, double depth_m) {
+  LITTORAL_CHECK(depth_m > 0.0, "depth > 0");
+  if (!(c_mps > 0.0)) return 0.0;
+  const double k_deep = kGravity / (c_mps * c_mps);
+  if (k_deep * depth_m > kDeepKh) return k_deep;
+  // tanh(x) = s x for x = k h, s = c^2 / (g h) < 1; Newton from the deep-water root 1 / s, which
+  // lies above the root (tanh x < 1), where f = tanh x - s x is concave and decreasing: the
+  // iterates fall monotonically onto the root.
+  const double s = c_mps * c_mps / (kGravity * depth_m);
+  if (s >= 1.0 - 1e-12) return 0.0;  // (at sqrt(g h) to rounding)
+  double x = 1.0 / s;
+  for (int i = 0; i < 100; ++i) {
+    const double t = std::tanh(x);
+    const double f = t - s * x;
+    const double df = (1.0 - t * t) - s;
+    const double step = f / df;
+    x -= step;
+    if (std::abs(step) <= 1e-15 * x) break;
+  }
+  return x / depth_m;
+}
+
 }  // namespace littoral::ocean

@@ -20,4 +20,9 @@ double wavenumber(double omega, double depth_m = kDeep);
 double phase_speed(double k, double depth_m = kDeep);
 double group_speed(double k, double depth_m = kDeep);
 
+// The wavenumber whose phase speed is c in depth h: g / c^2 in deep water, else the root of
+// g tanh(k h) / k = c^2 by Newton's method. Gravity waves are no faster than sqrt(g h): 0 when
+// c >= sqrt(g h) (no wave of that speed exists) or c <= 0.
+double wavenumber_of_phase_speed(double c_mps, double depth_m = kDeep);
+
 }  // namespace littoral::ocean

@@ -2,6 +2,7 @@
 
 #include "core/check.hpp"
 
+#include "vessel/gridded_water.hpp"
 #include "vessel/obj_hull.hpp"
 #include "vessel/ocean_water.hpp"
 #include "vessel/water_surface.hpp"
@@ -37,6 +38,43 @@ glm::dvec3 level_cog(const HullMesh& hull, const WaterProperties& water) {
   if (!(f.hydrostatic.force.z > 0.0)) return glm::dvec3(0.0);
   return {-f.hydrostatic.torque.y / f.hydrostatic.force.z, 0.0, 0.0};
 }
+
+// The sea under a boat: the ocean at the depth the boat felt (one depth for the whole hull), or
+// calm water at its still-water level.
+class SeaUnder {
+ public:
+  SeaUnder(const ocean::OceanSurface* ocean, double level_m, double depth_m) : calm_(level_m) {
+    if (ocean) waves_.emplace(*ocean, level_m, [depth_m](double, double) { return depth_m; });
+  }
+  const WaterSurface& surface() const {
+    return waves_ ? static_cast<const WaterSurface&>(*waves_) : calm_;
+  }
+
+ private:
+  std::optional<OceanWater> waves_;
+  CalmWater calm_;
+};
+
+// The sea a boat feels with wakes on: the waves plus the wave particles, the boat's own young
+// ones left out.
+class WakeWater final : public WaterSurface {
+ public:
+  WakeWater(const WaterSurface& sea, const wake::WaveParticles& wakes, int owner, double own_age_s)
+      : sea_(&sea), wakes_(&wakes), owner_(owner), own_age_s_(own_age_s) {}
+  WaterState at(double x_m, double y_m) const override {
+    WaterState s = sea_->at(x_m, y_m);
+    const wake::WakeSample w = wakes_->at(x_m, y_m, owner_, own_age_s_);
+    s.height_m += w.height_m;
+    s.velocity += glm::dvec3(w.vx, w.vy, w.vz);
+    return s;
+  }
+
+ private:
+  const WaterSurface* sea_;
+  const wake::WaveParticles* wakes_;
+  int owner_;
+  double own_age_s_;
+};
 
 }  // namespace
 
@@ -121,8 +159,38 @@ void Fleet::reset() {
     autopilots_.push_back(std::move(pilot));
   }
   depths_.clear();
-  for (const BoatStart& start : starts_) depths_.push_back(depth_ ? depth_(start.x_m, start.y_m) : ocean::kDeep);
+  lengths_.clear();
+  for (std::size_t i = 0; i < starts_.size(); ++i) {
+    const BoatStart& start = starts_[i];
+    depths_.push_back(depth_ ? depth_(start.x_m, start.y_m) : ocean::kDeep);
+    double x_lo = 0.0, x_hi = 0.0;
+    for (const glm::dvec3& v : vessels_[i].config().hull.vertices) x_lo = std::min(x_lo, v.x), x_hi = std::max(x_hi, v.x);
+    lengths_.push_back(x_hi - x_lo);
+  }
+  wakes_.reset();
+  accumulators_.clear();
+  if (wake_config_) {
+    wakes_.emplace(*wake_config_, depth_ ? wake::WaveParticles::DepthAt(depth_) : wake::WaveParticles::DepthAt{});
+    accumulators_.resize(vessels_.size());
+  }
   steps_ = 0;
+}
+
+void Fleet::enable_wakes(const wake::WakeConfig& config) {
+  wake_config_ = config;
+  reset();
+}
+
+double Fleet::own_wake_delay_s(std::size_t i) const {
+  const glm::dvec3& v = vessels_[i].state().velocity;
+  return std::clamp(2.0 * lengths_[i] / std::max(std::hypot(v.x, v.y), 1.0), 1.0, 30.0);
+}
+
+WaterState Fleet::water_at(std::size_t i, double x_m, double y_m) const {
+  const SeaUnder under(ocean_, starts_.at(i).sea_level_m, depths_.at(i));
+  const WaterSurface& sea = under.surface();
+  if (!wakes_) return sea.at(x_m, y_m);
+  return WakeWater(sea, *wakes_, static_cast<int>(i), own_wake_delay_s(i)).at(x_m, y_m);
 }
 
 void Fleet::advance_to(double t_s) {
@@ -131,17 +199,48 @@ void Fleet::advance_to(double t_s) {
   for (; steps_ < target; ++steps_) {
     const double t = start_s_ + static_cast<double>(steps_) * kFleetStep_s;
     if (ocean_) update_ocean(t);
-    for (std::size_t i = 0; i < vessels_.size(); ++i) {
-      if (autopilots_[i]) autopilots_[i]->steer(vessels_[i], kFleetStep_s);
-      const double level = starts_[i].sea_level_m;
-      if (ocean_) {
-        const double depth = depths_[i];
-        vessels_[i].step(kFleetStep_s, OceanWater(*ocean_, level, [depth](double, double) { return depth; }));
-      } else {
-        vessels_[i].step(kFleetStep_s, CalmWater(level));
-      }
-    }
+    for (std::size_t i = 0; i < vessels_.size(); ++i) step_boat(i);
+    if (wakes_) step_wakes();
   }
+}
+
+// One physics step of boat i on the sea at its depth, plus the wakes when they are on (whose
+// particles hold still while every boat steps, so the order of the boats does not matter).
+void Fleet::step_boat(std::size_t i) {
+  if (autopilots_[i]) autopilots_[i]->steer(vessels_[i], kFleetStep_s);
+  const SeaUnder under(ocean_, starts_[i].sea_level_m, depths_[i]);
+  const WaterSurface& sea = under.surface();
+  if (!wakes_) {
+    vessels_[i].step(kFleetStep_s, sea);
+    return;
+  }
+  const WakeWater water(sea, *wakes_, static_cast<int>(i), own_wake_delay_s(i));
+  vessels_[i].step(kFleetStep_s, water);
+  // The swept volume on the same surface, sampled on the boat's water grid as its forces are.
+  const double spacing = vessels_[i].config().water_grid_m;
+  if (!(spacing > 0.0)) {
+    accumulators_[i].add_step(vessels_[i].config().hull, vessels_[i].pose(), water, kFleetStep_s);
+    return;
+  }
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const glm::dvec3& v : hull_vertices(i)) {
+    x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+  }
+  const GriddedWater grid(water, x0 - spacing, y0 - spacing, x1 + spacing, y1 + spacing, spacing);
+  accumulators_[i].add_step(vessels_[i].config().hull, vessels_[i].pose(), grid, kFleetStep_s);
+}
+
+// The particles move a step; every launch interval the volume each hull swept launches new ones.
+void Fleet::step_wakes() {
+  wakes_->step(kFleetStep_s);
+  const auto interval = std::max<long long>(
+      1, std::llround(wake_config_->launch_interval_s / kFleetStep_s));
+  if ((steps_ + 1) % interval != 0) return;
+  std::vector<wake::WakeSource> sources;
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    for (const wake::WakeSource& s : accumulators_[i].take(static_cast<int>(i), lengths_[i])) sources.push_back(s);
+  }
+  wakes_->launch(sources);
 }
 
 // The depth under each boat now, and the ocean at t: deep water and the bands those depths

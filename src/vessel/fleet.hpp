@@ -7,6 +7,10 @@
 // its own, with the orbital velocities, advanced to each physics step: deep water, and the depth
 // bands of the water under some boat, each boat feeling the depth at its centre of gravity), else
 // calm water at the sea level.
+// With wakes on (enable_wakes), every boat launches wave particles from the volume its hull
+// sweeps (vessel/wake_sources.hpp, wake/wave_particles.hpp) and each feels the total surface:
+// the sea plus every wake, its own only once it has travelled clear of it (after the time it
+// takes to cover two hull lengths, 1-30 s), so boats close together push each other.
 // Physics runs on a fixed 1/30 s step from the start, whatever the frames asked for, so a frame
 // gets the same boats in any order, shard or rerun (going back in time restarts from the start).
 // Plain C++.
@@ -16,6 +20,8 @@
 #include "ocean/ocean_surface.hpp"
 #include "vessel/autopilot.hpp"
 #include "vessel/vessel.hpp"
+#include "vessel/wake_sources.hpp"
+#include "wake/wave_particles.hpp"
 
 #include <functional>
 #include <memory>
@@ -55,6 +61,18 @@ class Fleet {
   Fleet(std::vector<BoatStart> boats, ocean::OceanSurface* ocean, double start_time_s,
         const geo::SceneFrame& frame, DepthAt depth = {});
 
+  // Wakes from the scene's start (restarts the fleet); `config` as wake/wave_particles.hpp.
+  void enable_wakes(const wake::WakeConfig& config);
+  // The wave particles; null without wakes.
+  const wake::WaveParticles* wakes() const { return wakes_ ? &*wakes_ : nullptr; }
+  // The volume boat i's hull has swept since the start (signed, absolute); 0 without wakes.
+  double swept_volume_m3(std::size_t i) const { return wakes_ ? accumulators_.at(i).swept_m3() : 0.0; }
+  double swept_abs_volume_m3(std::size_t i) const {
+    return wakes_ ? accumulators_.at(i).swept_abs_m3() : 0.0;
+  }
+  // The surface boat i felt at its last step: the sea plus the wakes (as water_surface.hpp).
+  WaterState water_at(std::size_t i, double x_m, double y_m) const;
+
   // Brings every boat to time t (to the nearest physics step at or before it).
   void advance_to(double t_s);
   double time() const { return start_s_ + static_cast<double>(steps_) * kFleetStep_s; }
@@ -74,6 +92,10 @@ class Fleet {
  private:
   void reset();
   void update_ocean(double t);
+  void step_boat(std::size_t i);
+  void step_wakes();
+  // How long boat i ignores the particles it launched itself.
+  double own_wake_delay_s(std::size_t i) const;
 
   std::vector<BoatStart> starts_;
   std::vector<Vessel> vessels_;
@@ -83,6 +105,10 @@ class Fleet {
   ocean::OceanSurface* ocean_ = nullptr;
   DepthAt depth_;
   std::vector<double> depths_;  // per boat, at its last step
+  std::optional<wake::WakeConfig> wake_config_;
+  std::optional<wake::WaveParticles> wakes_;
+  std::vector<WakeAccumulator> accumulators_;  // per boat, since the last launch
+  std::vector<double> lengths_;                // per boat, the hull's length
   double start_s_ = 0.0;
   long long steps_ = 0;
 };

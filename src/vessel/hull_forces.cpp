@@ -1,5 +1,7 @@
 #include "vessel/hull_forces.hpp"
 
+#include "vessel/detail/immersed.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <array>
@@ -9,27 +11,8 @@
 namespace littoral::vessel {
 namespace {
 
-struct Corner {
-  glm::dvec3 position;
-  double depth;            // below the surface; >= 0 on the immersed part
-  glm::dvec3 water_velocity;
-};
-
-// The immersed part of triangle (a, b, c): up to four corners, in order.
-int clip(const std::array<Corner, 3>& in, std::array<Corner, 4>& out) {
-  int count = 0;
-  for (int i = 0; i < 3; ++i) {
-    const Corner& p = in[static_cast<std::size_t>(i)];
-    const Corner& q = in[static_cast<std::size_t>((i + 1) % 3)];
-    if (p.depth >= 0.0) out[static_cast<std::size_t>(count++)] = p;
-    if ((p.depth >= 0.0) != (q.depth >= 0.0)) {
-      const double t = p.depth / (p.depth - q.depth);
-      out[static_cast<std::size_t>(count++)] = {p.position + t * (q.position - p.position), 0.0,
-                                                 p.water_velocity + t * (q.water_velocity - p.water_velocity)};
-    }
-  }
-  return count;
-}
+using detail::Corner;
+using detail::clip;
 
 void immersed_triangle(const Corner& a, const Corner& b, const Corner& c, const HullPose& pose,
                        const WaterProperties& w, const DragCoefficients& k, bool with_drag,

@@ -38,6 +38,23 @@ TEST(DispersionTest, WavenumberInvertsTheRelationAtEveryDepth) {
   EXPECT_EQ(angular_frequency(0.0, 3.0), 0.0);
 }
 
+TEST(DispersionTest, WavenumberOfPhaseSpeedInvertsThePhaseSpeed) {
+  EXPECT_NEAR(wavenumber_of_phase_speed(5.0), kGravity / 25.0, 1e-15);
+  for (const double h : {0.5, 3.0, 20.0, 200.0}) {
+    const double c_max = std::sqrt(kGravity * h);
+    for (const double fraction : {0.05, 0.3, 0.7, 0.95, 0.999}) {
+      const double c = fraction * c_max;
+      const double k = wavenumber_of_phase_speed(c, h);
+      ASSERT_GT(k, 0.0);
+      EXPECT_NEAR(phase_speed(k, h), c, 1e-11 * c) << "h " << h << " c " << c;
+    }
+    // No gravity wave is as fast as sqrt(g h).
+    EXPECT_EQ(wavenumber_of_phase_speed(c_max, h), 0.0);
+    EXPECT_EQ(wavenumber_of_phase_speed(1.5 * c_max, h), 0.0);
+  }
+  EXPECT_EQ(wavenumber_of_phase_speed(0.0, 10.0), 0.0);
+}
+
 TEST(PiersonMoskowitzTest, SignificantHeightAndPeakMatchTheClosedForms) {
   for (double u : {5.0, 10.0, 15.0}) {
     const double m0 = zeroth_moment([&](double w) { return pierson_moskowitz(w, u); }, 1e-3, 50.0);

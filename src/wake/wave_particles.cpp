@@ -1,0 +1,343 @@
+#include "wake/wave_particles.hpp"
+
+#include "core/check.hpp"
+#include "ocean/dispersion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+namespace littoral::wake {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kEnvelope = kPi / 2.0 - 2.0 / kPi;  // integral of W over the unit disc
+constexpr double kRestSpeed_mps = 0.2;               // slower sources launch rings
+
+// The wavenumber of the wave standing still with a source at speed U, direction theta off its
+// velocity; 0 where none exists (U cos(theta) at or above sqrt(g h)).
+double standing_k(double speed, double theta, double depth) {
+  return ocean::wavenumber_of_phase_speed(speed * std::cos(theta), depth);
+}
+
+// The first theta in [0, pi/2] at which keep(theta) holds and the last, for a predicate that
+// holds on one interval (the wavelength falls monotonically with theta); lo > hi if nowhere.
+struct Interval {
+  double lo = 1.0, hi = 0.0;
+};
+Interval fan_interval(double speed, double depth, double min_wavelength, double max_wavelength) {
+  const auto wavelength = [&](double theta) {
+    const double k = standing_k(speed, theta, depth);
+    return k > 0.0 ? kTwoPi / k : std::numeric_limits<double>::infinity();
+  };
+  const double top = kPi / 2.0 - 1e-6;
+  if (wavelength(top) > max_wavelength || wavelength(0.0) < min_wavelength) return {};
+  // Bisection on the monotone wavelength: lo where it falls to max_wavelength, hi where it
+  // falls to min_wavelength.
+  const auto crossing = [&](double target) {
+    double a = 0.0, b = top;
+    if (wavelength(a) <= target) return a;
+    if (wavelength(b) >= target) return b;
+    for (int i = 0; i < 60; ++i) {
+      const double m = 0.5 * (a + b);
+      (wavelength(m) > target ? a : b) = m;
+    }
+    return 0.5 * (a + b);
+  };
+  return {crossing(max_wavelength), crossing(min_wavelength)};
+}
+
+double wrap_phase(double phase) {
+  phase = std::fmod(phase, kTwoPi);
+  return phase < 0.0 ? phase + kTwoPi : phase;
+}
+
+}  // namespace
+
+double envelope_volume(double amplitude_m, double radius_m) {
+  return amplitude_m * radius_m * radius_m * kEnvelope;
+}
+
+WaveParticles::WaveParticles(WakeConfig config, DepthAt depth)
+    : config_(config), depth_(std::move(depth)) {
+  LITTORAL_CHECK(config_.directions >= 1 && config_.launch_interval_s > 0.0 &&
+                     config_.min_wavelength_m > 0.0 && config_.max_wavelength_m > config_.min_wavelength_m &&
+                     config_.radius_wavelengths > 0.0 && config_.max_particles > 0,
+                 "a valid wake configuration");
+}
+
+void WaveParticles::launch(const std::vector<WakeSource>& sources) {
+  for (const WakeSource& source : sources) {
+    if (source.volume_m3 == 0.0) continue;
+    const double depth = depth_ ? depth_(source.x_m, source.y_m) : ocean::kDeep;
+    if (!(depth > 0.0)) {
+      counters_.unlaunched_m3 += std::abs(source.volume_m3);
+      continue;
+    }
+    launch_one(source, depth);
+  }
+  enforce_budget();
+  index();
+}
+
+void WaveParticles::launch_one(const WakeSource& source, double depth) {
+  const double speed = std::hypot(source.vx_mps, source.vy_mps);
+  const double sx = source.side_x, sy = source.side_y;
+  Particle p;
+  p.x = p.ox = source.x_m;
+  p.y = p.oy = source.y_m;
+  p.owner = source.owner;
+  if (speed < kRestSpeed_mps) {
+    // A half ring to the source's side, every direction with the rest wavelength.
+    const double wavelength =
+        std::clamp(source.rest_wavelength_m, config_.min_wavelength_m, config_.max_wavelength_m);
+    const int n = 2 * config_.directions;
+    const double spread = kPi / n;
+    for (int j = 0; j < n; ++j) {
+      const double theta = (j + 0.5) * spread;  // from the side's clockwise perpendicular
+      p.dx = std::cos(theta) * sy + std::sin(theta) * sx;
+      p.dy = -std::cos(theta) * sx + std::sin(theta) * sy;
+      p.k = kTwoPi / wavelength;
+      p.spread = spread;
+      p.amplitude = source.volume_m3 / n;  // as a volume until add()
+      add(p, depth);
+    }
+    counters_.launched_m3 += source.volume_m3;
+    counters_.launched_abs_m3 += std::abs(source.volume_m3);
+    return;
+  }
+  const Interval fan = fan_interval(speed, depth, config_.min_wavelength_m, config_.max_wavelength_m);
+  if (!(fan.hi > fan.lo)) {
+    counters_.unlaunched_m3 += std::abs(source.volume_m3);
+    return;
+  }
+  const double ex = source.vx_mps / speed, ey = source.vy_mps / speed;
+  const int n = config_.directions;
+  const double spread = (fan.hi - fan.lo) / n;
+  int made = 0;
+  std::vector<Particle> fan_particles;
+  for (int j = 0; j < n; ++j) {
+    // From the fan's near edge (the transverse waves in deep water, the critical direction
+    // past the critical speed, where the wedge's edge lies) outwards.
+    const double theta = fan.lo + j * spread;
+    p.k = standing_k(speed, theta, depth);
+    if (!(p.k > 0.0)) continue;
+    p.dx = std::cos(theta) * ex + std::sin(theta) * sx;
+    p.dy = std::cos(theta) * ey + std::sin(theta) * sy;
+    p.spread = spread;
+    fan_particles.push_back(p);
+    ++made;
+  }
+  if (made == 0) {
+    counters_.unlaunched_m3 += std::abs(source.volume_m3);
+    return;
+  }
+  for (Particle& q : fan_particles) {
+    q.amplitude = source.volume_m3 / made;
+    add(q, depth);
+  }
+  counters_.launched_m3 += source.volume_m3;
+  counters_.launched_abs_m3 += std::abs(source.volume_m3);
+}
+
+// `p.amplitude` holds the particle's volume on entry.
+void WaveParticles::add(Particle p, double depth) {
+  p.omega = ocean::angular_frequency(p.k, depth);
+  p.group_speed = ocean::group_speed(p.k, depth);
+  p.radius = config_.radius_wavelengths * kTwoPi / p.k;
+  p.amplitude = p.amplitude / (p.radius * p.radius * kEnvelope);
+  p.phase = 0.0;  // a crest (or, for negative volume, a trough) at the source
+  p.depth = depth;
+  p.depth_x = p.x;
+  p.depth_y = p.y;
+  p.age = 0.0;
+  particles_.push_back(p);
+  ++counters_.launched;
+}
+
+void WaveParticles::step(double dt_s) {
+  LITTORAL_CHECK(dt_s > 0.0, "a positive wake step");
+  const std::size_t existing = particles_.size();
+  std::vector<char> alive(existing, 1);
+  for (std::size_t i = 0; i < existing; ++i) {
+    Particle& p = particles_[i];
+    p.age += dt_s;
+    if (p.age > config_.max_age_s) {
+      alive[i] = 0;
+      ++counters_.died_age;
+      continue;
+    }
+    if (depth_ && std::hypot(p.x - p.depth_x, p.y - p.depth_y) >= std::min(0.25 * p.radius, 2.0)) {
+      p.depth = depth_(p.x, p.y);
+      p.depth_x = p.x;
+      p.depth_y = p.y;
+      if (p.depth > 0.0) {
+        // The frequency holds along the ray; the wavenumber and group speed follow the depth
+        // and the amplitude the energy flux (shoaling, without refraction).
+        const double k = ocean::wavenumber(p.omega, p.depth);
+        const double cg = ocean::group_speed(k, p.depth);
+        p.amplitude *= std::sqrt(p.group_speed / cg);
+        p.k = k;
+        p.group_speed = cg;
+      }
+    }
+    const double depth = p.depth;
+    if (!(depth > 0.0)) {
+      alive[i] = 0;
+      ++counters_.died_shore;
+      continue;
+    }
+    p.x += p.group_speed * p.dx * dt_s;
+    p.y += p.group_speed * p.dy * dt_s;
+    p.phase = wrap_phase(p.phase + (p.k * p.group_speed - p.omega) * dt_s);
+    p.amplitude *= std::exp(-2.0 * config_.eddy_viscosity_m2_s * p.k * p.k * dt_s);
+    // Breaking: wave height no more than a seventh of the wavelength or 0.78 of the depth.
+    const double cap = std::min(kTwoPi / p.k / 14.0, 0.39 * depth);
+    if (std::abs(p.amplitude) > cap) {
+      counters_.broken_m3 += envelope_volume(std::abs(p.amplitude) - cap, p.radius);
+      p.amplitude = std::copysign(cap, p.amplitude);
+    }
+    const double volume = std::abs(envelope_volume(p.amplitude, p.radius));
+    if (volume < config_.min_volume_m3) {
+      alive[i] = 0;
+      ++counters_.died_faded;
+      continue;
+    }
+    const double distance = std::hypot(p.x - p.ox, p.y - p.oy);
+    if (distance * p.spread > 0.5 * p.radius && volume / 3.0 >= config_.min_volume_m3) {
+      split(i);
+    }
+  }
+  alive.resize(particles_.size(), 1);  // the children of this step's splits
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (alive[i]) particles_[out++] = particles_[i];
+  }
+  particles_.resize(out);
+  enforce_budget();
+  index();
+}
+
+// Yuksel's subdivision: the particle becomes the middle third of its arc, two children the
+// outer thirds, on the arc about the front's origin at the same distance.
+void WaveParticles::split(std::size_t i) {
+  Particle& p = particles_[i];
+  p.amplitude /= 3.0;
+  p.spread /= 3.0;
+  const double distance = std::hypot(p.x - p.ox, p.y - p.oy);
+  const Particle middle = p;
+  for (const double turn : {-middle.spread, middle.spread}) {
+    Particle child = middle;
+    const double c = std::cos(turn), s = std::sin(turn);
+    child.dx = c * middle.dx - s * middle.dy;
+    child.dy = s * middle.dx + c * middle.dy;
+    child.x = middle.ox + distance * child.dx;
+    child.y = middle.oy + distance * child.dy;
+    child.depth_x = child.x;
+    child.depth_y = child.y;
+    child.depth = depth_ ? depth_(child.x, child.y) : ocean::kDeep;
+    if (!(child.depth > 0.0)) {  // the arc reaches the shore there
+      ++counters_.died_shore;
+      continue;
+    }
+    particles_.push_back(child);
+    ++counters_.split;
+  }
+}
+
+// Over budget: the weakest go, the oldest of equals first; the rest keep their order.
+void WaveParticles::enforce_budget() {
+  if (particles_.size() <= config_.max_particles) return;
+  const std::size_t drop = particles_.size() - config_.max_particles;
+  std::vector<std::uint32_t> order(particles_.size());
+  std::iota(order.begin(), order.end(), 0u);
+  const auto weaker = [&](std::uint32_t a, std::uint32_t b) {
+    const double va = std::abs(particles_[a].amplitude), vb = std::abs(particles_[b].amplitude);
+    if (va != vb) return va < vb;
+    if (particles_[a].age != particles_[b].age) return particles_[a].age > particles_[b].age;
+    return a < b;
+  };
+  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(drop), order.end(), weaker);
+  std::vector<char> keep(particles_.size(), 1);
+  for (std::size_t j = 0; j < drop; ++j) keep[order[j]] = 0;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (keep[i]) particles_[out++] = particles_[i];
+  }
+  particles_.resize(out);
+  counters_.died_budget += drop;
+}
+
+void WaveParticles::index() {
+  cell_start_.clear();
+  cell_items_.clear();
+  nx_ = ny_ = 0;
+  if (particles_.empty()) return;
+  double x_lo = particles_[0].x, x_hi = x_lo, y_lo = particles_[0].y, y_hi = y_lo, r_max = 1.0;
+  for (const Particle& p : particles_) {
+    x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
+    y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+    r_max = std::max(r_max, p.radius);
+  }
+  // Cells at least the largest radius, so a point's particles lie in its 3 x 3 cells; at most
+  // about four million cells.
+  cell_ = std::max(r_max, std::sqrt((x_hi - x_lo + 1.0) * (y_hi - y_lo + 1.0) / 4.0e6));
+  x0_ = x_lo;
+  y0_ = y_lo;
+  nx_ = static_cast<int>((x_hi - x_lo) / cell_) + 1;
+  ny_ = static_cast<int>((y_hi - y_lo) / cell_) + 1;
+  const auto cell_of = [&](const Particle& p) {
+    const int cx = std::min(nx_ - 1, static_cast<int>((p.x - x0_) / cell_));
+    const int cy = std::min(ny_ - 1, static_cast<int>((p.y - y0_) / cell_));
+    return static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx);
+  };
+  cell_start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
+  for (const Particle& p : particles_) ++cell_start_[cell_of(p) + 1];
+  std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+  cell_items_.resize(particles_.size());
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < particles_.size(); ++i) cell_items_[fill[cell_of(particles_[i])]++] = static_cast<std::uint32_t>(i);
+}
+
+WakeSample WaveParticles::at(double x_m, double y_m, int owner, double own_age_s) const {
+  WakeSample out;
+  if (nx_ == 0) return out;
+  const int cx = static_cast<int>(std::floor((x_m - x0_) / cell_));
+  const int cy = static_cast<int>(std::floor((y_m - y0_) / cell_));
+  for (int j = std::max(0, cy - 1); j <= std::min(ny_ - 1, cy + 1); ++j) {
+    for (int i = std::max(0, cx - 1); i <= std::min(nx_ - 1, cx + 1); ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+      for (std::uint32_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
+        const Particle& p = particles_[cell_items_[e]];
+        const double rx = x_m - p.x, ry = y_m - p.y;
+        const double d2 = rx * rx + ry * ry;
+        if (d2 >= p.radius * p.radius) continue;
+        if (p.owner == owner && p.age < own_age_s) continue;
+        const double w = 0.5 * (1.0 + std::cos(kPi * std::sqrt(d2) / p.radius));
+        const double arg = p.phase + p.k * (p.dx * rx + p.dy * ry);
+        const double a = p.amplitude * w;
+        const double ca = std::cos(arg), sa = std::sin(arg);
+        out.height_m += a * ca;
+        out.vx += a * p.omega * ca * p.dx;
+        out.vy += a * p.omega * ca * p.dy;
+        out.vz += a * p.omega * sa;
+      }
+    }
+  }
+  return out;
+}
+
+std::size_t WaveParticles::count(int owner) const {
+  return static_cast<std::size_t>(std::count_if(particles_.begin(), particles_.end(),
+                                                [owner](const Particle& p) { return p.owner == owner; }));
+}
+
+double WaveParticles::volume_m3() const {
+  double sum = 0.0;
+  for (const Particle& p : particles_) sum += envelope_volume(p.amplitude, p.radius);
+  return sum;
+}
+
+}  // namespace littoral::wake

@@ -1,0 +1,165 @@
+// Boats and their wakes together (vessel/fleet.hpp with wakes, vessel/wake_sources.hpp): a box
+// moving level sweeps B T U a second at its bow and as much at its stern; the particles carry
+// the swept volume; a moored box heaves when the passing boat's wake front reaches it, at the
+// time Kelvin's wedge predicts, and not before (nor at all without the boat); two boats side by
+// side feel each other; the wake state is the same for any order of frames.
+
+#include "vessel/fleet.hpp"
+
+#include "vessel/wake_sources.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace littoral::vessel {
+namespace {
+
+const geo::SceneFrame kFrame(GeodeticPosition{19.30, -155.20, 0.0});
+
+BoatStart boat(const std::string& name, HullShape hull, double length, double x, double y,
+               double heading_deg, double speed) {
+  BoatStart start;
+  start.config.name = name;
+  start.config.hull = hull;
+  start.config.length_m = length;
+  start.config.beam_m = 0.25 * length;
+  start.config.draft_m = 0.08 * length;
+  start.config.freeboard_m = 0.1 * length;
+  start.config.heading_deg = heading_deg;
+  start.config.speed_mps = speed;
+  start.x_m = x;
+  start.y_m = y;
+  start.config.water_grid_m = 0.1 * length;  // coarser than the default L / 20: test time
+  return start;
+}
+
+// Fewer, sparser particles than the defaults, for test time.
+wake::WakeConfig light_wake() {
+  wake::WakeConfig config;
+  config.directions = 8;
+  config.launch_interval_s = 0.4;
+  return config;
+}
+
+TEST(WakeSourcesTest, ABoxMovingLevelSweepsItsSectionAtBowAndStern) {
+  const HullMesh box = [] {
+    HullMesh h = box_hull(8.0, 3.0, 1.5);
+    for (glm::dvec3& v : h.vertices) v.z -= 0.5;  // 0.5 m draft
+    return h;
+  }();
+  HullPose pose;
+  pose.velocity = {2.0, 0.0, 0.0};
+  WakeAccumulator acc;
+  acc.add_step(box, pose, CalmWater(0.0), 0.1);
+  // Bow pushes 3 m x 0.5 m x 2 m/s x 0.1 s = 0.3 m^3, the stern fills as much.
+  EXPECT_NEAR(acc.swept_m3(), 0.0, 1e-12);
+  EXPECT_NEAR(acc.swept_abs_m3(), 0.6, 1e-12);
+  const auto sources = acc.take(3, 8.0);
+  double push = 0.0, trail = 0.0;
+  for (const wake::WakeSource& s : sources) {
+    (s.volume_m3 > 0.0 ? push : trail) += s.volume_m3;
+    EXPECT_NEAR(s.x_m, s.volume_m3 > 0.0 ? 4.0 : -4.0, 1e-9);
+    EXPECT_NEAR(s.vx_mps, 2.0, 1e-12);
+    EXPECT_EQ(s.owner, 3);
+  }
+  EXPECT_NEAR(push, 0.3, 1e-12);
+  EXPECT_NEAR(trail, -0.3, 1e-12);
+  // Sinking: the bottom's 8 x 3 m^2 at 0.5 m/s pushes 12 m^3 a second.
+  HullPose sinking;
+  sinking.velocity = {0.0, 0.0, -0.5};
+  WakeAccumulator down;
+  down.add_step(box, sinking, CalmWater(0.0), 1.0);
+  EXPECT_NEAR(down.swept_m3(), 24.0 * 0.5, 1e-9);
+}
+
+TEST(WakeFleetTest, TheParticlesCarryTheVolumeTheHullsSwept) {
+  Fleet fleet({boat("a", HullShape::kWigley, 10.0, 0.0, 0.0, 90.0, 4.0)}, std::nullopt, 0.0, kFrame);
+  wake::WakeConfig config;
+  config.eddy_viscosity_m2_s = 0.0;
+  config.min_volume_m3 = 1e-9;
+  fleet.enable_wakes(config);
+  fleet.advance_to(10.0);
+  const wake::WakeCounters& c = fleet.wakes()->counters();
+  // Launched (or, with no wave to carry it, counted unlaunched) is what the hull swept, up to
+  // the last interval's volume still gathering.
+  EXPECT_NEAR(c.launched_abs_m3 + c.unlaunched_m3, fleet.swept_abs_volume_m3(0),
+              0.01 * fleet.swept_abs_volume_m3(0));
+  EXPECT_LT(c.unlaunched_m3, 0.01 * c.launched_abs_m3);
+  EXPECT_NEAR(fleet.wakes()->volume_m3(), c.launched_m3 - 0.0, 1e-9 + 1e-9 * c.launched_abs_m3);
+  EXPECT_GT(fleet.wakes()->count(0), 1000u);
+}
+
+// A moored box 40 m abeam of a Wigley hull passing at 4 m/s: the leading packets of Kelvin's
+// wedge (radius lambda cos^2(35.26 deg) about the cusp line, lambda = 2 pi U^2 / g) reach the
+// box's near side when the bow is 2 sqrt(2) (40 - B / 2 - r / cos(19.47 deg)) past it; the box
+// stays still before, heaves after.
+TEST(WakeFleetTest, AMooredBoxHeavesWhenThePassingWakeReachesIt) {
+  const double speed = 4.0, abeam = 40.0;
+  const BoatStart passer = boat("passer", HullShape::kWigley, 10.0, -60.0, 0.0, 90.0, speed);
+  const BoatStart moored = boat("moored", HullShape::kBox, 4.0, 0.0, abeam, 0.0, 0.0);
+  const double cusp_radius = 2.0 * std::numbers::pi * speed * speed / 9.80665 * 2.0 / 3.0;
+  const double reach = abeam - 0.5 - cusp_radius / std::cos(std::asin(1.0 / 3.0));
+  const double arrival = (60.0 - 5.0 + reach * 2.0 * std::sqrt(2.0)) / speed;  // bow abeam + wedge
+  for (const bool passing : {true, false}) {
+    std::vector<BoatStart> boats{moored};
+    if (passing) boats.push_back(passer);
+    Fleet fleet(boats, std::nullopt, 0.0, kFrame);
+    fleet.enable_wakes(light_wake());
+    fleet.advance_to(2.0);
+    const double rest = fleet.vessel(0).state().position.z;
+    double first_move = -1.0, largest = 0.0;
+    for (double t = 2.0; t <= 1.3 * arrival; t += 0.2) {
+      fleet.advance_to(t);
+      const double heave = std::abs(fleet.vessel(0).state().position.z - rest);
+      largest = std::max(largest, heave);
+      if (first_move < 0.0 && heave > 1e-4) first_move = t;
+    }
+    if (!passing) {
+      EXPECT_LT(largest, 1e-6);
+      continue;
+    }
+    std::printf("first heave at %.1f s, predicted %.1f s; largest %.4f m\n", first_move, arrival, largest);
+    EXPECT_NEAR(first_move, arrival, 0.1 * arrival);
+    EXPECT_GT(largest, 1e-3);
+  }
+}
+
+// Two hulls side by side 10 m apart (centre to centre) under way: each feels the other's wake,
+// so their sideways forces differ from a lone hull's.
+TEST(WakeFleetTest, TwoBoatsSideBySidePushEachOther) {
+  const auto lateral_drift = [](bool pair) {
+    std::vector<BoatStart> boats{boat("a", HullShape::kWigley, 20.0, 0.0, 0.0, 90.0, 5.0)};
+    if (pair) boats.push_back(boat("b", HullShape::kWigley, 20.0, 0.0, 10.0, 90.0, 5.0));
+    Fleet fleet(boats, std::nullopt, 0.0, kFrame);
+    fleet.enable_wakes(light_wake());
+    fleet.advance_to(20.0);
+    return fleet.vessel(0).state().position.y;
+  };
+  const double alone = lateral_drift(false), beside = lateral_drift(true);
+  std::printf("lateral drift alone %.4f m, beside another %.4f m\n", alone, beside);
+  EXPECT_LT(std::abs(alone), 1e-3);
+  EXPECT_GT(std::abs(beside - alone), 1e-3);
+}
+
+TEST(WakeFleetTest, FramesInAnyOrderGetTheSameWake) {
+  const std::vector<BoatStart> boats{boat("a", HullShape::kWigley, 10.0, 0.0, 0.0, 45.0, 4.0)};
+  Fleet forward(boats, std::nullopt, 0.0, kFrame), jumped(boats, std::nullopt, 0.0, kFrame);
+  forward.enable_wakes(light_wake());
+  jumped.enable_wakes(light_wake());
+  forward.advance_to(3.0);
+  forward.advance_to(6.0);
+  forward.advance_to(2.0);  // back: restarts
+  forward.advance_to(6.0);
+  jumped.advance_to(6.0);
+  ASSERT_EQ(forward.wakes()->particles().size(), jumped.wakes()->particles().size());
+  for (std::size_t i = 0; i < jumped.wakes()->particles().size(); ++i) {
+    EXPECT_EQ(forward.wakes()->particles()[i].x, jumped.wakes()->particles()[i].x);
+    EXPECT_EQ(forward.wakes()->particles()[i].amplitude, jumped.wakes()->particles()[i].amplitude);
+  }
+  EXPECT_EQ(forward.vessel(0).state().position, jumped.vessel(0).state().position);
+}
+
+}  // namespace
+}  // namespace littoral::vessel

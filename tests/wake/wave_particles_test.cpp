@@ -1,0 +1,290 @@
+// Wave particles (wake/wave_particles.hpp) against closed forms: a source's volume is the sum of
+// its particles' envelope volumes and stays so through every subdivision; fronts travel at the
+// group speed of their wavelength in deep and finite depth; particles shoal and die at the
+// shore; the budget drops the weakest and counts them; a moving source's fronts fill Kelvin's
+// wedge in deep water and asin(1/Fr_h) past the critical speed.
+
+#include "wake/wave_particles.hpp"
+
+#include "ocean/dispersion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace littoral::wake {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kStep = 1.0 / 30.0;
+
+WakeConfig lossless() {
+  WakeConfig c;
+  c.eddy_viscosity_m2_s = 0.0;
+  c.min_volume_m3 = 1e-9;
+  c.max_age_s = 1e9;
+  return c;
+}
+
+WakeSource ring(double volume, double wavelength) {
+  WakeSource s;
+  s.volume_m3 = volume;
+  s.rest_wavelength_m = wavelength;
+  return s;
+}
+
+TEST(WaveParticlesTest, ParticlesCarryTheSourcesVolumeThroughEverySplit) {
+  WaveParticles wake(lossless());
+  WakeSource moving;
+  moving.volume_m3 = -0.7;
+  moving.vx_mps = 6.0;
+  moving.side_x = 0.0, moving.side_y = -1.0;
+  wake.launch({ring(2.5, 12.0), moving});
+  EXPECT_NEAR(wake.volume_m3(), 2.5 - 0.7, 1e-12);
+  EXPECT_NEAR(wake.counters().launched_m3, 1.8, 1e-12);
+  EXPECT_NEAR(wake.counters().launched_abs_m3, 3.2, 1e-12);
+  for (int i = 0; i < 900; ++i) wake.step(kStep);
+  EXPECT_GT(wake.counters().split, 20u);
+  EXPECT_NEAR(wake.volume_m3(), 1.8, 1e-9);
+}
+
+TEST(WaveParticlesTest, FrontsTravelAtTheGroupSpeedInDeepAndShallowWater) {
+  for (const double depth : {ocean::kDeep, 4.0}) {
+    WaveParticles wake(lossless(), [depth](double, double) { return depth; });
+    const double wavelength = 20.0;
+    wake.launch({ring(1.0, wavelength)});
+    const double k0 = 2.0 * kPi / wavelength;
+    const double cg = ocean::group_speed(k0, depth);
+    const double t = 40.0;
+    for (int i = 0; i < 1200; ++i) wake.step(kStep);
+    ASSERT_FALSE(wake.particles().empty());
+    for (const Particle& p : wake.particles()) {
+      EXPECT_NEAR(std::hypot(p.x, p.y), cg * t, 1e-6 * cg * t) << "depth " << depth;
+      // Only the half ring to the source's side (+y here).
+      EXPECT_GT(p.y, 0.0);
+    }
+    EXPECT_GT(wake.count(0), 12u);  // split
+  }
+}
+
+// A beach rising to the shore at x = 100 m (10 m deep seaward of the source): the particles
+// running at it shoal (their amplitude grows as sqrt(c_g0 / c_g) while the group speed falls)
+// and die there; those running out to sea keep theirs. A volume floor above a third of the
+// launch volume keeps them from splitting until they shoal.
+TEST(WaveParticlesTest, ParticlesShoalAndDieAtTheShore) {
+  const auto depth = [](double x, double) { return x < 0.0 ? 10.0 : 10.0 - 0.1 * x; };
+  WakeSource shoreward = ring(5.0, 15.0);
+  shoreward.side_x = 1.0, shoreward.side_y = 0.0;
+  WakeSource seaward = shoreward;
+  seaward.side_x = -1.0;
+  WakeConfig config = lossless();
+  {
+    WaveParticles probe(config);
+    probe.launch({shoreward});
+    const Particle& p = probe.particles().front();
+    config.min_volume_m3 = 0.5 * std::abs(envelope_volume(p.amplitude, p.radius));
+  }
+  WaveParticles wake(config, depth);
+  wake.launch({shoreward, seaward});
+  const double a0 = std::abs(wake.particles().front().amplitude);
+  double shoreward_peak = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    wake.step(kStep);
+    for (const Particle& p : wake.particles()) {
+      ASSERT_LT(p.x, 100.0 + 2.0 + p.group_speed * kStep);  // depth looked up each 2 m
+      if (p.x > 0.0) shoreward_peak = std::max(shoreward_peak, std::abs(p.amplitude));
+    }
+  }
+  EXPECT_GT(wake.counters().died_shore, 0u);
+  EXPECT_GT(shoreward_peak, 1.3 * a0);
+  ASSERT_FALSE(wake.particles().empty());
+  for (const Particle& p : wake.particles()) {
+    EXPECT_LT(p.dx, 0.5);  // those heading for the shore within 60 degrees are gone
+    if (p.x < 0.0) EXPECT_NEAR(std::abs(p.amplitude), a0, 1e-12);  // the seaward ones as launched
+  }
+}
+
+TEST(WaveParticlesTest, TheBudgetDropsTheWeakestAndCountsThem) {
+  WakeConfig config = lossless();
+  config.max_particles = 50;
+  config.directions = 4;  // 8 a ring: 24 at launch, within the budget until they split
+  config.min_volume_m3 = 1e-4;  // the weak ring's particles (1.25e-4 m^3) live but cannot split
+  WaveParticles wake(config);
+  wake.launch({ring(1.0, 10.0), ring(0.001, 10.0), ring(-3.0, 10.0)});
+  const auto per_ring = static_cast<std::size_t>(2 * config.directions);
+  EXPECT_EQ(wake.particles().size(), 3 * per_ring);
+  const double weak = std::abs(wake.particles()[per_ring].amplitude);
+  for (int i = 0; i < 1800 && wake.counters().died_budget < per_ring; ++i) wake.step(kStep);
+  EXPECT_TRUE(wake.budget_bound());
+  EXPECT_LE(wake.particles().size(), 50u);
+  // The weak ring went first.
+  for (const Particle& p : wake.particles()) EXPECT_GT(std::abs(p.amplitude), weak);
+  EXPECT_EQ(wake.counters().died_budget + wake.particles().size(),
+            wake.counters().launched + wake.counters().split);
+}
+
+// Damping follows exp(-2 nu k^2 t) exactly for an unsplit particle.
+TEST(WaveParticlesTest, ViscousDampingIsExponentialInTheWavenumberSquared) {
+  WakeConfig config = lossless();
+  config.eddy_viscosity_m2_s = 0.02;
+  WaveParticles wake(config);
+  wake.launch({ring(1.0, 8.0)});
+  const double a0 = wake.particles().front().amplitude;
+  for (int i = 0; i < 30; ++i) wake.step(kStep);
+  const double k = 2.0 * kPi / 8.0;
+  EXPECT_NEAR(wake.particles().front().amplitude, a0 * std::exp(-2.0 * 0.02 * k * k * 1.0), 1e-12);
+}
+
+// The surface sums the particles: at a particle's centre, with nothing near, its amplitude times
+// cos(phase); nothing beyond its radius.
+TEST(WaveParticlesTest, TheSurfaceIsTheSumOfThePackets) {
+  WaveParticles wake(lossless());
+  wake.launch({ring(1.0, 10.0)});
+  const Particle p = wake.particles()[5];
+  double expected = 0.0;
+  for (const Particle& q : wake.particles()) {
+    const double d = std::hypot(q.x - p.x, q.y - p.y);
+    if (d < q.radius) expected += q.amplitude * 0.5 * (1.0 + std::cos(kPi * d / q.radius));
+  }
+  EXPECT_NEAR(wake.at(p.x, p.y).height_m, expected, 1e-15);  // phase 0 at launch
+  EXPECT_EQ(wake.at(500.0, 500.0).height_m, 0.0);
+  // The owner's young particles are skipped on request.
+  EXPECT_EQ(wake.at(p.x, p.y, 0, 1.0).height_m, 0.0);
+  EXPECT_NEAR(wake.at(p.x, p.y, 1, 1.0).height_m, expected, 1e-15);
+}
+
+}  // namespace
+}  // namespace littoral::wake
+
+namespace littoral::wake {
+namespace {
+
+// A slender hull at speed U along +x as four sources a launch: pushing volume at the bow and
+// trailing volume at the stern, each side; the field then in the frame of the hull.
+struct MovingHull {
+  double speed = 4.0, length = 10.0, beam = 1.0, draft = 0.5;
+  double time = 100.0;
+};
+
+WaveParticles run_hull(const MovingHull& hull, const WakeConfig& config, WaveParticles::DepthAt depth = {}) {
+  WaveParticles wake(config, std::move(depth));
+  const int launch_every = static_cast<int>(std::lround(config.launch_interval_s / kStep));
+  const int steps = static_cast<int>(std::lround(hull.time / kStep));
+  for (int i = 1; i <= steps; ++i) {
+    wake.step(kStep);
+    if (i % launch_every != 0) continue;
+    const double x = hull.speed * i * kStep;
+    // Half the beam pushed aside a side at the bow, filled at the stern, over the interval.
+    const double volume = 0.5 * hull.beam * hull.draft * hull.speed * config.launch_interval_s;
+    std::vector<WakeSource> sources;
+    for (const double side : {1.0, -1.0}) {
+      for (const double end : {0.5, -0.5}) {
+        WakeSource s;
+        s.volume_m3 = end > 0.0 ? volume : -volume;
+        s.x_m = x + end * hull.length;
+        s.vx_mps = hull.speed;
+        s.side_y = side;
+        s.side_x = 0.0;
+        sources.push_back(s);
+      }
+    }
+    wake.launch(sources);
+  }
+  return wake;
+}
+
+// The half-angle of the wedge where the wake's envelope peaks: for each distance behind the
+// bow, the lateral offset of the largest |eta| (over one wavelength along the track), as an
+// angle; the median over distances.
+double cusp_angle_deg(const WaveParticles& wake, double bow_x, double wavelength, double d0, double d1) {
+  std::vector<double> angles;
+  for (double d = d0; d <= d1; d += 0.1 * (d1 - d0)) {
+    double best = 0.0, best_y = 0.0;
+    for (double y = 0.05 * d; y <= 1.2 * d; y += 0.005 * d) {
+      double peak = 0.0;
+      for (double x = -0.5 * wavelength; x <= 0.5 * wavelength; x += wavelength / 16.0) {
+        peak = std::max(peak, std::abs(wake.at(bow_x - d + x, y).height_m));
+      }
+      if (peak > best) best = peak, best_y = y;
+    }
+    angles.push_back(std::atan2(best_y, d) * 180.0 / kPi);
+  }
+  std::sort(angles.begin(), angles.end());
+  return angles[angles.size() / 2];
+}
+
+// The transverse waves' wavelength on the track: twice the mean spacing of |eta|'s zero
+// crossings from d0 to d1 behind the bow.
+double track_wavelength(const WaveParticles& wake, double bow_x, double d0, double d1) {
+  std::vector<double> crossings;
+  double last = wake.at(bow_x - d0, 0.0).height_m;
+  for (double d = d0; d <= d1; d += 0.01) {
+    const double h = wake.at(bow_x - d, 0.0).height_m;
+    if ((h > 0.0) != (last > 0.0)) crossings.push_back(d);
+    last = h;
+  }
+  if (crossings.size() < 3) return 0.0;
+  return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+}
+
+TEST(WaveParticlesKelvinTest, DeepWaterWakeStandsAtKelvinsAngleWithTheTransverseWavelength) {
+  MovingHull hull;  // Froude number 4 / sqrt(9.81 * 10) = 0.40
+  const WakeConfig config;
+  const WaveParticles wake = run_hull(hull, config);
+  const double bow = hull.speed * hull.time + 0.5 * hull.length;
+  const double wavelength = 2.0 * kPi * hull.speed * hull.speed / ocean::kGravity;
+  const double angle = cusp_angle_deg(wake, bow, wavelength, 150.0, 250.0);
+  std::printf("cusp %.2f deg, particles %zu\n", angle, wake.particles().size());
+  EXPECT_NEAR(angle, std::asin(1.0 / 3.0) * 180.0 / kPi, 1.5);
+  const double measured = track_wavelength(wake, bow, 20.0, 120.0);
+  std::printf("track wavelength %.3f m against %.3f\n", measured, wavelength);
+  EXPECT_NEAR(measured, wavelength, 0.05 * wavelength);
+}
+
+}  // namespace
+}  // namespace littoral::wake
+
+namespace littoral::wake {
+namespace {
+
+// Past the critical speed (depth Froude number U / sqrt(g h) = 1.3) no wave can keep up along the
+// track: the fan keeps only directions at least acos(1 / Fr_h) off it, so no transverse waves,
+// and the fronts' envelope, their group fronts, stands at asin(1 / Fr_h) from the track.
+TEST(WaveParticlesKelvinTest, SupercriticalWakeHasNoTransverseWavesAndItsWedgeAtAsinOfOneOverFroude) {
+  MovingHull hull;
+  hull.speed = 8.0;
+  hull.time = 40.0;
+  const double froude = 1.3;
+  const double depth = hull.speed * hull.speed / (ocean::kGravity * froude * froude);
+  const WaveParticles wake = run_hull(hull, WakeConfig{}, [depth](double, double) { return depth; });
+  const double critical = std::acos(1.0 / froude);
+  double widest = 0.0;
+  const double bow = hull.speed * hull.time + 0.5 * hull.length;
+  for (const Particle& p : wake.particles()) {
+    EXPECT_GT(std::acos(std::abs(p.dx)), critical - p.spread) << p.dx;
+    const double behind = bow - p.x;
+    if (behind > 50.0) widest = std::max(widest, std::atan2(std::abs(p.y), behind));
+  }
+  std::printf("widest front %.2f deg against %.2f\n", widest * 180.0 / kPi,
+              std::asin(1.0 / froude) * 180.0 / kPi);
+  EXPECT_NEAR(widest * 180.0 / kPi, std::asin(1.0 / froude) * 180.0 / kPi, 2.0);
+}
+
+// Just below the critical speed (Fr_h = 0.9) the wake is wider than Kelvin's.
+TEST(WaveParticlesKelvinTest, NearCriticalWakeIsWiderThanKelvins) {
+  MovingHull hull;
+  hull.speed = 6.0;
+  hull.time = 60.0;
+  const double depth = hull.speed * hull.speed / (ocean::kGravity * 0.81);
+  const WaveParticles wake = run_hull(hull, WakeConfig{}, [depth](double, double) { return depth; });
+  const double bow = hull.speed * hull.time + 0.5 * hull.length;
+  const double angle = cusp_angle_deg(wake, bow, 2.0 * kPi / ocean::wavenumber_of_phase_speed(hull.speed, depth),
+                                      100.0, 200.0);
+  std::printf("near-critical wedge %.2f deg\n", angle);
+  EXPECT_GT(angle, std::asin(1.0 / 3.0) * 180.0 / kPi + 3.0);
+}
+
+}  // namespace
+}  // namespace littoral::wake
