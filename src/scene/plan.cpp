@@ -226,6 +226,25 @@ void plan_land(const Scene& scene, const std::optional<PackageFacts>& package, P
   }
 }
 
+// Wakes when the scene turns them on and some boat is under way (moving, thrusting or steered
+// along waypoints).
+void plan_wakes(const Scene& scene, Plan& plan) {
+  const auto under_way = [](const BoatConfig& b) {
+    return b.speed_mps != 0.0 || (b.throttle != 0.0 && b.max_thrust_n > 0.0) || !b.waypoints.empty();
+  };
+  const auto moving = std::count_if(scene.boats.begin(), scene.boats.end(), under_way);
+  if (!scene.wakes.enabled) {
+    plan.wakes = {false, "[wakes] enabled = false (the default)"};
+  } else if (moving == 0) {
+    plan.wakes = {false, "no boat under way"};
+  } else {
+    plan.wakes = {true, "wave particles from " + std::to_string(moving) +
+                            " boat(s) under way, felt by every boat (budget " +
+                            std::to_string(scene.wakes.particles.max_particles) +
+                            "); not drawn by the water pass yet"};
+  }
+}
+
 void plan_sea_and_boats(const Scene& scene, const std::optional<PackageFacts>& package, Plan& plan) {
   if (!scene.ocean) {
     plan.ocean.decision = {false, "no [ocean] table"};
@@ -246,6 +265,7 @@ void plan_sea_and_boats(const Scene& scene, const std::optional<PackageFacts>& p
   }
   if (scene.boats.empty()) {
     plan.boats.decision = {false, "no [[boat]] tables"};
+    plan.wakes = {false, "no boats"};
     return;
   }
   std::size_t spots = 0;
@@ -253,6 +273,7 @@ void plan_sea_and_boats(const Scene& scene, const std::optional<PackageFacts>& p
     plan.boats.boats.push_back({boat.name, boat.hot_spots.size()});
     spots += boat.hot_spots.size();
   }
+  plan_wakes(scene, plan);
   plan.boats.decision = {true, std::to_string(scene.boats.size()) +
                                    " boat(s): 6-DOF per-facet hydrodynamics on a fixed 1/30 s step, on " +
                                    (plan.ocean.decision.in ? "the FFT ocean at the depth under each boat"
@@ -391,6 +412,7 @@ std::vector<Plan::Entry> Plan::entries() const {
                           format_metres(ocean.finest_cell_m) + "): range, visual, G-buffer sea-water class"
                     : "no sea"}});
   e.push_back({"vessel.dynamics", boats.decision});
+  e.push_back({"vessel.wakes", wakes});
   e.push_back({"pass.boats",
                {boats.decision.in, boats.decision.in
                                        ? "hull facets in every image, each part's material in the "

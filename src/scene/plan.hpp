@@ -111,6 +111,7 @@ struct Plan {
   Decision ladar;
   OceanPlan ocean;
   BoatsPlan boats;
+  Decision wakes;    // wave particles behind the boats under way
   Decision exr, png, sidecar;
   Decision points;   // LAS / PLY point clouds of the ladars' frames
   Decision geotiff;  // each frame's range as a height raster

@@ -15,6 +15,7 @@
 #include "points/points_config.hpp"
 #include "terrain/dem_source.hpp"
 #include "vessel/boat_config.hpp"
+#include "wake/wave_particles.hpp"
 
 #include <array>
 #include <cstdint>
@@ -150,6 +151,14 @@ struct FramesConfig {
   double time_of(double start_s, int frame) const { return start_s + frame / rate_hz; }
 };
 
+// [wakes]: wave particles behind the boats under way (wake/wave_particles.hpp). Off unless the
+// scene asks: the water pass does not draw them yet, and the boats would feel a sea the images
+// do not show.
+struct WakesSceneConfig {
+  bool enabled = false;
+  wake::WakeConfig particles;
+};
+
 struct Scene {
   std::filesystem::path source_file;  // absolute path of the scene file
   std::string name;
@@ -165,6 +174,7 @@ struct Scene {
   std::optional<OceanSceneConfig> ocean;
   std::vector<SensorConfig> sensors;
   std::vector<BoatConfig> boats;
+  WakesSceneConfig wakes;
   FramesConfig frames;  // one frame at time_s unless the scene has a [frames] table
   OutputConfig output;
   points::PointsConfig points;  // output.points, output.points_crs, scene.epoch_utc

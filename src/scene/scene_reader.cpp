@@ -448,6 +448,27 @@ void check_boat_materials(const Scene& scene) {
   vessel::fleet_appearance(scene.boats, pointers, lcc::MaterialTable::builtin(), scene.source_file);
 }
 
+// [wakes]: each key as wake::WakeConfig, in the ranges a harbour to an open-sea run needs.
+WakesSceneConfig read_wakes(TomlTableReader& table) {
+  WakesSceneConfig w;
+  wake::WakeConfig& c = w.particles;
+  w.enabled = table.boolean_or("enabled", true);
+  c.max_particles = static_cast<std::size_t>(table.integer_or("max_particles", static_cast<std::int64_t>(c.max_particles), 1, 50'000'000));
+  c.launch_interval_s = table.number_or("launch_interval_s", c.launch_interval_s, {1.0 / 30.0, 5.0, "seconds"});
+  c.directions = static_cast<int>(table.integer_or("directions", c.directions, 1, 256));
+  c.min_wavelength_m = table.number_or("min_wavelength_m", c.min_wavelength_m, {0.01, 1000.0, "metres", true, false});
+  c.max_wavelength_m = table.number_or("max_wavelength_m", c.max_wavelength_m, {0.1, 1.0e5, "metres", true, false});
+  if (!(c.max_wavelength_m > c.min_wavelength_m)) {
+    table.fail_value("max_wavelength_m", "more than min_wavelength_m = " + std::to_string(c.min_wavelength_m));
+  }
+  c.eddy_viscosity_m2_s = table.number_or("eddy_viscosity_m2_s", c.eddy_viscosity_m2_s, {0.0, 100.0, "m^2/s"});
+  c.min_volume_m3 = table.number_or("min_volume_m3", c.min_volume_m3, {0.0, 1.0e3, "cubic metres"});
+  c.max_age_s = table.number_or("max_age_s", c.max_age_s, {0.0, 1.0e6, "seconds", true, false});
+  c.radius_wavelengths = table.number_or("radius_wavelengths", c.radius_wavelengths, {0.1, 10.0, "wavelengths"});
+  table.finish();
+  return w;
+}
+
 Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::string>* keys_read) {
   std::error_code error;
   const std::filesystem::path absolute = std::filesystem::absolute(scene_file, error);
@@ -517,6 +538,7 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
   if (auto ocean = root.optional_table("ocean")) scene.ocean = detail::read_ocean(*ocean);
   scene.sensors = read_sensors(root, absolute.parent_path());
   scene.boats = detail::read_boats(root, absolute.parent_path());
+  if (auto wakes = root.optional_table("wakes")) scene.wakes = read_wakes(*wakes);
   check_boat_materials(scene);
   place_followers(scene);
   if (auto frames = root.optional_table("frames")) {

@@ -1,8 +1,8 @@
 #pragma once
 // The one interface through which boats see the water (docs/design.md, "Dependencies point down"):
-// the height of the total instantaneous surface (the waves today; the wakes of docs/design.md,
-// "Wakes and surface effects", will add to it) and the water's velocity at a horizontal position of the scene frame. Calm water here;
-// the FFT ocean adapts to it in ocean_water.hpp.
+// the height of the total instantaneous surface (the waves, plus the wakes in the fleet:
+// docs/design.md, "Wakes and surface effects") and the water's velocity at a horizontal position
+// of the scene frame. Calm water here; the FFT ocean adapts to it in ocean_water.hpp.
 
 #include <glm/vec3.hpp>
 

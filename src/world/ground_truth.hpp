@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -24,11 +26,24 @@ struct BoatTruth {
   glm::dvec3 velocity_mps{0.0};    // scene frame
   std::optional<double> water_depth_m;  // the still water the boat felt; none: deep or no data
   std::map<std::string, int> part_material_codes;  // the G-buffer's class code of each part
+  std::optional<std::size_t> wake_particles;  // with wakes: the particles it launched, alive
+  std::optional<double> swept_volume_m3;      // with wakes: |volume| its hull swept so far
+};
+
+// The wave particles at the frame's time (wake/wave_particles.hpp's counters).
+struct WakeTruth {
+  std::size_t particles = 0;
+  double volume_m3 = 0.0;          // their envelope volumes, signed
+  double launched_abs_m3 = 0.0;
+  double unlaunched_m3 = 0.0;      // swept with no wave to carry it
+  double broken_m3 = 0.0;          // taken by the breaking cap
+  std::uint64_t split = 0, died_shore = 0, died_faded = 0, died_age = 0, died_budget = 0;
 };
 
 struct GroundTruth {
   double time_s = 0.0;
   std::vector<BoatTruth> boats;  // empty without boats
+  std::optional<WakeTruth> wakes;  // none without wakes
 };
 
 }  // namespace littoral::world

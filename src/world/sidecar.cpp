@@ -143,8 +143,20 @@ json boats_record(const GroundTruth& truth) {
                      // The still water's depth the boat felt (null: deep water or no package data).
                      {"water_depth_m", b.water_depth_m ? json(*b.water_depth_m) : json(nullptr)},
                      {"part_material_codes", codes}});
+    if (b.wake_particles) {
+      boats.back()["wake_particles"] = *b.wake_particles;
+      boats.back()["swept_volume_m3"] = *b.swept_volume_m3;
+    }
   }
   return boats;
+}
+
+json wakes_record(const WakeTruth& w) {
+  return {{"particles", w.particles},          {"volume_m3", w.volume_m3},
+          {"launched_abs_m3", w.launched_abs_m3}, {"unlaunched_m3", w.unlaunched_m3},
+          {"broken_m3", w.broken_m3},          {"split", w.split},
+          {"died_shore", w.died_shore},        {"died_faded", w.died_faded},
+          {"died_age", w.died_age},            {"died_budget", w.died_budget}};
 }
 
 const char* noise_name(LadarNoise noise) {
@@ -281,7 +293,11 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
       {"channels", channels},
   };
   if (world.ocean()) document["ocean"] = ocean_record(world);
-  if (world.fleet()) document["boats"] = boats_record(world.ground_truth());
+  if (world.fleet()) {
+    const GroundTruth truth = world.ground_truth();
+    document["boats"] = boats_record(truth);
+    if (truth.wakes) document["wakes"] = wakes_record(*truth.wakes);
+  }
   if (record.ladar) {
     document["ladar"] = ladar_record(*record.ladar);
     document["points"] = points_record(world, time_s);

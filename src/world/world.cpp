@@ -60,7 +60,7 @@ World::World(const Scene& scene, const Plan& plan)
     log::info("reference mesh: {} vertices, {} triangles", mesh_->vertex_count(), mesh_->triangle_count());
   }
   if (plan.ocean.decision.in) build_ocean();
-  if (plan.boats.decision.in) build_fleet();
+  if (plan.boats.decision.in) build_fleet(plan.wakes.in);
 }
 
 World::~World() = default;
@@ -82,7 +82,7 @@ void World::build_ocean() {
 }
 
 // The boats, on the world's sea (or calm water at the sea level), feeling the depth under them.
-void World::build_fleet() {
+void World::build_fleet(bool wakes) {
   std::vector<vessel::BoatStart> starts;
   std::vector<vessel::HullMesh> hulls;
   for (const BoatConfig& boat : scene_->boats) {
@@ -107,7 +107,9 @@ void World::build_fleet() {
   for (std::size_t i = 0; i < fleet_->size(); ++i) meshes.push_back(&fleet_->vessel(i).config().hull);
   appearance_ = vessel::fleet_appearance(scene_->boats, meshes, lcc::MaterialTable::builtin(),
                                          scene_->source_file);
-  log::info("boats: {} on {}", fleet_->size(), ocean_ ? "the FFT ocean" : "calm water");
+  if (wakes) fleet_->enable_wakes(scene_->wakes.particles);
+  log::info("boats: {} on {}{}", fleet_->size(), ocean_ ? "the FFT ocean" : "calm water",
+            wakes ? ", with wakes" : "");
 }
 
 void World::advance_to(double t_s) {
@@ -115,6 +117,12 @@ void World::advance_to(double t_s) {
   fleet_ms_ = ocean_ms_ = 0.0;
   if (fleet_) fleet_->advance_to(t_s);
   fleet_ms_ = milliseconds_since(start);
+  if (fleet_ && fleet_->wakes() && fleet_->wakes()->budget_bound() && !told_wake_budget_) {
+    told_wake_budget_ = true;
+    log::warn("wakes: the particle budget ([wakes] max_particles = {}) binds at t = {:.2f} s: the "
+              "weakest particles are dropped (counted in the sidecar's wakes.died_budget)",
+              fleet_->wakes()->config().max_particles, t_s);
+  }
   start = std::chrono::steady_clock::now();
   if (ocean_ && !(ocean_->complete() && ocean_->time() == t_s)) {
     ocean_->update(t_s);
@@ -155,6 +163,12 @@ GroundTruth World::ground_truth() const {
   GroundTruth truth;
   truth.time_s = time_s_;
   if (!fleet_) return truth;
+  if (const wake::WaveParticles* wakes = fleet_->wakes()) {
+    const wake::WakeCounters& c = wakes->counters();
+    truth.wakes = WakeTruth{wakes->particles().size(), wakes->volume_m3(), c.launched_abs_m3,
+                            c.unlaunched_m3, c.broken_m3, c.split, c.died_shore, c.died_faded,
+                            c.died_age, c.died_budget};
+  }
   for (std::size_t i = 0; i < fleet_->size(); ++i) {
     const vessel::VesselState& s = fleet_->vessel(i).state();
     const glm::dvec3 bow = s.orientation * glm::dvec3(1.0, 0.0, 0.0);
@@ -167,6 +181,10 @@ GroundTruth World::ground_truth() const {
     boat.pitch_deg = std::asin(std::clamp(bow.z, -1.0, 1.0)) * kDegree;
     boat.roll_deg = std::asin(std::clamp(port.z, -1.0, 1.0)) * kDegree;
     boat.velocity_mps = s.velocity;
+    if (const wake::WaveParticles* wakes = fleet_->wakes()) {
+      boat.wake_particles = wakes->count(static_cast<int>(i));
+      boat.swept_volume_m3 = fleet_->swept_abs_volume_m3(i);
+    }
     const double depth = fleet_->water_depth_m(i);
     if (std::isfinite(depth) && depth < clipmap::kDeepWater_m) boat.water_depth_m = depth;
     const vessel::HullMesh& hull = fleet_->vessel(i).config().hull;

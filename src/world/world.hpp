@@ -86,7 +86,7 @@ class World {
 
  private:
   void build_ocean();
-  void build_fleet();
+  void build_fleet(bool wakes);
 
   const Scene* scene_;
   const Plan* plan_;
@@ -99,6 +99,7 @@ class World {
   std::unique_ptr<vessel::Fleet> fleet_;
   vessel::FleetAppearance appearance_;
   double time_s_ = 0.0;
+  bool told_wake_budget_ = false;
   std::vector<std::vector<float>> foam_;  // per deep cascade, at time_s_
   double fleet_ms_ = 0.0, ocean_ms_ = 0.0;
 };

@@ -184,6 +184,10 @@ const BadCase kBadCases[] = {
     {"boat_part_base", "[[sensor]]",
      "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.part]]\nname = \"deck\"\nbase = \"teak\"\n\n[[sensor]]",
      "boat.part.base", "[[boat.part]]", {"= 'teak'", "a material class name"}},
+    {"wakes_wavelengths_crossed", "[[sensor]]", "[wakes]\nmin_wavelength_m = 50.0\nmax_wavelength_m = 20.0\n\n[[sensor]]",
+     "wakes.max_wavelength_m", "max_wavelength_m", {"= 20", "more than min_wavelength_m = 50"}},
+    {"wakes_no_directions", "[[sensor]]", "[wakes]\ndirections = 0\n\n[[sensor]]",
+     "wakes.directions", "directions", {"= 0", "an integer in [1, 256]"}},
     {"ocean_fft_size", "[[sensor]]", "[ocean]\nfft_size = 300\n\n[[sensor]]", "ocean.fft_size",
      "fft_size", {"= 300", "a power of two from 64 to 1024"}},
     {"ocean_depth_band", "[[sensor]]", "[ocean]\ndepth_bands_m = [20.0, -3.0]\n\n[[sensor]]",
@@ -233,6 +237,16 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.points.crs.epsg, 25830);
   EXPECT_EQ(scene.sensors.front().distortion, (std::array<double, 5>{-0.1, 0.01, 0.001, -0.001, 0.0}));
   EXPECT_DOUBLE_EQ(scene.anchor.height_m, 10.0);
+  EXPECT_TRUE(scene.wakes.enabled);
+  EXPECT_EQ(scene.wakes.particles.max_particles, 150000u);
+  EXPECT_DOUBLE_EQ(scene.wakes.particles.launch_interval_s, 0.25);
+  EXPECT_EQ(scene.wakes.particles.directions, 12);
+  EXPECT_DOUBLE_EQ(scene.wakes.particles.min_wavelength_m, 0.5);
+  EXPECT_DOUBLE_EQ(scene.wakes.particles.max_wavelength_m, 300.0);
+  EXPECT_DOUBLE_EQ(scene.wakes.particles.eddy_viscosity_m2_s, 0.02);
+  EXPECT_DOUBLE_EQ(scene.wakes.particles.min_volume_m3, 0.002);
+  EXPECT_DOUBLE_EQ(scene.wakes.particles.max_age_s, 120.0);
+  EXPECT_DOUBLE_EQ(scene.wakes.particles.radius_wavelengths, 1.5);
   EXPECT_EQ(scene.terrain.src_srs, "EPSG:3042");
   EXPECT_EQ(scene.terrain.vertical_datum, VerticalDatum::kEgm96);
   EXPECT_EQ(scene.terrain.resampling, Resampling::kCubic);
@@ -377,6 +391,7 @@ TEST(SceneReaderTest, ReadsAPackageTerrain) {
 TEST(SceneReaderTest, DefaultsWhereKeysAreAbsent) {
   const Scene scene = read_scene(scenes_dir() / "minimal.toml");
   EXPECT_FALSE(scene.ocean.has_value());  // no [ocean] table: no ocean
+  EXPECT_FALSE(scene.wakes.enabled);       // no [wakes] table: no wakes
   EXPECT_FALSE(scene.terrain.bathymetry.has_value());
   EXPECT_EQ(scene.terrain.vertical_datum, VerticalDatum::kEllipsoid);
   EXPECT_EQ(scene.terrain.resampling, Resampling::kBilinear);

@@ -81,14 +81,16 @@ TEST(WakeFleetTest, TheParticlesCarryTheVolumeTheHullsSwept) {
   config.min_volume_m3 = 1e-9;
   fleet.enable_wakes(config);
   fleet.advance_to(10.0);
-  const wake::WakeCounters& c = fleet.wakes()->counters();
+  const wake::WaveParticles* wakes = fleet.wakes();
+  if (wakes == nullptr) FAIL() << "wakes are on";
+  const wake::WakeCounters& c = wakes->counters();
   // Launched (or, with no wave to carry it, counted unlaunched) is what the hull swept, up to
   // the last interval's volume still gathering.
   EXPECT_NEAR(c.launched_abs_m3 + c.unlaunched_m3, fleet.swept_abs_volume_m3(0),
               0.01 * fleet.swept_abs_volume_m3(0));
   EXPECT_LT(c.unlaunched_m3, 0.01 * c.launched_abs_m3);
-  EXPECT_NEAR(fleet.wakes()->volume_m3(), c.launched_m3 - 0.0, 1e-9 + 1e-9 * c.launched_abs_m3);
-  EXPECT_GT(fleet.wakes()->count(0), 1000u);
+  EXPECT_NEAR(wakes->volume_m3(), c.launched_m3, 1e-9 + 1e-9 * c.launched_abs_m3);
+  EXPECT_GT(wakes->count(0), 1000u);
 }
 
 // A moored box 40 m abeam of a Wigley hull passing at 4 m/s: the leading packets of Kelvin's
@@ -153,10 +155,15 @@ TEST(WakeFleetTest, FramesInAnyOrderGetTheSameWake) {
   forward.advance_to(2.0);  // back: restarts
   forward.advance_to(6.0);
   jumped.advance_to(6.0);
-  ASSERT_EQ(forward.wakes()->particles().size(), jumped.wakes()->particles().size());
-  for (std::size_t i = 0; i < jumped.wakes()->particles().size(); ++i) {
-    EXPECT_EQ(forward.wakes()->particles()[i].x, jumped.wakes()->particles()[i].x);
-    EXPECT_EQ(forward.wakes()->particles()[i].amplitude, jumped.wakes()->particles()[i].amplitude);
+  const wake::WaveParticles* a = forward.wakes();
+  const wake::WaveParticles* b = jumped.wakes();
+  if (a == nullptr || b == nullptr) FAIL() << "wakes are on";
+  const std::vector<wake::Particle>& pa = a->particles();
+  const std::vector<wake::Particle>& pb = b->particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pb.size(); ++i) {
+    EXPECT_EQ(pa[i].x, pb[i].x);
+    EXPECT_EQ(pa[i].amplitude, pb[i].amplitude);
   }
   EXPECT_EQ(forward.vessel(0).state().position, jumped.vessel(0).state().position);
 }
