@@ -23,6 +23,10 @@ add_executable(bench_vessel vessel_bench.cpp)
 target_link_libraries(bench_vessel PRIVATE littoral::vessel)
 littoral_apply_warnings(bench_vessel)
 
+add_executable(bench_wake wake_bench.cpp)
+target_link_libraries(bench_wake PRIVATE littoral::vessel littoral::wake)
+littoral_apply_warnings(bench_wake)
+
 add_executable(bench_points points_bench.cpp)
 target_link_libraries(bench_points PRIVATE littoral::points littoral::output)
 littoral_apply_warnings(bench_points)

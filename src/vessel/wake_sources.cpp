@@ -67,6 +67,7 @@ std::vector<wake::WakeSource> WakeAccumulator::take(int owner, double rest_wavel
     s.side_y = side * port_y_;
     s.rest_wavelength_m = rest_wavelength_m;
     s.owner = owner;
+    s.bin = static_cast<int>(b);
     out.push_back(s);
   }
   bins_ = {};

@@ -1,6 +1,6 @@
 # Wakes (no GL): dispersive wave particles launched from the volume hulls sweep, their motion
 # at the group speed of the local depth, subdivision, damping and the surface they sum to.
 littoral_module(wake
-  SOURCES wave_particles.cpp
+  SOURCES wave_particles.cpp wake_metrics.cpp
   DEPENDS littoral::core
   PRIVATE_DEPENDS littoral::ocean)

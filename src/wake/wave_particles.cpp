@@ -15,6 +15,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kEnvelope = kPi / 2.0 - 2.0 / kPi;  // integral of W over the unit disc
 constexpr double kRestSpeed_mps = 0.2;               // slower sources launch rings
+constexpr int kMaxCadence = 32;                      // launches a direction may gather
 
 // The wavenumber of the wave standing still with a source at speed U, direction theta off its
 // velocity; 0 where none exists (U cos(theta) at or above sqrt(g h)).
@@ -118,6 +119,8 @@ void WaveParticles::launch_one(const WakeSource& source, double depth) {
   const double spread = (fan.hi - fan.lo) / n;
   int made = 0;
   std::vector<Particle> fan_particles;
+  std::vector<std::size_t> fan_slot;  // the direction's index in the fan
+  fan_particles.reserve(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     // From the fan's near edge (the transverse waves in deep water, the critical direction
     // past the critical speed, where the wedge's edge lies) outwards.
@@ -128,18 +131,49 @@ void WaveParticles::launch_one(const WakeSource& source, double depth) {
     p.dy = std::cos(theta) * ey + std::sin(theta) * sy;
     p.spread = spread;
     fan_particles.push_back(p);
+    fan_slot.push_back(static_cast<std::size_t>(j));
     ++made;
   }
   if (made == 0) {
     counters_.unlaunched_m3 += std::abs(source.volume_m3);
     return;
   }
-  for (Particle& q : fan_particles) {
-    q.amplitude = source.volume_m3 / made;
+  std::vector<Slot>& slots = pending_[slot_key(source)];
+  slots.resize(static_cast<std::size_t>(n));
+  for (std::size_t f = 0; f < fan_particles.size(); ++f) {
+    Particle& q = fan_particles[f];
+    // Each direction gathers its share until its packets would stand half a radius apart on
+    // their ray (the hop (v - c_g d) dt a launch), then launches it once, from the gathered
+    // volume's centre and mean time: what a continuous train of packets sums to with far fewer
+    // of them where the waves are long.
+    const double volume = source.volume_m3 / made;
+    const double cg = ocean::group_speed(q.k, depth);
+    const double radius = config_.radius_wavelengths * kTwoPi / q.k;
+    const double hop = std::hypot(source.vx_mps - cg * q.dx, source.vy_mps - cg * q.dy) * config_.launch_interval_s;
+    const int cadence = std::clamp(static_cast<int>(0.5 * radius / std::max(hop, 1e-9)), 1, kMaxCadence);
+    Slot& slot = slots[fan_slot[f]];
+    const double w = std::abs(volume);
+    slot.volume += volume;
+    slot.weight += w;
+    slot.x += w * source.x_m;
+    slot.y += w * source.y_m;
+    slot.t += w * time_;
+    if (++slot.count < cadence) continue;
+    q.x = q.ox = slot.x / slot.weight;
+    q.y = q.oy = slot.y / slot.weight;
+    q.amplitude = slot.volume;
+    const double age = time_ - slot.t / slot.weight;
+    counters_.launched_m3 += slot.volume;
+    counters_.launched_abs_m3 += slot.weight;
+    slot = Slot{};
     add(q, depth);
+    // As if launched at the mean time: moved and its phase advanced over the age since.
+    Particle& launched = particles_.back();
+    launched.x += launched.group_speed * launched.dx * age;
+    launched.y += launched.group_speed * launched.dy * age;
+    launched.phase = wrap_phase((launched.k * launched.group_speed - launched.omega) * age);
+    launched.age = age;
   }
-  counters_.launched_m3 += source.volume_m3;
-  counters_.launched_abs_m3 += std::abs(source.volume_m3);
 }
 
 // `p.amplitude` holds the particle's volume on entry.
@@ -159,6 +193,7 @@ void WaveParticles::add(Particle p, double depth) {
 
 void WaveParticles::step(double dt_s) {
   LITTORAL_CHECK(dt_s > 0.0, "a positive wake step");
+  time_ += dt_s;
   const std::size_t existing = particles_.size();
   std::vector<char> alive(existing, 1);
   for (std::size_t i = 0; i < existing; ++i) {
@@ -275,58 +310,86 @@ void WaveParticles::index() {
   cell_items_.clear();
   nx_ = ny_ = 0;
   if (particles_.empty()) return;
-  double x_lo = particles_[0].x, x_hi = x_lo, y_lo = particles_[0].y, y_hi = y_lo, r_max = 1.0;
+  double x_lo = particles_[0].x, x_hi = x_lo, y_lo = particles_[0].y, y_hi = y_lo;
+  std::vector<double> radii;
+  radii.reserve(particles_.size());
   for (const Particle& p : particles_) {
-    x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
-    y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
-    r_max = std::max(r_max, p.radius);
+    x_lo = std::min(x_lo, p.x - p.radius), x_hi = std::max(x_hi, p.x + p.radius);
+    y_lo = std::min(y_lo, p.y - p.radius), y_hi = std::max(y_hi, p.y + p.radius);
+    radii.push_back(p.radius);
   }
-  // Cells at least the largest radius, so a point's particles lie in its 3 x 3 cells; at most
-  // about four million cells.
-  cell_ = std::max(r_max, std::sqrt((x_hi - x_lo + 1.0) * (y_hi - y_lo + 1.0) / 4.0e6));
+  // Each particle is listed in every cell its disc touches, so a point reads its own cell only;
+  // cells of the median radius (at most about four million of them).
+  std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
+  cell_ = std::max({1.0, radii[radii.size() / 2], std::sqrt((x_hi - x_lo) * (y_hi - y_lo) / 4.0e6)});
   x0_ = x_lo;
   y0_ = y_lo;
   nx_ = static_cast<int>((x_hi - x_lo) / cell_) + 1;
   ny_ = static_cast<int>((y_hi - y_lo) / cell_) + 1;
-  const auto cell_of = [&](const Particle& p) {
-    const int cx = std::min(nx_ - 1, static_cast<int>((p.x - x0_) / cell_));
-    const int cy = std::min(ny_ - 1, static_cast<int>((p.y - y0_) / cell_));
-    return static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx);
+  const auto cells_of = [&](const Particle& p, auto&& visit) {
+    const int i0 = std::max(0, static_cast<int>((p.x - p.radius - x0_) / cell_));
+    const int i1 = std::min(nx_ - 1, static_cast<int>((p.x + p.radius - x0_) / cell_));
+    const int j0 = std::max(0, static_cast<int>((p.y - p.radius - y0_) / cell_));
+    const int j1 = std::min(ny_ - 1, static_cast<int>((p.y + p.radius - y0_) / cell_));
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        visit(static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i));
+      }
+    }
   };
   cell_start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
-  for (const Particle& p : particles_) ++cell_start_[cell_of(p) + 1];
+  for (const Particle& p : particles_) cells_of(p, [&](std::size_t c) { ++cell_start_[c + 1]; });
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
-  cell_items_.resize(particles_.size());
+  cell_items_.resize(cell_start_.back());
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < particles_.size(); ++i) cell_items_[fill[cell_of(particles_[i])]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    cells_of(particles_[i], [&](std::size_t c) { cell_items_[fill[c]++] = static_cast<std::uint32_t>(i); });
+  }
 }
 
 WakeSample WaveParticles::at(double x_m, double y_m, int owner, double own_age_s) const {
   WakeSample out;
   if (nx_ == 0) return out;
-  const int cx = static_cast<int>(std::floor((x_m - x0_) / cell_));
-  const int cy = static_cast<int>(std::floor((y_m - y0_) / cell_));
-  for (int j = std::max(0, cy - 1); j <= std::min(ny_ - 1, cy + 1); ++j) {
-    for (int i = std::max(0, cx - 1); i <= std::min(nx_ - 1, cx + 1); ++i) {
-      const std::size_t c = static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
-      for (std::uint32_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
-        const Particle& p = particles_[cell_items_[e]];
-        const double rx = x_m - p.x, ry = y_m - p.y;
-        const double d2 = rx * rx + ry * ry;
-        if (d2 >= p.radius * p.radius) continue;
-        if (p.owner == owner && p.age < own_age_s) continue;
-        const double w = 0.5 * (1.0 + std::cos(kPi * std::sqrt(d2) / p.radius));
-        const double arg = p.phase + p.k * (p.dx * rx + p.dy * ry);
-        const double a = p.amplitude * w;
-        const double ca = std::cos(arg), sa = std::sin(arg);
-        out.height_m += a * ca;
-        out.vx += a * p.omega * ca * p.dx;
-        out.vy += a * p.omega * ca * p.dy;
-        out.vz += a * p.omega * sa;
-      }
-    }
+  const double fx = std::floor((x_m - x0_) / cell_), fy = std::floor((y_m - y0_) / cell_);
+  if (fx < 0.0 || fy < 0.0 || fx >= nx_ || fy >= ny_) return out;
+  const std::size_t c = static_cast<std::size_t>(fy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(fx);
+  for (std::uint32_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
+    const Particle& p = particles_[cell_items_[e]];
+    const double rx = x_m - p.x, ry = y_m - p.y;
+    const double d2 = rx * rx + ry * ry;
+    if (d2 >= p.radius * p.radius) continue;
+    if (p.owner == owner && p.age < own_age_s) continue;
+    const double w = 0.5 * (1.0 + std::cos(kPi * std::sqrt(d2) / p.radius));
+    const double arg = p.phase + p.k * (p.dx * rx + p.dy * ry);
+    const double a = p.amplitude * w;
+    const double ca = std::cos(arg), sa = std::sin(arg);
+    out.height_m += a * ca;
+    out.vx += a * p.omega * ca * p.dx;
+    out.vy += a * p.omega * ca * p.dy;
+    out.vz += a * p.omega * sa;
   }
   return out;
+}
+
+std::uint64_t WaveParticles::slot_key(const WakeSource& source) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(source.owner)) << 8) |
+         static_cast<std::uint64_t>(source.bin & 0xff);
+}
+
+double WaveParticles::pending_m3() const {
+  double sum = 0.0;
+  for (const auto& [key, slots] : pending_) {
+    for (const Slot& slot : slots) sum += slot.volume;
+  }
+  return sum;
+}
+
+double WaveParticles::pending_abs_m3() const {
+  double sum = 0.0;
+  for (const auto& [key, slots] : pending_) {
+    for (const Slot& slot : slots) sum += slot.weight;
+  }
+  return sum;
 }
 
 std::size_t WaveParticles::count(int owner) const {

@@ -9,7 +9,9 @@
 // the wavenumber whose phase speed is U cos(theta) (ocean::wavenumber_of_phase_speed), so the
 // fan's group fronts form Kelvin's wedge of asin(1/3) in deep water and Havelock's wider one, or
 // asin(1/Fr_h) with no transverse waves, in finite depth. A source at rest launches a ring of
-// its wavelength hint. The particles' envelope volumes A r^2 (pi/2 - 2/pi) sum to V.
+// its wavelength hint. The particles' envelope volumes A r^2 (pi/2 - 2/pi) sum to V. A direction
+// whose successive packets would overlap by more than half their radius gathers several launches
+// into one (up to 32), from their volume-weighted centre and mean time.
 // Each particle is an arc of its front (Yuksel's dispersion angle): when its arc outgrows half
 // its radius it splits in three (a third of the amplitude each, unless the thirds would fall
 // below the volume floor: a floor on amplitude would kill the long, low packets whose many
@@ -21,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <vector>
 
 namespace littoral::wake {
@@ -48,6 +51,7 @@ struct WakeSource {
   double side_x = 0.0, side_y = 1.0;
   double rest_wavelength_m = 10.0;
   int owner = 0;  // the boat
+  int bin = 0;    // which of the owner's sources (0-255): each gathers its own directions
 };
 
 struct Particle {
@@ -101,6 +105,9 @@ class WaveParticles {
   // Sum of the particles' envelope volumes A r^2 (pi/2 - 2/pi).
   double volume_m3() const;
   const WakeCounters& counters() const { return counters_; }
+  // Source volume gathered by directions that have not launched it yet: signed, and |V|.
+  double pending_m3() const;
+  double pending_abs_m3() const;
   const WakeConfig& config() const { return config_; }
   // True once the budget has dropped particles.
   bool budget_bound() const { return counters_.died_budget > 0; }
@@ -112,11 +119,21 @@ class WaveParticles {
   void enforce_budget();
   void index();
 
+  // What one direction of one source has gathered since it last launched.
+  struct Slot {
+    double volume = 0.0, weight = 0.0;  // sum of V, of |V|
+    double x = 0.0, y = 0.0, t = 0.0;   // |V|-weighted sums
+    int count = 0;                      // launches gathered
+  };
+  static std::uint64_t slot_key(const WakeSource& source);
+
   WakeConfig config_;
   DepthAt depth_;
+  double time_ = 0.0;  // the particles' clock: the sum of the steps
+  std::map<std::uint64_t, std::vector<Slot>> pending_;  // by owner and bin, a slot a direction
   std::vector<Particle> particles_;
   WakeCounters counters_;
-  // A uniform grid over the particles' centres, cells of the largest radius.
+  // A uniform grid over the particles' discs, each listed in every cell it touches.
   double cell_ = 1.0, x0_ = 0.0, y0_ = 0.0;
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> cell_start_, cell_items_;

@@ -86,23 +86,22 @@ TEST(WakeFleetTest, TheParticlesCarryTheVolumeTheHullsSwept) {
   const wake::WakeCounters& c = wakes->counters();
   // Launched (or, with no wave to carry it, counted unlaunched) is what the hull swept, up to
   // the last interval's volume still gathering.
-  EXPECT_NEAR(c.launched_abs_m3 + c.unlaunched_m3, fleet.swept_abs_volume_m3(0),
+  // (and what the fan's long-wave directions gather before they launch).
+  EXPECT_NEAR(c.launched_abs_m3 + c.unlaunched_m3 + wakes->pending_abs_m3(), fleet.swept_abs_volume_m3(0),
               0.01 * fleet.swept_abs_volume_m3(0));
   EXPECT_LT(c.unlaunched_m3, 0.01 * c.launched_abs_m3);
   EXPECT_NEAR(wakes->volume_m3(), c.launched_m3, 1e-9 + 1e-9 * c.launched_abs_m3);
   EXPECT_GT(wakes->count(0), 1000u);
 }
 
-// A moored box 40 m abeam of a Wigley hull passing at 4 m/s: the leading packets of Kelvin's
-// wedge (radius lambda cos^2(35.26 deg) about the cusp line, lambda = 2 pi U^2 / g) reach the
-// box's near side when the bow is 2 sqrt(2) (40 - B / 2 - r / cos(19.47 deg)) past it; the box
-// stays still before, heaves after.
+// A moored box 40 m abeam of a Wigley hull passing at 4 m/s: Kelvin's wedge line reaches the
+// box's near side when the bow is 2 sqrt(2) (40 - B / 2) past it; the box stays still before
+// and heaves after (the packets' own width, up to a wavelength, lets it start a little early).
 TEST(WakeFleetTest, AMooredBoxHeavesWhenThePassingWakeReachesIt) {
   const double speed = 4.0, abeam = 40.0;
   const BoatStart passer = boat("passer", HullShape::kWigley, 10.0, -60.0, 0.0, 90.0, speed);
   const BoatStart moored = boat("moored", HullShape::kBox, 4.0, 0.0, abeam, 0.0, 0.0);
-  const double cusp_radius = 2.0 * std::numbers::pi * speed * speed / 9.80665 * 2.0 / 3.0;
-  const double reach = abeam - 0.5 - cusp_radius / std::cos(std::asin(1.0 / 3.0));
+  const double reach = abeam - 0.5;
   const double arrival = (60.0 - 5.0 + reach * 2.0 * std::sqrt(2.0)) / speed;  // bow abeam + wedge
   for (const bool passing : {true, false}) {
     std::vector<BoatStart> boats{moored};

@@ -5,6 +5,7 @@
 // wedge in deep water and asin(1/Fr_h) past the critical speed.
 
 #include "wake/wave_particles.hpp"
+#include "wake/wake_metrics.hpp"
 
 #include "ocean/dispersion.hpp"
 
@@ -42,12 +43,15 @@ TEST(WaveParticlesTest, ParticlesCarryTheSourcesVolumeThroughEverySplit) {
   moving.vx_mps = 6.0;
   moving.side_x = 0.0, moving.side_y = -1.0;
   wake.launch({ring(2.5, 12.0), moving});
-  EXPECT_NEAR(wake.volume_m3(), 2.5 - 0.7, 1e-12);
-  EXPECT_NEAR(wake.counters().launched_m3, 1.8, 1e-12);
-  EXPECT_NEAR(wake.counters().launched_abs_m3, 3.2, 1e-12);
+  // What a direction has not launched yet (its packets would overlap too much) is pending.
+  EXPECT_NEAR(wake.volume_m3() + wake.pending_m3(), 2.5 - 0.7, 1e-12);
+  EXPECT_NEAR(wake.counters().launched_m3 + wake.pending_m3(), 1.8, 1e-12);
+  EXPECT_NEAR(wake.counters().launched_abs_m3 + wake.pending_abs_m3(), 3.2, 1e-12);
+  EXPECT_GT(wake.pending_abs_m3(), 0.0);  // the long waves of the fan wait for more volume
+  EXPECT_LT(wake.pending_abs_m3(), 0.7);  // the short ones launched at once
   for (int i = 0; i < 900; ++i) wake.step(kStep);
   EXPECT_GT(wake.counters().split, 20u);
-  EXPECT_NEAR(wake.volume_m3(), 1.8, 1e-9);
+  EXPECT_NEAR(wake.volume_m3() + wake.pending_m3(), 1.8, 1e-9);
 }
 
 TEST(WaveParticlesTest, FrontsTravelAtTheGroupSpeedInDeepAndShallowWater) {
@@ -102,7 +106,9 @@ TEST(WaveParticlesTest, ParticlesShoalAndDieAtTheShore) {
   ASSERT_FALSE(wake.particles().empty());
   for (const Particle& p : wake.particles()) {
     EXPECT_LT(p.dx, 0.5);  // those heading for the shore within 60 degrees are gone
-    if (p.x < 0.0) EXPECT_NEAR(std::abs(p.amplitude), a0, 1e-12);  // the seaward ones as launched
+    if (p.x < 0.0) {
+      EXPECT_NEAR(std::abs(p.amplitude), a0, 1e-12);  // the seaward ones as launched
+    }
   }
 }
 
@@ -161,84 +167,29 @@ TEST(WaveParticlesTest, TheSurfaceIsTheSumOfThePackets) {
 namespace littoral::wake {
 namespace {
 
-// A slender hull at speed U along +x as four sources a launch: pushing volume at the bow and
-// trailing volume at the stern, each side; the field then in the frame of the hull.
-struct MovingHull {
-  double speed = 4.0, length = 10.0, beam = 1.0, draft = 0.5;
-  double time = 100.0;
-};
-
-WaveParticles run_hull(const MovingHull& hull, const WakeConfig& config, WaveParticles::DepthAt depth = {}) {
-  WaveParticles wake(config, std::move(depth));
-  const int launch_every = static_cast<int>(std::lround(config.launch_interval_s / kStep));
-  const int steps = static_cast<int>(std::lround(hull.time / kStep));
-  for (int i = 1; i <= steps; ++i) {
-    wake.step(kStep);
-    if (i % launch_every != 0) continue;
-    const double x = hull.speed * i * kStep;
-    // Half the beam pushed aside a side at the bow, filled at the stern, over the interval.
-    const double volume = 0.5 * hull.beam * hull.draft * hull.speed * config.launch_interval_s;
-    std::vector<WakeSource> sources;
-    for (const double side : {1.0, -1.0}) {
-      for (const double end : {0.5, -0.5}) {
-        WakeSource s;
-        s.volume_m3 = end > 0.0 ? volume : -volume;
-        s.x_m = x + end * hull.length;
-        s.vx_mps = hull.speed;
-        s.side_y = side;
-        s.side_x = 0.0;
-        sources.push_back(s);
-      }
-    }
-    wake.launch(sources);
-  }
-  return wake;
+// A 10 m slender hull at 4 m/s (length Froude number 0.40) unless a test says otherwise.
+SlenderHullRun hull_run(double speed, double time) {
+  SlenderHullRun run;
+  run.speed_mps = speed;
+  run.time_s = time;
+  return run;
 }
 
-// The half-angle of the wedge where the wake's envelope peaks: for each distance behind the
-// bow, the lateral offset of the largest |eta| (over one wavelength along the track), as an
-// angle; the median over distances.
-double cusp_angle_deg(const WaveParticles& wake, double bow_x, double wavelength, double d0, double d1) {
-  std::vector<double> angles;
-  for (double d = d0; d <= d1; d += 0.1 * (d1 - d0)) {
-    double best = 0.0, best_y = 0.0;
-    for (double y = 0.05 * d; y <= 1.2 * d; y += 0.005 * d) {
-      double peak = 0.0;
-      for (double x = -0.5 * wavelength; x <= 0.5 * wavelength; x += wavelength / 16.0) {
-        peak = std::max(peak, std::abs(wake.at(bow_x - d + x, y).height_m));
-      }
-      if (peak > best) best = peak, best_y = y;
-    }
-    angles.push_back(std::atan2(best_y, d) * 180.0 / kPi);
-  }
-  std::sort(angles.begin(), angles.end());
-  return angles[angles.size() / 2];
-}
+double bow_of(const SlenderHullRun& run) { return run.speed_mps * run.time_s + 0.5 * run.length_m; }
 
-// The transverse waves' wavelength on the track: twice the mean spacing of |eta|'s zero
-// crossings from d0 to d1 behind the bow.
-double track_wavelength(const WaveParticles& wake, double bow_x, double d0, double d1) {
-  std::vector<double> crossings;
-  double last = wake.at(bow_x - d0, 0.0).height_m;
-  for (double d = d0; d <= d1; d += 0.01) {
-    const double h = wake.at(bow_x - d, 0.0).height_m;
-    if ((h > 0.0) != (last > 0.0)) crossings.push_back(d);
-    last = h;
-  }
-  if (crossings.size() < 3) return 0.0;
-  return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+HeightField field(const WaveParticles& wake) {
+  return [&wake](double x, double y) { return wake.at(x, y).height_m; };
 }
 
 TEST(WaveParticlesKelvinTest, DeepWaterWakeStandsAtKelvinsAngleWithTheTransverseWavelength) {
-  MovingHull hull;  // Froude number 4 / sqrt(9.81 * 10) = 0.40
-  const WakeConfig config;
-  const WaveParticles wake = run_hull(hull, config);
-  const double bow = hull.speed * hull.time + 0.5 * hull.length;
-  const double wavelength = 2.0 * kPi * hull.speed * hull.speed / ocean::kGravity;
-  const double angle = cusp_angle_deg(wake, bow, wavelength, 150.0, 250.0);
+  const SlenderHullRun hull = hull_run(4.0, 100.0);
+  const WaveParticles wake = run_slender_hull(hull, WakeConfig{});
+  const double bow = bow_of(hull);
+  const double wavelength = 2.0 * kPi * hull.speed_mps * hull.speed_mps / ocean::kGravity;
+  const double angle = envelope_angle_deg(field(wake), bow, wavelength, 150.0, 250.0);
   std::printf("cusp %.2f deg, particles %zu\n", angle, wake.particles().size());
   EXPECT_NEAR(angle, std::asin(1.0 / 3.0) * 180.0 / kPi, 1.5);
-  const double measured = track_wavelength(wake, bow, 20.0, 120.0);
+  const double measured = track_wavelength_m(field(wake), bow, 20.0, 120.0);
   std::printf("track wavelength %.3f m against %.3f\n", measured, wavelength);
   EXPECT_NEAR(measured, wavelength, 0.05 * wavelength);
 }
@@ -253,15 +204,13 @@ namespace {
 // track: the fan keeps only directions at least acos(1 / Fr_h) off it, so no transverse waves,
 // and the fronts' envelope, their group fronts, stands at asin(1 / Fr_h) from the track.
 TEST(WaveParticlesKelvinTest, SupercriticalWakeHasNoTransverseWavesAndItsWedgeAtAsinOfOneOverFroude) {
-  MovingHull hull;
-  hull.speed = 8.0;
-  hull.time = 40.0;
+  const SlenderHullRun hull = hull_run(8.0, 40.0);
   const double froude = 1.3;
-  const double depth = hull.speed * hull.speed / (ocean::kGravity * froude * froude);
-  const WaveParticles wake = run_hull(hull, WakeConfig{}, [depth](double, double) { return depth; });
+  const double depth = hull.speed_mps * hull.speed_mps / (ocean::kGravity * froude * froude);
+  const WaveParticles wake = run_slender_hull(hull, WakeConfig{}, [depth](double, double) { return depth; });
   const double critical = std::acos(1.0 / froude);
   double widest = 0.0;
-  const double bow = hull.speed * hull.time + 0.5 * hull.length;
+  const double bow = bow_of(hull);
   for (const Particle& p : wake.particles()) {
     EXPECT_GT(std::acos(std::abs(p.dx)), critical - p.spread) << p.dx;
     const double behind = bow - p.x;
@@ -274,14 +223,11 @@ TEST(WaveParticlesKelvinTest, SupercriticalWakeHasNoTransverseWavesAndItsWedgeAt
 
 // Just below the critical speed (Fr_h = 0.9) the wake is wider than Kelvin's.
 TEST(WaveParticlesKelvinTest, NearCriticalWakeIsWiderThanKelvins) {
-  MovingHull hull;
-  hull.speed = 6.0;
-  hull.time = 60.0;
-  const double depth = hull.speed * hull.speed / (ocean::kGravity * 0.81);
-  const WaveParticles wake = run_hull(hull, WakeConfig{}, [depth](double, double) { return depth; });
-  const double bow = hull.speed * hull.time + 0.5 * hull.length;
-  const double angle = cusp_angle_deg(wake, bow, 2.0 * kPi / ocean::wavenumber_of_phase_speed(hull.speed, depth),
-                                      100.0, 200.0);
+  const SlenderHullRun hull = hull_run(6.0, 60.0);
+  const double depth = hull.speed_mps * hull.speed_mps / (ocean::kGravity * 0.81);
+  const WaveParticles wake = run_slender_hull(hull, WakeConfig{}, [depth](double, double) { return depth; });
+  const double wavelength = 2.0 * kPi / ocean::wavenumber_of_phase_speed(hull.speed_mps, depth);
+  const double angle = envelope_angle_deg(field(wake), bow_of(hull), wavelength, 100.0, 200.0);
   std::printf("near-critical wedge %.2f deg\n", angle);
   EXPECT_GT(angle, std::asin(1.0 / 3.0) * 180.0 / kPi + 3.0);
 }
