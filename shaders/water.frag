@@ -1,7 +1,7 @@
 #version 450 core
 // The sea's fragments: range as the terrain's; the normal from the cascades' slopes
 // (filtered by the hardware's mipmaps to the pixel's footprint, blended over depth bands like the
-// displacement); the G-buffer's surface attachment gets that normal and the sea-water class, so
+// displacement) plus the wakes' slopes; the G-buffer's surface attachment gets that normal and the sea-water class, so
 // the ladar and infrared passes see the waves (ladar/laser_surface.hpp, lcc/infrared.hpp).
 // Visual (WITH_VISUAL): Fresnel reflection of the sky gradient (the table of
 // radiometry/fresnel.hpp at 0.55 um), sun glint from the slopes the cascades do not resolve
@@ -16,6 +16,7 @@ const int kMaxBands = 7;
 in vec2 v_uv[kMaxCascades];
 in float v_depth_m;
 in float v_valid;
+in vec2 v_wake_slope;  // the boats' wakes (clipmap_water.vert)
 
 layout(binding = 2) uniform sampler2DArray displacement;  // dispX, dispY, height, foam
 layout(binding = 3) uniform sampler2DArray slopes;        // d height / dx, d height / dy
@@ -84,7 +85,7 @@ void main() {
   ivec2 band;
   vec2 weight;
   band_weights(v_depth_m, band, weight);
-  vec2 slope = vec2(0.0);
+  vec2 slope = v_wake_slope;
   float foam = 0.0;
   for (int c = 0; c < cascades; ++c) {
     for (int k = 0; k < 2; ++k) {

@@ -5,6 +5,8 @@
 #include "ocean/slopes.hpp"
 #include "radiometry/fresnel.hpp"
 #include "render/view_uniforms.hpp"
+#include "vessel/fleet.hpp"
+#include "wake/wave_particles.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -62,6 +64,10 @@ WaterPass::WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, const
   const int layers = static_cast<int>(ocean_->bands().size()) * ocean.cascades;
   field_mip_levels_ = mip_levels(fft);
   displacement_ = field_array(GL_RGBA32F, fft, layers, field_mip_levels_);
+  wake_levels_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
+  glTextureStorage3D(wake_levels_.name(), 1, GL_RGBA32F, n, n, levels.layout().level_count());
+  glTextureParameteri(wake_levels_.name(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(wake_levels_.name(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   slopes_ = field_array(GL_RG32F, fft, layers, field_mip_levels_);
 
   // Fixed uniforms: bands, the Fresnel table, the glint's sub-grid slopes, the shore foam.
@@ -93,7 +99,7 @@ std::size_t WaterPass::gpu_bytes() const {
   const auto fft = static_cast<std::size_t>(ocean_->config().n);
   const std::size_t layers = ocean_->bands().size() * static_cast<std::size_t>(ocean_->config().cascades);
   const std::size_t field_texels = fft * fft * layers * 4 / 3;  // with mipmaps
-  return n * n * static_cast<std::size_t>(levels_->layout().level_count()) * 16 + field_texels * (16 + 8);
+  return n * n * static_cast<std::size_t>(levels_->layout().level_count()) * (16 + 16) + field_texels * (16 + 8);
 }
 
 // The cascades' fields at the ocean's time into the field arrays, once per distinct time (every
@@ -130,6 +136,53 @@ void WaterPass::upload_fields() {
   glGenerateTextureMipmap(slopes_.name());
   timings_.fields_ms = milliseconds_since(start);
   fields_time_ = ocean_->time();
+}
+
+// The wakes at the fleet's last physics step, at each vertex of every level their discs touch:
+// the vertex's lattice point (the level's origin at this viewer plus its index, in cells) is the
+// undisplaced point the waves move, where the fleet's query adds the wake too. Levels the wakes
+// do not reach are masked off, not cleared.
+void WaterPass::upload_wakes() {
+  const auto start = Clock::now();
+  wake_level_mask_ = 0;
+  timings_.wake_vertices = 0;
+  const vessel::Fleet* fleet = world_->fleet();
+  const wake::WaveParticles* wakes = fleet ? fleet->wakes() : nullptr;
+  if (wakes == nullptr || wakes->bounds().empty()) {
+    timings_.wakes_ms = milliseconds_since(start);
+    return;
+  }
+  const wake::WakeBounds b = wakes->bounds();
+  const clipmap::LevelStore& store = levels_->water_store();
+  const glm::dvec2& viewer = levels_->last_update().viewer_map;
+  const int n = levels_->layout().n();
+  const std::vector<clipmap::Int2> origins =
+      levels_->layout().origins_around(store.viewer_cells(viewer.x), store.viewer_cells(viewer.y));
+  for (int level = timings_.first_level; level < levels_->layout().level_count(); ++level) {
+    const double s = store.cell_size_m(level);
+    const clipmap::Int2 origin = origins.at(static_cast<std::size_t>(level));
+    const double x0 = static_cast<double>(origin.x) * s + store.lattice_offset_m();
+    const double y0 = static_cast<double>(origin.y) * s + store.lattice_offset_m();
+    const int i0 = std::max(0, static_cast<int>(std::ceil((b.x0 - x0) / s)));
+    const int i1 = std::min(n - 1, static_cast<int>(std::floor((b.x1 - x0) / s)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil((b.y0 - y0) / s)));
+    const int j1 = std::min(n - 1, static_cast<int>(std::floor((b.y1 - y0) / s)));
+    if (i0 > i1 || j0 > j1) continue;
+    wake_staging_.assign(static_cast<std::size_t>(n) * n * 4, 0.0f);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const wake::WakeSample w = wakes->at(x0 + i * s, y0 + j * s);
+        float* texel = &wake_staging_[(static_cast<std::size_t>(j) * n + i) * 4];
+        texel[0] = static_cast<float>(w.height_m);
+        texel[1] = static_cast<float>(w.slope_x);
+        texel[2] = static_cast<float>(w.slope_y);
+      }
+    }
+    timings_.wake_vertices += static_cast<std::uint64_t>(i1 - i0 + 1) * static_cast<std::uint64_t>(j1 - j0 + 1);
+    glTextureSubImage3D(wake_levels_.name(), 0, 0, 0, level, n, n, 1, GL_RGBA, GL_FLOAT, wake_staging_.data());
+    wake_level_mask_ |= 1u << static_cast<unsigned>(level);
+  }
+  timings_.wakes_ms = milliseconds_since(start);
 }
 
 // Patch coordinates of the level's origin vertex, wrapped in double: sample (i, j) of a cascade
@@ -176,6 +229,7 @@ void WaterPass::prepare(const SensorView& view) {
   LITTORAL_CHECK(ocean_->complete() && ocean_->time() == view.time_s,
                  "the world's ocean evaluated at the frame's time");
   if (!fields_time_ || *fields_time_ != ocean_->time()) upload_fields();
+  upload_wakes();
 }
 
 void WaterPass::draw(const SensorView& view, const Lighting& lighting) {
@@ -185,6 +239,8 @@ void WaterPass::draw(const SensorView& view, const Lighting& lighting) {
   glBindTextureUnit(0, levels_texture_.name());
   glBindTextureUnit(2, displacement_.name());
   glBindTextureUnit(3, slopes_.name());
+  glBindTextureUnit(4, wake_levels_.name());
+  glUniform1ui(glGetUniformLocation(p, "wake_level_mask"), wake_level_mask_);
   const glm::dmat4 view_projection =
       geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
   const clipmap::LevelSet& set = *levels_;

@@ -7,8 +7,12 @@
 // cascades' fields into mipmapped texture arrays; draw() draws the displaced sea surface after
 // the land, into the same targets (range, visual, and the G-buffer's normal and sea-water class
 // that the ladar and infrared passes read). It draws the same sea whatever draws the land (the
-// clipmap or the reference mesh). Shaders: clipmap_water.vert, water.frag. Needs a current
-// OpenGL 4.5 context.
+// clipmap or the reference mesh). With wakes (world::World's fleet, wake/wave_particles.hpp), each
+// frame evaluates the particles' height and slopes at every vertex of the water levels their
+// discs touch, on the CPU at the waves' undisplaced lattice point, as the fleet's physics query
+// does, and the vertex adds them to the waves (the fragment to the slopes): range, normals, the
+// G-buffer and so the ladar and IR see the wakes. Shaders: clipmap_water.vert, water.frag. Needs a
+// current OpenGL 4.5 context.
 
 #include "clipmap/level_set.hpp"
 #include "gl/objects.hpp"
@@ -26,6 +30,8 @@ struct WaterTimings {
   double levels_ms = 0.0;   // the water levels' texels uploaded
   double fields_ms = 0.0;   // the ocean's fields uploaded, mipmaps built
   double draw_ms = 0.0;     // issuing the draws (the GPU time is in the frame's draw time)
+  double wakes_ms = 0.0;    // the wakes evaluated at the levels' vertices and uploaded
+  std::uint64_t wake_vertices = 0;  // vertices the wakes were evaluated at
   std::uint64_t texels_uploaded = 0;
   ClipmapDrawStats draw;
   int first_level = 0;          // the finest level drawn (height rule, then streaming)
@@ -59,6 +65,7 @@ class WaterPass final : public Pass {
 
  private:
   void upload_fields();
+  void upload_wakes();
   void set_level_uniforms(int level);
 
   clipmap::LevelSet* levels_;
@@ -71,6 +78,9 @@ class WaterPass final : public Pass {
   gl::Texture displacement_;  // RGBA32F: dispX, dispY, height, foam (deep cascades)
   gl::Texture slopes_;        // RG32F: slopes
   int field_mip_levels_ = 1;
+  gl::Texture wake_levels_;          // RGBA32F a level: wake height, d/dx, d/dy (by vertex)
+  std::uint32_t wake_level_mask_ = 0;  // the levels whose layer holds this frame's wakes
+  std::vector<float> wake_staging_;
   gl::Program program_;
   std::vector<float> staging_;
   WaterTimings timings_;

@@ -234,14 +234,15 @@ void plan_wakes(const Scene& scene, Plan& plan) {
   };
   const auto moving = std::count_if(scene.boats.begin(), scene.boats.end(), under_way);
   if (!scene.wakes.enabled) {
-    plan.wakes = {false, "[wakes] enabled = false (the default)"};
+    plan.wakes = {false, "[wakes] enabled = false"};
   } else if (moving == 0) {
     plan.wakes = {false, "no boat under way"};
   } else {
     plan.wakes = {true, "wave particles from " + std::to_string(moving) +
                             " boat(s) under way, felt by every boat (budget " +
-                            std::to_string(scene.wakes.particles.max_particles) +
-                            "); not drawn by the water pass yet"};
+                            std::to_string(scene.wakes.particles.max_particles) + "); " +
+                            (plan.ocean.decision.in ? "drawn on the water levels"
+                                                    : "no sea is drawn without an ocean")};
   }
 }
 

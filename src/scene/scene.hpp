@@ -151,11 +151,10 @@ struct FramesConfig {
   double time_of(double start_s, int frame) const { return start_s + frame / rate_hz; }
 };
 
-// [wakes]: wave particles behind the boats under way (wake/wave_particles.hpp). Off unless the
-// scene asks: the water pass does not draw them yet, and the boats would feel a sea the images
-// do not show.
+// [wakes]: wave particles behind the boats under way (wake/wave_particles.hpp), on unless the
+// scene turns them off.
 struct WakesSceneConfig {
-  bool enabled = false;
+  bool enabled = true;
   wake::WakeConfig particles;
 };
 

@@ -55,22 +55,35 @@ class SeaUnder {
   CalmWater calm_;
 };
 
-// The sea a boat feels with wakes on: the waves plus the wave particles, the boat's own young
-// ones left out.
+// The total surface a boat feels with wakes on: the waves plus the wave particles at the
+// undisplaced lattice point of the waves (the grid point the query inverts to, where the water
+// pass adds the wake to the drawn vertex; calm water: the point itself), the boat's own young
+// particles left out.
 class WakeWater final : public WaterSurface {
  public:
-  WakeWater(const WaterSurface& sea, const wake::WaveParticles& wakes, int owner, double own_age_s)
-      : sea_(&sea), wakes_(&wakes), owner_(owner), own_age_s_(own_age_s) {}
+  WakeWater(const ocean::OceanSurface* ocean, double level_m, double depth_m,
+            const wake::WaveParticles& wakes, int owner, double own_age_s)
+      : ocean_(ocean), level_m_(level_m), depth_m_(depth_m), wakes_(&wakes), owner_(owner),
+        own_age_s_(own_age_s) {}
   WaterState at(double x_m, double y_m) const override {
-    WaterState s = sea_->at(x_m, y_m);
-    const wake::WakeSample w = wakes_->at(x_m, y_m, owner_, own_age_s_);
+    WaterState s{level_m_, glm::dvec3(0.0)};
+    double px = x_m, py = y_m;
+    if (ocean_) {
+      const ocean::SurfaceSample sea = ocean_->sample(ocean::WaterPoint{x_m, y_m, depth_m_});
+      s.height_m += sea.height_m;
+      s.velocity = glm::dvec3(sea.velocity_mps[0], sea.velocity_mps[1], sea.velocity_mps[2]);
+      px = sea.undisplaced[0];
+      py = sea.undisplaced[1];
+    }
+    const wake::WakeSample w = wakes_->at(px, py, owner_, own_age_s_);
     s.height_m += w.height_m;
     s.velocity += glm::dvec3(w.vx, w.vy, w.vz);
     return s;
   }
 
  private:
-  const WaterSurface* sea_;
+  const ocean::OceanSurface* ocean_;
+  double level_m_, depth_m_;
   const wake::WaveParticles* wakes_;
   int owner_;
   double own_age_s_;
@@ -187,10 +200,10 @@ double Fleet::own_wake_delay_s(std::size_t i) const {
 }
 
 WaterState Fleet::water_at(std::size_t i, double x_m, double y_m) const {
-  const SeaUnder under(ocean_, starts_.at(i).sea_level_m, depths_.at(i));
-  const WaterSurface& sea = under.surface();
-  if (!wakes_) return sea.at(x_m, y_m);
-  return WakeWater(sea, *wakes_, static_cast<int>(i), own_wake_delay_s(i)).at(x_m, y_m);
+  if (!wakes_) return SeaUnder(ocean_, starts_.at(i).sea_level_m, depths_.at(i)).surface().at(x_m, y_m);
+  return WakeWater(ocean_, starts_.at(i).sea_level_m, depths_.at(i), *wakes_, static_cast<int>(i),
+                   own_wake_delay_s(i))
+      .at(x_m, y_m);
 }
 
 void Fleet::advance_to(double t_s) {
@@ -208,13 +221,12 @@ void Fleet::advance_to(double t_s) {
 // particles hold still while every boat steps, so the order of the boats does not matter).
 void Fleet::step_boat(std::size_t i) {
   if (autopilots_[i]) autopilots_[i]->steer(vessels_[i], kFleetStep_s);
-  const SeaUnder under(ocean_, starts_[i].sea_level_m, depths_[i]);
-  const WaterSurface& sea = under.surface();
   if (!wakes_) {
-    vessels_[i].step(kFleetStep_s, sea);
+    vessels_[i].step(kFleetStep_s, SeaUnder(ocean_, starts_[i].sea_level_m, depths_[i]).surface());
     return;
   }
-  const WakeWater water(sea, *wakes_, static_cast<int>(i), own_wake_delay_s(i));
+  const WakeWater water(ocean_, starts_[i].sea_level_m, depths_[i], *wakes_, static_cast<int>(i),
+                        own_wake_delay_s(i));
   vessels_[i].step(kFleetStep_s, water);
   // The swept volume on the same surface, sampled on the boat's water grid as its forces are.
   const double spacing = vessels_[i].config().water_grid_m;

@@ -10,7 +10,9 @@
 // With wakes on (enable_wakes), every boat launches wave particles from the volume its hull
 // sweeps (vessel/wake_sources.hpp, wake/wave_particles.hpp) and each feels the total surface:
 // the sea plus every wake, its own only once it has travelled clear of it (after the time it
-// takes to cover two hull lengths, 1-30 s), so boats close together push each other.
+// takes to cover two hull lengths, 1-30 s), so boats close together push each other. The wake
+// rides on the waves' lattice: at a point x it is the particles' sum at the undisplaced grid
+// point p of the waves (x = p + D(p)), as the water pass draws it (render/water_pass.hpp).
 // Physics runs on a fixed 1/30 s step from the start, whatever the frames asked for, so a frame
 // gets the same boats in any order, shard or rerun (going back in time restarts from the start).
 // Plain C++.

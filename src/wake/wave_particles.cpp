@@ -309,6 +309,7 @@ void WaveParticles::index() {
   cell_start_.clear();
   cell_items_.clear();
   nx_ = ny_ = 0;
+  bounds_ = {};
   if (particles_.empty()) return;
   double x_lo = particles_[0].x, x_hi = x_lo, y_lo = particles_[0].y, y_hi = y_lo;
   std::vector<double> radii;
@@ -324,6 +325,7 @@ void WaveParticles::index() {
   cell_ = std::max({1.0, radii[radii.size() / 2], std::sqrt((x_hi - x_lo) * (y_hi - y_lo) / 4.0e6)});
   x0_ = x_lo;
   y0_ = y_lo;
+  bounds_ = {x_lo, y_lo, x_hi, y_hi};
   nx_ = static_cast<int>((x_hi - x_lo) / cell_) + 1;
   ny_ = static_cast<int>((y_hi - y_lo) / cell_) + 1;
   const auto cells_of = [&](const Particle& p, auto&& visit) {
@@ -359,11 +361,17 @@ WakeSample WaveParticles::at(double x_m, double y_m, int owner, double own_age_s
     const double d2 = rx * rx + ry * ry;
     if (d2 >= p.radius * p.radius) continue;
     if (p.owner == owner && p.age < own_age_s) continue;
-    const double w = 0.5 * (1.0 + std::cos(kPi * std::sqrt(d2) / p.radius));
+    const double rho = std::sqrt(d2);
+    const double w = 0.5 * (1.0 + std::cos(kPi * rho / p.radius));
     const double arg = p.phase + p.k * (p.dx * rx + p.dy * ry);
     const double a = p.amplitude * w;
     const double ca = std::cos(arg), sa = std::sin(arg);
     out.height_m += a * ca;
+    // d/dx of A W(rho / r) cos(arg): the envelope's W' = -(pi / 2) sin(pi s) along the radius
+    // and the carrier's -sin(arg) k d.
+    const double radial = rho > 0.0 ? -0.5 * kPi * std::sin(kPi * rho / p.radius) / (p.radius * rho) : 0.0;
+    out.slope_x += p.amplitude * (radial * rx * ca - w * sa * p.k * p.dx);
+    out.slope_y += p.amplitude * (radial * ry * ca - w * sa * p.k * p.dy);
     out.vx += a * p.omega * ca * p.dx;
     out.vy += a * p.omega * ca * p.dy;
     out.vz += a * p.omega * sa;

@@ -72,7 +72,14 @@ struct Particle {
 
 struct WakeSample {
   double height_m = 0.0;
+  double slope_x = 0.0, slope_y = 0.0;  // d height / dx, d height / dy
   double vx = 0.0, vy = 0.0, vz = 0.0;  // orbital velocity at the surface
+};
+
+// Where the particles' discs lie (x0, y0, x1, y1; empty when x0 > x1).
+struct WakeBounds {
+  double x0 = 1.0, y0 = 1.0, x1 = 0.0, y1 = 0.0;
+  bool empty() const { return x0 > x1; }
 };
 
 // What happened to the volume and the particles over the run (for the sidecar and tests).
@@ -101,6 +108,7 @@ class WaveParticles {
   WakeSample at(double x_m, double y_m, int owner = -1, double own_age_s = 0.0) const;
 
   const std::vector<Particle>& particles() const { return particles_; }
+  WakeBounds bounds() const { return bounds_; }
   std::size_t count(int owner) const;
   // Sum of the particles' envelope volumes A r^2 (pi/2 - 2/pi).
   double volume_m3() const;
@@ -130,6 +138,7 @@ class WaveParticles {
   WakeConfig config_;
   DepthAt depth_;
   double time_ = 0.0;  // the particles' clock: the sum of the steps
+  WakeBounds bounds_;
   std::map<std::uint64_t, std::vector<Slot>> pending_;  // by owner and bin, a slot a direction
   std::vector<Particle> particles_;
   WakeCounters counters_;

@@ -481,5 +481,70 @@ TEST_F(WaterGLTest, TheReferenceRendererDrawsTheSeaAndTheBoats) {
   }
 }
 
+// Wakes drawn: the patrol boat 8 s under way west at 6 m/s from under a nadir camera leaves its
+// wake there; the drawn sea is the physics query's total surface (the waves at the undisplaced
+// grid point p plus the particles' sum at p), ray for ray, as without wakes; the wake moves the
+// ranges by centimetres against the same frame without it; the sidecar counts the particles.
+TEST_F(WaterGLTest, TheDrawnSeaWithWakesIsThePhysicsQuerySurface) {
+  Scene s = scene(9490.0, -5200.0, 60.0, -90.0, 64, 20.0);
+  s.frames = {1.0, 9};
+  s.boats = {patrol_boat()};
+  s.wakes.enabled = true;
+  const geo::SceneFrame frame(s.anchor);
+  const auto render = [&](const Scene& scene, std::vector<float>& ranges) {
+    const Plan plan = plan_of(scene);
+    world::World world(scene, plan);
+    FrameRenderer renderer(world);
+    const SensorFrame f = renderer.render(scene.sensors.front(), 8);
+    ranges = f.images.range_m;
+    if (!scene.wakes.enabled) return;
+    EXPECT_TRUE(plan.wakes.in) << plan.wakes.reason;
+    const wake::WaveParticles* wakes = world.fleet()->wakes();
+    ASSERT_NE(wakes, nullptr);
+    const WaterPass& water = *renderer.water();
+    EXPECT_GT(water.last_timings().wake_vertices, 1000u);
+    const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(scene.sensors.front());
+    std::vector<double> errors;
+    for (int y = 0; y < 64; y += 3) {
+      for (int x = 0; x < 64; x += 3) {
+        const float range = f.images.range_m[static_cast<std::size_t>(y) * 64 + x];
+        ASSERT_FALSE(std::isnan(range)) << x << ", " << y;
+        const glm::dvec3 ray = geo::pixel_ray(intrinsics, f.pose, glm::dvec2(x + 0.5, y + 0.5));
+        double t = 0.0;
+        for (int iteration = 0; iteration < 40; ++iteration) {
+          const glm::dvec3 at = f.pose.position_enu + t * ray;
+          const LocalPosition map = frame.to_local(frame.enu_to_geodetic(at));
+          const ocean::SurfaceSample sea = water.ocean().sample({map.x_m, map.y_m, clipmap::kDeepWater_m});
+          const auto [px, py] = sea.undisplaced;
+          const glm::dvec3 still = frame.local_to_enu({px, py, water.store().sea_level_m(px, py)});
+          const double gap = at.z - (still.z + sea.height_m + wakes->at(px, py).height_m);
+          if (std::abs(gap) < 1e-5) break;
+          t += gap / -ray.z;
+        }
+        errors.push_back(std::abs(range - t));
+      }
+    }
+    std::sort(errors.begin(), errors.end());
+    std::printf("drawn vs queried sea with wakes over %zu rays: median %.2f mm, worst %.2f mm\n",
+                errors.size(), errors[errors.size() / 2] * 1e3, errors.back() * 1e3);
+    EXPECT_LT(errors[errors.size() / 2], 0.003);
+    EXPECT_LT(errors.back(), 0.025);
+    const nlohmann::json sidecar = sidecar_of(renderer, f);
+    EXPECT_GT(sidecar["boats"][0]["wake_particles"].get<long>(), 100);
+    EXPECT_GT(sidecar["boats"][0]["swept_volume_m3"].get<double>(), 1.0);
+    EXPECT_EQ(sidecar["wakes"]["particles"].get<std::size_t>(), wakes->particles().size());
+  };
+  std::vector<float> with_wakes, without;
+  render(s, with_wakes);
+  s.wakes.enabled = false;
+  render(s, without);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < with_wakes.size(); ++i) {
+    largest = std::max(largest, static_cast<double>(std::abs(with_wakes[i] - without[i])));
+  }
+  std::printf("the wake moves the ranges by up to %.1f mm\n", largest * 1e3);
+  EXPECT_GT(largest, 0.01);
+}
+
 }  // namespace
 }  // namespace littoral::render

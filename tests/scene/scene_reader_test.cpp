@@ -237,7 +237,7 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.points.crs.epsg, 25830);
   EXPECT_EQ(scene.sensors.front().distortion, (std::array<double, 5>{-0.1, 0.01, 0.001, -0.001, 0.0}));
   EXPECT_DOUBLE_EQ(scene.anchor.height_m, 10.0);
-  EXPECT_TRUE(scene.wakes.enabled);
+  EXPECT_FALSE(scene.wakes.enabled);
   EXPECT_EQ(scene.wakes.particles.max_particles, 150000u);
   EXPECT_DOUBLE_EQ(scene.wakes.particles.launch_interval_s, 0.25);
   EXPECT_EQ(scene.wakes.particles.directions, 12);
@@ -391,7 +391,7 @@ TEST(SceneReaderTest, ReadsAPackageTerrain) {
 TEST(SceneReaderTest, DefaultsWhereKeysAreAbsent) {
   const Scene scene = read_scene(scenes_dir() / "minimal.toml");
   EXPECT_FALSE(scene.ocean.has_value());  // no [ocean] table: no ocean
-  EXPECT_FALSE(scene.wakes.enabled);       // no [wakes] table: no wakes
+  EXPECT_TRUE(scene.wakes.enabled);        // no [wakes] table: wakes for any boat under way
   EXPECT_FALSE(scene.terrain.bathymetry.has_value());
   EXPECT_EQ(scene.terrain.vertical_datum, VerticalDatum::kEllipsoid);
   EXPECT_EQ(scene.terrain.resampling, Resampling::kBilinear);

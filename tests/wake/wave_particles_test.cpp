@@ -234,3 +234,33 @@ TEST(WaveParticlesKelvinTest, NearCriticalWakeIsWiderThanKelvins) {
 
 }  // namespace
 }  // namespace littoral::wake
+
+namespace littoral::wake {
+namespace {
+
+// The surface's slopes are its height's derivatives (central differences on a moving source's
+// wake, where packets of many wavelengths overlap).
+TEST(WaveParticlesTest, SlopesAreTheHeightsDerivatives) {
+  SlenderHullRun run;
+  run.time_s = 20.0;
+  const WaveParticles wake = run_slender_hull(run, WakeConfig{});
+  const WakeBounds b = wake.bounds();
+  ASSERT_FALSE(b.empty());
+  const double h = 1e-4;
+  int checked = 0;
+  for (double x = 20.0; x < 80.0; x += 7.3) {
+    for (double y = -20.0; y < 20.0; y += 3.1) {
+      const WakeSample s = wake.at(x, y);
+      const double dx = (wake.at(x + h, y).height_m - wake.at(x - h, y).height_m) / (2.0 * h);
+      const double dy = (wake.at(x, y + h).height_m - wake.at(x, y - h).height_m) / (2.0 * h);
+      EXPECT_NEAR(s.slope_x, dx, 1e-6 + 1e-4 * std::abs(dx)) << x << ", " << y;
+      EXPECT_NEAR(s.slope_y, dy, 1e-6 + 1e-4 * std::abs(dy)) << x << ", " << y;
+      if (s.height_m != 0.0) ++checked;
+      EXPECT_GE(x, b.x0);
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+}  // namespace
+}  // namespace littoral::wake
