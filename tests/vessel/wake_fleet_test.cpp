@@ -169,3 +169,92 @@ TEST(WakeFleetTest, FramesInAnyOrderGetTheSameWake) {
 
 }  // namespace
 }  // namespace littoral::vessel
+
+namespace littoral::vessel {
+namespace {
+
+bool finite(const VesselState& s) {
+  return std::isfinite(s.position.x) && std::isfinite(s.position.y) && std::isfinite(s.position.z) &&
+         std::isfinite(s.velocity.x) && std::isfinite(s.velocity.y) && std::isfinite(s.velocity.z) &&
+         std::isfinite(s.orientation.w);
+}
+
+void expect_finite_wake(const wake::WaveParticles& wakes, double bound_m) {
+  for (const wake::Particle& p : wakes.particles()) {
+    ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.amplitude) && std::isfinite(p.phase));
+    ASSERT_LE(std::abs(p.amplitude), bound_m);
+  }
+}
+
+// Stiff and extreme cases with wakes: a planing hull at 40 knots, a turn on the spot, going
+// astern, a hull dropped from 3 m (airborne off a crest), a boat running onto a beach (its
+// particles break in the surf and none lives on land), 50 boats in a 500 m harbour with a small budget: every boat and
+// particle finite and bounded, the budget counted when it binds.
+TEST(WakeFleetTest, StiffAndExtremeCasesStayFiniteAndBounded) {
+  std::vector<BoatStart> boats;
+  BoatStart planing = boat("planing", HullShape::kPlaning, 8.0, 0.0, 0.0, 90.0, 20.6);
+  planing.config.max_thrust_n = 60000.0;
+  planing.config.throttle = 1.0;
+  boats.push_back(planing);
+  BoatStart spin = boat("spin", HullShape::kWigley, 10.0, 0.0, 200.0, 0.0, 0.0);
+  spin.config.max_thrust_n = 8000.0;
+  spin.config.throttle = 1.0;
+  spin.config.rudder_deg = 35.0;
+  boats.push_back(spin);
+  BoatStart astern = boat("astern", HullShape::kWigley, 10.0, 200.0, 200.0, 0.0, 0.0);
+  astern.config.max_thrust_n = 8000.0;
+  astern.config.throttle = -1.0;
+  boats.push_back(astern);
+  BoatStart dropped = boat("dropped", HullShape::kBox, 6.0, -200.0, 0.0, 0.0, 3.0);
+  dropped.sea_level_m = -3.0;  // starts 3 m above its water
+  boats.push_back(dropped);
+  BoatStart beaching = boat("beaching", HullShape::kWigley, 10.0, 350.0, -200.0, 90.0, 6.0);
+  beaching.config.max_thrust_n = 8000.0;
+  beaching.config.throttle = 1.0;
+  boats.push_back(beaching);
+  // A beach along x = 400 m: the water shoals from 20 m at x = 200 to nothing at 400.
+  const Fleet::DepthAt depth = [](double x, double) { return std::clamp(20.0 * (400.0 - x) / 200.0, -5.0, 20.0); };
+  Fleet fleet(boats, std::nullopt, 0.0, kFrame, depth);
+  fleet.enable_wakes(light_wake());
+  for (double t = 1.0; t <= 14.0; t += 1.0) {
+    fleet.advance_to(t);
+    for (std::size_t i = 0; i < fleet.size(); ++i) ASSERT_TRUE(finite(fleet.vessel(i).state())) << i << " at " << t;
+  }
+  const wake::WaveParticles* wake_state = fleet.wakes();
+  if (wake_state == nullptr) FAIL() << "wakes are on";
+  const wake::WaveParticles& wakes = *wake_state;
+  expect_finite_wake(wakes, 5.0);
+  double front = -1e9;
+  for (const wake::Particle& p : wakes.particles()) front = std::max(front, p.x);
+  std::printf("beaching boat at x = %.1f m, its wake's front at %.1f m, %llu died at the shore\n",
+              fleet.vessel(4).state().position.x, front,
+              static_cast<unsigned long long>(wakes.counters().died_shore));
+  // The beaching boat's wake broke in the surf (the cap 0.39 h takes it below the floor) or met
+  // the shore; none lives on land. (The hull has no ground contact: it runs on over the land at
+  // the sea level, finite.)
+  EXPECT_GT(wakes.counters().died_shore + wakes.counters().died_faded, 0u);
+  EXPECT_GT(wakes.counters().broken_m3, 0.0);
+  for (const wake::Particle& p : wakes.particles()) EXPECT_LT(p.x, 400.0);
+  EXPECT_GT(fleet.vessel(0).state().position.x, 100.0);  // the planing hull ran on at speed
+  EXPECT_LT(std::abs(fleet.vessel(3).state().position.z + 3.0), 1.0);  // the drop settled
+
+  std::vector<BoatStart> harbour;
+  for (int i = 0; i < 50; ++i) {
+    harbour.push_back(boat("h" + std::to_string(i), HullShape::kWigley, 8.0, -250.0 + 70.0 * (i % 8),
+                           -250.0 + 70.0 * (i / 8), 37.0 * i, 4.0));
+  }
+  Fleet crowded(harbour, std::nullopt, 0.0, kFrame);
+  wake::WakeConfig tight = light_wake();
+  tight.max_particles = 5000;
+  crowded.enable_wakes(tight);
+  crowded.advance_to(4.0);
+  const wake::WaveParticles* crowded_wakes = crowded.wakes();
+  if (crowded_wakes == nullptr) FAIL() << "wakes are on";
+  EXPECT_TRUE(crowded_wakes->budget_bound());
+  EXPECT_LE(crowded_wakes->particles().size(), 5000u);
+  expect_finite_wake(*crowded_wakes, 5.0);
+  for (std::size_t i = 0; i < crowded.size(); ++i) ASSERT_TRUE(finite(crowded.vessel(i).state())) << i;
+}
+
+}  // namespace
+}  // namespace littoral::vessel
