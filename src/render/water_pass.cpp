@@ -1,6 +1,7 @@
 #include "render/water_pass.hpp"
 
 #include "core/check.hpp"
+#include "core/parallel.hpp"
 #include "gl/shader_program.hpp"
 #include "ocean/slopes.hpp"
 #include "radiometry/fresnel.hpp"
@@ -169,7 +170,9 @@ void WaterPass::upload_wakes() {
     const int j1 = std::min(n - 1, static_cast<int>(std::floor((b.y1 - y0) / s)));
     if (i0 > i1 || j0 > j1) continue;
     wake_staging_.assign(static_cast<std::size_t>(n) * n * 4, 0.0f);
-    for (int j = j0; j <= j1; ++j) {
+    // Rows on the process's threads (each texel written once: the same bytes for any count).
+    parallel_for(static_cast<std::size_t>(j1 - j0 + 1), [&](std::size_t row) {
+      const int j = j0 + static_cast<int>(row);
       for (int i = i0; i <= i1; ++i) {
         const wake::WakeSample w = wakes->at(x0 + i * s, y0 + j * s);
         float* texel = &wake_staging_[(static_cast<std::size_t>(j) * n + i) * 4];
@@ -177,7 +180,7 @@ void WaterPass::upload_wakes() {
         texel[1] = static_cast<float>(w.slope_x);
         texel[2] = static_cast<float>(w.slope_y);
       }
-    }
+    });
     timings_.wake_vertices += static_cast<std::uint64_t>(i1 - i0 + 1) * static_cast<std::uint64_t>(j1 - j0 + 1);
     glTextureSubImage3D(wake_levels_.name(), 0, 0, 0, level, n, n, 1, GL_RGBA, GL_FLOAT, wake_staging_.data());
     wake_level_mask_ |= 1u << static_cast<unsigned>(level);
