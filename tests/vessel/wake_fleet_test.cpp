@@ -245,13 +245,13 @@ TEST(WakeFleetTest, StiffAndExtremeCasesStayFiniteAndBounded) {
   }
   Fleet crowded(harbour, std::nullopt, 0.0, kFrame);
   wake::WakeConfig tight = light_wake();
-  tight.max_particles = 5000;
+  tight.max_particles = 3000;
   crowded.enable_wakes(tight);
-  crowded.advance_to(4.0);
+  crowded.advance_to(3.0);
   const wake::WaveParticles* crowded_wakes = crowded.wakes();
   if (crowded_wakes == nullptr) FAIL() << "wakes are on";
   EXPECT_TRUE(crowded_wakes->budget_bound());
-  EXPECT_LE(crowded_wakes->particles().size(), 5000u);
+  EXPECT_LE(crowded_wakes->particles().size(), 3000u);
   expect_finite_wake(*crowded_wakes, 5.0);
   for (std::size_t i = 0; i < crowded.size(); ++i) ASSERT_TRUE(finite(crowded.vessel(i).state())) << i;
 }

@@ -78,7 +78,7 @@ TEST_F(WorldTest, OneOceanForTheFleetAndTheFrame) {
   EXPECT_EQ(world.foam(0).size(), static_cast<std::size_t>(world.ocean()->config().n * world.ocean()->config().n));
 }
 
-// Any frame order, shard or rerun sees the same world at a time.
+// Any frame order, shard or rerun sees the same world at a time, its boats and their wakes.
 TEST_F(WorldTest, GroundTruthDependsOnTheTimeAlone) {
   const Scene s = scene();
   const Plan plan = make_plan(s, probe_package(*s.terrain.package));
@@ -94,7 +94,15 @@ TEST_F(WorldTest, GroundTruthDependsOnTheTimeAlone) {
     EXPECT_EQ(a.boats[i].local_m, c.boats[i].local_m) << i;
     EXPECT_EQ(a.boats[i].velocity_mps, b.boats[i].velocity_mps) << i;
     EXPECT_EQ(a.boats[i].heading_deg, c.boats[i].heading_deg) << i;
+    EXPECT_EQ(a.boats[i].wake_particles, b.boats[i].wake_particles) << i;
+    EXPECT_EQ(a.boats[i].wake_particles, c.boats[i].wake_particles) << i;
   }
+  // The wake (on by default: the patrol boat is under way) is the same whatever came before.
+  ASSERT_TRUE(a.wakes && b.wakes && c.wakes);
+  EXPECT_GT(a.wakes->particles, 0u);
+  EXPECT_EQ(a.wakes->volume_m3, b.wakes->volume_m3);
+  EXPECT_EQ(a.wakes->volume_m3, c.wakes->volume_m3);
+  EXPECT_EQ(a.wakes->split, c.wakes->split);
   // The patrol boat went west about 12 m in 2 s; the barge stayed within a metre.
   EXPECT_LT(a.boats[0].local_m.x, 9500.0 - 8.0);
   EXPECT_GT(a.boats[0].local_m.x, 9500.0 - 13.0);
