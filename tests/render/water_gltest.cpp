@@ -68,10 +68,11 @@ nlohmann::json sidecar_of(const FrameRenderer& renderer, const SensorFrame& f) {
 
 // The range along a pixel's ray to the sea surface of the CPU query: the still-water point (the
 // geoid, placed in ENU by the scene frame) of the undisplaced grid point the query finds, raised
-// by the wave height there (the water pass moves that point by the displacement and the height).
+// by the wave height there (the water pass moves that point by the displacement and the height)
+// and by the wakes' height at that grid point when there are wakes.
 double traced_range(const ocean::OceanSurface& ocean, const geo::SceneFrame& frame,
                     const clipmap::LevelStore& store, const glm::dvec3& origin,
-                    const glm::dvec3& ray, double depth_m) {
+                    const glm::dvec3& ray, double depth_m, const wake::WaveParticles* wakes = nullptr) {
   double t = 0.0;
   for (int iteration = 0; iteration < 40; ++iteration) {
     const glm::dvec3 at = origin + t * ray;
@@ -79,17 +80,37 @@ double traced_range(const ocean::OceanSurface& ocean, const geo::SceneFrame& fra
     const ocean::SurfaceSample s = ocean.sample({map.x_m, map.y_m, depth_m});
     const auto [px, py] = s.undisplaced;
     const glm::dvec3 still = frame.local_to_enu({px, py, store.sea_level_m(px, py)});
-    const double gap = at.z - (still.z + s.height_m);  // height of the ray's point above the sea
+    const double wake = wakes ? wakes->at(px, py).height_m : 0.0;
+    const double gap = at.z - (still.z + s.height_m + wake);  // height of the ray's point above the sea
     if (std::abs(gap) < 1e-5) break;
     t += gap / -ray.z;
   }
   return t;
 }
 
+// |drawn - traced| range over every third pixel of a 64 x 64 frame of open sea, sorted.
+std::vector<double> drawn_against_queried(const Scene& s, const SensorFrame& f, const WaterPass& water,
+                                          const wake::WaveParticles* wakes = nullptr) {
+  const geo::SceneFrame frame(s.anchor);
+  const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(s.sensors.front());
+  std::vector<double> errors;
+  for (int y = 0; y < 64; y += 3) {
+    for (int x = 0; x < 64; x += 3) {
+      const float range = f.images.range_m[static_cast<std::size_t>(y) * 64 + x];
+      EXPECT_FALSE(std::isnan(range)) << x << ", " << y;
+      const glm::dvec3 ray = geo::pixel_ray(intrinsics, f.pose, glm::dvec2(x + 0.5, y + 0.5));
+      const double traced = traced_range(water.ocean(), frame, water.store(), f.pose.position_enu, ray,
+                                         clipmap::kDeepWater_m, wakes);
+      errors.push_back(std::abs(range - traced));
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  return errors;
+}
+
 TEST_F(WaterGLTest, TheDrawnSeaIsThePhysicsQuerySurface) {
   // 60 m over open water 4.5 km south-east of the anchor (the bathymetry is ~500 m deep there).
   const Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 64, 20.0);
-  const geo::SceneFrame frame(s.anchor);
   const Plan plan = plan_of(s);
   world::World world(s, plan);
   FrameRenderer renderer(world);
@@ -97,19 +118,7 @@ TEST_F(WaterGLTest, TheDrawnSeaIsThePhysicsQuerySurface) {
   const SensorFrame f = renderer.render(s.sensors.front());
   const WaterPass& water = *renderer.water();
   EXPECT_LE(water.store().cell_size_m(0), 0.25);
-  const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(s.sensors.front());
-  std::vector<double> errors;
-  for (int y = 0; y < 64; y += 3) {
-    for (int x = 0; x < 64; x += 3) {
-      const float range = f.images.range_m[static_cast<std::size_t>(y) * 64 + x];
-      ASSERT_FALSE(std::isnan(range)) << x << ", " << y;
-      const glm::dvec3 ray = geo::pixel_ray(intrinsics, f.pose, glm::dvec2(x + 0.5, y + 0.5));
-      const double traced =
-          traced_range(water.ocean(), frame, water.store(), f.pose.position_enu, ray, clipmap::kDeepWater_m);
-      errors.push_back(std::abs(range - traced));
-    }
-  }
-  std::sort(errors.begin(), errors.end());
+  const std::vector<double> errors = drawn_against_queried(s, f, water);
   const double median = errors[errors.size() / 2], worst = errors.back();
   RecordProperty("median_error_mm", std::to_string(median * 1e3));
   RecordProperty("worst_error_mm", std::to_string(worst * 1e3));
@@ -490,7 +499,6 @@ TEST_F(WaterGLTest, TheDrawnSeaWithWakesIsThePhysicsQuerySurface) {
   s.frames = {1.0, 9};
   s.boats = {patrol_boat()};
   s.wakes.enabled = true;
-  const geo::SceneFrame frame(s.anchor);
   const auto render = [&](const Scene& scene, std::vector<float>& ranges) {
     const Plan plan = plan_of(scene);
     world::World world(scene, plan);
@@ -503,28 +511,7 @@ TEST_F(WaterGLTest, TheDrawnSeaWithWakesIsThePhysicsQuerySurface) {
     ASSERT_NE(wakes, nullptr);
     const WaterPass& water = *renderer.water();
     EXPECT_GT(water.last_timings().wake_vertices, 1000u);
-    const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(scene.sensors.front());
-    std::vector<double> errors;
-    for (int y = 0; y < 64; y += 3) {
-      for (int x = 0; x < 64; x += 3) {
-        const float range = f.images.range_m[static_cast<std::size_t>(y) * 64 + x];
-        ASSERT_FALSE(std::isnan(range)) << x << ", " << y;
-        const glm::dvec3 ray = geo::pixel_ray(intrinsics, f.pose, glm::dvec2(x + 0.5, y + 0.5));
-        double t = 0.0;
-        for (int iteration = 0; iteration < 40; ++iteration) {
-          const glm::dvec3 at = f.pose.position_enu + t * ray;
-          const LocalPosition map = frame.to_local(frame.enu_to_geodetic(at));
-          const ocean::SurfaceSample sea = water.ocean().sample({map.x_m, map.y_m, clipmap::kDeepWater_m});
-          const auto [px, py] = sea.undisplaced;
-          const glm::dvec3 still = frame.local_to_enu({px, py, water.store().sea_level_m(px, py)});
-          const double gap = at.z - (still.z + sea.height_m + wakes->at(px, py).height_m);
-          if (std::abs(gap) < 1e-5) break;
-          t += gap / -ray.z;
-        }
-        errors.push_back(std::abs(range - t));
-      }
-    }
-    std::sort(errors.begin(), errors.end());
+    const std::vector<double> errors = drawn_against_queried(scene, f, water, wakes);
     std::printf("drawn vs queried sea with wakes over %zu rays: median %.2f mm, worst %.2f mm\n",
                 errors.size(), errors[errors.size() / 2] * 1e3, errors.back() * 1e3);
     EXPECT_LT(errors[errors.size() / 2], 0.003);
