@@ -4,7 +4,6 @@
 
 #include "vessel/gridded_water.hpp"
 #include "vessel/obj_hull.hpp"
-#include "vessel/ocean_water.hpp"
 #include "vessel/water_surface.hpp"
 
 #include <glm/gtc/quaternion.hpp>
@@ -39,42 +38,28 @@ glm::dvec3 level_cog(const HullMesh& hull, const WaterProperties& water) {
   return {-f.hydrostatic.torque.y / f.hydrostatic.force.z, 0.0, 0.0};
 }
 
-// The sea under a boat: the ocean at the depth the boat felt (one depth for the whole hull), or
-// calm water at its still-water level.
-class SeaUnder {
+// The surface a boat feels: the ocean at the depth the boat felt (one depth for the whole hull;
+// as OceanWater) or calm water at its still-water level, plus, with wakes, the wave particles at
+// the undisplaced lattice point of the waves (the grid point the query inverts to, where the
+// water pass adds the wake to the drawn vertex; calm water: the point itself), the boat's own
+// young particles left out.
+class FleetWater final : public WaterSurface {
  public:
-  SeaUnder(const ocean::OceanSurface* ocean, double level_m, double depth_m) : calm_(level_m) {
-    if (ocean) waves_.emplace(*ocean, level_m, [depth_m](double, double) { return depth_m; });
-  }
-  const WaterSurface& surface() const {
-    return waves_ ? static_cast<const WaterSurface&>(*waves_) : calm_;
-  }
-
- private:
-  std::optional<OceanWater> waves_;
-  CalmWater calm_;
-};
-
-// The total surface a boat feels with wakes on: the waves plus the wave particles at the
-// undisplaced lattice point of the waves (the grid point the query inverts to, where the water
-// pass adds the wake to the drawn vertex; calm water: the point itself), the boat's own young
-// particles left out.
-class WakeWater final : public WaterSurface {
- public:
-  WakeWater(const ocean::OceanSurface* ocean, double level_m, double depth_m,
-            const wake::WaveParticles& wakes, int owner, double own_age_s)
-      : ocean_(ocean), level_m_(level_m), depth_m_(depth_m), wakes_(&wakes), owner_(owner),
+  FleetWater(const ocean::OceanSurface* ocean, double level_m, double depth_m,
+             const wake::WaveParticles* wakes = nullptr, int owner = -1, double own_age_s = 0.0)
+      : ocean_(ocean), level_m_(level_m), depth_m_(depth_m), wakes_(wakes), owner_(owner),
         own_age_s_(own_age_s) {}
   WaterState at(double x_m, double y_m) const override {
     WaterState s{level_m_, glm::dvec3(0.0)};
     double px = x_m, py = y_m;
     if (ocean_) {
       const ocean::SurfaceSample sea = ocean_->sample(ocean::WaterPoint{x_m, y_m, depth_m_});
-      s.height_m += sea.height_m;
+      s.height_m = level_m_ + sea.height_m;
       s.velocity = glm::dvec3(sea.velocity_mps[0], sea.velocity_mps[1], sea.velocity_mps[2]);
       px = sea.undisplaced[0];
       py = sea.undisplaced[1];
     }
+    if (!wakes_) return s;
     const wake::WakeSample w = wakes_->at(px, py, owner_, own_age_s_);
     s.height_m += w.height_m;
     s.velocity += glm::dvec3(w.vx, w.vy, w.vz);
@@ -200,9 +185,9 @@ double Fleet::own_wake_delay_s(std::size_t i) const {
 }
 
 WaterState Fleet::water_at(std::size_t i, double x_m, double y_m) const {
-  if (!wakes_) return SeaUnder(ocean_, starts_.at(i).sea_level_m, depths_.at(i)).surface().at(x_m, y_m);
-  return WakeWater(ocean_, starts_.at(i).sea_level_m, depths_.at(i), *wakes_, static_cast<int>(i),
-                   own_wake_delay_s(i))
+  const wake::WaveParticles* wakes = wakes_ ? &*wakes_ : nullptr;
+  return FleetWater(ocean_, starts_.at(i).sea_level_m, depths_.at(i), wakes, static_cast<int>(i),
+                    wakes ? own_wake_delay_s(i) : 0.0)
       .at(x_m, y_m);
 }
 
@@ -222,11 +207,11 @@ void Fleet::advance_to(double t_s) {
 void Fleet::step_boat(std::size_t i) {
   if (autopilots_[i]) autopilots_[i]->steer(vessels_[i], kFleetStep_s);
   if (!wakes_) {
-    vessels_[i].step(kFleetStep_s, SeaUnder(ocean_, starts_[i].sea_level_m, depths_[i]).surface());
+    vessels_[i].step(kFleetStep_s, FleetWater(ocean_, starts_[i].sea_level_m, depths_[i]));
     return;
   }
-  const WakeWater water(ocean_, starts_[i].sea_level_m, depths_[i], *wakes_, static_cast<int>(i),
-                        own_wake_delay_s(i));
+  const FleetWater water(ocean_, starts_[i].sea_level_m, depths_[i], &*wakes_, static_cast<int>(i),
+                         own_wake_delay_s(i));
   vessels_[i].step(kFleetStep_s, water);
   // The swept volume on the same surface, sampled on the boat's water grid as its forces are.
   const double spacing = vessels_[i].config().water_grid_m;
