@@ -18,7 +18,7 @@ from pathlib import Path
 # The modules from the bottom up: each may include only itself and those before it. The same
 # order as src/CMakeLists.txt; data-prep lives beside src/ but is a module like the others.
 LAYERS = [
-    "core", "geo", "radiometry", "lcc", "terrain", "package", "data-prep", "clipmap", "ocean", "wake",
+    "core", "geo", "radiometry", "lcc", "terrain", "package", "data-prep", "clipmap", "ocean", "wake", "emitters",
     "ladar", "vessel", "output", "points", "scene", "world", "gl", "render", "app",
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)

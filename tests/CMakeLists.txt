@@ -130,6 +130,7 @@ littoral_test(clipmap_test LOCK dataprep SOURCES clipmap/layout_test.cpp clipmap
               data-prep/prep_fixtures.cpp
               DEPENDS littoral::clipmap littoral::dataprep)
 
+littoral_test(emitters_test SOURCES emitters/flight_test.cpp emitters/particle_cloud_test.cpp DEPENDS littoral::emitters)
 littoral_test(wake_test SOURCES wake/wave_particles_test.cpp wake/foam_patches_test.cpp
               DEPENDS littoral::wake littoral::ocean)
 littoral_test(ocean_test SOURCES ocean/spectrum_test.cpp ocean/sea_state_test.cpp
