@@ -41,6 +41,7 @@ littoral_test(ladar_test SOURCES ladar/beam_test.cpp ladar/signal_model_test.cpp
               ladar/ladar_frame_test.cpp DEPENDS littoral::ladar)
 littoral_test(vessel_test SOURCES vessel/hull_test.cpp vessel/vessel_test.cpp vessel/fleet_test.cpp vessel/autopilot_test.cpp
               vessel/appearance_test.cpp vessel/gridded_water_test.cpp vessel/wake_fleet_test.cpp
+              vessel/fleet_puffs_test.cpp
               DEPENDS littoral::vessel)
 littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::world littoral::dataprep)
@@ -61,6 +62,8 @@ littoral_test(water_gltest GL LOCK dataprep SOURCES render/water_gltest.cpp rend
               data-prep/prep_fixtures.cpp
               DEPENDS littoral::render littoral::dataprep)
 littoral_test(foam_gltest GL LOCK dataprep SOURCES render/foam_gltest.cpp data-prep/prep_fixtures.cpp
+              DEPENDS littoral::render littoral::dataprep)
+littoral_test(puff_gltest GL LOCK dataprep SOURCES render/puff_gltest.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::render littoral::dataprep)
 littoral_test(shore_foam_gltest GL LOCK dataprep SOURCES render/shore_foam_gltest.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::render littoral::dataprep)

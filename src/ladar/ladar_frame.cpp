@@ -2,6 +2,7 @@
 
 #include "core/check.hpp"
 #include "core/parallel.hpp"
+#include "lcc/material_class.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -24,6 +25,27 @@ struct SampleLabel {
 float incidence_deg(const glm::dvec3& direction, const glm::dvec3& normal) {
   const double cosine = std::clamp(std::abs(glm::dot(direction, normal)), 0.0, 1.0);
   return static_cast<float>(std::acos(cosine) * 180.0 / std::numbers::pi);
+}
+
+// The veil of puffs over sample `index`: dims its surface's signal and returns 1 with the veil's
+// own return (and its label) written at `signal`, `label`, tagged `tag`; 0 without a veil there.
+std::size_t add_veil(const SignalModel& model, const GBuffer& gbuffer, std::size_t index, const SurfaceSample& s,
+                     const GaussianBeam& beam, const FrameGeometry& frame, SampleSignal& surface,
+                     SampleSignal* signal, SampleLabel* label, std::size_t tag) {
+  const double coverage = gbuffer.veil[4 * index + 3];
+  if (!(coverage > 0.0)) return 0;
+  const double clear = std::max(0.0, 1.0 - coverage);
+  surface.laser_w_m2 *= clear * clear;
+  surface.passive.sun *= clear, surface.passive.sky *= clear, surface.passive.emission *= clear;
+  surface.passive_w_m2 = surface.passive.total();
+  const SampleSignal veil = model.veil_sample(gbuffer.veil_range_m[index], s.direction,
+                                              gbuffer.veil[4 * index + 2] / coverage, coverage,
+                                              s.solid_angle_sr, beam, frame);
+  if (std::isnan(veil.range_m)) return 0;
+  *signal = veil;
+  signal->tag = static_cast<int>(tag);
+  *label = {static_cast<float>(lcc::kPuffCode), 0.0f};
+  return 1;
 }
 
 void allocate(EchoImages& echo, std::size_t detectors) {
@@ -93,11 +115,14 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
     }
     for (EchoImages* echo : {&images.first, &images.strongest, &images.last}) allocate(*echo, detectors);
   }
+  const bool veiled = !gbuffer.veil.empty();
+  LITTORAL_CHECK(!veiled || (gbuffer.veil.size() == 4 * samples && gbuffer.veil_range_m.size() == samples),
+                 "a veil for every sample");
   const geo::PixelRays pixel_ray(grid, pose);
   std::vector<PassiveTerms> row_passive(static_cast<std::size_t>(detector.height_px));
   parallel_for(static_cast<std::size_t>(detector.height_px), [&](std::size_t row) {
-    std::array<SampleSignal, 64> signals;
-    std::array<SampleLabel, 64> labels;
+    std::array<SampleSignal, 128> signals;  // a surface and a veil return per sample
+    std::array<SampleLabel, 128> labels;
     for (int column = 0; column < detector.width_px; ++column) {
       std::size_t count = 0;
       for (int sy = 0; sy < n; ++sy) {
@@ -118,6 +143,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
           signals[count] = model.sample(s, beam, frame);
           signals[count].tag = static_cast<int>(count);
           ++count;
+          if (veiled) count += add_veil(model, gbuffer, index, s, beam, frame, signals[count - 1], &signals[count], &labels[count], count);
         }
       }
       const std::size_t pixel = row * detector.width_px + static_cast<std::size_t>(column);

@@ -22,6 +22,12 @@ struct GBuffer {
   std::span<const float> range_m;  // width x height, rows from the top; NaN: nothing seen
   std::span<const float> surface;  // 4 per sample: normal ENU x, y, z and the class code
   std::span<const float> blend;    // 4 per sample (lcc/surface_blend.hpp); empty: one class
+  // The puffs in front (render/puff_pass.hpp); empty: none. 4 per sample (premultiplied infrared
+  // sources and laser reflectance, coverage) and their range: each sample with coverage A gets a
+  // second return from the veil (SignalModel::veil_sample, labelled lcc::kPuffCode) and its
+  // surface is dimmed, so dense spray is a first return and thin smoke only dims the ground.
+  std::span<const float> veil;
+  std::span<const float> veil_range_m;
 };
 
 // The beam axis (boresight turned by the configured offsets) and the sensor's altitude.

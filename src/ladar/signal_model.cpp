@@ -75,6 +75,19 @@ double SignalModel::range_resolution_m() const {
   return 0.5 * radiometry::kLightSpeed * config_.pulse_width_ns * 1e-9;
 }
 
+SampleSignal SignalModel::veil_sample(double range_m, const glm::dvec3& direction, double reflectance,
+                                      double coverage, double solid_angle_sr, const GaussianBeam& beam,
+                                      const FrameGeometry& frame) const {
+  SampleSignal out;
+  if (!(range_m >= near_m_ && range_m <= max_range_m_) || !(coverage > 0.0)) return out;
+  const double z_sensor = frame.sensor_altitude_m;
+  const radiometry::PathOptics path = atmosphere_.path(z_sensor, z_sensor + range_m * direction.z, range_m);
+  out.range_m = range_m;
+  out.laser_w_m2 = config_.optics_transmission * beam.intensity_w_sr(direction) * coverage * reflectance /
+                   std::numbers::pi * solid_angle_sr * path.transmission * path.transmission / (range_m * range_m);
+  return out;
+}
+
 SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& beam,
                                  const FrameGeometry& frame) const {
   SampleSignal out;

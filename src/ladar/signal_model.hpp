@@ -112,6 +112,13 @@ class SignalModel {
   SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam,
                       const FrameGeometry& frame) const;
 
+  // The return of a veil of puffs (render/puff_pass.hpp) covering `coverage` of a sample at
+  // `range_m`, seen face on with diffuse `reflectance`: E_L = eta I(phi) (A rho / pi) Omega T^2 / R^2.
+  // Its own passive radiance at the laser line is left out (the puffs are thin or cool there);
+  // the surface behind it is dimmed by the caller: (1 - A)^2 its laser, (1 - A) its passive.
+  SampleSignal veil_sample(double range_m, const glm::dvec3& direction, double reflectance, double coverage,
+                           double solid_angle_sr, const GaussianBeam& beam, const FrameGeometry& frame) const;
+
   // `key` names the detector (its stream, a, b); the return index goes into key.c.
   DetectorReading detect(std::span<const SampleSignal> samples, RandomKey key) const;
 

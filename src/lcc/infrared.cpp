@@ -153,6 +153,32 @@ double InfraredBand::sensor_radiance(const SurfaceBlend& blend, double range_m,
   return path.transmission * surface_radiance(blend, cos_view, cos_sun, water_sky) + path.path_radiance;
 }
 
+double InfraredBand::veil_radiance(double source, double coverage, double range_m, const glm::dvec3& direction,
+                                   double sensor_altitude_m) const {
+  if (!(coverage > 0.0) || std::isnan(range_m)) return 0.0;
+  const radiometry::PathOptics path =
+      path_.path(sensor_altitude_m, sensor_altitude_m + range_m * direction.z, range_m);
+  return path.transmission * source + coverage * path.path_radiance;
+}
+
+void add_veil(const InfraredBand& band, int channel, std::span<float> image, std::span<const float> veil,
+              std::span<const float> veil_range_m, const geo::PinholeIntrinsics& intrinsics,
+              const geo::SensorPose& pose) {
+  LITTORAL_CHECK(veil.size() == 4 * image.size() && veil_range_m.size() == image.size() && channel >= 0 && channel < 2,
+                 "a veil for every pixel");
+  const geo::PixelRays pixel_ray(intrinsics, pose);
+  const int width = intrinsics.width_px;
+  for (std::size_t p = 0; p < image.size(); ++p) {
+    const double coverage = veil[4 * p + 3];
+    if (!(coverage > 0.0)) continue;
+    const glm::dvec3 ray = pixel_ray(glm::dvec2(static_cast<double>(p % static_cast<std::size_t>(width)) + 0.5,
+                                                static_cast<double>(p / static_cast<std::size_t>(width)) + 0.5));
+    image[p] = static_cast<float>((1.0 - coverage) * image[p] +
+                                  band.veil_radiance(veil[4 * p + static_cast<std::size_t>(channel)], coverage,
+                                                     veil_range_m[p], ray, pose.geodetic.height_m));
+  }
+}
+
 std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
                                   std::span<const float> surface, std::span<const float> blend,
                                   std::span<const glm::dvec3> directions, double sensor_altitude_m) {

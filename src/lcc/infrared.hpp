@@ -79,6 +79,11 @@ class InfraredBand {
                           double variation = 0.0, std::optional<double> water_sky = {}) const;
   double surface_radiance(const SurfaceBlend& blend, double cos_view, double cos_sun,
                           std::optional<double> water_sky = {}) const;
+  // What a veil of puffs in front of the surface adds at the sensor (render/puff_pass.hpp): its
+  // premultiplied source radiance through the path to its range, plus the path radiance in front
+  // of the part it covers.
+  double veil_radiance(double source, double coverage, double range_m, const glm::dvec3& direction,
+                       double sensor_altitude_m) const;
   // Radiance at the sensor from a surface at `range_m` along `direction` (NaN range: the sky).
   double sensor_radiance(const SurfaceBlend& blend, double range_m, const glm::dvec3& direction,
                          const glm::dvec3& normal, double sensor_altitude_m) const;
@@ -113,6 +118,13 @@ class InfraredBand {
 std::vector<float> infrared_image(const InfraredBand& band, std::span<const float> range_m,
                                   std::span<const float> surface, std::span<const float> blend,
                                   std::span<const glm::dvec3> directions, double sensor_altitude_m);
+
+// The puffs' veil over a band's image, in place: L = (1 - A) L + veil_radiance(S, A, R_v) per pixel,
+// with A the veil's coverage (channel 3), S its premultiplied source in `channel` (0: MWIR,
+// 1: LWIR) and R_v its range (rows from the top, as the image).
+void add_veil(const InfraredBand& band, int channel, std::span<float> image, std::span<const float> veil,
+              std::span<const float> veil_range_m, const geo::PinholeIntrinsics& intrinsics,
+              const geo::SensorPose& pose);
 
 // The same for a sensor's frame: each pixel's ray from the sensor's intrinsics and pose
 // (geo/sensor_pose.hpp, through the pixel's centre), the pose's altitude.

@@ -36,6 +36,10 @@ enum class Material : std::uint8_t {
   kSeaFoam = 23,          // foam on the sea (whitecaps, wakes, surf): the water pass's second class
 };
 
+// The label of a ladar return from the puffs (spray, plumes: render/puff_pass.hpp), which have no
+// material row: their optics travel with each puff.
+inline constexpr std::uint8_t kPuffCode = 127;
+
 // The material that stands for "no class" in the package's class layer.
 inline constexpr std::uint8_t kNoMaterial = 255;
 

@@ -19,6 +19,10 @@ struct FrameImages {
   std::vector<float> blend;       // with surface, 4 per pixel: second class code (255: none),
                                   // its weight, the two classes' region variations
                                   // (lcc/surface_blend.hpp)
+  std::vector<float> veil;        // with a puffs pass and a G-buffer, 4 per pixel: the puffs'
+                                  // MWIR and LWIR sources (W m^-2 sr^-1) and laser reflectance,
+                                  // premultiplied, and their coverage (render/puff_pass.hpp)
+  std::vector<float> veil_range_m;  // with veil: the puffs' coverage-weighted range; NaN: none
   ladar::LadarImages ladar;       // empty for a passive sensor
   std::vector<float> mwir;        // in-band radiance, W m^-2 sr^-1 (3-5 um); when asked
   std::vector<float> lwir;        // (8-12 um)

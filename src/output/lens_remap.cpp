@@ -42,6 +42,8 @@ FrameImages remap_through_lens(const FrameImages& base_images, const geo::Pinhol
   copy_pixels(base_images.visual_rgb, images.visual_rgb, 3, source);
   copy_pixels(base_images.surface, images.surface, 4, source);
   copy_pixels(base_images.blend, images.blend, 4, source);
+  copy_pixels(base_images.veil, images.veil, 4, source);
+  copy_pixels(base_images.veil_range_m, images.veil_range_m, 1, source);
   copy_pixels(base_images.mwir, images.mwir, 1, source);
   copy_pixels(base_images.lwir, images.lwir, 1, source);
   return images;

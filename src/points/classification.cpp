@@ -65,6 +65,7 @@ std::uint8_t asprs_class(float material) {
       t[static_cast<std::size_t>(code)] = kClassVessel;
     }
     for (const lcc::MaterialInfo& info : lcc::materials()) t[static_cast<std::size_t>(info.material)] = class_of(info.material);
+    t[lcc::kPuffCode] = kClassHighNoise;
     return t;
   }();
   if (!(material >= 0.0f && material <= 255.0f)) return kClassHighNoise;
@@ -80,6 +81,7 @@ std::string classification_table() {
   }
   csv += std::to_string(lcc::kFirstExtraMaterial) + '-' + std::to_string(lcc::kLastExtraMaterial) +
          ",boat parts," + std::to_string(kClassVessel) + ',' + asprs_name(kClassVessel) + '\n';
+  csv += std::to_string(lcc::kPuffCode) + ",spray or plume," + std::to_string(kClassHighNoise) + ",high noise\n";
   csv += "none,no surface (false alarm)," + std::to_string(kClassHighNoise) + ",high noise\n";
   csv += "other,no land-cover class," + std::to_string(kClassUnclassified) + ",unclassified\n";
   return csv;

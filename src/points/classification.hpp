@@ -3,7 +3,8 @@
 // (lcc/material_class.hpp; boats' parts from lcc::kFirstExtraMaterial): water 9, bare ground 2,
 // low / medium / high vegetation 3 / 4 / 5, building 6 (the dense and sparse urban fabric and
 // industrial land, whose returns are mostly roofs), road surface 11, boats in the user class 64,
-// a false alarm (noise with no surface behind it) high noise 18, anything else unclassified 1.
+// a false alarm (noise with no surface behind it) and a return from spray or a plume
+// (lcc::kPuffCode) high noise 18, anything else unclassified 1.
 // Plain C++.
 
 #include <cstdint>

@@ -9,6 +9,7 @@
 #include "render/boat_pass.hpp"
 #include "render/clipmap_land_pass.hpp"
 #include "render/land_cover_splat.hpp"
+#include "render/puff_pass.hpp"
 #include "render/reference_land_pass.hpp"
 #include "render/sky_map_texture.hpp"
 #include "render/sky_pass.hpp"
@@ -79,6 +80,11 @@ FrameRenderer::FrameRenderer(world::World& world)
     boats_ = std::make_unique<BoatPass>(*world.fleet(), world.appearance(), world.frame(), with_visual_);
     passes_[PassKind::kBoats] = boats_.get();
   }
+  if (plan.puffs.in) {
+    LITTORAL_CHECK(world.puffs() != nullptr, "the world's puffs");
+    puffs_ = std::make_unique<PuffPass>(*world.puffs(), world.frame());
+    passes_[PassKind::kPuffs] = puffs_.get();
+  }
   for (const SensorPlan& sensor : plan.sensors) {
     for (const PassKind kind : sensor.passes) {
       LITTORAL_CHECK(passes_.count(kind) == 1, "every planned pass built");
@@ -140,6 +146,7 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   }
   if (reference_land_) c.triangles += reference_land_->triangles();
   if (boats_) c.triangles += boats_->triangles();
+  if (puffs_) c.triangles += puffs_->triangles();
   frame.passes.clear();
   for (const Pass* pass : passes) frame.passes.push_back(pass->kind());
   frame.triangles = c.triangles;
@@ -200,7 +207,8 @@ void FrameRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
   }
   const ladar::GBuffer gbuffer{gbuffer_images->width, gbuffer_images->height,
                                gbuffer_images->range_m, gbuffer_images->surface,
-                               gbuffer_images->blend};
+                               gbuffer_images->blend,   gbuffer_images->veil,
+                               gbuffer_images->veil_range_m};
   const auto signal_start = Clock::now();
   const ladar::FrameGeometry geometry =
       ladar::frame_geometry(model, frame.pose, lighting_.sun_direction_enu);
@@ -209,6 +217,8 @@ void FrameRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
       ladar::frame_key(world_->scene().seed, sensor.name, static_cast<std::uint64_t>(frame_index)));
   frame.images.surface.clear();
   frame.images.blend.clear();
+  frame.images.veil.clear();
+  frame.images.veil_range_m.clear();
   const double signal_ms = milliseconds_since(signal_start);
   frame.ladar = ladar::ladar_summary(model, view.intrinsics, geometry, frame.images.ladar);
   frame.ladar_timings = {gbuffer_ms, signal_ms, milliseconds_since(start)};
@@ -230,6 +240,11 @@ double FrameRenderer::set_infrared(bool mwir, bool lwir) {
     bands.emplace_back(kind, lcc::InfraredBand(world_->appearance().materials, band, conditions->second));
   }
   infrared_ = std::move(bands);
+  if (puffs_) {
+    const lcc::InfraredBand* of[2] = {nullptr, nullptr};
+    for (const auto& [kind, band] : infrared_) of[kind == ImageKind::kMwir ? 0 : 1] = &band;
+    puffs_->set_bands(of[0], of[1]);
+  }
   const double ms = milliseconds_since(start);
   log::debug("infrared bands switched in {:.3f} ms", ms);
   return ms;
@@ -240,6 +255,10 @@ void FrameRenderer::run_infrared(const SensorView& view, SensorFrame& frame) con
   for (const auto& [kind, band] : infrared_) {
     std::vector<float> image =
         lcc::infrared_frame(band, images.range_m, images.surface, images.blend, view.intrinsics, view.pose);
+    if (!images.veil.empty()) {
+      lcc::add_veil(band, kind == ImageKind::kMwir ? 0 : 1, image, images.veil, images.veil_range_m,
+                    view.intrinsics, view.pose);
+    }
     (kind == ImageKind::kMwir ? images.mwir : images.lwir) = std::move(image);
   }
 }
@@ -264,10 +283,14 @@ SensorFrame FrameRenderer::render(const SensorConfig& sensor, int frame_index, s
   frame.timings.cpu_ms = frame.clipmap.update_ms;
   std::vector<float> surface = keep_surface_ ? frame.images.surface : std::vector<float>{};
   std::vector<float> blend = keep_surface_ ? frame.images.blend : std::vector<float>{};
+  std::vector<float> veil = keep_surface_ ? frame.images.veil : std::vector<float>{};
+  std::vector<float> veil_range = keep_surface_ ? frame.images.veil_range_m : std::vector<float>{};
   if (!infrared_.empty()) run_infrared(view, frame);
   if (sensor.ladar) run_ladar(view, frame_index, frame);
   frame.images.surface = std::move(surface);
   frame.images.blend = std::move(blend);
+  frame.images.veil = std::move(veil);
+  frame.images.veil_range_m = std::move(veil_range);
   if (!scene.output.wants(ImageKind::kRange)) frame.images.range_m.clear();
   log::debug("sensor {} frame {}: {} x {} px in {:.1f} ms", sensor.name, frame_index, sensor.width_px,
              sensor.height_px, frame.timings.total_ms());

@@ -1,7 +1,7 @@
 #pragma once
 // The frame (docs/design.md, "The frame"): built from the world and its plan alone, it draws
 // each sensor's list of passes — sky, land (the clipmap's or the reference mesh's), water,
-// boats — into the frame's targets, from one level set for land and sea
+// boats, puffs — into the frame's targets, from one level set for land and sea
 // (clipmap/level_set.hpp); then the steps that read the G-buffer: the infrared images
 // (lcc/infrared.hpp) and the flash ladar (ladar/ladar_frame.hpp, at its subsamples through a
 // second draw of the same passes). Before drawing it brings the world to the frame's time; the
@@ -30,6 +30,7 @@ namespace littoral::render {
 
 class BoatPass;
 class ClipmapLandPass;
+class PuffPass;
 class ReferenceLandPass;
 class SkyPass;
 class WaterPass;
@@ -68,7 +69,8 @@ class FrameRenderer {
   // each band newly switched to converts the class table to in-band radiance once. Returns the
   // time that took, ms. (The visual image is compiled into the passes: it stays as planned.)
   double set_infrared(bool mwir, bool lwir);
-  // Keep the G-buffer's surface attachment (normal, class) in the frame's images (tests).
+  // Keep the G-buffer's surface attachment (normal, class) and the puffs' veil in the frame's
+  // images (tests).
   void keep_surface(bool keep) { keep_surface_ = keep; }
 
   const world::World& world() const { return *world_; }
@@ -109,6 +111,7 @@ class FrameRenderer {
   std::unique_ptr<ReferenceLandPass> reference_land_;
   std::unique_ptr<WaterPass> water_;
   std::unique_ptr<BoatPass> boats_;
+  std::unique_ptr<PuffPass> puffs_;
   std::map<PassKind, Pass*> passes_;
   world::RenderRecord record_;
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name

@@ -37,11 +37,15 @@ void FrameTargets::ensure_size(int width_px, int height_px) {
   range_ = make_texture(GL_R32F, width_, height_);
   surface_ = make_texture(GL_RGBA32F, width_, height_);
   blend_ = make_texture(GL_RGBA32F, width_, height_);
+  veil_ = make_texture(GL_RGBA32F, width_, height_);
+  veil_range_ = make_texture(GL_R32F, width_, height_);
   depth_ = make_texture(GL_DEPTH_COMPONENT32F, width_, height_);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT0, visual_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT1, range_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT2, surface_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT3, blend_.name(), 0);
+  glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT4, veil_.name(), 0);
+  glNamedFramebufferTexture(framebuffer_.name(), GL_COLOR_ATTACHMENT5, veil_range_.name(), 0);
   glNamedFramebufferTexture(framebuffer_.name(), GL_DEPTH_ATTACHMENT, depth_.name(), 0);
   const GLenum status = glCheckNamedFramebufferStatus(framebuffer_.name(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -54,7 +58,9 @@ void FrameTargets::ensure_size(int width_px, int height_px) {
 void FrameTargets::bind_and_clear() {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.name());
   glViewport(0, 0, width_, height_);
-  draw_to_all(framebuffer_.name());
+  const GLenum every[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                          GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4, GL_COLOR_ATTACHMENT5};
+  glNamedFramebufferDrawBuffers(framebuffer_.name(), 6, every);
   const float no_visual[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const float no_range[4] = {-1.0f, 0.0f, 0.0f, 0.0f};
   const float no_surface[4] = {0.0f, 0.0f, 1.0f, 255.0f};
@@ -64,7 +70,16 @@ void FrameTargets::bind_and_clear() {
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 1, no_range);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 2, no_surface);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 3, no_blend);
+  glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 4, no_visual);
+  glClearNamedFramebufferfv(framebuffer_.name(), GL_COLOR, 5, no_visual);
   glClearNamedFramebufferfv(framebuffer_.name(), GL_DEPTH, 0, &far_depth);
+  draw_to_all(framebuffer_.name());
+}
+
+void FrameTargets::draw_to_veil(GLuint framebuffer) {
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT4,
+                            GL_COLOR_ATTACHMENT5};
+  glNamedFramebufferDrawBuffers(framebuffer, 6, buffers);
 }
 
 void FrameTargets::draw_to_all(GLuint framebuffer) {
@@ -73,7 +88,7 @@ void FrameTargets::draw_to_all(GLuint framebuffer) {
   glNamedFramebufferDrawBuffers(framebuffer, 4, buffers);
 }
 
-output::FrameImages FrameTargets::read_back(bool with_visual, bool with_surface) const {
+output::FrameImages FrameTargets::read_back(bool with_visual, bool with_surface, bool with_veil) const {
   output::FrameImages images;
   images.width = width_;
   images.height = height_;
@@ -103,6 +118,21 @@ output::FrameImages FrameTargets::read_back(bool with_visual, bool with_surface)
     glGetTextureImage(blend_.name(), 0, GL_RGBA, GL_FLOAT,
                       static_cast<GLsizei>(images.blend.size() * sizeof(float)), images.blend.data());
     flip_rows(images.blend, width_, height_, 4);
+  }
+  if (with_veil) {
+    images.veil.resize(images.pixel_count() * 4);
+    glGetTextureImage(veil_.name(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(images.veil.size() * sizeof(float)),
+                      images.veil.data());
+    flip_rows(images.veil, width_, height_, 4);
+    images.veil_range_m.resize(images.pixel_count());
+    glGetTextureImage(veil_range_.name(), 0, GL_RED, GL_FLOAT,
+                      static_cast<GLsizei>(images.veil_range_m.size() * sizeof(float)), images.veil_range_m.data());
+    flip_rows(images.veil_range_m, width_, height_, 1);
+    for (std::size_t p = 0; p < images.pixel_count(); ++p) {
+      const float coverage = images.veil[4 * p + 3];
+      images.veil_range_m[p] = coverage > 0.0f ? images.veil_range_m[p] / coverage
+                                               : std::numeric_limits<float>::quiet_NaN();
+    }
   }
   return images;
 }

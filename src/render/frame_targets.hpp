@@ -18,9 +18,12 @@ class FrameTargets {
   void bind_and_clear();
   // Reads back the attachments; range values below zero (the clear value) become NaN. The
   // surface of pixels where nothing is seen is (0, 0, 1, 255), their blend (255, 0, 0, 0).
-  output::FrameImages read_back(bool with_visual, bool with_surface) const;
-  // Every colour attachment as a draw buffer (the terrain shaders write them all).
+  // With `with_veil`, the veils too (their range divided by the coverage: NaN where none).
+  output::FrameImages read_back(bool with_visual, bool with_surface, bool with_veil = false) const;
+  // The opaque passes' colour attachments as draw buffers (the terrain shaders write them all).
   static void draw_to_all(GLuint framebuffer);
+  // The visual and veil attachments as draw buffers 0, 4 and 5 (the puffs pass).
+  static void draw_to_veil(GLuint framebuffer);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -34,6 +37,8 @@ class FrameTargets {
   gl::Texture range_;
   gl::Texture surface_;
   gl::Texture blend_;
+  gl::Texture veil_;
+  gl::Texture veil_range_;
   gl::Texture depth_;
 };
 

@@ -1,5 +1,7 @@
 #include "render/pass.hpp"
 
+#include <algorithm>
+
 namespace littoral::render {
 
 output::FrameImages draw_frame(FrameTargets& targets, std::span<Pass* const> passes,
@@ -22,7 +24,10 @@ output::FrameImages draw_frame(FrameTargets& targets, std::span<Pass* const> pas
   glFinish();
   timings.draw_ms = milliseconds_since(draw_start);
   const auto start = std::chrono::steady_clock::now();
-  output::FrameImages images = targets.read_back(with_visual, view.read_surface);
+  const bool veil = view.read_surface && std::any_of(passes.begin(), passes.end(), [](const Pass* pass) {
+    return pass->kind() == PassKind::kPuffs;
+  });
+  output::FrameImages images = targets.read_back(with_visual, view.read_surface, veil);
   timings.read_back_ms = milliseconds_since(start);
   glBindVertexArray(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

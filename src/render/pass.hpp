@@ -1,6 +1,6 @@
 #pragma once
 // One pass of a frame (docs/design.md, "The frame"): the frame renderer draws a list of passes
-// — sky, land, water, boats (and later wakes, spray, plumes) — into the frame's targets, in the
+// — sky, land, water, boats, puffs (spray and plumes) — into the frame's targets, in the
 // plan's order. A pass brings its GPU data up to date for the view in prepare() (CPU work and
 // uploads, before any draw) and draws in draw(): the sky without depth into the visual image,
 // the others with reversed-Z depth into every attachment (range, visual, G-buffer). A pass

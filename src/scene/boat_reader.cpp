@@ -1,13 +1,14 @@
 #include "scene/detail/boat_reader.hpp"
 
+#include "scene/detail/emitter_reader.hpp"
+
 #include <array>
 #include <set>
 #include <string>
 
 namespace littoral::detail {
-namespace {
 
-// {lat_deg, lon_deg} or {x_m, y_m}: where the boat starts, on the water.
+// {lat_deg, lon_deg} or {x_m, y_m}: where a boat starts, on the water, or an emitter stands.
 std::variant<GeodeticPosition, LocalPosition> read_place(TomlTableReader& table,
                                                           TomlTableReader& parent,
                                                           std::string_view key) {
@@ -27,6 +28,8 @@ std::variant<GeodeticPosition, LocalPosition> read_place(TomlTableReader& table,
   table.finish();
   return position;
 }
+
+namespace {
 
 std::variant<GeodeticPosition, LocalPosition> read_start(TomlTableReader& boat) {
   TomlTableReader table = boat.table("position", "a table {lat_deg, lon_deg} or {x_m, y_m}");
@@ -127,6 +130,11 @@ BoatConfig read_boat(TomlTableReader& table, const std::filesystem::path& scene_
   if (table.has("hot_spot")) {
     for (TomlTableReader& spot : table.array_of_tables("hot_spot", "an array of [[boat.hot_spot]] tables")) {
       boat.hot_spots.push_back(read_hot_spot(spot));
+    }
+  }
+  if (table.has("plume")) {
+    for (TomlTableReader& plume : table.array_of_tables("plume", "an array of [[boat.plume]] tables")) {
+      boat.plumes.push_back(read_plume(plume, boat.plumes.size()));
     }
   }
   table.finish();

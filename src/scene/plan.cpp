@@ -248,6 +248,26 @@ void plan_wakes(const Scene& scene, Plan& plan) {
   }
 }
 
+// Billboard puffs when some boat has a plume, some emitter stands in the scene, or spray is on
+// and some boat is under way (spray needs speed; the [wakes] table switches it).
+void plan_puffs(const Scene& scene, Plan& plan) {
+  std::size_t plumes = 0;
+  for (const BoatConfig& boat : scene.boats) plumes += boat.plumes.size();
+  const bool spray = scene.wakes.enabled && scene.wakes.spray.enabled && plan.wakes.in;
+  if (plumes == 0 && scene.emitters.empty() && !spray) {
+    plan.puffs = {false, scene.boats.empty() ? "no boats, plumes or [[emitter]] tables"
+                         : !scene.wakes.enabled || !scene.wakes.spray.enabled
+                             ? "no plumes or emitters, and spray is off ([wakes])"
+                             : "no plumes or emitters, and no boat under way to throw spray"};
+    return;
+  }
+  std::string what = spray ? "bow spray and rooster tails" : "";
+  if (plumes > 0) what += (what.empty() ? "" : ", ") + std::to_string(plumes) + " boat plume(s)";
+  if (!scene.emitters.empty()) what += (what.empty() ? "" : ", ") + std::to_string(scene.emitters.size()) + " emitter(s)";
+  plan.puffs = {true, what + ": billboard puffs, translucent in the visual and the infrared, a partial "
+                             "return to the ladar (budget " + std::to_string(scene.wakes.spray.max_particles) + ")"};
+}
+
 void plan_sea_and_boats(const Scene& scene, const std::optional<PackageFacts>& package, Plan& plan) {
   if (!scene.ocean) {
     plan.ocean.decision = {false, "no [ocean] table"};
@@ -269,6 +289,7 @@ void plan_sea_and_boats(const Scene& scene, const std::optional<PackageFacts>& p
   if (scene.boats.empty()) {
     plan.boats.decision = {false, "no [[boat]] tables"};
     plan.wakes = {false, "no boats"};
+    plan_puffs(scene, plan);
     return;
   }
   std::size_t spots = 0;
@@ -277,6 +298,7 @@ void plan_sea_and_boats(const Scene& scene, const std::optional<PackageFacts>& p
     spots += boat.hot_spots.size();
   }
   plan_wakes(scene, plan);
+  plan_puffs(scene, plan);
   plan.boats.decision = {true, std::to_string(scene.boats.size()) +
                                    " boat(s): 6-DOF per-facet hydrodynamics on a fixed 1/30 s step, on " +
                                    (plan.ocean.decision.in ? "the FFT ocean at the depth under each boat"
@@ -328,6 +350,7 @@ void plan_sensors(const Scene& scene, Plan& plan) {
     s.passes.push_back(PassKind::kLand);
     if (plan.ocean.decision.in) s.passes.push_back(PassKind::kWater);
     if (plan.boats.decision.in) s.passes.push_back(PassKind::kBoats);
+    if (plan.puffs.in) s.passes.push_back(PassKind::kPuffs);
     s.images = output.images;
     s.ladar = sensor.ladar.has_value();
     s.ladar_subsamples = sensor.ladar && sensor.ladar->subsamples > 1 ? sensor.ladar->subsamples : 0;
@@ -346,6 +369,7 @@ const char* to_string(PassKind pass) {
     case PassKind::kLand: return "land";
     case PassKind::kWater: return "water";
     case PassKind::kBoats: return "boats";
+    case PassKind::kPuffs: return "puffs";
   }
   return "?";
 }
@@ -421,6 +445,7 @@ std::vector<Plan::Entry> Plan::entries() const {
                                        ? "hull facets in every image, each part's material in the "
                                          "G-buffer, poses in the sidecar"
                                        : "no boats"}});
+  e.push_back({"pass.puffs", puffs});
   e.push_back({"pass.ladar", ladar});
   e.push_back({"output.exr", exr});
   e.push_back({"output.png", png});

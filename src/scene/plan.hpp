@@ -86,7 +86,7 @@ struct BoatsPlan {
 };
 
 // The passes a sensor's frame draws into its targets, in this order (render/frame_renderer.hpp).
-enum class PassKind { kSky, kLand, kWater, kBoats };
+enum class PassKind { kSky, kLand, kWater, kBoats, kPuffs };
 const char* to_string(PassKind pass);
 
 struct SensorPlan {
@@ -112,6 +112,7 @@ struct Plan {
   OceanPlan ocean;
   BoatsPlan boats;
   Decision wakes;    // wave particles behind the boats under way
+  Decision puffs;    // billboard spray and plumes (the puffs pass)
   Decision exr, png, sidecar;
   Decision points;   // LAS / PLY point clouds of the ladars' frames
   Decision geotiff;  // each frame's range as a height raster

@@ -15,6 +15,7 @@
 #include "points/points_config.hpp"
 #include "terrain/dem_source.hpp"
 #include "vessel/boat_config.hpp"
+#include "vessel/fleet_puffs.hpp"
 #include "wake/foam_patches.hpp"
 #include "wake/wave_particles.hpp"
 
@@ -162,6 +163,14 @@ struct WakesSceneConfig {
   bool enabled = true;
   wake::WakeConfig particles;
   wake::FoamConfig foam;
+  vessel::SprayConfig spray;  // bow spray and rooster tails (vessel/fleet_puffs.hpp)
+};
+
+// [[emitter]]: a plume or flare fixed to the scene (vessel/fleet_puffs.hpp): its place on the
+// ground, its height above the sea level, what it launches (emitter.position_m's z is height_m).
+struct FreeEmitterConfig {
+  std::variant<GeodeticPosition, LocalPosition> place;
+  emitters::EmitterConfig emitter;
 };
 
 struct Scene {
@@ -180,6 +189,7 @@ struct Scene {
   std::vector<SensorConfig> sensors;
   std::vector<BoatConfig> boats;
   WakesSceneConfig wakes;
+  std::vector<FreeEmitterConfig> emitters;
   FramesConfig frames;  // one frame at time_s unless the scene has a [frames] table
   OutputConfig output;
   points::PointsConfig points;  // output.points, output.points_crs, scene.epoch_utc

@@ -1,6 +1,7 @@
 #include "scene/scene_reader.hpp"
 
 #include "scene/detail/boat_reader.hpp"
+#include "scene/detail/emitter_reader.hpp"
 #include "scene/detail/ladar_reader.hpp"
 #include "scene/detail/ocean_reader.hpp"
 #include "scene/detail/toml_reader.hpp"
@@ -481,6 +482,15 @@ WakesSceneConfig read_wakes(TomlTableReader& table) {
   f.trail_speed_mps = table.number_or("foam_trail_speed_mps", f.trail_speed_mps, {0.0, 100.0, "m/s", true, false});
   f.min_coverage = table.number_or("foam_min_coverage", f.min_coverage, {0.0, 0.5, "", true, false});
   f.max_patches = static_cast<std::size_t>(table.integer_or("max_foam_patches", static_cast<std::int64_t>(f.max_patches), 1, 50'000'000));
+  vessel::SprayConfig& s = w.spray;
+  s.enabled = table.boolean_or("spray", true);
+  s.bow_froude = table.number_or("spray_bow_froude", s.bow_froude, {0.0, 10.0, "", true, false});
+  s.planing_froude = table.number_or("spray_planing_froude", s.planing_froude, {0.0, 20.0, "", true, false});
+  s.impact_mps = table.number_or("spray_impact_mps", s.impact_mps, {0.0, 100.0, "m/s"});
+  s.density_per_m2 = table.number_or("spray_density_per_m2", s.density_per_m2, {0.0, 100.0, "puffs per square metre"});
+  s.puff.life_s = table.number_or("spray_life_s", s.puff.life_s, {0.0, 60.0, "seconds", true, false});
+  s.puff.laser_reflectance = table.number_or("spray_laser_reflectance", s.puff.laser_reflectance, {0.0, 1.0, ""});
+  s.max_particles = static_cast<std::size_t>(table.integer_or("max_puffs", static_cast<std::int64_t>(s.max_particles), 1, 10'000'000));
   table.finish();
   return w;
 }
@@ -555,6 +565,7 @@ Scene read_scene_impl(const std::filesystem::path& scene_file, std::set<std::str
   scene.sensors = read_sensors(root, absolute.parent_path());
   scene.boats = detail::read_boats(root, absolute.parent_path());
   if (auto wakes = root.optional_table("wakes")) scene.wakes = read_wakes(*wakes);
+  scene.emitters = detail::read_free_emitters(root);
   check_boat_materials(scene);
   place_followers(scene);
   if (auto frames = root.optional_table("frames")) {

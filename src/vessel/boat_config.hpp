@@ -3,6 +3,7 @@
 // autopilot, the water sampling grid, and each part's material and hot spots. Plain data.
 
 #include "core/positions.hpp"
+#include "emitters/emitter_config.hpp"
 
 #include <array>
 #include <filesystem>
@@ -67,6 +68,9 @@ struct BoatConfig {
   std::optional<double> water_grid_m;
   std::vector<BoatPartConfig> parts;      // [[boat.part]]: materials other than vessel_hull
   std::vector<HotSpotConfig> hot_spots;   // [[boat.hot_spot]]
+  // [[boat.plume]]: exhausts and smoke, body frame, launched relative to the boat
+  // (emitters/emitter_config.hpp).
+  std::vector<emitters::EmitterConfig> plumes;
 };
 
 }  // namespace littoral::vessel

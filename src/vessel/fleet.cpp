@@ -180,14 +180,8 @@ void Fleet::reset() {
   }
   foam_.reset();
   if (wake_config_ && foam_config_ && foam_config_->enabled) {
-    double wind_x = 0.0, wind_y = 0.0;
-    if (ocean_) {
-      const ocean::SeaState& sea = ocean_->config().sea;
-      const ocean::WindDirection towards = ocean::wind_direction(sea);
-      wind_x = sea.wind_speed_mps * towards.x;
-      wind_y = sea.wind_speed_mps * towards.y;
-    }
-    foam_.emplace(*foam_config_, wind_x, wind_y);
+    const glm::dvec2 wind = wind_mps();
+    foam_.emplace(*foam_config_, wind.x, wind.y);
   }
   last_sterns_.assign(vessels_.size(), std::nullopt);
   steps_ = 0;
@@ -202,6 +196,13 @@ void Fleet::enable_wakes(const wake::WakeConfig& config, const wake::FoamConfig&
 double Fleet::own_wake_delay_s(std::size_t i) const {
   const glm::dvec3& v = vessels_[i].state().velocity;
   return std::clamp(2.0 * lengths_[i] / std::max(std::hypot(v.x, v.y), 1.0), 1.0, 30.0);
+}
+
+glm::dvec2 Fleet::wind_mps() const {
+  if (!ocean_) return glm::dvec2(0.0);
+  const ocean::SeaState& sea = ocean_->config().sea;
+  const ocean::WindDirection towards = ocean::wind_direction(sea);
+  return {sea.wind_speed_mps * towards.x, sea.wind_speed_mps * towards.y};
 }
 
 WaterState Fleet::water_at(std::size_t i, double x_m, double y_m) const {

@@ -95,6 +95,12 @@ class Fleet {
   }
   // The hull's vertices at the present pose, scene frame (x east, y north, z above the ellipsoid).
   std::vector<glm::dvec3> hull_vertices(std::size_t i) const;
+  // The hull's extent in its body frame: length and beam over all, the stern's x.
+  double length_m(std::size_t i) const { return lengths_.at(i); }
+  double beam_m(std::size_t i) const { return beams_.at(i); }
+  double stern_x_m(std::size_t i) const { return sterns_.at(i); }
+  // The ocean's wind at 10 m (scene frame x east, y north); zero on calm water.
+  glm::dvec2 wind_mps() const;
   // The depth of the water the boat felt at its last physics step (ocean::kDeep: deep water).
   double water_depth_m(std::size_t i) const { return depths_.at(i); }
 

@@ -30,6 +30,16 @@ struct BoatTruth {
   std::optional<double> swept_volume_m3;      // with wakes: |volume| its hull swept so far
   std::optional<double> foam_area_m2;         // with wake foam: its patches' coverage x area
   std::optional<std::size_t> foam_patches;    // with wake foam: its patches alive
+  std::optional<std::size_t> spray_puffs;     // with puffs: its spray alive
+  std::optional<std::uint64_t> spray_launched;  // with puffs: its spray launched since the start
+  std::optional<std::size_t> plume_puffs;     // with puffs: its plumes' puffs alive
+};
+
+// The billboard puffs at the frame's time (emitters/particle_cloud.hpp).
+struct PuffTruth {
+  std::size_t alive = 0;    // spray, plumes and free emitters
+  std::size_t emitters = 0; // free emitters' puffs alive
+  std::size_t dropped = 0;  // by the budget since the start
 };
 
 // The wave particles at the frame's time (wake/wave_particles.hpp's counters).
@@ -52,6 +62,7 @@ struct GroundTruth {
   double time_s = 0.0;
   std::vector<BoatTruth> boats;  // empty without boats
   std::optional<WakeTruth> wakes;  // none without wakes
+  std::optional<PuffTruth> puffs;  // none without the puffs pass
 };
 
 }  // namespace littoral::world

@@ -151,6 +151,11 @@ json boats_record(const GroundTruth& truth) {
       boats.back()["foam_area_m2"] = *b.foam_area_m2;
       boats.back()["foam_patches"] = *b.foam_patches;
     }
+    if (b.spray_puffs) {
+      boats.back()["spray_puffs"] = *b.spray_puffs;
+      boats.back()["spray_launched"] = *b.spray_launched;
+      boats.back()["plume_puffs"] = *b.plume_puffs;
+    }
   }
   return boats;
 }
@@ -303,10 +308,14 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
       {"channels", channels},
   };
   if (world.ocean()) document["ocean"] = ocean_record(world);
-  if (world.fleet()) {
+  if (world.fleet() || world.puffs()) {
     const GroundTruth truth = world.ground_truth();
-    document["boats"] = boats_record(truth);
+    if (world.fleet()) document["boats"] = boats_record(truth);
     if (truth.wakes) document["wakes"] = wakes_record(*truth.wakes);
+    if (truth.puffs) {
+      document["puffs"] = {{"alive", truth.puffs->alive}, {"emitters", truth.puffs->emitters},
+                           {"dropped", truth.puffs->dropped}};
+    }
   }
   if (record.ladar) {
     document["ladar"] = ladar_record(*record.ladar);

@@ -61,6 +61,7 @@ World::World(const Scene& scene, const Plan& plan)
   }
   if (plan.ocean.decision.in) build_ocean();
   if (plan.boats.decision.in) build_fleet(plan.wakes.in);
+  if (plan.puffs.in) build_puffs();
 }
 
 World::~World() = default;
@@ -112,10 +113,68 @@ void World::build_fleet(bool wakes) {
             wakes ? ", with wakes" : "");
 }
 
+// The ocean's wind at 10 m, which the puffs drift in; still air without an ocean.
+glm::dvec3 World::wind_mps() const {
+  if (!ocean_) return glm::dvec3(0.0);
+  const ocean::SeaState& sea = ocean_->config().sea;
+  const ocean::WindDirection towards = ocean::wind_direction(sea);
+  return {sea.wind_speed_mps * towards.x, sea.wind_speed_mps * towards.y, 0.0};
+}
+
+// Spray from the boats under way (when the plan has wakes), their plumes and the free emitters;
+// the spray at the sea's temperature, plumes cooling to the air's.
+void World::build_puffs() {
+  std::vector<emitters::EmitterConfig> free;
+  for (const FreeEmitterConfig& e : scene_->emitters) {
+    emitters::EmitterConfig config = e.emitter;
+    const LocalPosition at = std::holds_alternative<LocalPosition>(e.place)
+                                 ? std::get<LocalPosition>(e.place)
+                                 : frame_.to_local(std::get<GeodeticPosition>(e.place));
+    config.position_m.x = at.x_m;
+    config.position_m.y = at.y_m;
+    free.push_back(std::move(config));
+  }
+  std::optional<vessel::SprayConfig> spray;
+  if (plan_->wakes.in && scene_->wakes.spray.enabled) spray = scene_->wakes.spray;
+  const lcc::MaterialProperties* sea = appearance_.materials.find(static_cast<int>(lcc::Material::kSeaWater));
+  LITTORAL_CHECK(sea != nullptr, "the sea_water class");
+  const double sun_elevation = scene_->sun.elevation_deg;
+  puffs_ = std::make_unique<vessel::FleetPuffs>(
+      fleet_.get(), std::move(free), spray, scene_->wakes.spray.max_particles, wind_mps(),
+      scene_->infrared.air_temperature_k, sea->temperature(sun_elevation), scene_->time_s, scene_->seed,
+      [this](double x_m, double y_m) { return sea_level_m(x_m, y_m); });
+  log::info("puffs: {}", plan_->puffs.reason);
+}
+
+void World::advance_fleet(double t_s) {
+  if (!puffs_) {
+    if (fleet_) fleet_->advance_to(t_s);
+    return;
+  }
+  const double start = scene_->time_s;
+  const auto target = static_cast<long long>(std::floor((t_s - start) / vessel::kFleetStep_s + 1e-9));
+  if (target < puff_steps_) {
+    puffs_->reset();
+    puff_steps_ = 0;
+  }
+  for (; puff_steps_ < target; ++puff_steps_) {
+    const double t0 = start + static_cast<double>(puff_steps_) * vessel::kFleetStep_s;
+    const double t1 = start + static_cast<double>(puff_steps_ + 1) * vessel::kFleetStep_s;
+    if (fleet_) fleet_->advance_to(t1);
+    puffs_->step(t0, t1);
+  }
+  if (puffs_->cloud().budget_bound() && !told_puff_budget_) {
+    told_puff_budget_ = true;
+    log::warn("puffs: the budget ([wakes] max_puffs = {}) binds at t = {:.2f} s: the oldest puffs are "
+              "dropped (counted in the sidecar's puffs.dropped)",
+              puffs_->cloud().max_particles(), t_s);
+  }
+}
+
 void World::advance_to(double t_s) {
   auto start = std::chrono::steady_clock::now();
   fleet_ms_ = ocean_ms_ = 0.0;
-  if (fleet_) fleet_->advance_to(t_s);
+  advance_fleet(t_s);
   fleet_ms_ = milliseconds_since(start);
   if (fleet_ && fleet_->wakes() && fleet_->wakes()->budget_bound() && !told_wake_budget_) {
     told_wake_budget_ = true;
@@ -168,6 +227,11 @@ geo::SensorPose World::pose(const SensorConfig& sensor) const {
 GroundTruth World::ground_truth() const {
   GroundTruth truth;
   truth.time_s = time_s_;
+  if (puffs_) {
+    const emitters::ParticleCloud& cloud = puffs_->cloud();
+    truth.puffs = PuffTruth{cloud.puffs(time_s_).size(), cloud.count(-1, emitters::PuffKind::kPlume),
+                            cloud.dropped()};
+  }
   if (!fleet_) return truth;
   if (const wake::WaveParticles* wakes = fleet_->wakes()) {
     const wake::WakeCounters& c = wakes->counters();
@@ -199,6 +263,12 @@ GroundTruth World::ground_truth() const {
     if (const wake::FoamPatches* foam = fleet_->foam()) {
       boat.foam_area_m2 = foam->area_m2(static_cast<int>(i));
       boat.foam_patches = foam->count(static_cast<int>(i));
+    }
+    if (puffs_) {
+      const emitters::ParticleCloud& cloud = puffs_->cloud();
+      boat.spray_puffs = cloud.count(static_cast<int>(i), emitters::PuffKind::kSpray);
+      boat.spray_launched = puffs_->spray_launched(i);
+      boat.plume_puffs = cloud.count(static_cast<int>(i), emitters::PuffKind::kPlume);
     }
     const double depth = fleet_->water_depth_m(i);
     if (std::isfinite(depth) && depth < clipmap::kDeepWater_m) boat.water_depth_m = depth;

@@ -18,6 +18,7 @@
 #include "points/ladar_points.hpp"
 #include "vessel/appearance.hpp"
 #include "vessel/fleet.hpp"
+#include "vessel/fleet_puffs.hpp"
 #include "world/ground_truth.hpp"
 #include "world/still_water.hpp"
 
@@ -62,6 +63,10 @@ class World {
   const std::vector<float>& foam(int index) const { return foam_.at(static_cast<std::size_t>(index)); }
   // The boats; null without [[boat]] tables.
   const vessel::Fleet* fleet() const { return fleet_.get(); }
+  // The spray, plumes and emitters' puffs; null when the plan has no puffs pass.
+  const emitters::ParticleCloud* puffs() const { return puffs_ ? &puffs_->cloud() : nullptr; }
+  // Spray puffs boat i has launched since the start (0 without puffs).
+  std::uint64_t spray_launched(std::size_t i) const { return puffs_ && fleet_ ? puffs_->spray_launched(i) : 0; }
   // The material table every sensor sees: the built-in classes and the boats' parts.
   const vessel::FleetAppearance& appearance() const { return appearance_; }
   // For each material code the index of the boat whose part it is (-1: none; each part has a
@@ -87,6 +92,10 @@ class World {
  private:
   void build_ocean();
   void build_fleet(bool wakes);
+  void build_puffs();
+  // The fleet (and the puffs, launched after each of its steps) to t_s.
+  void advance_fleet(double t_s);
+  glm::dvec3 wind_mps() const;
 
   const Scene* scene_;
   const Plan* plan_;
@@ -97,6 +106,9 @@ class World {
   std::optional<StillWater> still_water_;
   std::unique_ptr<ocean::OceanSurface> ocean_;
   std::unique_ptr<vessel::Fleet> fleet_;
+  std::unique_ptr<vessel::FleetPuffs> puffs_;
+  long long puff_steps_ = 0;
+  bool told_puff_budget_ = false;
   vessel::FleetAppearance appearance_;
   double time_s_ = 0.0;
   bool told_wake_budget_ = false;

@@ -84,7 +84,7 @@ Scene noisy_edge() {
 
 ladar::LadarImages simulate(const Scene& s, const SignalModel& model) {
   const GBuffer gbuffer{s.detector.width_px * s.sensor.ladar->subsamples,
-                        s.detector.height_px * s.sensor.ladar->subsamples, s.range, s.surface, {}};
+                        s.detector.height_px * s.sensor.ladar->subsamples, s.range, s.surface, {}, {}, {}};
   const FrameGeometry frame = frame_geometry(model, s.pose, glm::dvec3(0.0, 0.0, -1.0));
   return simulate_ladar_frame(model, gbuffer, s.detector, s.pose, frame, frame_key(1, "flash", 0));
 }

@@ -463,8 +463,9 @@ TEST_F(WaterGLTest, TheReferenceRendererDrawsTheSeaAndTheBoats) {
   for (std::size_t v = 0; v < 2; ++v) {
     const SensorFrame& a = clipmap[v];
     const SensorFrame& b = reference[v];
+    // The patrol boat is under way: its bow spray is drawn last.
     EXPECT_THAT(b.passes, ::testing::ElementsAre(PassKind::kSky, PassKind::kLand, PassKind::kWater,
-                                                 PassKind::kBoats));
+                                                 PassKind::kBoats, PassKind::kPuffs));
     std::vector<double> errors;
     std::size_t boat_a = 0, boat_b = 0, boat_both = 0;
     for (std::size_t p = 0; p < a.images.pixel_count(); ++p) {

@@ -14,8 +14,10 @@
 namespace littoral {
 namespace {
 
+using ::testing::Contains;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 Scene demo_scene() { return read_scene(test::data_dir() / "demo/lanjaron.toml"); }
 
@@ -182,8 +184,9 @@ TEST(PlanTest, SeaAndLevelsComeFromThePackage) {
   EXPECT_EQ(dry.ocean.decision.reason, "the terrain package holds no sea");
   EXPECT_EQ(dry.levels.water_finer, 0);
   EXPECT_EQ(dry.levels.levels, dry.levels.land_levels);
+  // The demo's boats under way throw spray: the puffs pass comes last.
   for (const SensorPlan& sensor : dry.sensors) {
-    EXPECT_THAT(sensor.passes, ElementsAre(PassKind::kSky, PassKind::kLand, PassKind::kBoats));
+    EXPECT_THAT(sensor.passes, ElementsAre(PassKind::kSky, PassKind::kLand, PassKind::kBoats, PassKind::kPuffs));
   }
   facts.sea_cells = 5000;
   const Plan wet = make_plan(coast, facts);
@@ -194,12 +197,37 @@ TEST(PlanTest, SeaAndLevelsComeFromThePackage) {
   ASSERT_TRUE(wet.levels.levels && wet.levels.land_levels);
   EXPECT_GE(*wet.levels.levels, *wet.levels.land_levels + 5);
   for (const SensorPlan& sensor : wet.sensors) {
-    EXPECT_THAT(sensor.passes,
-                ElementsAre(PassKind::kSky, PassKind::kLand, PassKind::kWater, PassKind::kBoats));
+    EXPECT_THAT(sensor.passes, ElementsAre(PassKind::kSky, PassKind::kLand, PassKind::kWater, PassKind::kBoats,
+                                           PassKind::kPuffs));
   }
   // A package of another anchor is refused.
   facts.manifest.anchor.lat_deg += 0.01;
   EXPECT_THROW(make_plan(coast, facts), DataError);
+}
+
+// Puffs when a boat has a plume, an emitter stands in the scene or a boat under way throws spray;
+// spray follows the wakes' switch and its own.
+TEST(PlanTest, ThePuffsPassIsInOnlyWithSomethingToEmit) {
+  Scene coast = read_scene(test::data_dir() / "demo/kilauea_coast.toml");
+  EXPECT_TRUE(make_plan(coast).puffs.in);
+  EXPECT_THAT(make_plan(coast).puffs.reason, HasSubstr("bow spray and rooster tails"));
+  coast.wakes.spray.enabled = false;
+  const Plan no_spray = make_plan(coast);
+  EXPECT_FALSE(no_spray.puffs.in);
+  EXPECT_EQ(no_spray.puffs.reason, "no plumes or emitters, and spray is off ([wakes])");
+  for (const SensorPlan& sensor : no_spray.sensors) {
+    EXPECT_THAT(sensor.passes, Not(Contains(PassKind::kPuffs)));
+  }
+  coast.boats.front().plumes.push_back({});
+  const Plan plume = make_plan(coast);
+  EXPECT_TRUE(plume.puffs.in);
+  EXPECT_THAT(plume.puffs.reason, HasSubstr("1 boat plume(s)"));
+  EXPECT_THAT(plume.sensors.front().passes, Contains(PassKind::kPuffs));
+  Scene inland = demo_scene();
+  inland.boats.clear();
+  EXPECT_EQ(make_plan(inland).puffs.reason, "no boats, plumes or [[emitter]] tables");
+  inland.emitters.push_back({LocalPosition{0.0, 0.0, 0.0}, {}});
+  EXPECT_THAT(make_plan(inland).puffs.reason, HasSubstr("1 emitter(s)"));
 }
 
 // A land-cover region's class is checked when the plan is made (scenes built in code too).

@@ -221,6 +221,13 @@ const BadCase kBadCases[] = {
     {"boat_part_twice", "[[sensor]]",
      "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.part]]\nname = \"deck\"\n[[boat.part]]\nname = 'deck'\n\n[[sensor]]",
      "boat[0].part[1].name", "name = 'deck'", {"two [[boat.part]] tables"}},
+    {"boat_plume_velocity", "[[sensor]]",
+     "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.plume]]\nx_m = 0.0\ny_m = 0.0\nz_m = 1.0\nvelocity_mps = [1.0, 2.0]\n\n[[sensor]]",
+     "boat[0].plume[0].velocity_mps", "velocity_mps", {"three numbers"}},
+    {"emitter_without_position", "[[sensor]]", "[[emitter]]\nheight_m = 3.0\n\n[[sensor]]",
+     "emitter[0].position", "[[emitter]]", {"{lat_deg, lon_deg} or {x_m, y_m}"}},
+    {"emitter_rate", "[[sensor]]", "[[emitter]]\nposition = { x_m = 0.0, y_m = 0.0 }\nrate_hz = 0.0\n\n[[sensor]]",
+     "emitter[0].rate_hz", "rate_hz", {"= 0", "puffs a second"}},
     {"boat_hot_spot_temperature", "[[sensor]]",
      "[[boat]]\nname = \"b\"\nhull = \"box\"\nposition = { x_m = 0.0, y_m = 0.0 }\n[[boat.hot_spot]]\nx_m = 0.0\ny_m = 0.0\nz_m = 1.0\nradius_m = 0.5\ntemperature_k = 3000.0\n\n[[sensor]]",
      "boat[0].hot_spot[0].temperature_k", "temperature_k", {"= 3000.0", "(150, 2000] kelvin"}},
@@ -376,6 +383,46 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(scene.boats[0].hot_spots[0].z_m, 2.5);
   EXPECT_DOUBLE_EQ(scene.boats[0].hot_spots[0].radius_m, 1.2);
   EXPECT_DOUBLE_EQ(scene.boats[0].hot_spots[0].temperature_k, 380.0);
+  ASSERT_EQ(scene.boats[0].plumes.size(), 1u);
+  const emitters::EmitterConfig& funnel = scene.boats[0].plumes[0];
+  EXPECT_EQ(funnel.name, "funnel");
+  EXPECT_EQ(funnel.position_m, glm::dvec3(-5.0, 0.0, 4.0));
+  EXPECT_EQ(funnel.velocity_mps, glm::dvec3(0.0, 0.0, 5.0));
+  EXPECT_DOUBLE_EQ(funnel.spread, 0.2);
+  EXPECT_DOUBLE_EQ(funnel.rate_hz, 12.0);
+  EXPECT_DOUBLE_EQ(funnel.puff.radius_m, 0.4);
+  EXPECT_DOUBLE_EQ(funnel.puff.growth_mps, 0.3);
+  EXPECT_DOUBLE_EQ(funnel.puff.life_s, 25.0);
+  EXPECT_DOUBLE_EQ(funnel.puff.temperature_k, 520.0);
+  EXPECT_DOUBLE_EQ(funnel.puff.cooling_s, 5.0);
+  EXPECT_DOUBLE_EQ(funnel.puff.emissivity, 0.7);
+  EXPECT_DOUBLE_EQ(funnel.puff.emissivity_decay_s, 30.0);
+  EXPECT_DOUBLE_EQ(funnel.puff.optical_depth, 1.5);
+  EXPECT_DOUBLE_EQ(funnel.puff.albedo[2], 0.22);
+  EXPECT_DOUBLE_EQ(funnel.puff.laser_reflectance, 0.03);
+  EXPECT_DOUBLE_EQ(funnel.puff.drag_s, 1.2);
+  EXPECT_DOUBLE_EQ(funnel.puff.wind_drift, 0.9);
+  EXPECT_TRUE(funnel.puff.buoyant);
+  EXPECT_TRUE(scene.boats[1].plumes.empty());
+  EXPECT_TRUE(scene.wakes.spray.enabled);
+  EXPECT_DOUBLE_EQ(scene.wakes.spray.bow_froude, 0.4);
+  EXPECT_DOUBLE_EQ(scene.wakes.spray.planing_froude, 2.5);
+  EXPECT_DOUBLE_EQ(scene.wakes.spray.impact_mps, 2.0);
+  EXPECT_DOUBLE_EQ(scene.wakes.spray.density_per_m2, 0.8);
+  EXPECT_DOUBLE_EQ(scene.wakes.spray.puff.life_s, 2.5);
+  EXPECT_DOUBLE_EQ(scene.wakes.spray.puff.laser_reflectance, 0.08);
+  EXPECT_EQ(scene.wakes.spray.max_particles, 50000u);
+  ASSERT_EQ(scene.emitters.size(), 1u);
+  const FreeEmitterConfig& flare = scene.emitters[0];
+  EXPECT_EQ(flare.emitter.name, "flare");
+  EXPECT_DOUBLE_EQ(std::get<LocalPosition>(flare.place).x_m, 200.0);
+  EXPECT_DOUBLE_EQ(flare.emitter.position_m.z, 150.0);
+  EXPECT_DOUBLE_EQ(flare.emitter.start_s, 1.0);
+  EXPECT_DOUBLE_EQ(flare.emitter.duration_s, 20.0);
+  EXPECT_DOUBLE_EQ(flare.emitter.velocity_mps.z, -3.0);
+  EXPECT_DOUBLE_EQ(flare.emitter.rate_hz, 30.0);
+  EXPECT_DOUBLE_EQ(flare.emitter.puff.temperature_k, 1400.0);
+  EXPECT_DOUBLE_EQ(flare.emitter.puff.life_s, 2.0);
   EXPECT_TRUE(scene.boats[1].parts.empty());
   EXPECT_EQ(scene.boats[2].hull, HullShape::kObj);
   EXPECT_TRUE(scene.boats[2].obj.is_absolute());

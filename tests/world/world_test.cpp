@@ -80,7 +80,11 @@ TEST_F(WorldTest, OneOceanForTheFleetAndTheFrame) {
 
 // Any frame order, shard or rerun sees the same world at a time, its boats and their wakes.
 TEST_F(WorldTest, GroundTruthDependsOnTheTimeAlone) {
-  const Scene s = scene();
+  Scene s = scene();
+  emitters::EmitterConfig exhaust;
+  exhaust.position_m = {-8.0, 0.0, 3.0};
+  exhaust.rate_hz = 15.0;
+  s.boats.front().plumes = {exhaust};
   const Plan plan = make_plan(s, probe_package(*s.terrain.package));
   World stepped(s, plan), direct(s, plan), back(s, plan);
   for (const double t : {0.5, 1.0, 1.7, 2.0}) stepped.advance_to(t);
@@ -98,6 +102,19 @@ TEST_F(WorldTest, GroundTruthDependsOnTheTimeAlone) {
     EXPECT_EQ(a.boats[i].wake_particles, c.boats[i].wake_particles) << i;
     EXPECT_EQ(a.boats[i].foam_area_m2, b.boats[i].foam_area_m2) << i;
     EXPECT_EQ(a.boats[i].foam_area_m2, c.boats[i].foam_area_m2) << i;
+    EXPECT_EQ(a.boats[i].spray_launched, b.boats[i].spray_launched) << i;
+    EXPECT_EQ(a.boats[i].spray_launched, c.boats[i].spray_launched) << i;
+    EXPECT_EQ(a.boats[i].plume_puffs, c.boats[i].plume_puffs) << i;
+  }
+  // The puffs (the patrol boat's exhaust and its bow spray) too, to the bit.
+  ASSERT_TRUE(a.puffs && b.puffs && c.puffs);
+  EXPECT_EQ(*a.boats[0].plume_puffs, 30u);  // 15 a second for 2 s
+  EXPECT_EQ(a.puffs->alive, c.puffs->alive);
+  const std::vector<emitters::Puff> pa = stepped.puffs()->puffs(2.0), pc = back.puffs()->puffs(2.0);
+  ASSERT_EQ(pa.size(), pc.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].position_m, pc[i].position_m) << i;
+    EXPECT_EQ(pa[i].temperature_k, pc[i].temperature_k) << i;
   }
   ASSERT_TRUE(a.boats[0].foam_area_m2.has_value());
   EXPECT_GT(*a.boats[0].foam_area_m2, 0.0);  // the patrol boat's trail
