@@ -3,8 +3,8 @@
 # clipmap, its terrain package prepared from the DTM into the cache out/cache/ on the first run)
 # and prepare its DTM and land cover into the terrain package out/demo/lanjaron-package/; then the
 # coastal scene (Kilauea's south coast with its bathymetry and the FFT ocean) into out/demo/coast/,
-# and the near-shore scene (São Tomé: DSM, land cover, the shelf, two boats, a wake, a flash ladar
-# and an IR camera; frame 30) into out/demo/sao_tome/.
+# and the near-shore scene (São Tomé: DSM, land cover, the shelf, three boats, wakes, a plume and
+# spray, a flash ladar and an IR camera; frame 30) into out/demo/sao_tome/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export LITTORAL_CACHE_DIR="${LITTORAL_CACHE_DIR:-$PWD/out/cache}"
