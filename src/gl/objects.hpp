@@ -5,6 +5,7 @@
 
 #include <epoxy/gl.h>
 
+#include <cstddef>
 #include <utility>
 
 namespace littoral::gl {
@@ -125,6 +126,27 @@ class Sync {
 
  private:
   GLsync sync_ = nullptr;
+};
+
+// A vertex buffer for data re-sent every frame (boats' facets, puffs): uploads into the buffer it
+// has, re-created larger (and bound as `vertex_array`'s binding 0 with `stride`) when the data
+// outgrows it.
+class StreamedVertexBuffer {
+ public:
+  void upload(GLuint vertex_array, GLsizei stride, const void* data, std::size_t bytes) {
+    if (bytes > capacity_) {
+      buffer_ = Buffer::create();
+      glNamedBufferStorage(buffer_.name(), static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+      capacity_ = bytes;
+      glVertexArrayVertexBuffer(vertex_array, 0, buffer_.name(), 0, stride);
+    }
+    glNamedBufferSubData(buffer_.name(), 0, static_cast<GLsizeiptr>(bytes), data);
+  }
+  std::size_t capacity() const { return capacity_; }
+
+ private:
+  Buffer buffer_;
+  std::size_t capacity_ = 0;
 };
 
 }  // namespace littoral::gl

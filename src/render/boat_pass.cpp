@@ -98,14 +98,7 @@ void BoatPass::draw(const SensorView& view, const Lighting& lighting) {
       std::asin(std::clamp(lighting.sun_direction_enu.z, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   build_vertices(view.pose.position_enu, sun_elevation_deg);
   if (vertices_.empty()) return;
-  const std::size_t bytes = vertices_.size() * sizeof(Vertex);
-  if (bytes > capacity_) {
-    buffer_ = gl::Buffer::create();
-    glNamedBufferStorage(buffer_.name(), static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    capacity_ = bytes;
-    glVertexArrayVertexBuffer(vertex_array_.name(), 0, buffer_.name(), 0, sizeof(Vertex));
-  }
-  glNamedBufferSubData(buffer_.name(), 0, static_cast<GLsizeiptr>(bytes), vertices_.data());
+  buffer_.upload(vertex_array_.name(), sizeof(Vertex), vertices_.data(), vertices_.size() * sizeof(Vertex));
   const GLuint p = program_.name();
   use_view_program(p, view, lighting);
   glBindVertexArray(vertex_array_.name());

@@ -47,8 +47,7 @@ class BoatPass final : public Pass {
   const geo::SceneFrame* frame_;
   gl::Program program_;
   gl::VertexArray vertex_array_;
-  gl::Buffer buffer_;
-  std::size_t capacity_ = 0;
+  gl::StreamedVertexBuffer buffer_;
   std::vector<Vertex> vertices_;
   std::size_t triangles_ = 0;
 };

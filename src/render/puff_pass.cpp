@@ -80,14 +80,7 @@ void PuffPass::draw(const SensorView& view, const Lighting& lighting) {
                           glm::vec3(puff.albedo * lit)});
   }
   if (instances_.empty()) return;
-  const std::size_t bytes = instances_.size() * sizeof(Instance);
-  if (bytes > capacity_) {
-    buffer_ = gl::Buffer::create();
-    glNamedBufferStorage(buffer_.name(), static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    capacity_ = bytes;
-    glVertexArrayVertexBuffer(vertex_array_.name(), 0, buffer_.name(), 0, sizeof(Instance));
-  }
-  glNamedBufferSubData(buffer_.name(), 0, static_cast<GLsizeiptr>(bytes), instances_.data());
+  buffer_.upload(vertex_array_.name(), sizeof(Instance), instances_.data(), instances_.size() * sizeof(Instance));
   GLint framebuffer = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
   FrameTargets::draw_to_veil(static_cast<GLuint>(framebuffer));

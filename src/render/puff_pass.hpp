@@ -35,7 +35,7 @@ class PuffPass final : public Pass {
   void set_bands(const lcc::InfraredBand* mwir, const lcc::InfraredBand* lwir);
   void draw(const SensorView& view, const Lighting& lighting) override;
   std::size_t triangles() const override { return 2 * instances_.size(); }
-  std::size_t gpu_bytes() const override { return capacity_; }
+  std::size_t gpu_bytes() const override { return buffer_.capacity(); }
 
  private:
   struct Instance {
@@ -54,8 +54,7 @@ class PuffPass final : public Pass {
   std::array<BandSource, 2> bands_{};
   gl::Program program_;
   gl::VertexArray vertex_array_;
-  gl::Buffer buffer_;
-  std::size_t capacity_ = 0;
+  gl::StreamedVertexBuffer buffer_;
   std::vector<Instance> instances_;
 };
 

@@ -142,5 +142,29 @@ TEST(FleetPuffsTest, AFlareBurnsForItsDurationAndTheCloudRestartsTheSame) {
   for (std::size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i].position_m, burning[i].position_m);
 }
 
+// 40 knots on a planing hull, a hull slamming through a turn on the spot: every puff finite, the
+// budget binding and counted.
+TEST(FleetPuffsTest, FortyKnotsAndATurnOnTheSpotStayFiniteWithinTheBudget) {
+  BoatStart fast = boat(HullShape::kPlaning, 8.0, 20.6);
+  fast.config.max_thrust_n = 60000.0;
+  fast.config.throttle = 1.0;
+  BoatStart spin = boat(HullShape::kWigley, 10.0, 0.0);
+  spin.x_m = 200.0;
+  spin.config.max_thrust_n = 8000.0;
+  spin.config.throttle = 1.0;
+  spin.config.rudder_deg = 35.0;
+  Fleet fleet({fast, spin}, std::nullopt, 0.0, kFrame);
+  FleetPuffs puffs(&fleet, {}, SprayConfig{}, 40, glm::dvec3(8.0, -3.0, 0.0), 288.15, 290.0, 0.0, 7, {});
+  run(fleet, puffs, 10.0);
+  EXPECT_TRUE(puffs.cloud().budget_bound());
+  EXPECT_LE(puffs.cloud().size(), 40u);
+  EXPECT_GT(puffs.cloud().dropped(), 0u);
+  for (const emitters::Puff& p : puffs.cloud().puffs(fleet.time())) {
+    EXPECT_TRUE(std::isfinite(p.position_m.x) && std::isfinite(p.position_m.y) && std::isfinite(p.position_m.z));
+    EXPECT_TRUE(std::isfinite(p.optical_depth) && p.optical_depth >= 0.0);
+    EXPECT_LT(p.position_m.z, 60.0);
+  }
+}
+
 }  // namespace
 }  // namespace littoral::vessel
