@@ -138,6 +138,22 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->check(CLI::IsMember({"las", "ply", "las,ply", "ply,las"}));
 
   FlyRequest fly_request;
+  PolarRequest polar_request;
+  CLI::App* polar = app.add_subcommand("polar", "a boat's radiant intensity by direction: CSV and polar plots");
+  polar->add_option("scene", polar_request.scene_file, "scene file (TOML)")->required();
+  polar->add_option("--boat", polar_request.boat, "the boat's name")->required();
+  polar->add_option("--band", polar_request.band, "lwir (default), mwir or visual");
+  polar->add_option("--elevations", polar_request.elevations_deg, "elevations in degrees (default 0 15 30 60)")
+      ->delimiter(',');
+  polar->add_option("--azimuths", polar_request.azimuths, "directions around the boat (default 24)")
+      ->check(CLI::Range(1, 3600));
+  polar->add_option("--distance", polar_request.distance_m, "metres from the boat (default 50 lengths)")
+      ->check(CLI::PositiveNumber);
+  polar->add_option("--size", polar_request.size_px, "image side in pixels (default 256)")->check(CLI::Range(16, 4096));
+  polar->add_option("--time", polar_request.time_s, "scene time, s (default: the scene's start)");
+  polar->add_option("--out", polar_request.out_dir, "output directory (created if missing)")->required();
+  add_platform_option(*polar, platform);
+
   CLI::App* fly = app.add_subcommand("fly", "fly a scene's sensor in a window (GLFW)");
   fly->add_option("scene", fly_request.scene_file, "scene file (TOML)")->required();
   fly->add_option("--sensor", fly_request.sensor, "which sensor flies (default: the first)");
@@ -205,6 +221,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       points_request.las = point_formats.find("las") != std::string::npos;
       points_request.ply = point_formats.find("ply") != std::string::npos;
       points_command(points_request, out);
+    }
+    if (polar->parsed()) {
+      polar_request.platform = platform;
+      polar_request.quiet = quiet;
+      polar_command(polar_request, out);
     }
     if (fly->parsed()) {
       fly_request.quiet = quiet;

@@ -52,6 +52,25 @@ struct PointsRequest {
 // writes; every frame is read and checked before any file is written, and all are written or none.
 void points_command(const PointsRequest& request, std::ostream& out);
 
+struct PolarRequest {
+  std::filesystem::path scene_file;
+  std::string boat;
+  std::string band = "lwir";            // lwir, mwir or visual
+  std::vector<double> elevations_deg;   // empty: 0, 15, 30, 60
+  int azimuths = 24;
+  std::optional<double> distance_m;     // default: 50 boat lengths
+  int size_px = 256;
+  std::optional<double> time_s;         // default: the scene's start
+  std::filesystem::path out_dir;
+  Platform platform = Platform::kAuto;
+  bool quiet = false;
+};
+
+// `littoral polar SCENE --boat NAME --band lwir|mwir|visual [--elevations ...] --out DIR`: the
+// boat's radiant intensity by direction (app/polar.hpp) as CSV, a gnuplot script and, where
+// gnuplot is installed, a 2D polar plot per elevation and a 3D surface (PNG).
+void polar_command(const PolarRequest& request, std::ostream& out);
+
 struct FlyRequest {
   std::filesystem::path scene_file;
   std::string sensor;                              // default: the scene's first

@@ -163,6 +163,7 @@ void World::advance_fleet(double t_s) {
     if (fleet_) fleet_->advance_to(t1);
     puffs_->step(t0, t1);
   }
+  if (fleet_) fleet_->advance_to(t_s);  // in step already, but for a time before the start
   if (puffs_->cloud().budget_bound() && !told_puff_budget_) {
     told_puff_budget_ = true;
     log::warn("puffs: the budget ([wakes] max_puffs = {}) binds at t = {:.2f} s: the oldest puffs are "

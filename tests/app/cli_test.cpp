@@ -21,7 +21,7 @@ using ::testing::Not;
 TEST(CliTest, HelpListsOnlyWorkingCommands) {
   const Result result = run_cli({"--help"});
   EXPECT_EQ(result.code, kExitSuccess);
-  for (const char* command : {"info", "plan", "render", "fly", "prep", "bench"}) {
+  for (const char* command : {"info", "plan", "render", "points", "polar", "fly", "prep", "bench"}) {
     EXPECT_THAT(result.out, HasSubstr(command));
   }
   EXPECT_THAT(result.out, Not(HasSubstr("not implemented")));
@@ -269,6 +269,19 @@ TEST(CliTest, BrokenDemIsBadInputAndWritesNothing) {
   EXPECT_THAT(render.err, HasSubstr("broken.tif"));
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_EQ(run_cli({"plan", scene.string()}).code, kExitBadInput);
+}
+
+TEST(CliTest, PolarOfAnUnknownBoatOrBandIsBadInputAndWritesNothing) {
+  const std::string scene = (test::data_dir() / "demo/kilauea_coast.toml").string();
+  const std::filesystem::path out = test::fresh_output_dir("cli_polar_out") / "polar";
+  const Result boat = run_cli({"polar", scene, "--boat", "ghost", "--out", out.string()});
+  EXPECT_EQ(boat.code, kExitBadInput);
+  EXPECT_THAT(boat.err, HasSubstr("--boat ghost"));
+  EXPECT_THAT(boat.err, HasSubstr("its boats: patrol, barge"));
+  const Result band = run_cli({"polar", scene, "--boat", "patrol", "--band", "uv", "--out", out.string()});
+  EXPECT_EQ(band.code, kExitBadInput);
+  EXPECT_THAT(band.err, HasSubstr("--band uv: lwir, mwir or visual"));
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(CliTest, BadLogLevelIsBadInput) {
