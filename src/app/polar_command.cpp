@@ -42,7 +42,6 @@ void polar_command(const PolarRequest& request, std::ostream& out) {
   options.size_px = request.size_px;
   options.time_s = request.time_s;
   const Scene scene = polar_scene(read_scene(request.scene_file), options);
-  std::filesystem::create_directories(request.out_dir);
   const std::unique_ptr<gl::Context> context = make_context(request.platform);
   Session with(scene, {}, request.quiet);
   Session without(without_boat(scene, options.boat), {}, request.quiet);
@@ -52,6 +51,7 @@ void polar_command(const PolarRequest& request, std::ostream& out) {
   const std::string stem = "polar_" + options.boat + "_" + request.band;
   const std::string unit = options.band == ImageKind::kVisual ? "relative units x m^2 (visual, green)" : "W/sr";
   const std::string title = options.boat + ", " + request.band + ", " + scene.name;
+  std::filesystem::create_directories(request.out_dir);
   output::AtomicFileSet files;
   write_text(files, request.out_dir / (stem + ".csv"), output::polar_csv(samples, title, unit));
   write_text(files, request.out_dir / (stem + ".gp"),
