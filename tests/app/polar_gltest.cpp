@@ -54,8 +54,7 @@ class PolarGLTest : public ::testing::Test {
     if (hot_spot) box.hot_spots.push_back({0.0, 0.5 * kB, 1.5, 1.0, 450.0});
     s.boats = {box};
     s.wakes.enabled = false;
-    s.sensors = {SensorConfig{}};
-    s.sensors.front().name = "placeholder";
+    // No sensors: polar_scene() gives the scene its polar camera.
     return s;
   }
 
