@@ -32,7 +32,7 @@ littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection
 littoral_test(scene_test SOURCES scene/scene_reader_test.cpp scene/plan_test.cpp scene/scene_doc_test.cpp
               scene/sensors_test.cpp DEPENDS littoral::scene)
 littoral_test(geo_test SOURCES geo/scene_frame_test.cpp geo/sensor_pose_test.cpp geo/trajectory_test.cpp
-              geo/camera_model_test.cpp geo/lens_distortion_test.cpp
+              geo/camera_model_test.cpp geo/lens_distortion_test.cpp geo/frame_lattice_test.cpp
               DEPENDS littoral::geo GDAL::GDAL)
 littoral_test(terrain_test SOURCES terrain/dem_reader_test.cpp terrain/geoid_test.cpp
               terrain/terrain_mesh_test.cpp DEPENDS littoral::terrain)

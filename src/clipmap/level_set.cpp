@@ -2,8 +2,10 @@
 
 #include "core/check.hpp"
 #include "core/log.hpp"
+#include "core/parallel.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace littoral::clipmap {
@@ -99,6 +101,7 @@ double LevelSet::surface_under_viewer(double x_m, double y_m) {
 }
 
 const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, double pixel_rad) {
+  const auto start = std::chrono::steady_clock::now();
   update_ = LevelSetUpdate{};
   LevelSetUpdate& u = update_;
   u.viewer_map = {x_m, y_m};
@@ -116,9 +119,13 @@ const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, 
     if (land_) u.land = std::move(updates.front());
     if (water_) u.water = std::move(updates.back());
   } else {
-    if (land_) u.land = update_level_data(*land_, nullptr, x_m, y_m, land_by_height, options_.toroidal);
-    if (water_) u.water = update_level_data(*water_, nullptr, x_m, y_m, u.first, options_.toroidal);
+    // The two layers' stores are independent: read on a thread each.
+    parallel_for(2, [&](std::size_t layer) {
+      if (layer == 0 && land_) u.land = update_level_data(*land_, nullptr, x_m, y_m, land_by_height, options_.toroidal);
+      if (layer == 1 && water_) u.water = update_level_data(*water_, nullptr, x_m, y_m, u.first, options_.toroidal);
+    });
   }
+  u.data_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (land_) {
     u.land_first = u.land.first_current;
     u.land_lowered = u.land.first_current > land_by_height;

@@ -55,6 +55,7 @@ struct LevelSetUpdate {
   StreamUpdate land, water;    // uploads, bytes
   // Streaming: a level's data had not arrived, and a coarser one is drawn in its place.
   bool land_lowered = false, water_lowered = false;
+  double data_ms = 0.0;  // CPU: both layers' level data read (or taken from the streamer)
   bool detail_lowered() const { return land_lowered || water_lowered; }
 };
 

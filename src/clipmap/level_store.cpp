@@ -60,19 +60,19 @@ bool LevelStore::is_sea(float height, std::uint8_t water) const {
   return water == 1 && !(height > kSeaTolerance_m);
 }
 
-Texel LevelStore::texel_of(double x, double y, const CellSample& cells, glm::dmat3* jacobian) const {
+Texel LevelStore::texel_of(double x, double y, const CellSample& cells,
+                           const geo::LatticeGeodesy& geodesy, glm::dmat3* jacobian) const {
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-  const double half_cell = lattice_offset_m();
   if (layer_ == StoreLayer::kTerrain && std::isnan(cells.height)) return {0.0f, 0.0f, 0.0f, kNaN};
-  const double sea = sea_level_m(x + half_cell, y + half_cell);
+  const double sea = geoid_ ? geoid_->undulation_m(geodesy.lat_deg, geodesy.lon_deg) : 0.0;
   if (layer_ == StoreLayer::kTerrain) {
     const double h = cells.height + sea;  // heights above the geoid become ellipsoidal
-    const LocalPosition at{x + half_cell, y + half_cell, h};
-    const glm::dvec3 enu = jacobian ? frame_->local_to_enu(at, *jacobian) : frame_->local_to_enu(at);
+    const glm::dvec3 enu = geodesy.enu + h * geodesy.up;
+    if (jacobian) *jacobian = glm::dmat3(geodesy.d_dx, geodesy.d_dy, geodesy.up);
     return {static_cast<float>(enu.x - x), static_cast<float>(enu.y - y), static_cast<float>(enu.z),
             static_cast<float>(h)};
   }
-  const glm::dvec3 enu = frame_->local_to_enu({x + half_cell, y + half_cell, sea});
+  const glm::dvec3 enu = geodesy.enu + sea * geodesy.up;
   float depth = kNaN;
   if (is_sea(cells.nearest_height, cells.nearest_code)) {
     depth = std::isnan(cells.nearest_height) || std::isnan(cells.height)
@@ -125,8 +125,11 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
   if (has_classes()) samples.classes.resize(static_cast<std::size_t>(rect.width) * rect.height);
   samples.texels.resize(static_cast<std::size_t>(rect.width) * rect.height);
   std::vector<glm::dmat3> jacobians(has_normals() ? samples.texels.size() : 0);
+  const geo::FrameLattice lattice(*frame_, s, half_cell, geo::FrameLattice::stride_for(s), has_normals());
+  geo::FrameLattice::Rectangle geodesy = lattice.rectangle(rect.x, rect.y, rect.width, rect.height);
   for (int j = 0; j < rect.height; ++j) {
     const double v = v_of(rect.y + j);
+    const std::vector<geo::LatticeGeodesy>& row_geodesy = geodesy.row(j);
     const int nearest_row = static_cast<int>(std::floor(v + 0.5)) - window.y;
     for (int i = 0; i < rect.width; ++i) {
       const double u = u_of(rect.x + i);
@@ -150,7 +153,7 @@ LevelStore::Samples LevelStore::read_samples(int level, const SampleRect& rect) 
       const std::size_t out = static_cast<std::size_t>(j) * rect.width + i;
       if (has_classes()) samples.classes[out] = sample.nearest_code;
       const double x = static_cast<double>(rect.x + i) * s, y = static_cast<double>(rect.y + j) * s;
-      samples.texels[out] = texel_of(x, y, sample, has_normals() ? &jacobians[out] : nullptr);
+      samples.texels[out] = texel_of(x, y, sample, row_geodesy[static_cast<std::size_t>(i)], has_normals() ? &jacobians[out] : nullptr);
     }
   }
   if (has_normals()) samples.normals = read_normals(level, rect, samples.texels, jacobians);

@@ -15,7 +15,10 @@
 // sit on the package's cell centres and take their values exactly: vertex (X, Y) of level l is at
 // map position (X s_l + s_0 / 2, Y s_l + s_0 / 2). Coarser vertices take the bilinear value of
 // the package's level l (its 2^l-averaged overview) there, or of the coarsest level for levels
-// beyond the package's; no-data cells are left out of the bilinear weights.
+// beyond the package's; no-data cells are left out of the bilinear weights. The geodesy of a
+// level's lattice (ENU position, up, Jacobian, and the latitude and longitude at which the geoid
+// is looked up) is exact every 2 km or so and interpolated between (geo/frame_lattice.hpp: under
+// 0.1 mm), so that filling a level costs tens of exact transforms, not n^2.
 //
 // The terrain layer also keeps each level's normal map (clipmap/normal_map.hpp): four normals a
 // vertex, at its lattice point and the midpoints east, north and north-east of it, from central
@@ -47,6 +50,7 @@
 #include "clipmap/layout.hpp"
 #include "clipmap/normal_map.hpp"
 #include "clipmap/toroidal.hpp"
+#include "geo/frame_lattice.hpp"
 #include "geo/scene_frame.hpp"
 #include "lcc/material_class.hpp"
 #include "package/package_reader.hpp"
@@ -176,9 +180,10 @@ class LevelStore {
     bool touches_sea = false;
   };
   bool is_sea(float height, std::uint8_t water) const;
-  // The texel of either layer at map-frame lattice point (x, y) (half-cell offset applied here),
-  // and for the terrain, where it has data, the map-to-ENU Jacobian there.
-  Texel texel_of(double x, double y, const CellSample& cells, glm::dmat3* jacobian) const;
+  // The texel of either layer at map-frame lattice point (x, y) from the point's geodesy, and
+  // for the terrain, where it has data, the map-to-ENU Jacobian there.
+  Texel texel_of(double x, double y, const CellSample& cells, const geo::LatticeGeodesy& geodesy,
+                 glm::dmat3* jacobian) const;
   // The normal quads of a rectangle of a level's vertices (texels: their texels, jacobians:
   // their Jacobians; both row-major).
   std::vector<NormalQuad> read_normals(int level, const SampleRect& rect,

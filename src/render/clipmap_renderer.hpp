@@ -26,6 +26,7 @@ using clipmap::LevelDrop;  // clipmap/level_drop.hpp, the scene key render.clipm
 
 struct ClipmapTimings {
   double update_ms = 0.0;     // CPU: level data for the new position, and its upload
+  double level_data_ms = 0.0; // of which the level data read (both layers: LevelSetUpdate::data_ms)
   double draw_ms = 0.0;       // every pass, finished (glFinish)
   double read_back_ms = 0.0;
   std::uint64_t texels_uploaded = 0;  // land levels (the water pass counts its own)

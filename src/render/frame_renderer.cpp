@@ -140,6 +140,7 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   c.draw_ms = drawn.draw_ms;
   c.read_back_ms = drawn.read_back_ms;
   if (clipmap_land_) add_land_stats(clipmap_land_->last_stats(), levels_->last_update(), c);
+  if (levels_) c.level_data_ms = levels_->last_update().data_ms;
   if (water_) {
     c.water = water_->last_timings();
     c.triangles += c.water.draw.triangles;
