@@ -1,5 +1,5 @@
 littoral_module(app
-  SOURCES bench_clipmap.cpp bench_support.cpp cli.cpp session.cpp stop_signals.cpp flight_controls.cpp fly_command.cpp fly_log.cpp fly_script.cpp gl_platform.cpp
+  SOURCES bench_clipmap.cpp bench_water.cpp bench_support.cpp cli.cpp session.cpp stop_signals.cpp flight_controls.cpp fly_command.cpp fly_log.cpp fly_script.cpp gl_platform.cpp
           info_command.cpp plan_command.cpp points_command.cpp polar.cpp polar_command.cpp prep_command.cpp render_command.cpp
           terrain_package.cpp
   DEPENDS littoral::core littoral::geo littoral::terrain littoral::output littoral::points littoral::scene littoral::world littoral::gl

@@ -190,6 +190,14 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   bench_clipmap->add_flag("--quick", bench_options.quick,
                           "demo package, cruise altitude, n 63 and 127, 100 m/s only");
 
+  WaterBenchOptions water_bench;
+  CLI::App* bench_water = bench->add_subcommand(
+      "water", "the coastal frame's draw against the bare draw of its triangles, and its updates");
+  bench_water->add_option("scene", water_bench.scene, "scene file (its first sensor is measured)")->required();
+  bench_water->add_option("--out", water_bench.out, "output directory (default out/bench): water_floor.csv");
+  bench_water->add_option("--repeats", water_bench.repeats, "static-camera frames and floor draws (default 7)")
+      ->check(CLI::Range(1, 1000));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -232,6 +240,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       fly_command(fly_request, out);
     }
     if (bench_clipmap->parsed()) bench_clipmap_command(bench_options, out);
+    if (bench_water->parsed()) bench_water_command(water_bench, out);
     if (prep->parsed()) {
       prep_request.quiet = prep_request.quiet || quiet;
       prep_command(prep_request, out);

@@ -110,4 +110,14 @@ struct BenchOptions {
 // (app/bench_clipmap.cpp for the tables); prints the files written.
 void bench_clipmap_command(const BenchOptions& options, std::ostream& out);
 
+struct WaterBenchOptions {
+  std::filesystem::path scene;  // a scene whose first sensor sees sea on the level set
+  std::filesystem::path out = "out/bench";
+  int repeats = 7;              // static-camera frames and floor draws
+};
+
+// `littoral bench water`: the coastal frame's draw against the bare draw of its own triangles
+// from a static buffer, and its first-frame and per-frame update (app/bench_water.cpp).
+void bench_water_command(const WaterBenchOptions& options, std::ostream& out);
+
 }  // namespace littoral::app

@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <algorithm>
 #include <sstream>
 
 namespace littoral::app {
@@ -129,6 +130,58 @@ TEST(CliTest, BenchClipmapQuickWritesItsTables) {
   EXPECT_FALSE(std::filesystem::exists(none));
 }
 
+// The water bench on a small coastal flight (the Kilauea coast, 48 x 27, three frames): its row
+// says what was measured, the floor drew about the frame's own triangles, and the first frame
+// read every level; a scene without sea is bad input and writes nothing.
+TEST(CliTest, BenchWaterComparesTheCoastalFrameWithItsFloor) {
+  const std::string data = test::data_dir().string();
+  const std::string scene_text =
+      "[scene]\nname = \"coast\"\nanchor = { lat_deg = 19.30, lon_deg = -155.20, height_m = 0.0 }\n"
+      "[terrain]\ndem = \"" + data + "/kilauea/kilauea_utm_30m.nc\"\nbathymetry = \"" + data +
+      "/hawaii/etopo5_npacific_hawaii_0to360.nc\"\nsrc_srs = \"EPSG:4326\"\nvertical_datum = \"egm96\"\n"
+      "[ocean]\nwind_speed_mps = 9.0\n"
+      "[frames]\nrate_hz = 10.0\nduration_s = 0.3\n"
+      "[[sensor]]\nname = \"coast\"\nwidth_px = 48\nheight_px = 27\nfov_x_deg = 60.0\n"
+      "position = { x_m = 9000.0, y_m = -1500.0, z_m = 300.0 }\n"
+      "orientation = { heading_deg = 200.0, pitch_deg = -6.0 }\n";
+  const std::filesystem::path scene = test::write_text_file("cli_bench_water", "scene.toml", scene_text);
+  const std::filesystem::path out = test::fresh_output_dir("cli_bench_water_out") / "bench";
+  const Result result = run_cli({"-q", "bench", "water", scene.string(), "--repeats", "2", "--out", out.string()});
+  ASSERT_EQ(result.code, kExitSuccess) << result.err;
+  std::ifstream csv(out / "water_floor.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const std::vector<std::string> names = fields(header), values = fields(row);
+  ASSERT_EQ(names.size(), values.size());
+  const auto value = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return at == names.end() ? 0.0 : std::stod(values[static_cast<std::size_t>(at - names.begin())]);
+  };
+  EXPECT_EQ(values[0], "coast");
+  EXPECT_EQ(value("frames"), 3.0);
+  EXPECT_GT(value("first_level_data_ms"), 0.0);
+  EXPECT_GT(value("water_triangles"), 0.0);
+  // The floor is the frame's own land and sea triangles, less the levels' degenerate rims.
+  EXPECT_GT(value("floor_triangles"), 0.9 * value("triangles"));
+  EXPECT_LE(value("floor_triangles"), value("triangles"));
+  EXPECT_GT(value("unculled_floor_triangles"), value("floor_triangles"));
+  EXPECT_GT(value("static_over_floor_visual"), 0.0);
+
+  const std::filesystem::path none = test::fresh_output_dir("cli_bench_water_none") / "bench";
+  const Result dry = run_cli({"-q", "bench", "water", small_scene("cli_bench_water_dry").string(), "--out", none.string()});
+  EXPECT_EQ(dry.code, kExitBadInput);
+  EXPECT_THAT(dry.err, HasSubstr("draws no sea"));
+  EXPECT_FALSE(std::filesystem::exists(none));
+}
+
 TEST(CliTest, RenderWritesExrPngAndSidecar) {
   use_fresh_cache("cli_render_cache");
   const std::filesystem::path scene = small_scene("cli_render");
@@ -190,8 +243,21 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   std::string header, row;
   std::getline(csv, header);
   std::getline(csv, row);
-  ASSERT_EQ(header.substr(header.rfind(',') + 1), "gpu_bytes");
-  EXPECT_GT(std::stoull(row.substr(row.rfind(',') + 1)), 255u * 255u * 16u);
+  const auto column = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
+    return fields;
+  };
+  const std::vector<std::string> names = column(header), values = column(row);
+  ASSERT_EQ(names.size(), values.size());
+  const auto value = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return at == names.end() ? 0.0 : std::stod(values[static_cast<std::size_t>(at - names.begin())]);
+  };
+  EXPECT_GT(value("gpu_bytes"), 255.0 * 255.0 * 16.0);
+  EXPECT_GT(value("level_data_ms"), 0.0) << "the first frame reads every level";
   EXPECT_EQ(read_json(out / "b/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
 
   // The same package named by a scene directly; and refused under another anchor.
