@@ -81,7 +81,8 @@ littoral_test(app_test GL SOURCES app/cli_test.cpp app/scenario_test.cpp app/fly
               DEPENDS littoral::app OpenImageIO::OpenImageIO)
 littoral_test(polar_gltest GL LOCK dataprep SOURCES app/polar_gltest.cpp data-prep/prep_fixtures.cpp
               DEPENDS littoral::app littoral::dataprep)
-littoral_test(flight_controls_test SOURCES app/flight_controls_test.cpp app/fly_log_test.cpp DEPENDS littoral::app)
+littoral_test(flight_controls_test SOURCES app/flight_controls_test.cpp app/fly_log_test.cpp app/bench_support_test.cpp
+              DEPENDS littoral::app)
 
 # The installed binary itself: a misspelled key is exit code 2, names key and line, writes nothing.
 add_test(NAME LittoralBinary.MisspelledKeyExitsTwo

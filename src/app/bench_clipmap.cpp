@@ -7,6 +7,12 @@
 //   clipmap_error.csv   per package, altitude, n and level count: frame time and the range
 //                       error against the reference renderer (which meshes the package's full
 //                       resolution), height RMS of the seen surface against the DEM, memory;
+//                       and the error against each pixel's footprint (4 x 4 rays a pixel on
+//                       the full-resolution mesh: their mean, and the nearest as a first return
+//                       sees it) as p50 / p95 / p99 and the share over 1 m, for the point-sampled
+//                       reference as well as for the clipmap, and for the clipmap drawn with
+//                       4 x 4 rays a pixel itself (renderer clipmap_x16, n >= 255), as a ladar's
+//                       subsamples see it;
 //   clipmap_static.csv  per package, altitude, n: a static camera's frame time (median, p99),
 //                       the draw with and without culling, and the bare-draw floor (the same
 //                       triangles as a static mesh through the reference renderer);
@@ -31,6 +37,7 @@
 #include "terrain/dem_reader.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +48,7 @@ namespace littoral::app {
 namespace {
 
 constexpr GeodeticPosition kAnchor{36.958, -3.459, 0.0};
+constexpr int kFootprintRays = 4;  // the footprint reference's rays a pixel, each way
 
 struct Altitude {
   const char* name;
@@ -173,7 +181,9 @@ class ClipmapBench {
  private:
   static constexpr const char* kErrorColumns =
       "package,altitude,renderer,n,levels,first_level,triangles,frame_ms,draw_ms,range_rms_m,"
-      "range_max_m,over_1m_share,holes,height_rms_m,gpu_bytes,gpu_bytes_per_level\n";
+      "range_max_m,over_1m_share,holes,height_rms_m,gpu_bytes,gpu_bytes_per_level,"
+      "fp_mean_p50_m,fp_mean_p95_m,fp_mean_p99_m,fp_mean_over_1m,fp_nearest_p50_m,fp_nearest_p95_m,"
+      "fp_nearest_p99_m,fp_nearest_over_1m,footprint_ms\n";
   static constexpr const char* kStaticColumns =
       "package,altitude,n,levels,frame_median_ms,frame_p99_ms,draw_ms,triangles,draw_unculled_ms,"
       "triangles_unculled,bare_draw_ms,bare_triangles,unculled_over_bare,frame_over_bare\n";
@@ -194,10 +204,29 @@ class ClipmapBench {
       frame_ms.push_back(reference.last_timings().total_ms());
       draw_ms.push_back(reference.last_timings().draw_ms);
     }
-    char line[512];
-    std::snprintf(line, sizeof line, "%s,%s,reference,,,,%zu,%.2f,%.2f,0,0,0,0,%.4f,,\n",
+    // The footprint reference: the same view kFootprintRays times finer each way.
+    SensorConfig fine = sensor_;
+    fine.width_px *= kFootprintRays;
+    fine.height_px *= kFootprintRays;
+    const render::SensorView fine_view = view_at(*frame_, pose, fine);
+    const auto fine_start = std::chrono::steady_clock::now();
+    const FootprintRanges footprint = footprint_ranges(reference.render(fine_view, render::Lighting{}), kFootprintRays);
+    const double footprint_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fine_start).count();
+    const auto footprint_columns = [&](const output::FrameImages& images) {
+      const ErrorPercentiles mean = error_percentiles(footprint.mean_m, images.range_m);
+      const ErrorPercentiles nearest = error_percentiles(footprint.nearest_m, images.range_m);
+      char text[256];
+      std::snprintf(text, sizeof text, "%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f", mean.p50_m, mean.p95_m,
+                    mean.p99_m, mean.over_1m_share, nearest.p50_m, nearest.p95_m, nearest.p99_m,
+                    nearest.over_1m_share);
+      return std::string(text);
+    };
+    char line[768];
+    std::snprintf(line, sizeof line, "%s,%s,reference,,,,%zu,%.2f,%.2f,0,0,0,0,%.4f,,,%s,%.1f\n",
                   package.name.c_str(), pose.altitude->name, triangles, median(frame_ms),
-                  median(draw_ms), height_rms_m(truth, view, *frame_, dem));
+                  median(draw_ms), height_rms_m(truth, view, *frame_, dem), footprint_columns(truth).c_str(),
+                  footprint_ms);
     error_ << line;
     for (const int n : ns_) {
       const int cover = covering_levels(store, n, sensor_.max_range_m);
@@ -214,16 +243,43 @@ class ClipmapBench {
         }
         const RangeError e = range_error(truth, images);
         const render::ClipmapRenderer::GpuMemory memory = clipmap.gpu_memory();
-        std::snprintf(line, sizeof line, "%s,%s,clipmap,%d,%d,%d,%zu,%.2f,%.2f,%.4f,%.3f,%.5f,%zu,%.4f,%zu,%zu\n",
+        std::snprintf(line, sizeof line, "%s,%s,clipmap,%d,%d,%d,%zu,%.2f,%.2f,%.4f,%.3f,%.5f,%zu,%.4f,%zu,%zu,%s,\n",
                       package.name.c_str(), pose.altitude->name, n, levels,
                       clipmap.last_timings().first_level, clipmap.last_timings().triangles,
                       median(frame_ms), median(draw_ms), e.rms_m, e.max_m, e.over_1m_share, e.holes,
-                      height_rms_m(images, view, *frame_, dem), memory.total(), memory.level_texture_bytes);
+                      height_rms_m(images, view, *frame_, dem), memory.total(), memory.level_texture_bytes,
+                      footprint_columns(images).c_str());
         error_ << line;
         log::info("bench {} {} n={} L={}: {:.2f} ms, range RMS {:.3f} m", package.name,
                   pose.altitude->name, n, levels, median(frame_ms), e.rms_m);
       }
+      if (n >= 255) supersampled(package, pose, n, cover, fine_view, footprint);
     }
+  }
+
+  // The clipmap as a sensor with 4 x 4 subsamples a pixel sees: drawn at the footprint
+  // reference's resolution and reduced the same way, against it (mean and nearest).
+  void supersampled(const BenchPackage& package, const Pose& pose, int n, int levels,
+                    const render::SensorView& fine_view, const FootprintRanges& footprint) {
+    render::ClipmapRenderer clipmap(package.package, *frame_, n, levels, false);
+    std::vector<double> frame_ms;
+    FootprintRanges seen;
+    for (int i = 0; i < 4; ++i) {
+      const output::FrameImages images = clipmap.render(fine_view, render::Lighting{});
+      if (i == 0) continue;
+      frame_ms.push_back(clipmap.last_timings().total_ms());
+      if (i == 1) seen = footprint_ranges(images, kFootprintRays);
+    }
+    const ErrorPercentiles mean = error_percentiles(footprint.mean_m, seen.mean_m);
+    const ErrorPercentiles nearest = error_percentiles(footprint.nearest_m, seen.nearest_m);
+    char line[768];
+    std::snprintf(line, sizeof line,
+                  "%s,%s,clipmap_x%d,%d,%d,%d,%zu,%.2f,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,\n",
+                  package.name.c_str(), pose.altitude->name, kFootprintRays * kFootprintRays, n, levels,
+                  clipmap.last_timings().first_level, clipmap.last_timings().triangles, median(frame_ms),
+                  mean.p50_m, mean.p95_m, mean.p99_m, mean.over_1m_share, nearest.p50_m, nearest.p95_m,
+                  nearest.p99_m, nearest.over_1m_share);
+    error_ << line;
   }
 
   void statics(const BenchPackage& package, const Pose& pose, int n, int levels) {

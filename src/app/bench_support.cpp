@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace littoral::app {
 
@@ -39,6 +40,53 @@ RangeError range_error(const output::FrameImages& reference, const output::Frame
   }
   e.rms_m = both ? std::sqrt(sum / static_cast<double>(both)) : 0.0;
   e.over_1m_share = both ? static_cast<double>(over) / static_cast<double>(both) : 0.0;
+  return e;
+}
+
+FootprintRanges footprint_ranges(const output::FrameImages& supersampled, int k) {
+  LITTORAL_CHECK(k >= 1 && supersampled.width % k == 0 && supersampled.height % k == 0,
+                 "a supersampled image k times the sensor's size");
+  const int width = supersampled.width / k, height = supersampled.height / k;
+  FootprintRanges f;
+  f.mean_m.assign(static_cast<std::size_t>(width) * height, std::nanf(""));
+  f.nearest_m = f.mean_m;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      double sum = 0.0, nearest = std::numeric_limits<double>::infinity();
+      int hits = 0;
+      for (int b = 0; b < k; ++b) {
+        for (int a = 0; a < k; ++a) {
+          const std::size_t at = static_cast<std::size_t>(y * k + b) * supersampled.width + (x * k + a);
+          const float r = supersampled.range_m[at];
+          if (std::isnan(r)) continue;
+          sum += r;
+          nearest = std::min(nearest, double{r});
+          ++hits;
+        }
+      }
+      const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+      if (hits == k * k) f.mean_m[pixel] = static_cast<float>(sum / hits);
+      if (hits > 0) f.nearest_m[pixel] = static_cast<float>(nearest);
+    }
+  }
+  return f;
+}
+
+ErrorPercentiles error_percentiles(const std::vector<float>& reference, const std::vector<float>& test) {
+  LITTORAL_CHECK(reference.size() == test.size(), "images of one size");
+  std::vector<double> errors;
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    if (std::isnan(reference[k]) || std::isnan(test[k])) continue;
+    errors.push_back(std::abs(double{test[k]} - reference[k]));
+  }
+  ErrorPercentiles e;
+  e.pixels = errors.size();
+  if (errors.empty()) return e;
+  e.p50_m = percentile(errors, 0.50);
+  e.p95_m = percentile(errors, 0.95);
+  e.p99_m = percentile(errors, 0.99);
+  e.over_1m_share = static_cast<double>(std::count_if(errors.begin(), errors.end(), [](double d) { return d > 1.0; })) /
+                    static_cast<double>(errors.size());
   return e;
 }
 

@@ -24,6 +24,23 @@ struct RangeError {
 };
 RangeError range_error(const output::FrameImages& reference, const output::FrameImages& test);
 
+// What each pixel of a sensor sees over its whole footprint, from a reference image rendered k
+// times finer each way (k x k rays spread evenly across each pixel): the mean range of the rays
+// that hit (NaN unless all do: a range sensor's pixel on a silhouette has no one mean) and the
+// nearest (a first return; NaN where none hits).
+struct FootprintRanges {
+  std::vector<float> mean_m, nearest_m;
+};
+FootprintRanges footprint_ranges(const output::FrameImages& supersampled, int k);
+
+// |test - reference| over the pixels where both have a range: p50, p95, p99 and the share over
+// 1 m (pixels: how many).
+struct ErrorPercentiles {
+  double p50_m = 0.0, p95_m = 0.0, p99_m = 0.0, over_1m_share = 0.0;
+  std::size_t pixels = 0;
+};
+ErrorPercentiles error_percentiles(const std::vector<float>& reference, const std::vector<float>& test);
+
 // RMS over the pixels with a range of (height of the seen point - the DEM's bilinear height at
 // its map position), metres; pixels outside the grid or over its no-data are left out.
 double height_rms_m(const output::FrameImages& images, const render::SensorView& view,
