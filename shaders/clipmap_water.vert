@@ -5,8 +5,9 @@
 // not sea). Each vertex moves by the FFT ocean's choppy displacement and height
 // (ocean/cascade.hpp), summed over the cascades and blended between the two depth bands around
 // the local depth exactly as OceanSurface::band_weights() does on the CPU, so the physics query
-// and the drawn surface are the same surface. The fields are read at a mip level matching the
-// vertex spacing (no aliasing on coarse levels); patch coordinates come from a per-level origin
+// and the drawn surface are the same surface. The fields are read at the mip level whose texels
+// are half the vertex spacing (the vertex grid's Nyquist limit: a whole spacing flattened a
+// high sensor's sea, docs/design.md "Ocean"); patch coordinates come from a per-level origin
 // formed in double on the CPU, so nothing jitters far from the scene origin. A vertex that is not
 // sea but has a sea neighbour is kept, dry (a still shoreline, hidden under the land), so land
 // and water meet without a gap. Depths are signed: negative where the terrain stands above the
@@ -87,7 +88,7 @@ vec3 sea_offset(vec2 uv[kMaxCascades], float depth, float cells) {
   band_weights(depth, band, weight);
   vec3 offset = vec3(0.0);
   for (int c = 0; c < cascades; ++c) {
-    float lod = max(0.0, log2(cells * texels_per_cell[c]));
+    float lod = max(0.0, log2(cells * texels_per_cell[c]) - 1.0);
     for (int k = 0; k < 2; ++k) {
       if (weight[k] == 0.0) continue;
       offset += weight[k] * textureLod(displacement, vec3(uv[c], float(band[k] * cascades + c)), lod).xyz;

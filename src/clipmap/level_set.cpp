@@ -111,10 +111,20 @@ const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, 
   u.first = first_drawn_level(options_.drop, layout_, water_ ? *water_ : *land_, above, pixel_rad);
   const int land_by_height =
       land_ ? std::clamp(u.first - land_offset(), 0, land_layout_.level_count() - 1) : 0;
+  // The sea's waves need vertices finer than the pixels of a high sensor may: the coarsest
+  // level whose cells carry them, if finer than the drop rule's.
+  int water_first = u.first;
+  if (water_ && options_.water_relief_cell_m > 0.0) {
+    int relief = 0;
+    while (relief + 1 < layout_.level_count() && water_->cell_size_m(relief + 1) <= options_.water_relief_cell_m) {
+      ++relief;
+    }
+    water_first = std::min(water_first, relief);
+  }
   if (streamer_) {
     std::vector<int> first;
     if (land_) first.push_back(land_by_height);
-    if (water_) first.push_back(u.first);
+    if (water_) first.push_back(water_first);
     std::vector<StreamUpdate> updates = streamer_->update(x_m, y_m, first);
     if (land_) u.land = std::move(updates.front());
     if (water_) u.water = std::move(updates.back());
@@ -122,7 +132,7 @@ const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, 
     // The two layers' stores are independent: read on a thread each.
     parallel_for(2, [&](std::size_t layer) {
       if (layer == 0 && land_) u.land = update_level_data(*land_, nullptr, x_m, y_m, land_by_height, options_.toroidal);
-      if (layer == 1 && water_) u.water = update_level_data(*water_, nullptr, x_m, y_m, u.first, options_.toroidal);
+      if (layer == 1 && water_) u.water = update_level_data(*water_, nullptr, x_m, y_m, water_first, options_.toroidal);
     });
   }
   u.data_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -132,7 +142,7 @@ const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, 
   }
   if (water_) {
     u.water_first = u.water.first_current;
-    u.water_lowered = u.water.first_current > u.first;
+    u.water_lowered = u.water.first_current > water_first;
   }
   return u;
 }

@@ -39,6 +39,9 @@ struct LevelSetOptions {
   bool toroidal = true;       // false: every moved level refreshed whole (the baseline)
   bool culling = true;
   float water_reach_m = 0.0f;  // culling margin of the water: the waves' displacement
+  // The sea's relief: the water draws levels down to this cell size however high the viewer
+  // (the waves keep their height on its vertices; 0: the drop rule alone). The land does not.
+  double water_relief_cell_m = 0.0;
 };
 
 // The finest level to draw for a sensor `height_m` above the surface under it whose pixels
@@ -51,7 +54,7 @@ struct LevelSetUpdate {
   glm::dvec2 viewer_map{0.0};  // the viewer's map-frame position
   int first = 0;               // the finest level by the height rule (unified)
   int land_first = 0;          // the land's finest level drawn (land levels; streaming may lower it)
-  int water_first = 0;         // the water's (unified levels)
+  int water_first = 0;         // the water's (unified levels; the relief rule may keep it finer)
   StreamUpdate land, water;    // uploads, bytes
   // Streaming: a level's data had not arrived, and a coarser one is drawn in its place.
   bool land_lowered = false, water_lowered = false;

@@ -6,6 +6,7 @@
 #include "ladar/ladar_frame.hpp"
 #include "output/lens_remap.hpp"
 #include "lcc/material_class.hpp"
+#include "ocean/sea_state.hpp"
 #include "render/boat_pass.hpp"
 #include "render/clipmap_land_pass.hpp"
 #include "render/land_cover_splat.hpp"
@@ -35,6 +36,10 @@ SplatOptions splat_options(const Scene& scene) {
   return options;
 }
 
+// The water levels keep cells of the sea's peak wavelength over this however high the sensor
+// (docs/design.md "Ocean": the drawn sea's significant height at altitude).
+constexpr double kPeakWavelengthCells = 16.0;
+
 clipmap::LevelSetOptions level_set_options(const world::World& world) {
   const Plan& plan = world.plan();
   clipmap::LevelSetOptions o;
@@ -45,7 +50,10 @@ clipmap::LevelSetOptions level_set_options(const world::World& world) {
   o.levels = plan.levels.levels.value();
   o.sea_beyond_data = world.scene().ocean ? world.scene().ocean->sea_beyond_data : true;
   o.drop = plan.levels.drop;
-  if (world.ocean()) o.water_reach_m = water_culling_reach_m(*world.ocean());
+  if (world.ocean()) {
+    o.water_reach_m = water_culling_reach_m(*world.ocean());
+    o.water_relief_cell_m = ocean::peak_wavelength(world.ocean()->config().sea) / kPeakWavelengthCells;
+  }
   return o;
 }
 

@@ -534,5 +534,59 @@ TEST_F(WaterGLTest, TheDrawnSeaWithWakesIsThePhysicsQuerySurface) {
   EXPECT_GT(largest, 0.01);
 }
 
+
+// The sea a sensor at altitude measures: nadir frames at 60 m, 300 m, 1 km and 3 km over open
+// water, 64 x 64 over 20 degrees (pixels 0.33 to 16.5 m; the sea's peak wavelength, 46 m,
+// resolved at every height). At every second pixel the drawn surface's height above still
+// water (from the frame's range) and the physics query's at the same ray's hit (traced on the
+// CPU), and the significant height 4 sigma of each: a one-ray-a-pixel sensor over the simulated
+// sea would measure the query's. The drawn sea keeps the relief its vertices can carry.
+TEST_F(WaterGLTest, TheDrawnSeaKeepsItsSignificantHeightAtAltitude) {
+  for (const double height : {60.0, 300.0, 1000.0, 3000.0}) {
+    const Scene s = scene(9500.0, -5200.0, height, -90.0, 64, 20.0);
+    const Plan plan = plan_of(s);
+    world::World world(s, plan);
+    FrameRenderer renderer(world);
+    const SensorFrame f = renderer.render(s.sensors.front());
+    const WaterPass& water = *renderer.water();
+    const geo::SceneFrame frame(s.anchor);
+    const geo::PinholeIntrinsics intrinsics = geo::intrinsics_of(s.sensors.front());
+    std::vector<double> drawn, queried;
+    for (int y = 0; y < 64; y += 2) {
+      for (int x = 0; x < 64; x += 2) {
+        const float range = f.images.range_m[static_cast<std::size_t>(y) * 64 + x];
+        ASSERT_FALSE(std::isnan(range));
+        const glm::dvec3 ray = geo::pixel_ray(intrinsics, f.pose, glm::dvec2(x + 0.5, y + 0.5));
+        const double traced = traced_range(water.ocean(), frame, water.store(), f.pose.position_enu, ray,
+                                           clipmap::kDeepWater_m);
+        for (const auto& [r, out] : {std::pair{double{range}, &drawn}, std::pair{traced, &queried}}) {
+          const glm::dvec3 at = f.pose.position_enu + r * ray;
+          const LocalPosition map = frame.to_local(frame.enu_to_geodetic(at));
+          out->push_back(at.z - frame.local_to_enu({map.x_m, map.y_m, water.store().sea_level_m(map.x_m, map.y_m)}).z);
+        }
+      }
+    }
+    const auto hs = [](const std::vector<double>& h) {
+      double mean = 0.0, square = 0.0;
+      for (const double v : h) mean += v / static_cast<double>(h.size());
+      for (const double v : h) square += (v - mean) * (v - mean) / static_cast<double>(h.size());
+      return 4.0 * std::sqrt(square);
+    };
+    double square = 0.0;
+    for (std::size_t k = 0; k < drawn.size(); ++k) square += (drawn[k] - queried[k]) * (drawn[k] - queried[k]);
+    const double rms = std::sqrt(square / static_cast<double>(drawn.size()));
+    const double ratio = hs(drawn) / hs(queried);
+    std::printf("nadir %.0f m: drawn Hs %.3f m, queried %.3f m (ratio %.3f), spectrum %.3f m; heights %.3f m RMS apart\n",
+                height, hs(drawn), hs(queried), ratio, water.ocean().band_significant_height(0), rms);
+    RecordProperty("hs_ratio_" + std::to_string(static_cast<int>(height)) + "m", std::to_string(ratio));
+    // Measured on llvmpipe: 0.998, 0.998, 0.987, 0.942 (before the water levels kept a sixteenth
+    // of the peak wavelength and read the fields at half their spacing: 0.998, 0.997, 0.933,
+    // 0.515). At 3 km the footprint reaches 750 m from the centre, where n = 255 levels have
+    // cells of d / 127 = 6 m: their linear interpolation of 46 m waves keeps 92 % of the height.
+    EXPECT_GT(ratio, height < 2000.0 ? 0.97 : 0.92) << height << " m";
+    EXPECT_LT(ratio, 1.02) << height << " m";
+  }
+}
+
 }  // namespace
 }  // namespace littoral::render
