@@ -2,7 +2,9 @@
 # The water pass's cost per frame: a 2 s flight at 100 m/s along the Kilauea coast
 # (bench/scenes/coast_flight.toml), rendered with its [ocean] table and without it (the same
 # flight, land only), medians over frames 1-19 (frame 0 fills every level). CSV to
-# out/bench/water.csv; the per-frame timings to out/bench/water_{sea,land}_frames.csv.
+# out/bench/water.csv; the per-frame timings to out/bench/water_{sea,land}_frames.csv. Then
+# `littoral bench water` three times: the frame against the bare draw of its own land and sea
+# triangles from a static buffer, and the first frame's level fill (out/bench/water_floor.csv).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export LITTORAL_CACHE_DIR="${LITTORAL_CACHE_DIR:-$PWD/out/cache}"
@@ -31,3 +33,8 @@ median() {  # column name, file: the median over frames 1..
     echo "$run,$(median update_ms "$f"),$(median draw_ms "$f"),$(median read_back_ms "$f"),$(median triangles "$f"),$(median water_levels_ms "$f"),$(median ocean_ms "$f"),$(median ocean_upload_ms "$f"),$(median water_triangles "$f")"
   done
 } | tee out/bench/water.csv
+rm -f out/bench/water_floor.csv
+for run in 1 2 3; do
+  "$littoral" -q bench water bench/scenes/coast_flight.toml --out out/bench >/dev/null
+done
+cat out/bench/water_floor.csv

@@ -16,6 +16,36 @@
 namespace littoral::app {
 namespace {
 
+// The first data row of a CSV file, by column name (NaN, and a failure, for a missing column).
+class CsvRow {
+ public:
+  explicit CsvRow(const std::filesystem::path& file) {
+    std::ifstream csv(file);
+    std::string header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    names_ = split(header);
+    values_ = split(row);
+    EXPECT_EQ(names_.size(), values_.size()) << file;
+  }
+  const std::string& text(std::size_t column) const { return values_.at(column); }
+  double operator[](const std::string& name) const {
+    const auto found = std::find(names_.begin(), names_.end(), name);
+    EXPECT_NE(found, names_.end()) << name;
+    const auto column = static_cast<std::size_t>(found - names_.begin());
+    return column < values_.size() ? std::stod(values_[column]) : std::nan("");
+  }
+
+ private:
+  static std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    return cells;
+  }
+  std::vector<std::string> names_, values_;
+};
+
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -114,6 +144,16 @@ TEST(CliTest, BenchClipmapQuickWritesItsTables) {
   EXPECT_EQ(error[4][3], "127");
   EXPECT_LT(fine, coarse);
   EXPECT_GT(std::stod(error[2][9]), 0.0);
+  // The footprint reference (columns 16-23: mean p50, p95, p99, > 1 m; nearest the same): the
+  // point-sampled full-resolution mesh is nearer each footprint's mean than the coarse clipmap.
+  EXPECT_GT(std::stod(error[1][24]), 0.0);  // the footprint reference was timed
+  EXPECT_LT(std::stod(error[1][16]), std::stod(error[2][16]));
+  for (std::size_t row = 1; row < error.size(); ++row) {
+    for (const std::size_t first : {16u, 20u}) {
+      EXPECT_LE(std::stod(error[row][first]), std::stod(error[row][first + 1]));
+      EXPECT_LE(std::stod(error[row][first + 1]), std::stod(error[row][first + 2]));
+    }
+  }
   const auto statics = rows("clipmap_static.csv");
   ASSERT_EQ(statics.size(), 3u);
   EXPECT_GT(std::stod(statics[1][8]), 0.0);   // a bare draw was timed
@@ -148,32 +188,16 @@ TEST(CliTest, BenchWaterComparesTheCoastalFrameWithItsFloor) {
   const std::filesystem::path out = test::fresh_output_dir("cli_bench_water_out") / "bench";
   const Result result = run_cli({"-q", "bench", "water", scene.string(), "--repeats", "2", "--out", out.string()});
   ASSERT_EQ(result.code, kExitSuccess) << result.err;
-  std::ifstream csv(out / "water_floor.csv");
-  std::string header, row;
-  std::getline(csv, header);
-  std::getline(csv, row);
-  const auto fields = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream stream(line);
-    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
-    return cells;
-  };
-  const std::vector<std::string> names = fields(header), values = fields(row);
-  ASSERT_EQ(names.size(), values.size());
-  const auto value = [&](const std::string& name) {
-    const auto at = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(at, names.end()) << name;
-    return at == names.end() ? 0.0 : std::stod(values[static_cast<std::size_t>(at - names.begin())]);
-  };
-  EXPECT_EQ(values[0], "coast");
-  EXPECT_EQ(value("frames"), 3.0);
-  EXPECT_GT(value("first_level_data_ms"), 0.0);
-  EXPECT_GT(value("water_triangles"), 0.0);
+  const CsvRow value(out / "water_floor.csv");
+  EXPECT_EQ(value.text(0), "coast");
+  EXPECT_EQ(value["frames"], 3.0);
+  EXPECT_GT(value["first_level_data_ms"], 0.0);
+  EXPECT_GT(value["water_triangles"], 0.0);
   // The floor is the frame's own land and sea triangles, less the levels' degenerate rims.
-  EXPECT_GT(value("floor_triangles"), 0.9 * value("triangles"));
-  EXPECT_LE(value("floor_triangles"), value("triangles"));
-  EXPECT_GT(value("unculled_floor_triangles"), value("floor_triangles"));
-  EXPECT_GT(value("static_over_floor_visual"), 0.0);
+  EXPECT_GT(value["floor_triangles"], 0.9 * value["triangles"]);
+  EXPECT_LE(value["floor_triangles"], value["triangles"]);
+  EXPECT_GT(value["unculled_floor_triangles"], value["floor_triangles"]);
+  EXPECT_GT(value["static_over_floor_visual"], 0.0);
 
   const std::filesystem::path none = test::fresh_output_dir("cli_bench_water_none") / "bench";
   const Result dry = run_cli({"-q", "bench", "water", small_scene("cli_bench_water_dry").string(), "--out", none.string()});
@@ -239,25 +263,9 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   const nlohmann::json sidecar = read_json(out / "a/nadir_000000.json");
   EXPECT_THAT(sidecar["render"]["renderer"].get<std::string>(), HasSubstr("clipmap n=255"));
   EXPECT_FALSE(sidecar["render"].contains("gpu_bytes")) << "a figure of the run: in --timings";
-  std::ifstream csv(timings);
-  std::string header, row;
-  std::getline(csv, header);
-  std::getline(csv, row);
-  const auto column = [](const std::string& line) {
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
-    return fields;
-  };
-  const std::vector<std::string> names = column(header), values = column(row);
-  ASSERT_EQ(names.size(), values.size());
-  const auto value = [&](const std::string& name) {
-    const auto at = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(at, names.end()) << name;
-    return at == names.end() ? 0.0 : std::stod(values[static_cast<std::size_t>(at - names.begin())]);
-  };
-  EXPECT_GT(value("gpu_bytes"), 255.0 * 255.0 * 16.0);
-  EXPECT_GT(value("level_data_ms"), 0.0) << "the first frame reads every level";
+  const CsvRow value(timings);
+  EXPECT_GT(value["gpu_bytes"], 255.0 * 255.0 * 16.0);
+  EXPECT_GT(value["level_data_ms"], 0.0) << "the first frame reads every level";
   EXPECT_EQ(read_json(out / "b/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
 
   // The same package named by a scene directly; and refused under another anchor.
