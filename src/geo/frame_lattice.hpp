@@ -6,8 +6,9 @@
 // (SceneFrame::local_to_enu). These are exact (GeographicLib) at every stride-th point, the
 // nodes, and Catmull-Rom interpolated between them. They are smooth functions of the map
 // position (the exact transverse Mercator's inverse, then a rigid ECEF-to-ENU map): their third
-// derivatives are of order 1/R^2, so the interpolation error grows as (stride s)^3 / R^2 —
-// tens of micrometres at 4 km between nodes, 100 km from the anchor (geo/frame_lattice_test).
+// derivatives are of order 1/R^2, so the interpolation error grows as the cube of the node
+// spacing — with nodes 2 km apart, ENU within 6 um and the latitude and longitude within 45 um on
+// the ground (70 N; 4 um in the tropics), out to 240 km from the anchor (geo/frame_lattice_test).
 //
 // A point's value depends on the nodes around it only, never on which rectangle it was asked
 // for: a clipmap level filled whole or strip by strip holds the same bits.
