@@ -1,9 +1,10 @@
 // `littoral bench clipmap`: error against run time of the clipmap renderer, and its streaming
 // under flight, on two packages: the demo's real 25 m Lanjarón DTM and the same DTM refined x8
-// with seeded fractal detail (data-prep/fractal_detail.hpp). Views at three altitudes above the
-// ground (low 150 m at 8 degrees down, cruise 1 km at 20, high 5 km at 60, nadir 500 m) over the
-// package's south-centre,
-// 320 x 240 range images, OpenGL through the process's context. Tables (CSV, in --out):
+// with seeded fractal detail (data-prep/fractal_detail.hpp). Views over the package's
+// south-centre looking north at three altitudes above the ground (low 150 m at 8 degrees down,
+// cruise 1 km at 20, high 5 km at 60, nadir 500 m), 320 x 240 range images over 60 degrees, and
+// a 128 x 128, 8 degree ladar 5 km from its footprint (15 degrees down), OpenGL through the
+// process's context. Tables (CSV, in --out):
 //   clipmap_error.csv   per package, altitude, n and level count: frame time and the range
 //                       error against the reference renderer (which meshes the package's full
 //                       resolution), height RMS of the seen surface against the DEM, memory;
@@ -12,7 +13,9 @@
 //                       sees it) as p50 / p95 / p99 and the share over 1 m, for the point-sampled
 //                       reference as well as for the clipmap, and for the clipmap drawn with
 //                       4 x 4 rays a pixel itself (renderer clipmap_x16, n >= 255), as a ladar's
-//                       subsamples see it;
+//                       subsamples see it; `centre` says where the levels were centred
+//                       (clipmap/level_focus.hpp): a view whose levels move to its footprint
+//                       also has rows with them on the viewer (renderers *_viewer);
 //   clipmap_static.csv  per package, altitude, n: a static camera's frame time (median, p99),
 //                       the draw with and without culling, and the bare-draw floor (the same
 //                       triangles as a static mesh through the reference renderer);
@@ -30,7 +33,6 @@
 #include "geo/sensor_pose.hpp"
 #include "gl/context.hpp"
 #include "gl/gl_info.hpp"
-#include "render/clipmap_renderer.hpp"
 #include "render/clipmap_renderer.hpp"
 #include "render/reference_renderer.hpp"
 #include "world/world.hpp"
@@ -50,15 +52,23 @@ namespace {
 constexpr GeodeticPosition kAnchor{36.958, -3.459, 0.0};
 constexpr int kFootprintRays = 4;  // the footprint reference's rays a pixel, each way
 
+// A view of the bench: its camera `above_ground_m` over the ground at the start looking north
+// at `pitch_deg`; the ladar's stands `ahead_m` south of its footprint, `above_ground_m` over the
+// footprint's ground (5 km slant range at 15 degrees down), and sees 8 degrees over 128 x 128.
 struct Altitude {
   const char* name;
   double above_ground_m;
   double pitch_deg;
+  int width_px = 320;
+  int height_px = 240;
+  double fov_x_deg = 60.0;
+  double ahead_m = 0.0;
 };
 constexpr Altitude kAltitudes[] = {{"low", 150.0, -8.0},
                                    {"cruise", 1000.0, -20.0},
                                    {"high", 5000.0, -60.0},
-                                   {"nadir", 500.0, -90.0}};
+                                   {"nadir", 500.0, -90.0},
+                                   {"ladar", 1294.1, -15.0, 128, 128, 8.0, 4829.6}};
 
 struct BenchPackage {
   std::string name;
@@ -94,7 +104,10 @@ struct Pose {
   const Altitude* altitude;
 };
 
-render::SensorView view_at(const geo::SceneFrame& frame, const Pose& p, SensorConfig& sensor) {
+render::SensorView view_at(const geo::SceneFrame& frame, const Pose& p, SensorConfig& sensor, int rays = 1) {
+  sensor.width_px = p.altitude->width_px * rays;
+  sensor.height_px = p.altitude->height_px * rays;
+  sensor.fov_x_deg = p.altitude->fov_x_deg;
   sensor.position = LocalPosition{p.x_m, p.y_m, p.z_m};
   sensor.attitude = {0.0, p.altitude->pitch_deg, 0.0};
   return {geo::intrinsics_of(sensor), geo::make_sensor_pose(frame, sensor), sensor.near_m, sensor.max_range_m};
@@ -155,11 +168,17 @@ class ClipmapBench {
     render::ReferenceRenderer reference(mesh, false);
     for (const Altitude& altitude : kAltitudes) {
       if (!wanted(altitude.name)) continue;
-      const Pose pose{x, y, ground + altitude.above_ground_m, &altitude};
+      Pose pose{x, y, ground + altitude.above_ground_m, &altitude};
+      if (altitude.ahead_m > 0.0) {
+        const double seen = store.texel_at(0, node(x), node(y + altitude.ahead_m))[3];
+        if (std::isnan(seen)) throw RuntimeFailure(package.name + ": no terrain under the ladar's footprint");
+        pose.z_m = seen + altitude.above_ground_m;
+      }
       errors(package, pose, reference, mesh.triangle_count(), dem, store);
-      for (const int n : ns_) {
+      for (const int n : sizes(altitude)) {
         const int levels = covering_levels(store, n, sensor_.max_range_m);
         statics(package, pose, n, levels);
+        if (altitude.ahead_m > 0.0) continue;  // the flights fly the wide views
         for (const double speed : {10.0, 100.0, 300.0}) {
           if (options_.quick && speed != 100.0) continue;
           for (const char* mode : {"toroidal", "full", "streaming"}) {
@@ -183,7 +202,7 @@ class ClipmapBench {
       "package,altitude,renderer,n,levels,first_level,triangles,frame_ms,draw_ms,range_rms_m,"
       "range_max_m,over_1m_share,holes,height_rms_m,gpu_bytes,gpu_bytes_per_level,"
       "fp_mean_p50_m,fp_mean_p95_m,fp_mean_p99_m,fp_mean_over_1m,fp_nearest_p50_m,fp_nearest_p95_m,"
-      "fp_nearest_p99_m,fp_nearest_over_1m,footprint_ms\n";
+      "fp_nearest_p99_m,fp_nearest_over_1m,footprint_ms,centre\n";
   static constexpr const char* kStaticColumns =
       "package,altitude,n,levels,frame_median_ms,frame_p99_ms,draw_ms,triangles,draw_unculled_ms,"
       "triangles_unculled,bare_draw_ms,bare_triangles,unculled_over_bare,frame_over_bare\n";
@@ -206,9 +225,7 @@ class ClipmapBench {
     }
     // The footprint reference: the same view kFootprintRays times finer each way.
     SensorConfig fine = sensor_;
-    fine.width_px *= kFootprintRays;
-    fine.height_px *= kFootprintRays;
-    const render::SensorView fine_view = view_at(*frame_, pose, fine);
+    const render::SensorView fine_view = view_at(*frame_, pose, fine, kFootprintRays);
     const auto fine_start = std::chrono::steady_clock::now();
     const FootprintRanges footprint = footprint_ranges(reference.render(fine_view, render::Lighting{}), kFootprintRays);
     const double footprint_ms =
@@ -223,15 +240,21 @@ class ClipmapBench {
       return std::string(text);
     };
     char line[768];
-    std::snprintf(line, sizeof line, "%s,%s,reference,,,,%zu,%.2f,%.2f,0,0,0,0,%.4f,,,%s,%.1f\n",
+    std::snprintf(line, sizeof line, "%s,%s,reference,,,,%zu,%.2f,%.2f,0,0,0,0,%.4f,,,%s,%.1f,\n",
                   package.name.c_str(), pose.altitude->name, triangles, median(frame_ms),
                   median(draw_ms), height_rms_m(truth, view, *frame_, dem), footprint_columns(truth).c_str(),
                   footprint_ms);
     error_ << line;
-    for (const int n : ns_) {
+    // A view whose levels move to its footprint is also measured with them on the viewer.
+    render::ClipmapRenderer probe(package.package, *frame_, 63, 1, false);
+    probe.render(view, render::Lighting{});
+    const bool focused = probe.last_update().on_footprint;
+    for (const int n : sizes(*pose.altitude)) {
       const int cover = covering_levels(store, n, sensor_.max_range_m);
-      for (const int levels : {std::max(1, cover - 2), cover}) {
+      for (const auto& [levels, on_footprint] : {std::pair{std::max(1, cover - 2), true}, {cover, true}, {cover, false}}) {
+        if (!on_footprint && !focused) continue;
         render::ClipmapRenderer clipmap(package.package, *frame_, n, levels, false);
+        clipmap.set_footprint_focus(on_footprint);
         output::FrameImages images;
         frame_ms.clear();
         draw_ms.clear();
@@ -243,25 +266,32 @@ class ClipmapBench {
         }
         const RangeError e = range_error(truth, images);
         const render::ClipmapRenderer::GpuMemory memory = clipmap.gpu_memory();
-        std::snprintf(line, sizeof line, "%s,%s,clipmap,%d,%d,%d,%zu,%.2f,%.2f,%.4f,%.3f,%.5f,%zu,%.4f,%zu,%zu,%s,\n",
-                      package.name.c_str(), pose.altitude->name, n, levels,
+        std::snprintf(line, sizeof line, "%s,%s,%s,%d,%d,%d,%zu,%.2f,%.2f,%.4f,%.3f,%.5f,%zu,%.4f,%zu,%zu,%s,,%s\n",
+                      package.name.c_str(), pose.altitude->name, on_footprint ? "clipmap" : "clipmap_viewer", n, levels,
                       clipmap.last_timings().first_level, clipmap.last_timings().triangles,
                       median(frame_ms), median(draw_ms), e.rms_m, e.max_m, e.over_1m_share, e.holes,
                       height_rms_m(images, view, *frame_, dem), memory.total(), memory.level_texture_bytes,
-                      footprint_columns(images).c_str());
+                      footprint_columns(images).c_str(), centre(clipmap));
         error_ << line;
         log::info("bench {} {} n={} L={}: {:.2f} ms, range RMS {:.3f} m", package.name,
                   pose.altitude->name, n, levels, median(frame_ms), e.rms_m);
       }
-      if (n >= 255) supersampled(package, pose, n, cover, fine_view, footprint);
+      if (n < 255) continue;
+      supersampled(package, pose, n, cover, true, fine_view, footprint);
+      if (focused) supersampled(package, pose, n, cover, false, fine_view, footprint);
     }
+  }
+
+  static const char* centre(const render::ClipmapRenderer& clipmap) {
+    return clipmap.last_update().on_footprint ? "footprint" : "viewer";
   }
 
   // The clipmap as a sensor with 4 x 4 subsamples a pixel sees: drawn at the footprint
   // reference's resolution and reduced the same way, against it (mean and nearest).
-  void supersampled(const BenchPackage& package, const Pose& pose, int n, int levels,
+  void supersampled(const BenchPackage& package, const Pose& pose, int n, int levels, bool on_footprint,
                     const render::SensorView& fine_view, const FootprintRanges& footprint) {
     render::ClipmapRenderer clipmap(package.package, *frame_, n, levels, false);
+    clipmap.set_footprint_focus(on_footprint);
     std::vector<double> frame_ms;
     FootprintRanges seen;
     for (int i = 0; i < 4; ++i) {
@@ -274,11 +304,12 @@ class ClipmapBench {
     const ErrorPercentiles nearest = error_percentiles(footprint.nearest_m, seen.nearest_m);
     char line[768];
     std::snprintf(line, sizeof line,
-                  "%s,%s,clipmap_x%d,%d,%d,%d,%zu,%.2f,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,\n",
-                  package.name.c_str(), pose.altitude->name, kFootprintRays * kFootprintRays, n, levels,
+                  "%s,%s,clipmap_x%d%s,%d,%d,%d,%zu,%.2f,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,,%s\n",
+                  package.name.c_str(), pose.altitude->name, kFootprintRays * kFootprintRays,
+                  on_footprint ? "" : "_viewer", n, levels,
                   clipmap.last_timings().first_level, clipmap.last_timings().triangles, median(frame_ms),
                   mean.p50_m, mean.p95_m, mean.p99_m, mean.over_1m_share, nearest.p50_m, nearest.p95_m,
-                  nearest.p99_m, nearest.over_1m_share);
+                  nearest.p99_m, nearest.over_1m_share, centre(clipmap));
     error_ << line;
   }
 
@@ -303,9 +334,9 @@ class ClipmapBench {
     // The floor: the same levels' triangles from a static vertex buffer.
     clipmap::ClipmapLayout layout(n, levels);
     clipmap::LevelStore store(package.package, *frame_, layout);
-    const LocalPosition map = frame_->to_local(frame_->enu_to_geodetic(view.pose.position_enu));
+    const glm::dvec2 centre = clipmap.last_update().centre_map;
     const terrain::TerrainMesh mesh = clipmap_mesh(
-        layout.levels_around(store.viewer_cells(map.x_m), store.viewer_cells(map.y_m), first), n, store);
+        layout.levels_around(store.viewer_cells(centre.x), store.viewer_cells(centre.y), first), n, store);
     render::ReferenceRenderer bare(mesh, false);
     for (int i = 0; i < 6; ++i) {
       bare.render(view, render::Lighting{});
@@ -376,6 +407,13 @@ class ClipmapBench {
     flight_ << line;
   }
 
+  // The ladar's footprint runs 2.5 km along its look: n = 1023 holds it in the finest level.
+  std::vector<int> sizes(const Altitude& altitude) const {
+    std::vector<int> ns = ns_;
+    if (altitude.ahead_m > 0.0 && !options_.quick) ns.push_back(1023);
+    return ns;
+  }
+
   bool wanted(const std::string& view) const {
     if (options_.quick) return view == "cruise";
     return std::find(options_.views.begin(), options_.views.end(), view) != options_.views.end();
@@ -402,7 +440,7 @@ void plot(const std::filesystem::path& out) {
          << "set title 'range RMS against the reference renderer (320 x 240)'\nset logscale xy\n"
          << "set xlabel 'frame time (ms, median)'\nset ylabel 'range RMS (m)'\nset key bottom left\n"
          << "set yrange [1e-4:1000]\n"
-         << "plot for [p in 'demo large'] for [a in 'low cruise high nadir'] '" << dir
+         << "plot for [p in 'demo large'] for [a in 'low cruise high nadir ladar'] '" << dir
          << "/clipmap_error.csv' using (strcol(1) eq p && strcol(2) eq a && strcol(3) eq 'clipmap'"
          << " ? $8 : NaN):($10 > 1e-4 ? $10 : 1e-4) with points title p.' '.a, \\\n"
          << "  '" << dir << "/clipmap_error.csv' using (strcol(3) eq 'reference' ? $8 : NaN):(1e-4)"

@@ -37,7 +37,7 @@ terrain::TerrainMesh floor_mesh(const world::World& world, const clipmap::LevelS
     return levels;
   };
   const clipmap::LevelSetUpdate& update = set.last_update();
-  const glm::dvec2 viewer = update.viewer_map;
+  const glm::dvec2 viewer = update.centre_map;
   terrain::TerrainMesh mesh;
   auto append = [&](const terrain::TerrainMesh& part) {
     const auto first = static_cast<std::uint32_t>(mesh.positions_enu.size());

@@ -181,9 +181,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                             "frames per flight and static camera (default 60)")
       ->check(CLI::Range(2, 10000));
   bench_clipmap->add_option("--views", bench_options.views,
-                            "views to measure: low, cruise, high, nadir (default all)")
+                            "views to measure: low, cruise, high, nadir, ladar (default all)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"low", "cruise", "high", "nadir"}));
+      ->check(CLI::IsMember({"low", "cruise", "high", "nadir", "ladar"}));
   bench_clipmap->add_flag("--packages-only", bench_options.packages_only,
                           "prepare the demo and large packages (kept under --out) and print their paths; "
                           "no measurement (the soak, scripts/soak.sh, flies over the large one)");

@@ -103,7 +103,7 @@ struct BenchOptions {
   int frames = 60;            // per flight and static run (2 s at 30 Hz)
   bool quick = false;         // the demo package, cruise altitude, n 63 and 127, 100 m/s only
   bool packages_only = false; // prepare the packages (under out/packages), print their paths, stop
-  std::vector<std::string> views = {"low", "cruise", "high", "nadir"};
+  std::vector<std::string> views = {"low", "cruise", "high", "nadir", "ladar"};
 };
 
 // `littoral bench clipmap`: the clipmap's error against run time and its streaming in flight

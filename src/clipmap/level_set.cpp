@@ -62,38 +62,43 @@ void LevelSet::enable_streaming(const StreamOptions& options) {
   streamer_ = std::make_unique<LevelStreamer>(*package_, *frame_, std::move(layers), options);
 }
 
-// The height of the surface a viewer at map (x, y) looks down on: the land's coarsest level at
-// the coarsest node under it (read once per node; while streaming, from the coarsest cache when
-// it holds the node: no I/O on the render thread), or the sea level where the sea lies above it
-// (or where there is no land).
-double LevelSet::surface_under_viewer(double x_m, double y_m) {
+// A coarsest-level node's ground height: a read that failed while streaming keeps the last
+// height for a second before the read is tried again (streaming never stops for a read that
+// failed, streamer.hpp).
+double LevelSet::ground_at_node(std::pair<std::int64_t, std::int64_t> node) {
+  if (const auto found = grounds_.find(node); found != grounds_.end()) return found->second;
+  const auto now = std::chrono::steady_clock::now();
+  if (ground_retry_at_ && *ground_retry_at_ > now) return ground_m_;
+  const int coarsest = land_layout_.level_count() - 1;
+  std::optional<Texel> cached;
+  if (streamer_) cached = streamer_->cached_texel(coarsest, node.first, node.second, 0);
+  try {
+    const Texel texel = cached ? *cached : land_->texel_at(coarsest, node.first, node.second);
+    if (grounds_.size() >= 4096) grounds_.clear();
+    ground_m_ = texel[3];
+    grounds_.emplace(node, ground_m_);
+    ground_retry_at_.reset();
+  } catch (const std::exception& e) {
+    if (!streamer_) throw;
+    land_->reopen_package();
+    ground_retry_at_ = now + std::chrono::seconds(1);
+    log::debug("streaming: the ground under the viewer cannot be read ({})", e.what());
+  }
+  return ground_m_;
+}
+
+double LevelSet::surface_cell_m() const {
+  return land_ ? land_->cell_size_m(land_layout_.level_count() - 1) : water_->cell_size_m(layout_.level_count() - 1);
+}
+
+double LevelSet::surface_height_m(double x_m, double y_m) {
   double ground = std::nan("");
   if (land_) {
-    const int coarsest = land_layout_.level_count() - 1;
-    const double s = land_->cell_size_m(coarsest);
+    const double s = land_->cell_size_m(land_layout_.level_count() - 1);
     const auto node = [&](double map_m) {
       return static_cast<std::int64_t>(std::llround(land_->viewer_cells(map_m) * land_->cell_size_m(0) / s));
     };
-    const std::pair<std::int64_t, std::int64_t> at{node(x_m), node(y_m)};
-    const auto now = std::chrono::steady_clock::now();
-    if ((!ground_node_ || *ground_node_ != at) && (!ground_retry_at_ || *ground_retry_at_ <= now)) {
-      std::optional<Texel> cached;
-      if (streamer_) cached = streamer_->cached_texel(coarsest, at.first, at.second, 0);
-      try {
-        const Texel texel = cached ? *cached : land_->texel_at(coarsest, at.first, at.second);
-        ground_m_ = texel[3];
-        ground_node_ = at;
-        ground_retry_at_.reset();
-      } catch (const std::exception& e) {
-        // Streaming never stops for a read that failed (streamer.hpp): the last ground height
-        // stands for a second, then the read is tried again.
-        if (!streamer_) throw;
-        land_->reopen_package();
-        ground_retry_at_ = now + std::chrono::seconds(1);
-        log::debug("streaming: the ground under the viewer cannot be read ({})", e.what());
-      }
-    }
-    ground = ground_m_;
+    ground = ground_at_node({node(x_m), node(y_m)});
   }
   if (!water_) return std::isnan(ground) ? 0.0 : ground;
   const double sea = water_->sea_level_m(x_m, y_m);
@@ -101,14 +106,23 @@ double LevelSet::surface_under_viewer(double x_m, double y_m) {
 }
 
 const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, double pixel_rad) {
+  // Signed over land alone (as Losasso & Hoppe's height); either side of the sea surface.
+  const double surface = surface_height_m(x_m, y_m);
+  return update_levels(x_m, y_m, water_ ? std::abs(height_m - surface) : height_m - surface, pixel_rad);
+}
+
+const LevelSetUpdate& LevelSet::update_on_footprint(double x_m, double y_m, double range_m, double pixel_rad) {
+  const LevelSetUpdate& u = update_levels(x_m, y_m, range_m, pixel_rad);
+  update_.on_footprint = true;
+  return u;
+}
+
+const LevelSetUpdate& LevelSet::update_levels(double x_m, double y_m, double above_m, double pixel_rad) {
   const auto start = std::chrono::steady_clock::now();
   update_ = LevelSetUpdate{};
   LevelSetUpdate& u = update_;
-  u.viewer_map = {x_m, y_m};
-  // Signed over land alone (as Losasso & Hoppe's height); either side of the sea surface.
-  const double surface = surface_under_viewer(x_m, y_m);
-  const double above = water_ ? std::abs(height_m - surface) : height_m - surface;
-  u.first = first_drawn_level(options_.drop, layout_, water_ ? *water_ : *land_, above, pixel_rad);
+  u.centre_map = {x_m, y_m};
+  u.first = first_drawn_level(options_.drop, layout_, water_ ? *water_ : *land_, above_m, pixel_rad);
   const int land_by_height =
       land_ ? std::clamp(u.first - land_offset(), 0, land_layout_.level_count() - 1) : 0;
   // The sea's waves need vertices finer than the pixels of a high sensor may: the coarsest

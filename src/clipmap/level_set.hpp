@@ -1,10 +1,10 @@
 #pragma once
 // One level set for land and sea (Losasso & Hoppe 2004, sec. 2-4; docs/design.md, "One level set
 // for land and sea"): a single clipmap layout over the package's lattice, snapped once a frame to
-// the viewer, with one decision of the finest level drawn and one culling rule, whose levels
-// carry the layers they need — the land's elevation, normals and classes (level_store.hpp's
-// terrain layer) on the levels of the package's cells and coarser, the still water and its depth
-// (the water layer) on every level that holds sea. Levels finer than the package's cells are the
+// the viewer (or to its footprint, level_focus.hpp), with one decision of the finest level drawn
+// and one culling rule, whose levels carry the layers they need — the land's elevation, normals
+// and classes (level_store.hpp's terrain layer) on the levels of the package's cells and
+// coarser, the still water and its depth (the water layer) on every level that holds sea. Levels finer than the package's cells are the
 // water's alone: the land's inner rings stripped, as the seed's "strip inner rings until the mesh
 // resolution matches the data". Unified level u has cells of s_0 2^(u - f), s_0 the package's and
 // f = water_finer; the land's level u - f is level u. The layout is centred on the land's finest
@@ -22,6 +22,7 @@
 #include <glm/vec2.hpp>
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -42,6 +43,9 @@ struct LevelSetOptions {
   // The sea's relief: the water draws levels down to this cell size however high the viewer
   // (the waves keep their height on its vertices; 0: the drop rule alone). The land does not.
   double water_relief_cell_m = 0.0;
+  // The levels centred on a sensor's footprint where that serves its pixels better than the
+  // viewer (level_focus.hpp; the caller decides with level_focus()); false: always the viewer.
+  bool footprint_focus = true;
 };
 
 // The finest level to draw for a sensor `height_m` above the surface under it whose pixels
@@ -51,7 +55,8 @@ int first_drawn_level(LevelDrop rule, const ClipmapLayout& layout, const LevelSt
 
 // What one frame's update did: the level decision, and each layer's uploads from there on.
 struct LevelSetUpdate {
-  glm::dvec2 viewer_map{0.0};  // the viewer's map-frame position
+  glm::dvec2 centre_map{0.0};  // the levels' centre, map frame: the viewer, or its footprint
+  bool on_footprint = false;   // centred on the sensor's footprint (level_focus.hpp)
   int first = 0;               // the finest level by the height rule (unified)
   int land_first = 0;          // the land's finest level drawn (land levels; streaming may lower it)
   int water_first = 0;         // the water's (unified levels; the relief rule may keep it finer)
@@ -73,6 +78,7 @@ class LevelSet {
   void enable_streaming(const StreamOptions& options);
   void set_level_drop(LevelDrop rule) { options_.drop = rule; }
   void set_culling(bool on) { options_.culling = on; }
+  void set_footprint_focus(bool on) { options_.footprint_focus = on; }
   const LevelSetOptions& options() const { return options_; }
 
   const ClipmapLayout& layout() const { return layout_; }
@@ -93,7 +99,19 @@ class LevelSet {
   // viewer: the land's, or the sea level where the sea lies above it), every layer's texels.
   // The update is kept (last_update()) until the next: the passes upload from it.
   const LevelSetUpdate& update(double x_m, double y_m, double height_m, double pixel_rad);
+  // The same with the levels centred on a point of the sensor's footprint at map (x, y),
+  // `range_m` from the sensor (level_focus.hpp): the level decision takes that range for the
+  // height above the surface.
+  const LevelSetUpdate& update_on_footprint(double x_m, double y_m, double range_m, double pixel_rad);
   const LevelSetUpdate& last_update() const { return update_; }
+
+  // The height above the ellipsoid of the surface at map (x, y): the land's coarsest level at
+  // its nearest node (read once per node; while streaming, from the coarsest cache when it
+  // holds the node: no I/O on the render thread), or the sea level where the sea lies above it
+  // (or where there is no land).
+  double surface_height_m(double x_m, double y_m);
+  // The cells of the level surface_height_m() reads (the land's coarsest, else the water's).
+  double surface_cell_m() const;
 
   // One culling rule for every layer (culling.hpp): whether the region of a level (unified
   // index `level`, as `laid_out` places it) is outside the camera-relative frustum, with the
@@ -105,7 +123,8 @@ class LevelSet {
               int level, const LevelLayout& laid_out, const Region& region) const;
 
  private:
-  double surface_under_viewer(double x_m, double y_m);
+  const LevelSetUpdate& update_levels(double x_m, double y_m, double above_m, double pixel_rad);
+  double ground_at_node(std::pair<std::int64_t, std::int64_t> node);
   // The layer's bounds on unified level `level` merged with the coarser one where it blends.
   DeltaBounds bounds(Layer layer, int level) const;
 
@@ -117,7 +136,9 @@ class LevelSet {
   std::unique_ptr<LevelStore> land_;
   std::unique_ptr<LevelStore> water_;
   std::unique_ptr<LevelStreamer> streamer_;  // its layers: the land's (if any), then the water's
-  std::optional<std::pair<std::int64_t, std::int64_t>> ground_node_;  // the ground's memo
+  // The ground's memo: coarsest-level nodes already read (a handful a flight: the viewer's and
+  // its footprint's), the last height read.
+  std::map<std::pair<std::int64_t, std::int64_t>, double> grounds_;
   double ground_m_ = 0.0;
   // Streaming: when the package could not be read for the ground, not before then.
   std::optional<std::chrono::steady_clock::time_point> ground_retry_at_;

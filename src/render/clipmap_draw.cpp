@@ -1,5 +1,8 @@
 #include "render/clipmap_draw.hpp"
 
+#include "clipmap/level_focus.hpp"
+#include "core/log.hpp"
+
 #include <numbers>
 #include <vector>
 
@@ -11,6 +14,34 @@ int positive_mod(std::int64_t value, int modulus) {
   return r < 0 ? r + modulus : r;
 }
 
+constexpr double kEarthRadiusM = 6.371e6;
+
+// The level set's surface for the focus's march, in the camera's ENU: ENU (x, y) taken to the
+// map frame by the affine map that matches the exact one at the camera and 1 km east and north
+// of it (0.1 m off at 20 km), and a height above the ellipsoid to ENU up by the Earth's
+// curvature about the anchor, with the camera's own pair for the datum.
+clipmap::SurfaceUp surface_up(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view) {
+  const glm::dvec3 c = view.pose.position_enu;
+  const auto map_of = [&](double dx, double dy) {
+    const LocalPosition m = frame.to_local(frame.enu_to_geodetic(c + glm::dvec3{dx, dy, 0.0}));
+    return glm::dvec2{m.x_m, m.y_m};
+  };
+  const glm::dvec2 origin = map_of(0.0, 0.0);
+  const glm::dvec2 east = (map_of(1000.0, 0.0) - origin) / 1000.0;
+  const glm::dvec2 north = (map_of(0.0, 1000.0) - origin) / 1000.0;
+  const auto drop = [](double x, double y) { return (x * x + y * y) / (2.0 * kEarthRadiusM); };
+  const double datum = view.pose.geodetic.height_m - c.z - drop(c.x, c.y);
+  return [&levels, c, origin, east, north, datum, drop](double x, double y) {
+    const glm::dvec2 m = origin + (x - c.x) * east + (y - c.y) * north;
+    return levels.surface_height_m(m.x, m.y) - datum - drop(x, y);
+  };
+}
+
+// Steps of half the surface's cells, at most 64 to the sensor's reach.
+double focus_step_m(const clipmap::LevelSet& levels, const SensorView& view) {
+  return std::max(0.5 * levels.surface_cell_m(), view.max_range_m / 64.0);
+}
+
 }  // namespace
 
 const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
@@ -18,7 +49,14 @@ const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const ge
   const LocalPosition map = frame.to_local(frame.enu_to_geodetic(view.pose.position_enu));
   const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
                            static_cast<double>(view.intrinsics.width_px);
-  return levels.update(map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad);
+  if (!levels.options().footprint_focus) return levels.update(map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad);
+  const clipmap::LevelFocus focus = clipmap::level_focus(view.intrinsics, view.pose, surface_up(levels, frame, view),
+                                                         view.max_range_m, focus_step_m(levels, view));
+  if (!focus.on_footprint) return levels.update(map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad);
+  const LocalPosition centre = frame.to_local(frame.enu_to_geodetic(focus.centre_enu));
+  log::debug("levels centred on the footprint at map ({:.0f}, {:.0f}), {:.0f} m away (gain {:.2f})",
+             centre.x_m, centre.y_m, focus.range_m, focus.gain);
+  return levels.update_on_footprint(centre.x_m, centre.y_m, focus.range_m, pixel_rad);
 }
 
 void upload_texels(GLuint texture, const clipmap::TexelUpload& upload) {
@@ -73,7 +111,7 @@ std::pair<GLuint, GLsizei> ClipmapGeometry::grid_indices(int width, int height) 
 
 ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLayout& layout,
                                        const clipmap::LevelStore& store,
-                                       const glm::dvec2& viewer_map, int first_level,
+                                       const glm::dvec2& centre_map, int first_level,
                                        const SensorView& view, const Culled& culled,
                                        const std::function<void(int level)>& per_level) {
   const glm::dvec3& camera_enu = view.pose.position_enu;
@@ -84,8 +122,8 @@ ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLay
   glUniform1f(location("blend_width"), static_cast<float>(std::max(1, n / 10)));
   glBindVertexArray(vertex_array_.name());
   ClipmapDrawStats stats;
-  const auto levels = layout.levels_around(store.viewer_cells(viewer_map.x),
-                                           store.viewer_cells(viewer_map.y), first_level);
+  const auto levels = layout.levels_around(store.viewer_cells(centre_map.x),
+                                           store.viewer_cells(centre_map.y), first_level);
   const double offset = store.lattice_offset_m();
   for (const clipmap::LevelLayout& level : levels) {
     const double s = store.cell_size_m(level.level);
@@ -101,8 +139,8 @@ ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLay
                 static_cast<float>(static_cast<double>(level.origin.y) * s - camera_enu.y));
     glUniform1f(location("cell_m"), static_cast<float>(s));
     glUniform2f(location("viewer_cells"),
-                static_cast<float>((viewer_map.x - offset) / s - static_cast<double>(level.origin.x)),
-                static_cast<float>((viewer_map.y - offset) / s - static_cast<double>(level.origin.y)));
+                static_cast<float>((centre_map.x - offset) / s - static_cast<double>(level.origin.x)),
+                static_cast<float>((centre_map.y - offset) / s - static_cast<double>(level.origin.y)));
     glUniform1i(location("boundary"), 0);
     if (per_level) per_level(level.level);
     for (const clipmap::Region& region : level.regions) {

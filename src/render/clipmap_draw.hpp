@@ -46,7 +46,7 @@ class ClipmapGeometry {
   // Draws `layout`'s levels from `first_level` on, their cells those of `store`, with `program`
   // (bound by the caller); `per_level` sets a pass's own uniforms for a level.
   ClipmapDrawStats draw(GLuint program, const clipmap::ClipmapLayout& layout,
-                        const clipmap::LevelStore& store, const glm::dvec2& viewer_map,
+                        const clipmap::LevelStore& store, const glm::dvec2& centre_map,
                         int first_level, const SensorView& view, const Culled& culled,
                         const std::function<void(int level)>& per_level = {});
 

@@ -113,7 +113,7 @@ void ClipmapLandPass::draw(const SensorView& view, const Lighting& lighting) {
                       level.level + set.land_offset(), level, region);
   };
   stats_.draw = geometry_->draw(program_.name(), set.land_layout(), set.land_store(),
-                                set.last_update().viewer_map, stats_.first_level, view, culled);
+                                set.last_update().centre_map, stats_.first_level, view, culled);
 }
 
 }  // namespace littoral::render

@@ -20,6 +20,7 @@ clipmap::LevelSetOptions land_only(int n, int levels, bool toroidal) {
 void add_land_stats(const LandStats& land, const clipmap::LevelSetUpdate& update, ClipmapTimings& timings) {
   timings.first_level = land.first_level;
   timings.level_data_ms = update.data_ms;
+  timings.on_footprint = update.on_footprint;
   timings.upload_bytes = land.upload_bytes;
   timings.texels_uploaded = land.texels_uploaded;
   timings.detail_lowered = update.land_lowered;

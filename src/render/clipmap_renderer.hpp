@@ -36,6 +36,7 @@ struct ClipmapTimings {
   std::size_t regions_drawn = 0;
   std::size_t regions_culled = 0;  // outside the view frustum
   int first_level = 0;             // the finest land level drawn (height rule, then streaming)
+  bool on_footprint = false;       // the levels centred on the sensor's footprint, not on it
   WaterTimings water;              // the water pass's part (in update_ms, draw_ms, triangles)
   double total_ms() const { return update_ms + draw_ms + read_back_ms; }
 };
@@ -47,6 +48,7 @@ class ClipmapRenderer {
 
   // Per-region frustum culling (clipmap/culling.hpp); on by default.
   void set_culling(bool on) { levels_.set_culling(on); }
+  void set_footprint_focus(bool on) { levels_.set_footprint_focus(on); }
   // Blends the land cover's tileable regions across class boundaries from now on.
   void enable_splatting(const SplatOptions& options) { land_.enable_splatting(options); }
   bool splatting() const { return land_.splatting(); }
@@ -60,6 +62,7 @@ class ClipmapRenderer {
   output::FrameImages render(const SensorView& view, const Lighting& lighting);
 
   const ClipmapTimings& last_timings() const { return timings_; }
+  const clipmap::LevelSetUpdate& last_update() const { return levels_.last_update(); }
   const clipmap::StoreCounters& counters() const { return levels_.land_store().counters(); }
   // GPU memory the clipmap holds: its level textures (fixed by n and the level count, whatever the
   // package's size) and the index buffers of the region shapes drawn so far.

@@ -50,6 +50,7 @@ clipmap::LevelSetOptions level_set_options(const world::World& world) {
   o.levels = plan.levels.levels.value();
   o.sea_beyond_data = world.scene().ocean ? world.scene().ocean->sea_beyond_data : true;
   o.drop = plan.levels.drop;
+  o.footprint_focus = plan.levels.centre_auto;
   if (world.ocean()) {
     o.water_reach_m = water_culling_reach_m(*world.ocean());
     o.water_relief_cell_m = ocean::peak_wavelength(world.ocean()->config().sea) / kPeakWavelengthCells;
@@ -148,7 +149,10 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   c.draw_ms = drawn.draw_ms;
   c.read_back_ms = drawn.read_back_ms;
   if (clipmap_land_) add_land_stats(clipmap_land_->last_stats(), levels_->last_update(), c);
-  if (levels_) c.level_data_ms = levels_->last_update().data_ms;
+  if (levels_) {
+    c.level_data_ms = levels_->last_update().data_ms;
+    c.on_footprint = levels_->last_update().on_footprint;
+  }
   if (water_) {
     c.water = water_->last_timings();
     c.triangles += c.water.draw.triangles;

@@ -163,7 +163,7 @@ void WaterPass::upload_wakes() {
     return;
   }
   const clipmap::LevelStore& store = levels_->water_store();
-  const glm::dvec2& viewer = levels_->last_update().viewer_map;
+  const glm::dvec2& viewer = levels_->last_update().centre_map;
   const int n = levels_->layout().n();
   const std::vector<clipmap::Int2> origins =
       levels_->layout().origins_around(store.viewer_cells(viewer.x), store.viewer_cells(viewer.y));
@@ -202,7 +202,7 @@ void WaterPass::upload_wakes() {
 void WaterPass::set_level_uniforms(int level) {
   const GLuint p = program_.name();
   const clipmap::LevelStore& store = levels_->water_store();
-  const glm::dvec2& viewer = levels_->last_update().viewer_map;
+  const glm::dvec2& viewer = levels_->last_update().centre_map;
   const double s = store.cell_size_m(level);
   // The level's origin at this viewer (the store's own lags when the levels stream).
   const clipmap::Int2 origin = levels_->layout()
@@ -260,7 +260,7 @@ void WaterPass::draw(const SensorView& view, const Lighting& lighting) {
     return set.culled(clipmap::LevelSet::Layer::kWater, view_projection, view.pose.position_enu,
                       level.level, level, region);
   };
-  timings_.draw = geometry_->draw(p, set.layout(), set.water_store(), set.last_update().viewer_map,
+  timings_.draw = geometry_->draw(p, set.layout(), set.water_store(), set.last_update().centre_map,
                                   timings_.first_level, view, culled,
                                   [this](int level) { set_level_uniforms(level); });
   timings_.draw_ms = milliseconds_since(start);

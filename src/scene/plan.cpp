@@ -138,6 +138,7 @@ void plan_levels(const Scene& scene, const std::optional<PackageFacts>& package,
   LevelSetPlan& l = plan.levels;
   l.n = render.clipmap_n;
   l.drop = render.clipmap_level_drop;
+  l.centre_auto = render.clipmap_centre_auto;
   l.upload_budget_kib = render.clipmap_upload_budget_kib;
   l.io_threads = render.clipmap_io_threads;
   if (!clipmap && !plan.ocean.decision.in) {
@@ -177,6 +178,8 @@ void plan_levels(const Scene& scene, const std::optional<PackageFacts>& package,
   }
   l.decision = {true, "n = " + std::to_string(l.n) + ", " + layers + ", level drop rule " +
                           clipmap::to_string(l.drop) + ", " +
+                          (l.centre_auto ? "centred on each sensor or its footprint, "
+                                         : "centred on each sensor, ") +
                           (l.streaming.in ? "streamed by " + std::to_string(l.io_threads) +
                                                 " I/O threads within " +
                                                 std::to_string(l.upload_budget_kib) + " KiB a frame"
@@ -492,6 +495,7 @@ nlohmann::json plan_json(const Plan& plan) {
                  {"land_levels", optional_int(plan.levels.land_levels)},
                  {"water_finer", plan.levels.water_finer},
                  {"level_drop", clipmap::to_string(plan.levels.drop)},
+                 {"centre", plan.levels.centre_auto ? "auto" : "viewer"},
                  {"streaming", plan.levels.streaming.in}};
   json sensors = json::array();
   for (const SensorPlan& s : plan.sensors) {

@@ -63,6 +63,7 @@ struct LevelSetPlan {
   int water_finer = 0;             // levels finer than the package's cells (the sea's alone)
   std::optional<int> levels;       // in all
   clipmap::LevelDrop drop = clipmap::LevelDrop::kPixel;
+  bool centre_auto = true;  // render.clipmap_centre: on the footprint where it serves better
   Decision streaming;
   int upload_budget_kib = 0;
   int io_threads = 0;

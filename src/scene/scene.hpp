@@ -70,6 +70,9 @@ struct RenderConfig {
   int clipmap_n = 255;                  // samples a level side, 2^k - 1 in [63, 1023]
   std::optional<int> clipmap_levels;    // default: enough to cover the terrain from each sensor
   LevelDrop clipmap_level_drop = LevelDrop::kPixel;
+  // "auto": a sensor's levels centred on its footprint where that serves its pixels better
+  // (clipmap/level_focus.hpp); "viewer": always on the sensor (Losasso & Hoppe's).
+  bool clipmap_centre_auto = true;
   // Land levels from I/O threads within an upload budget per frame (clipmap/streamer.hpp)
   // instead of complete before each frame; `littoral fly` always streams.
   bool clipmap_streaming = false;

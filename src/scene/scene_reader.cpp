@@ -357,6 +357,8 @@ RenderConfig read_render(TomlTableReader& root) {
   }
   render.clipmap_level_drop =
       static_cast<LevelDrop>(table->choice("clipmap_level_drop", kLevelDropNames, 1));
+  constexpr std::array<std::string_view, 2> kCentres{"auto", "viewer"};
+  render.clipmap_centre_auto = table->choice("clipmap_centre", kCentres, 0) == 0;
   if (table->has("clipmap_levels")) {
     render.clipmap_levels = static_cast<int>(table->integer_or("clipmap_levels", 1, 1, 20));
   }

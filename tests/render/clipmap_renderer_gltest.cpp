@@ -1,6 +1,7 @@
 // The clipmap renderer against the reference renderer on the demo scene over the real Lanjarón
 // DTM: range images pixel by pixel (RMS and worst difference, share over 1 m), no holes where
-// the reference sees terrain, and a grazing view with no background through the terrain.
+// the reference sees terrain, a grazing view with no background through the terrain, and the
+// narrow ladar through levels centred on its footprint.
 
 #include "scene/scene_reader.hpp"
 #include "data-prep/prep_fixtures.hpp"
@@ -31,6 +32,7 @@ struct Comparison {
   std::size_t triangles = 0;
   double normal_median_deg = 0.0;  // the angle between the two surface normals, where both see
   double normal_p95_deg = 0.0;     // terrain
+  bool on_footprint = false;       // the clipmap's levels centred on the footprint
 };
 
 // The median and 95th percentile of the angle between the two G-buffers' normals.
@@ -100,13 +102,15 @@ class ClipmapRendererGLTest : public ::testing::Test {
   }
 
   // Every level drawn unless told otherwise (ClipmapRenderer::set_level_drop).
+  // The levels centred on the viewer alone unless `footprint` (clipmap/level_focus.hpp).
   Comparison render_both(const SensorConfig& sensor, int n, int levels,
-                         LevelDrop drop = LevelDrop::kNone) {
+                         LevelDrop drop = LevelDrop::kNone, bool footprint = false) {
     FrameRenderer reference(*world_);
     reference.keep_surface(true);
     const SensorFrame truth = reference.render(sensor);
     ClipmapRenderer clipmap(*package_, *frame_, n, levels, true);
     clipmap.set_level_drop(drop);
+    clipmap.set_footprint_focus(footprint);
     SensorView view{geo::intrinsics_of(sensor), truth.pose, sensor.near_m, sensor.max_range_m};
     view.read_surface = true;
     const output::FrameImages images = clipmap.render(view, Lighting{});
@@ -127,6 +131,7 @@ class ClipmapRendererGLTest : public ::testing::Test {
                 c.normal_median_deg, c.normal_p95_deg);
     c.first_level = clipmap.last_timings().first_level;
     c.triangles = clipmap.last_timings().triangles;
+    c.on_footprint = clipmap.last_timings().on_footprint;
     return c;
   }
 
@@ -168,6 +173,24 @@ TEST_F(ClipmapRendererGLTest, ObliqueRangesMatchTheReferenceButForFarDetail) {
   EXPECT_GT(c.both, 14000u);
   EXPECT_LE(c.holes, c.both / 1000);
   EXPECT_LT(c.over_1m_share, 0.06);
+}
+
+// The demo's ladar sees 8 degrees of the slopes above Lanjarón 6 km away: levels centred on it
+// show them through coarser levels (RMS 29 m, 86 % of pixels over 1 m off when measured),
+// levels centred on its footprint through the package's own cells, as the reference meshes
+// them. The wide oblique camera keeps its levels on itself.
+TEST_F(ClipmapRendererGLTest, ANarrowFieldLookingFarIsDrawnThroughLevelsOnItsFootprint) {
+  const SensorConfig& ladar = scene_.sensors.at(2);
+  const Comparison viewer = render_both(ladar, 255, 6, LevelDrop::kPixel, false);
+  const Comparison footprint = render_both(ladar, 255, 6, LevelDrop::kPixel, true);
+  EXPECT_FALSE(viewer.on_footprint);
+  EXPECT_GT(viewer.over_1m_share, 0.5);
+  ASSERT_TRUE(footprint.on_footprint);
+  EXPECT_GT(footprint.both, 19000u);
+  EXPECT_EQ(footprint.holes, 0u);
+  EXPECT_LT(footprint.rms_m, 0.01);
+  EXPECT_LT(footprint.max_m, 0.05);
+  EXPECT_FALSE(render_both(scene_.sensors.at(0), 255, 6, LevelDrop::kPixel, true).on_footprint);
 }
 
 TEST_F(ClipmapRendererGLTest, GrazingViewAcrossSteepTerrainShowsNoBackgroundThroughIt) {

@@ -1,0 +1,111 @@
+#include "clipmap/level_focus.hpp"
+
+#include "core/check.hpp"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace littoral::clipmap {
+namespace {
+
+constexpr int kImageSamples = 9;  // rays a side of the image grid, its edges included
+constexpr int kCandidates = 32;   // centres tried along the segment, beyond the viewer's
+
+struct Hit {
+  glm::dvec3 point;
+  double range_m;
+};
+
+std::optional<Hit> hit_plane(const glm::dvec3& origin, const glm::dvec3& direction, double up_m,
+                             double max_range_m) {
+  if (direction.z >= 0.0) return std::nullopt;
+  const double t = (up_m - origin.z) / direction.z;
+  if (t <= 0.0 || t > max_range_m) return std::nullopt;
+  return Hit{origin + t * direction, t};
+}
+
+// The first point along the ray below the surface, in steps, then bisected to a millimetre.
+std::optional<Hit> march(const glm::dvec3& origin, const glm::dvec3& direction,
+                         const SurfaceUp& surface, double max_range_m, double step_m) {
+  const auto below = [&](double t) {
+    const glm::dvec3 p = origin + t * direction;
+    return p.z <= surface(p.x, p.y);
+  };
+  if (below(0.0)) return std::nullopt;  // under the surface (a sensor below the sea)
+  double above = 0.0;
+  for (double t = std::min(step_m, max_range_m);; t = std::min(t + step_m, max_range_m)) {
+    if (below(t)) {
+      double under = t;
+      while (under - above > 1e-3) {
+        const double mid = 0.5 * (above + under);
+        (below(mid) ? under : above) = mid;
+      }
+      return Hit{origin + under * direction, under};
+    }
+    if (t >= max_range_m) return std::nullopt;
+    above = t;
+  }
+}
+
+// max over the hits of |p - c|_inf / r(p), on the plane.
+double worst_ratio(const std::vector<Hit>& hits, const glm::dvec3& centre) {
+  double worst = 0.0;
+  for (const Hit& h : hits) {
+    const double d = std::max(std::abs(h.point.x - centre.x), std::abs(h.point.y - centre.y));
+    worst = std::max(worst, d / h.range_m);
+  }
+  return worst;
+}
+
+}  // namespace
+
+LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,
+                       const SurfaceUp& surface, double max_range_m, double step_m) {
+  LITTORAL_CHECK(step_m > 0.0, "a positive step along the axis");
+  const glm::dvec3& camera = pose.position_enu;
+  LevelFocus focus;
+  focus.centre_enu = {camera.x, camera.y, surface(camera.x, camera.y)};
+  focus.range_m = std::abs(camera.z - focus.centre_enu.z);
+  const std::optional<Hit> axis = march(camera, pose.forward(), surface, max_range_m, step_m);
+  if (!axis) return focus;
+  const double surface_up_m = axis->point.z;
+  const geo::PixelRays rays(intrinsics, pose);
+  std::vector<Hit> hits;
+  for (int j = 0; j < kImageSamples; ++j) {
+    for (int i = 0; i < kImageSamples; ++i) {
+      const glm::dvec2 uv{intrinsics.width_px * i / (kImageSamples - 1.0),
+                          intrinsics.height_px * j / (kImageSamples - 1.0)};
+      if (const auto hit = hit_plane(camera, rays(uv), surface_up_m, max_range_m))
+        hits.push_back(*hit);
+    }
+  }
+  const double at_viewer = worst_ratio(hits, focus.centre_enu);
+  double best = at_viewer;
+  glm::dvec3 best_centre = focus.centre_enu;
+  for (int k = 1; k <= kCandidates; ++k) {
+    const glm::dvec3 c =
+        glm::mix(focus.centre_enu, axis->point, k / static_cast<double>(kCandidates));
+    const double ratio = worst_ratio(hits, c);
+    if (ratio < best) {
+      best = ratio;
+      best_centre = c;
+    }
+  }
+  // Every hit at the centre (a field of one ray): the gain is unbounded, or none at nadir.
+  focus.gain = best > 0.0        ? at_viewer / best
+               : at_viewer > 0.0 ? std::numeric_limits<double>::infinity()
+                                 : 1.0;
+  if (focus.gain < kFocusMinGain) return focus;
+  focus.centre_enu = best_centre;
+  focus.range_m = glm::length(best_centre - camera);
+  focus.on_footprint = true;
+  return focus;
+}
+
+}  // namespace littoral::clipmap

@@ -1,0 +1,45 @@
+#pragma once
+// Where a sensor's clipmap levels are centred (docs/design.md, "Terrain"). Losasso & Hoppe
+// (2004, sec. 2) centre the levels on the viewer: a level's cells then grow with distance as a
+// perspective pixel's footprint does, which suits a wide field. A narrow field looking far (a
+// ladar 5 km from its target) sees nothing near itself: its pixels all lie at about one range,
+// and levels centred on the viewer show them through cells of 2-4 d / (n - 1) at distance d.
+//
+// The rule: the view axis is marched against the surface to its first hit, and rays through a
+// grid of image points meet the level plane through that hit. Levels centred at c draw a point
+// p through cells of about |p - c|_inf / (n - 1) times 2 to 4 (the square rings), and the pixel
+// there needs cells in proportion to its range r(p): the worst pixel's cells over its need
+// scale with max_p |p - c|_inf / r(p). The centre is the point on the segment from the viewer's
+// ground point to the axis's hit that minimises that ratio; the levels leave the viewer only
+// when that at least halves it (the worst pixel one level finer), so wide fields keep the
+// viewer-centred levels they suit. Plain C++.
+
+#include "geo/sensor_pose.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <functional>
+
+namespace littoral::clipmap {
+
+// The levels move off the viewer when the worst pixel's ratio falls by this factor at least.
+inline constexpr double kFocusMinGain = 2.0;
+
+struct LevelFocus {
+  glm::dvec3 centre_enu{0.0};  // on the surface plane: the viewer's ground point unless moved
+  double range_m = 0.0;        // camera to centre (the height above the plane unless moved)
+  double gain = 1.0;           // the worst ratio centred on the viewer over that at the centre
+  bool on_footprint = false;   // the centre left the viewer's ground point
+};
+
+// The surface the sensor looks at: its ENU up at ENU (x, y).
+using SurfaceUp = std::function<double(double x_m, double y_m)>;
+
+// The centre of the levels for a sensor with `intrinsics` at `pose` over `surface`, seeing to
+// `max_range_m`; the axis is marched in steps of `step_m` (the surface's own cells: a ridge
+// narrower than a step may be stepped over) and its hit refined by bisection. Looking above
+// the horizon (no axis hit within reach), the levels stay on the viewer.
+LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,
+                       const SurfaceUp& surface, double max_range_m, double step_m);
+
+}  // namespace littoral::clipmap

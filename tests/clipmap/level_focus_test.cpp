@@ -1,0 +1,165 @@
+// Where the levels are centred (clipmap/level_focus.hpp): on the viewer for nadir and wide
+// oblique fields, on the footprint for a narrow field looking far, and a level set so centred
+// on a real package (the Lanjarón DTM) takes its level decision from the footprint's range.
+
+#include "clipmap/level_focus.hpp"
+#include "clipmap/level_set.hpp"
+#include "data-prep/prep_fixtures.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace littoral::clipmap {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+geo::SensorPose pose_at(glm::dvec3 position, double heading_deg, double pitch_deg) {
+  geo::SensorPose pose;
+  pose.position_enu = position;
+  pose.camera_to_enu = geo::camera_axes_in_level_frame({heading_deg, pitch_deg, 0.0});
+  return pose;
+}
+
+SurfaceUp plane(double up_m) {
+  return [up_m](double, double) { return up_m; };
+}
+
+geo::PinholeIntrinsics camera(int width, int height, double fov_deg) {
+  geo::PinholeIntrinsics intrinsics;
+  intrinsics.width_px = width;
+  intrinsics.height_px = height;
+  intrinsics.fov_x_deg = fov_deg;
+  return intrinsics;
+}
+
+TEST(LevelFocusTest, NadirViewsStayOnTheViewer) {
+  for (const double fov : {1.0, 20.0, 60.0}) {
+    const LevelFocus f =
+        level_focus(camera(64, 64, fov), pose_at({120.0, -40.0, 900.0}, 30.0, -90.0), plane(100.0),
+                    3.0e4, 50.0);
+    EXPECT_FALSE(f.on_footprint) << fov;
+    EXPECT_NEAR(f.gain, 1.0, 1e-9) << fov;
+    EXPECT_DOUBLE_EQ(f.centre_enu.x, 120.0);
+    EXPECT_DOUBLE_EQ(f.centre_enu.y, -40.0);
+    EXPECT_DOUBLE_EQ(f.centre_enu.z, 100.0);
+    EXPECT_DOUBLE_EQ(f.range_m, 800.0);
+  }
+}
+
+// The wide fields the viewer-centred levels suit: 60 degrees over 320 x 240 at the bench's
+// low, cruise and high views.
+TEST(LevelFocusTest, WideObliqueViewsStayOnTheViewer) {
+  for (const auto& [height, pitch] : {std::pair{150.0, -8.0}, {1000.0, -20.0}, {5000.0, -60.0}}) {
+    const LevelFocus f = level_focus(
+        camera(320, 240, 60.0), pose_at({0.0, 0.0, height}, 0.0, pitch), plane(0.0), 3.0e4, 50.0);
+    EXPECT_FALSE(f.on_footprint) << height;
+    EXPECT_LT(f.gain, kFocusMinGain) << height;
+    EXPECT_DOUBLE_EQ(f.range_m, height);
+  }
+}
+
+// A ladar looking down a valley: the ground under it is 1,200 m higher than the slopes it sees;
+// the axis marched over the terrain finds them, 2.5 times further than a plane at the ground
+// under the sensor would.
+TEST(LevelFocusTest, TheAxisIsMarchedOverTheTerrain) {
+  // A shelf at 1,900 m to 2 km east of the sensor, then the valley floor at 700 m.
+  const SurfaceUp valley = [](double x, double) { return x < 2000.0 ? 1900.0 : 700.0; };
+  const double depression = 9.0, height = 2300.0;
+  const LevelFocus f = level_focus(
+      camera(128, 128, 8.0), pose_at({0.0, 0.0, height}, 90.0, -depression), valley, 2.0e4, 100.0);
+  ASSERT_TRUE(f.on_footprint);
+  const double hit = (height - 700.0) / std::tan(depression * kDeg);  // 10.1 km
+  EXPECT_NEAR(f.centre_enu.z, 700.0, 0.01);
+  EXPECT_LT(std::abs(f.centre_enu.x - hit), 0.15 * hit);
+  EXPECT_GT(f.centre_enu.x, 2.5 * (height - 1900.0) / std::tan(depression * kDeg));
+}
+
+// A 128 x 128, 8 degree ladar looking 15 degrees down from 5 km: the levels move to its
+// footprint, near where its axis meets the ground, and the level decision's range is the
+// footprint's.
+TEST(LevelFocusTest, ANarrowFieldLookingFarCentresOnItsFootprint) {
+  const double range = 5000.0, depression = 15.0;
+  const double height = range * std::sin(depression * kDeg);
+  const glm::dvec3 axis_hit{range * std::cos(depression * kDeg), 0.0, 0.0};  // looking east
+  const LevelFocus f =
+      level_focus(camera(128, 128, 8.0), pose_at({0.0, 0.0, height}, 90.0, -depression), plane(0.0),
+                  3.0e4, 50.0);
+  ASSERT_TRUE(f.on_footprint);
+  EXPECT_GT(f.gain, 3.0);
+  // The footprint runs from 3.9 to 6.5 km east: its worst ratio is least a little short of the
+  // axis's hit (the near edge's range is the shorter).
+  EXPECT_NEAR(f.centre_enu.y, 0.0, 1e-6);
+  EXPECT_DOUBLE_EQ(f.centre_enu.z, 0.0);
+  EXPECT_LT(std::abs(f.centre_enu.x - axis_hit.x), 0.15 * range);
+  EXPECT_NEAR(f.range_m, glm::length(f.centre_enu - glm::dvec3{0.0, 0.0, height}), 1e-6);
+  EXPECT_NEAR(f.range_m, range, 0.15 * range);
+}
+
+// A field of almost one ray: every sample meets the ground at the axis's hit, so the centre
+// is that hit and its range the slant range H / sin(depression).
+TEST(LevelFocusTest, AOneRayFieldCentresOnTheAxisHit) {
+  const double height = 800.0, depression = 30.0;
+  const LevelFocus f =
+      level_focus(camera(1, 1, 0.001), pose_at({10.0, 20.0, height + 50.0}, 0.0, -depression),
+                  plane(50.0), 3.0e4, 50.0);
+  ASSERT_TRUE(f.on_footprint);
+  EXPECT_NEAR(f.centre_enu.x, 10.0, 1e-6);
+  EXPECT_NEAR(f.centre_enu.y, 20.0 + height / std::tan(depression * kDeg), 1.0);
+  EXPECT_NEAR(f.range_m, height / std::sin(depression * kDeg), 1.0);
+}
+
+TEST(LevelFocusTest, LookingAboveTheHorizonOrBeyondReachStaysOnTheViewer) {
+  EXPECT_FALSE(level_focus(camera(128, 128, 8.0), pose_at({0.0, 0.0, 300.0}, 0.0, 5.0), plane(0.0),
+                           3.0e4, 50.0)
+                   .on_footprint);
+  // The axis meets the ground 5.8 km away, past a 2 km reach.
+  EXPECT_FALSE(level_focus(camera(128, 128, 8.0), pose_at({0.0, 0.0, 1500.0}, 0.0, -15.0),
+                           plane(0.0), 2000.0, 50.0)
+                   .on_footprint);
+}
+
+class LevelSetFocusTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto options = prep::test::options_for("clipmap_focus", {prep::test::lanjaron_dem()},
+                                           prep::test::lanjaron_anchor());
+    prep::test::run_quietly(options);
+    package_ = new package::TerrainPackage(package::TerrainPackage::open(options.out.string()));
+  }
+  static void TearDownTestSuite() { delete package_; }
+  static package::TerrainPackage* package_;
+  const geo::SceneFrame frame_{prep::test::lanjaron_anchor()};
+};
+package::TerrainPackage* LevelSetFocusTest::package_ = nullptr;
+
+// The same level set updated on the viewer and on a footprint 5 km away: the layout follows the
+// centre, and the finest level drawn is the one whose cells are half a pixel at the range given
+// (cells of 25 m: half a pixel at 5 km, 2.7 m, keeps the finest; at 150 km, 82 m, drops the
+// 25 m and 50 m levels).
+TEST_F(LevelSetFocusTest, TheLevelDecisionTakesTheFootprintsRange) {
+  LevelSetOptions options;
+  options.n = 63;
+  options.land_levels = 6;
+  LevelSet set(*package_, frame_, options);
+  const double pixel = 8.0 * kDeg / 128.0;
+  const LevelSetUpdate& near = set.update_on_footprint(1000.0, 2000.0, 5000.0, pixel);
+  EXPECT_TRUE(near.on_footprint);
+  EXPECT_EQ(near.centre_map, glm::dvec2(1000.0, 2000.0));
+  EXPECT_EQ(near.first, 0);
+  EXPECT_EQ(near.land_first, 0);
+  const LevelSetUpdate& far = set.update_on_footprint(1000.0, 2000.0, 1.5e5, pixel);
+  EXPECT_EQ(far.first, 2);
+  const double ground = set.surface_height_m(-500.0, 0.0);
+  EXPECT_GT(ground, 0.0);
+  const LevelSetUpdate& viewer = set.update(-500.0, 0.0, ground + 5000.0, pixel);
+  EXPECT_FALSE(viewer.on_footprint);
+  EXPECT_EQ(viewer.centre_map, glm::dvec2(-500.0, 0.0));
+  EXPECT_EQ(viewer.first, 0);
+}
+
+}  // namespace
+}  // namespace littoral::clipmap
