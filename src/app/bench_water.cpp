@@ -79,8 +79,7 @@ void bench_water_command(const WaterBenchOptions& options, std::ostream& out) {
   Session session(read_scene(options.scene), [] { return make_context(Platform::kAuto); }, true);
   render::FrameRenderer& renderer = session.renderer();
   const SensorConfig& sensor = session.scene().sensors.front();
-  const clipmap::LevelSet* set = renderer.levels();
-  if (set == nullptr || !set->has_water()) {
+  if (renderer.levels() == nullptr || !renderer.levels()->has_water()) {
     throw InputError(options.scene.string() + ": the scene draws no sea on a level set (bench water measures the water pass)");
   }
   const int frames = session.scene().frames.count;
@@ -94,6 +93,7 @@ void bench_water_command(const WaterBenchOptions& options, std::ostream& out) {
     static_ms.push_back(last.clipmap.draw_ms);
   }
   const render::SensorView view{geo::intrinsics_of(last.posed), last.pose, last.posed.near_m, last.posed.max_range_m};
+  const clipmap::LevelSet* set = renderer.last_levels();  // the viewer's, or its footprint's
   const terrain::TerrainMesh mesh = floor_mesh(session.world(), *set, view, true);
   const terrain::TerrainMesh unculled = floor_mesh(session.world(), *set, view, false);
   const auto floor_ms = [&](const terrain::TerrainMesh& m, bool visual) {

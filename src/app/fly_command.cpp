@@ -144,7 +144,6 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
 
   FlyLog flight_log(request.timings);
   const StopSignals stop;
-  const clipmap::LevelStreamer* streamer = renderer.levels() ? renderer.levels()->streamer() : nullptr;
   auto last = std::chrono::steady_clock::now();
   const auto flight_start = last;
   int frames = 0;
@@ -197,7 +196,7 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
                      f.clipmap.update_ms, f.clipmap.first_level,
                      f.clipmap.detail_lowered || f.clipmap.water.detail_lowered, resident_mb(), heap_mb(),
                      gdal_cache_mb(),
-                     streamer ? streamer->counters() : clipmap::StreamCounters{}});
+                     renderer.stream_counters().value_or(clipmap::StreamCounters{})});
   }
   if (const int signal = stop.received()) log::info("fly: {} received: the flight ends here", signal_name(signal));
   out << "flew " << frames << " frames; last pose " << pose.geodetic.lat_deg << " N "

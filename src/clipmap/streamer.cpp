@@ -10,6 +10,26 @@
 
 namespace littoral::clipmap {
 
+StreamCounters combined(const StreamCounters& a, const StreamCounters& b) {
+  StreamCounters c = a;
+  c.strips_requested += b.strips_requested;
+  c.strips_served += b.strips_served;
+  c.bytes_read += b.bytes_read;
+  c.bytes_uploaded += b.bytes_uploaded;
+  c.texels_uploaded += b.texels_uploaded;
+  c.blocking_fills += b.blocking_fills;
+  c.levels_deferred += b.levels_deferred;
+  c.levels_waiting += b.levels_waiting;
+  c.read_failures += b.read_failures;
+  c.outages += b.outages;
+  if (!b.last_error.empty()) c.last_error = b.last_error;
+  c.queue_depth += b.queue_depth;
+  c.latency_count += b.latency_count;
+  c.latency_ms_sum += b.latency_ms_sum;
+  c.latency_ms_max = std::max(c.latency_ms_max, b.latency_ms_max);
+  return c;
+}
+
 // One level's CPU cache: the samples of the window [origin, origin + size) on each axis, stored
 // toroidally. Guarded by the streamer's mutex, except that an I/O thread reads the package for
 // a busy cache without holding it.

@@ -77,6 +77,9 @@ struct StreamCounters {
   }
 };
 
+// Two streamers' counters as one (sums; the worst latency; the later error if `b` has one).
+StreamCounters combined(const StreamCounters& a, const StreamCounters& b);
+
 struct StreamUpdate {
   std::vector<TexelUpload> uploads;
   int first_current = 0;    // every level from here on is current at its target

@@ -44,19 +44,29 @@ double focus_step_m(const clipmap::LevelSet& levels, const SensorView& view) {
 
 }  // namespace
 
-const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
-                                             const SensorView& view) {
+LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view) {
   const LocalPosition map = frame.to_local(frame.enu_to_geodetic(view.pose.position_enu));
   const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
                            static_cast<double>(view.intrinsics.width_px);
-  if (!levels.options().footprint_focus) return levels.update(map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad);
+  const LevelsCentre on_viewer{false, map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad};
+  if (!levels.options().footprint_focus) return on_viewer;
   const clipmap::LevelFocus focus = clipmap::level_focus(view.intrinsics, view.pose, surface_up(levels, frame, view),
                                                          view.max_range_m, focus_step_m(levels, view));
-  if (!focus.on_footprint) return levels.update(map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad);
+  if (!focus.on_footprint) return on_viewer;
   const LocalPosition centre = frame.to_local(frame.enu_to_geodetic(focus.centre_enu));
   log::debug("levels centred on the footprint at map ({:.0f}, {:.0f}), {:.0f} m away (gain {:.2f})",
              centre.x_m, centre.y_m, focus.range_m, focus.gain);
-  return levels.update_on_footprint(centre.x_m, centre.y_m, focus.range_m, pixel_rad);
+  return {true, centre.x_m, centre.y_m, focus.range_m, pixel_rad};
+}
+
+const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const LevelsCentre& c) {
+  return c.on_footprint ? levels.update_on_footprint(c.x_m, c.y_m, c.height_m, c.pixel_rad)
+                        : levels.update(c.x_m, c.y_m, c.height_m, c.pixel_rad);
+}
+
+const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
+                                             const SensorView& view) {
+  return update_levels(levels, levels_centre(levels, frame, view));
 }
 
 void upload_texels(GLuint texture, const clipmap::TexelUpload& upload) {

@@ -27,8 +27,19 @@ struct ClipmapDrawStats {
   std::size_t regions_culled = 0;
 };
 
-// The level set's update for a view: the viewer's map position, its height and its pixels'
-// angle (the level decision's inputs).
+// Where a view's levels go, and the level decision's inputs: the viewer's map position and
+// height above the ellipsoid, or (`render.clipmap_centre`, clipmap/level_focus.hpp) a point of
+// its footprint and the range to it; its pixels' angle.
+struct LevelsCentre {
+  bool on_footprint = false;
+  double x_m = 0.0, y_m = 0.0;  // map frame
+  double height_m = 0.0;        // the viewer's above the ellipsoid; on the footprint, the range
+  double pixel_rad = 0.0;
+};
+LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view);
+
+// The level set's update for a centre, or for a view (at levels_centre()).
+const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const LevelsCentre& centre);
 const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,
                                              const SensorView& view);
 

@@ -65,14 +65,7 @@ FrameRenderer::FrameRenderer(world::World& world)
   const Scene& scene = world.scene();
   const Plan& plan = *plan_;
   if (plan.levels.decision.in) {
-    LITTORAL_CHECK(world.package() != nullptr, "a package for the level set");
-    levels_ = std::make_unique<clipmap::LevelSet>(*world.package(), world.frame(), level_set_options(world));
-    if (plan.levels.streaming.in) {
-      clipmap::StreamOptions streaming;
-      streaming.budget_bytes = static_cast<std::size_t>(plan.levels.upload_budget_kib) * 1024;
-      streaming.io_threads = plan.levels.io_threads;
-      levels_->enable_streaming(streaming);
-    }
+    levels_ = make_level_set();
     geometry_ = std::make_unique<ClipmapGeometry>(plan.levels.n);
   }
   if (with_visual_) {
@@ -114,7 +107,42 @@ FrameRenderer::FrameRenderer(world::World& world)
 std::size_t FrameRenderer::gpu_bytes() const {
   std::size_t bytes = 0;
   for (const auto& [kind, pass] : passes_) bytes += pass->gpu_bytes();
+  if (footprint_.land) bytes += footprint_.land->gpu_bytes();
+  if (footprint_.water) bytes += footprint_.water->gpu_bytes();
   return bytes;
+}
+
+std::optional<clipmap::StreamCounters> FrameRenderer::stream_counters() const {
+  if (!levels_ || !levels_->streamer()) return std::nullopt;
+  clipmap::StreamCounters c = levels_->streamer()->counters();
+  if (footprint_.set) c = clipmap::combined(c, footprint_.set->streamer()->counters());
+  return c;
+}
+
+std::unique_ptr<clipmap::LevelSet> FrameRenderer::make_level_set() const {
+  const Plan& plan = *plan_;
+  LITTORAL_CHECK(world_->package() != nullptr, "a package for the level set");
+  auto set = std::make_unique<clipmap::LevelSet>(*world_->package(), world_->frame(), level_set_options(*world_));
+  if (plan.levels.streaming.in) {
+    clipmap::StreamOptions streaming;
+    streaming.budget_bytes = static_cast<std::size_t>(plan.levels.upload_budget_kib) * 1024;
+    streaming.io_threads = plan.levels.io_threads;
+    set->enable_streaming(streaming);
+  }
+  return set;
+}
+
+FrameRenderer::FootprintLevels& FrameRenderer::footprint_levels() {
+  FootprintLevels& f = footprint_;
+  if (f.set) return f;
+  f.set = make_level_set();
+  if (clipmap_land_) {
+    f.land = std::make_unique<ClipmapLandPass>(*f.set, *geometry_, with_visual_);
+    if (plan_->splat.in) f.land->enable_splatting(splat_options(world_->scene()));
+  }
+  if (water_) f.water = std::make_unique<WaterPass>(*f.set, *geometry_, *world_, with_visual_);
+  log::debug("a second level set for the sensors whose levels are on their footprint");
+  return f;
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -137,9 +165,25 @@ void FrameRenderer::build_land() {
 
 output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& frame) {
   auto start = Clock::now();
+  clipmap::LevelSet* set = levels_.get();
+  ClipmapLandPass* land = clipmap_land_.get();
+  WaterPass* water = water_.get();
+  if (levels_) {
+    const LevelsCentre centre = levels_centre(*levels_, world_->frame(), view);
+    if (centre.on_footprint) {
+      FootprintLevels& f = footprint_levels();
+      std::tie(set, land, water) = std::tuple{f.set.get(), f.land.get(), f.water.get()};
+    }
+    update_levels(*set, centre);
+  }
+  last_levels_ = set;
   std::vector<Pass*> passes;
-  for (const PassKind kind : plan_->sensor(frame.sensor->name).passes) passes.push_back(passes_.at(kind));
-  if (levels_) update_levels(*levels_, world_->frame(), view);
+  for (const PassKind kind : plan_->sensor(frame.sensor->name).passes) {
+    Pass* pass = passes_.at(kind);
+    if (kind == PassKind::kLand && land) pass = land;
+    if (kind == PassKind::kWater && water) pass = water;
+    passes.push_back(pass);
+  }
   for (Pass* pass : passes) pass->prepare(view);
   ClipmapTimings& c = frame.clipmap;
   c = {};
@@ -148,13 +192,13 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   output::FrameImages images = draw_frame(targets_, passes, view, lighting_, with_visual_, drawn);
   c.draw_ms = drawn.draw_ms;
   c.read_back_ms = drawn.read_back_ms;
-  if (clipmap_land_) add_land_stats(clipmap_land_->last_stats(), levels_->last_update(), c);
-  if (levels_) {
-    c.level_data_ms = levels_->last_update().data_ms;
-    c.on_footprint = levels_->last_update().on_footprint;
+  if (land) add_land_stats(land->last_stats(), set->last_update(), c);
+  if (set) {
+    c.level_data_ms = set->last_update().data_ms;
+    c.on_footprint = set->last_update().on_footprint;
   }
-  if (water_) {
-    c.water = water_->last_timings();
+  if (water) {
+    c.water = water->last_timings();
     c.triangles += c.water.draw.triangles;
   }
   if (reference_land_) c.triangles += reference_land_->triangles();

@@ -75,7 +75,12 @@ class FrameRenderer {
 
   const world::World& world() const { return *world_; }
   // The level set; null when the plan has none (the reference mesh over a DEM without sea).
+  // Sensors whose levels move to their footprint draw through a second one (last_levels()).
   const clipmap::LevelSet* levels() const { return levels_.get(); }
+  // The level set the last frame was drawn through (null without one).
+  const clipmap::LevelSet* last_levels() const { return last_levels_; }
+  // The streaming counters of every level set (none without streaming).
+  std::optional<clipmap::StreamCounters> stream_counters() const;
   const WaterPass* water() const { return water_.get(); }
   const ClipmapLandPass* clipmap_land() const { return clipmap_land_.get(); }
   // Bytes of the level set's index buffers built so far (one per region shape drawn: they depend
@@ -90,6 +95,16 @@ class FrameRenderer {
   world::FrameRecord frame_record(const SensorFrame& frame) const;
 
  private:
+  // The level set, land and water passes of the sensors whose levels are on their footprint
+  // (render.clipmap_centre), built the first time one draws: the sensors centred on themselves
+  // and those centred on their footprint then do not refill each other's levels every frame.
+  struct FootprintLevels {
+    std::unique_ptr<clipmap::LevelSet> set;
+    std::unique_ptr<ClipmapLandPass> land;
+    std::unique_ptr<WaterPass> water;
+  };
+  std::unique_ptr<clipmap::LevelSet> make_level_set() const;
+  FootprintLevels& footprint_levels();
   void build_land();
   output::FrameImages draw(const SensorView& view, SensorFrame& frame);
   // draw() through the sensor's lens: the pinhole base drawn and resampled (output/lens_remap.hpp).
@@ -113,6 +128,8 @@ class FrameRenderer {
   std::unique_ptr<BoatPass> boats_;
   std::unique_ptr<PuffPass> puffs_;
   std::map<PassKind, Pass*> passes_;
+  FootprintLevels footprint_;
+  const clipmap::LevelSet* last_levels_ = nullptr;
   world::RenderRecord record_;
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
   // The infrared bands the scene asks for, converted once (the "mode switch").

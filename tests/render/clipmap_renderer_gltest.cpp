@@ -193,6 +193,35 @@ TEST_F(ClipmapRendererGLTest, ANarrowFieldLookingFarIsDrawnThroughLevelsOnItsFoo
   EXPECT_FALSE(render_both(scene_.sensors.at(0), 255, 6, LevelDrop::kPixel, true).on_footprint);
 }
 
+// The demo's wide camera and its narrow ladar in one clipmap frame renderer: the ladar draws
+// through a level set of its own, centred on its footprint, so the second round of frames
+// uploads nothing (one shared set would refill every level for each sensor), and its image is
+// the one it draws alone.
+TEST_F(ClipmapRendererGLTest, SensorsCentredApartKeepTheirOwnLevels) {
+  Scene scene;
+  scene.name = "centres";
+  scene.anchor = scene_.anchor;
+  scene.terrain.package = package_->location();
+  scene.output.images = {ImageKind::kRange};
+  scene.sensors = {scene_.sensors.at(0), scene_.sensors.at(2)};
+  for (SensorConfig& sensor : scene.sensors) sensor.ladar.reset();
+  const Plan plan = plan_of(scene);
+  world::World world(scene, plan);
+  FrameRenderer both(world);
+  for (int round = 0; round < 2; ++round) {
+    const SensorFrame camera = both.render(scene.sensors[0]);
+    const SensorFrame ladar = both.render(scene.sensors[1]);
+    EXPECT_FALSE(camera.clipmap.on_footprint);
+    EXPECT_TRUE(ladar.clipmap.on_footprint);
+    if (round == 0) continue;
+    EXPECT_EQ(camera.clipmap.texels_uploaded, 0u);
+    EXPECT_EQ(ladar.clipmap.texels_uploaded, 0u);
+    FrameRenderer alone(world);
+    const SensorFrame reference = alone.render(scene.sensors[1]);
+    EXPECT_EQ(reference.images.range_m, ladar.images.range_m);
+  }
+}
+
 TEST_F(ClipmapRendererGLTest, GrazingViewAcrossSteepTerrainShowsNoBackgroundThroughIt) {
   SensorConfig sensor = scene_.sensors.at(0);
   sensor.attitude.pitch_deg = -1.5;   // nearly level, 2300 m up, across the Sierra Nevada flank
