@@ -3,8 +3,8 @@
 // detectors with three distinct returns) seen from 3 km over the Lanjaron anchor. Median
 // milliseconds of 7 runs each of: the frame's EXR, ladar PNGs and sidecar (output::write_frame),
 // its points in each CRS, the LAS and PLY bytes, the LAS written, and the frame's files with the
-// LAS as a render writes them (the points on a second thread) in turn with the files alone, nine
-// runs each. CSV on stdout:
+// LAS as a render writes them (the points on a second thread) in turn with the files alone, 31
+// pairs (the median ratio and its quartiles in comments). CSV on stdout:
 //   case,crs,points,median_ms
 //   bench_points [OUT_DIR]   (scripts/bench-points.sh)
 
@@ -37,6 +37,13 @@ double median_ms(const std::function<void()>& work, int runs = 7) {
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
+}
+
+constexpr int kPairs = 31;
+
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
 }
 
 output::FrameImages three_return_frame(int size) {
@@ -130,25 +137,38 @@ int main(int argc, char** argv) {
     std::cout << "points_las_written," << name << "," << cloud.size() << ',' << write_ms << '\n';
     std::cout << "# " << name << ": LAS (points + file) / frame files = " << write_ms / frame_ms << '\n';
     // As `littoral render` writes them: the frame's files with the points made and written on a
-    // second thread meanwhile, against the files alone, run in turn (the VM's speed drifts).
-    std::vector<double> alone, together;
-    for (int run = 0; run < 9; ++run) {
-      alone.push_back(median_ms([&] {
-        output::AtomicFileSet files;
-        write_frame_files(files, next_frame++);
-        files.commit();
-      }, 1));
-      together.push_back(median_ms([&] {
-        output::AtomicFileSet files;
-        points::write_sensor_frame(files, out, "ladar", next_frame++, {images, sidecar, intrinsics, pose, 0.0}, config, &writer);
-        files.commit();
-      }, 1));
+    // second thread meanwhile, against the files alone, in pairs whose order alternates (the VM's
+    // speed drifts and its neighbours come and go): the medians of each and of the pairs' ratios,
+    // with the ratios' quartiles.
+    std::vector<double> alone, together, ratio;
+    for (int pair = 0; pair < kPairs; ++pair) {
+      const auto files_alone = [&] {
+        return median_ms([&] {
+          output::AtomicFileSet files;
+          write_frame_files(files, next_frame++);
+          files.commit();
+        }, 1);
+      };
+      const auto files_and_points = [&] {
+        return median_ms([&] {
+          output::AtomicFileSet files;
+          points::write_sensor_frame(files, out, "ladar", next_frame++, {images, sidecar, intrinsics, pose, 0.0}, config, &writer);
+          files.commit();
+        }, 1);
+      };
+      if (pair % 2 == 0) {
+        alone.push_back(files_alone());
+        together.push_back(files_and_points());
+      } else {
+        together.push_back(files_and_points());
+        alone.push_back(files_alone());
+      }
+      ratio.push_back(together.back() / alone.back());
     }
-    std::sort(alone.begin(), alone.end());
-    std::sort(together.begin(), together.end());
-    std::cout << "frame_files_in_turn," << name << ",0," << alone[4] << '\n';
-    std::cout << "frame_files_and_las_in_turn," << name << ',' << cloud.size() << ',' << together[4] << '\n';
-    std::cout << "# " << name << ": frame files with LAS / without, in turn = " << together[4] / alone[4] << '\n';
+    std::cout << "frame_files_in_turn," << name << ",0," << quantile(alone, 0.5) << '\n';
+    std::cout << "frame_files_and_las_in_turn," << name << ',' << cloud.size() << ',' << quantile(together, 0.5) << '\n';
+    std::cout << "# " << name << ": frame files with LAS / without, " << kPairs << " pairs: median ratio "
+              << quantile(ratio, 0.5) << " (quartiles " << quantile(ratio, 0.25) << " - " << quantile(ratio, 0.75) << ")\n";
   }
   return 0;
 }

@@ -16,6 +16,7 @@ namespace littoral {
 
 namespace detail {
 inline std::atomic<unsigned> parallel_threads{0};  // 0: every hardware thread
+inline thread_local bool serial_on_this_thread = false;
 }  // namespace detail
 
 // The threads each parallel_for uses from now on; 0 for every hardware thread.
@@ -25,11 +26,25 @@ inline unsigned parallel_threads() {
   return set > 0 ? set : std::max(1u, std::thread::hardware_concurrency());
 }
 
+// While one lives, parallel_for called on its thread runs there alone: for work that already runs
+// beside other work on a thread of its own (a frame's points beside its images), where more
+// threads would only contend for the same cores.
+class SerialOnThisThread {
+ public:
+  SerialOnThisThread() : was_(detail::serial_on_this_thread) { detail::serial_on_this_thread = true; }
+  ~SerialOnThisThread() { detail::serial_on_this_thread = was_; }
+  SerialOnThisThread(const SerialOnThisThread&) = delete;
+  SerialOnThisThread& operator=(const SerialOnThisThread&) = delete;
+
+ private:
+  bool was_;
+};
+
 template <typename Body>
 void parallel_for(std::size_t count, Body&& body) {
   const std::size_t threads =
       std::clamp<std::size_t>(parallel_threads(), 1, std::max<std::size_t>(count, 1));
-  if (threads <= 1) {
+  if (threads <= 1 || detail::serial_on_this_thread) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }

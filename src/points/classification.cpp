@@ -69,7 +69,7 @@ std::uint8_t asprs_class(float material) {
     return t;
   }();
   if (!(material >= 0.0f && material <= 255.0f)) return kClassHighNoise;
-  return table[static_cast<std::size_t>(std::lround(material))];
+  return table[static_cast<std::size_t>(material + 0.5f)];  // the nearest code
 }
 
 std::string classification_table() {

@@ -121,6 +121,7 @@ glm::dvec3 FittedMap::operator()(const glm::dvec3& p) const {
   const glm::dvec3 t = (p - centre_) * inverse_half_;
   const auto tx = chebyshev(t.x), ty = chebyshev(t.y), tz = chebyshev(t.z);
   glm::dvec3 sum(0.0);
+#pragma GCC unroll 20  // the term list is a constant: unrolled, its indices fold away
   for (std::size_t n = 0; n < kTerms; ++n) {
     const Term& term = kTermList[n];
     sum += coefficients_[n] *

@@ -1,5 +1,6 @@
 #include "points/frame_points.hpp"
 
+#include "core/parallel.hpp"
 #include "output/file_names.hpp"
 #include "points/gps_time.hpp"
 #include "points/height_raster.hpp"
@@ -49,6 +50,7 @@ std::vector<std::filesystem::path> write_sensor_frame(output::AtomicFileSet& fil
   std::future<std::vector<std::filesystem::path>> point_paths;
   if (points && data.images.has_ladar()) {
     point_paths = std::async(std::launch::async, [&] {
+      const SerialOnThisThread serial;  // the images' encoders have the other cores
       const auto cloud = points->points(data.images.ladar, data.intrinsics, data.pose, data.time_s);
       return points->write(files, directory, sensor, frame, data.time_s, cloud);
     });

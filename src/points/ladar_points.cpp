@@ -18,24 +18,29 @@ struct EchoView {
 };
 
 // Which of the echo views give a detector its points: those with a return, each return number
-// once (first, strongest and last coincide where a detector saw one return).
+// once (first, strongest and last coincide where a detector saw one return). Packed in a byte so
+// that the count pass can keep them for the fill: the count in bits 0-1, the k-th view's index in
+// bits 2k + 2 and 2k + 3.
 struct DetectorReturns {
-  std::array<std::size_t, 3> view{};
-  std::size_t count = 0;
+  std::uint8_t packed = 0;
+  std::size_t count() const { return packed & 3u; }
+  std::size_t view(std::size_t k) const { return (packed >> (2 * k + 2)) & 3u; }
 };
 
 DetectorReturns detector_returns(const std::vector<EchoView>& echoes, std::size_t pixel) {
-  DetectorReturns r;
   std::array<int, 3> seen{};
+  std::size_t count = 0;
+  unsigned packed = 0;
   for (std::size_t v = 0; v < echoes.size(); ++v) {
     const float number = echoes[v].echo->number[pixel];
     if (!(number >= 1.0f)) continue;  // NaN: no such return
     const int n = static_cast<int>(number);
-    if (std::find(seen.begin(), seen.begin() + r.count, n) != seen.begin() + r.count) continue;
-    seen[r.count] = n;
-    r.view[r.count++] = v;
+    if (std::find(seen.begin(), seen.begin() + count, n) != seen.begin() + count) continue;
+    seen[count] = n;
+    packed |= static_cast<unsigned>(v) << (2 * count + 2);
+    ++count;
   }
-  return r;
+  return {static_cast<std::uint8_t>(packed | count)};
 }
 
 }  // namespace
@@ -58,12 +63,16 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
   const auto detected = [&](std::size_t pixel) {
     return images.valid[pixel] == 0.0f ? DetectorReturns{} : detector_returns(echoes, pixel);
   };
-  // The points of each row start where the rows above end: one count, one allocation, every
-  // row filled in place on its own core.
+  // The points of each row start where the rows above end: one count (which keeps each
+  // detector's returns), one allocation, every row filled in place on its own core.
+  std::vector<DetectorReturns> returns_of(pixels);
   std::vector<std::size_t> row_start(static_cast<std::size_t>(height) + 1, 0);
   parallel_for(static_cast<std::size_t>(height), [&](std::size_t row) {
     std::size_t count = 0;
-    for (std::size_t pixel = row * width; pixel < (row + 1) * width; ++pixel) count += detected(pixel).count;
+    for (std::size_t pixel = row * width; pixel < (row + 1) * width; ++pixel) {
+      returns_of[pixel] = detected(pixel);
+      count += returns_of[pixel].count();
+    }
     row_start[row + 1] = count;
   });
   for (std::size_t row = 0; row < static_cast<std::size_t>(height); ++row) row_start[row + 1] += row_start[row];
@@ -80,11 +89,11 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
     std::size_t next = row_start[r];
     for (int column = 0; column < width; ++column) {
       const std::size_t pixel = r * width + static_cast<std::size_t>(column);
-      const DetectorReturns returns = detected(pixel);
-      if (returns.count == 0) continue;
+      const DetectorReturns returns = returns_of[pixel];
+      if (returns.count() == 0) continue;
       const glm::dvec3 ray = pixel_ray({column + 0.5, static_cast<double>(r) + 0.5});
-      for (std::size_t k = 0; k < returns.count; ++k) {
-        const EchoView& view = echoes[returns.view[k]];
+      for (std::size_t k = 0; k < returns.count(); ++k) {
+        const EchoView& view = echoes[returns.view(k)];
         const ladar::EchoImages& e = *view.echo;
         LadarPoint& p = points[next];
         p.range_m = (*view.range)[pixel];
@@ -101,7 +110,7 @@ std::vector<LadarPoint> ladar_points(const ladar::LadarImages& images,
         p.classification = asprs_class(e.material[pixel]);
         const float material = e.material[pixel];
         if (material >= 0.0f && material <= 254.0f) {
-          p.material = static_cast<std::uint8_t>(std::lround(material));
+          p.material = static_cast<std::uint8_t>(material + 0.5f);  // the nearest code
           if (!boat_of_material.empty()) p.boat = boat_of_material[p.material];
         }
       }

@@ -92,6 +92,7 @@ void extra_bytes_vlr(Bytes& b) {
 
 struct Quantisation {
   glm::dvec3 scale{1e-4}, offset{0.0};
+  glm::dvec3 steps_per_unit() const { return 1.0 / scale; }
   glm::dvec3 min{0.0}, max{0.0};
 };
 
@@ -114,25 +115,28 @@ Quantisation quantisation(std::span<const LadarPoint> points, bool geographic) {
   return q;
 }
 
-std::int32_t quantise(double value, double offset, double scale) {
-  return static_cast<std::int32_t>(std::lround((value - offset) / scale));
+// The nearest integer, halves away from zero (std::lround's rule without its library call, which
+// cost a third of the records' time).
+template <typename Int>
+Int rounded(double value) {
+  return static_cast<Int>(value < 0.0 ? value - 0.5 : value + 0.5);
 }
 
 // One point's record, format 6 (table 15), then the extra bytes in descriptor order, each field
 // copied to its offset in the record.
-void point_record(const LadarPoint& p, const Quantisation& q, double counts_per_w, std::uint16_t source_id,
-                  std::uint8_t* record) {
-  const auto put = [&](std::size_t offset, auto value) { std::memcpy(record + offset, &value, sizeof value); };
-  for (int axis = 0; axis < 3; ++axis) {
-    put(4 * static_cast<std::size_t>(axis), quantise(p.position[axis], q.offset[axis], q.scale[axis]));
-  }
-  const double counts = std::clamp(std::round(p.intensity_w_m2 * counts_per_w), 0.0, 65535.0);
-  put(12, static_cast<std::uint16_t>(counts));
+void point_record(const LadarPoint& p, const glm::dvec3& offset, const glm::dvec3& steps_per_unit,
+                  double counts_per_w, std::uint16_t source_id, std::uint8_t* record) {
+  const auto put = [&](std::size_t at, auto value) { std::memcpy(record + at, &value, sizeof value); };
+  const glm::dvec3 steps = (p.position - offset) * steps_per_unit;
+  put(0, rounded<std::int32_t>(steps.x));
+  put(4, rounded<std::int32_t>(steps.y));
+  put(8, rounded<std::int32_t>(steps.z));
+  put(12, rounded<std::uint16_t>(std::clamp(p.intensity_w_m2 * counts_per_w, 0.0, 65535.0)));
   put(14, static_cast<std::uint8_t>(p.return_number | (p.number_of_returns << 4)));
   put(15, std::uint8_t{0});  // classification flags, scanner channel, scan direction, edge
   put(16, p.classification);
   put(17, std::uint8_t{0});  // user data
-  put(18, static_cast<std::int16_t>(std::lround(p.scan_angle_deg / 0.006)));
+  put(18, rounded<std::int16_t>(p.scan_angle_deg / 0.006));
   put(20, source_id);
   put(22, p.gps_time_s);
   put(30, p.range_m);
@@ -216,10 +220,10 @@ PointFileLayout las_layout(std::span<const LadarPoint> points, const PointFileIn
   layout.head = std::move(out);
   layout.record_size = kFormat6Size + kExtraBytes;
   layout.count = points.size();
-  layout.records = [points, q, counts_per_w, source_id = info.source_id](std::size_t first, std::size_t end,
-                                                                          std::uint8_t* record) {
+  layout.records = [points, offset = q.offset, steps = q.steps_per_unit(), counts_per_w,
+                    source_id = info.source_id](std::size_t first, std::size_t end, std::uint8_t* record) {
     for (std::size_t i = first; i < end; ++i, record += kFormat6Size + kExtraBytes) {
-      point_record(points[i], q, counts_per_w, source_id, record);
+      point_record(points[i], offset, steps, counts_per_w, source_id, record);
     }
   };
   return layout;
