@@ -20,11 +20,23 @@ int wrap(int i, int period) { return ((i % period) + period) % period; }
 
 double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
 
-double corner(int ix, int iy, double dx, double dy, int period, std::uint64_t seed) {
-  const RandomKey key{seed, kGradientStream, static_cast<std::uint64_t>(wrap(ix, period)),
-                      static_cast<std::uint64_t>(wrap(iy, period)), static_cast<std::uint64_t>(period)};
-  const double angle = 2.0 * std::numbers::pi * random_uniform(key);
-  return std::cos(angle) * dx + std::sin(angle) * dy;
+// The gradient's angle at lattice node (ix, iy), both already wrapped into the period.
+double gradient_angle(int ix, int iy, int period, std::uint64_t seed) {
+  const RandomKey key{seed, kGradientStream, static_cast<std::uint64_t>(ix), static_cast<std::uint64_t>(iy),
+                      static_cast<std::uint64_t>(period)};
+  return 2.0 * std::numbers::pi * random_uniform(key);
+}
+
+// Perlin's blend of the four corners' ramps; corner(ix, iy, dx, dy) is the ramp of node
+// (ix, iy) (unwrapped) at offset (dx, dy) from it.
+template <typename Corner>
+double gradient_noise(double x, double y, const Corner& corner) {
+  const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
+  const double dx = x - ix, dy = y - iy;
+  const double u = fade(dx), v = fade(dy);
+  const double bottom = (1 - u) * corner(ix, iy, dx, dy) + u * corner(ix + 1, iy, dx - 1, dy);
+  const double top = (1 - u) * corner(ix, iy + 1, dx, dy - 1) + u * corner(ix + 1, iy + 1, dx - 1, dy - 1);
+  return std::numbers::sqrt2 * ((1 - v) * bottom + v * top);
 }
 
 // Zero mean, largest magnitude 1 (a constant field stays zero).
@@ -45,11 +57,11 @@ std::vector<double> fbm(int size, int base_period, std::uint64_t seed) {
   std::vector<double> field(static_cast<std::size_t>(size) * static_cast<std::size_t>(size), 0.0);
   double amplitude = 1.0;
   for (int period = base_period, octave = 0; period <= size / 2 && octave < 6; period *= 2, ++octave) {
+    const PeriodicNoise noise(period, seed + static_cast<std::uint64_t>(octave));
     for (int y = 0; y < size; ++y) {
       for (int x = 0; x < size; ++x) {
         const double u = (x + 0.5) / size * period, v = (y + 0.5) / size * period;
-        field[static_cast<std::size_t>(y * size + x)] +=
-            amplitude * periodic_noise(u, v, period, seed + static_cast<std::uint64_t>(octave));
+        field[static_cast<std::size_t>(y * size + x)] += amplitude * noise(u, v);
       }
     }
     amplitude *= 0.5;
@@ -108,14 +120,33 @@ double luminance(float r, float g, float b) { return 0.2126 * r + 0.7152 * g + 0
 
 double periodic_noise(double x, double y, int period, std::uint64_t seed) {
   LITTORAL_CHECK(period >= 1, "a positive period");
-  const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
-  const double dx = x - ix, dy = y - iy;
-  const double u = fade(dx), v = fade(dy);
-  const double bottom = (1 - u) * corner(ix, iy, dx, dy, period, seed) +
-                        u * corner(ix + 1, iy, dx - 1, dy, period, seed);
-  const double top = (1 - u) * corner(ix, iy + 1, dx, dy - 1, period, seed) +
-                     u * corner(ix + 1, iy + 1, dx - 1, dy - 1, period, seed);
-  return std::numbers::sqrt2 * ((1 - v) * bottom + v * top);
+  return gradient_noise(x, y, [&](int ix, int iy, double dx, double dy) {
+    const double angle = gradient_angle(wrap(ix, period), wrap(iy, period), period, seed);
+    return std::cos(angle) * dx + std::sin(angle) * dy;
+  });
+}
+
+PeriodicNoise::PeriodicNoise(int period, std::uint64_t seed) : period_(period) {
+  LITTORAL_CHECK(period >= 1, "a positive period");
+  const auto nodes = static_cast<std::size_t>(period) * static_cast<std::size_t>(period);
+  cos_.resize(nodes);
+  sin_.resize(nodes);
+  for (int iy = 0; iy < period; ++iy) {
+    for (int ix = 0; ix < period; ++ix) {
+      const double angle = gradient_angle(ix, iy, period, seed);
+      const std::size_t node = static_cast<std::size_t>(iy) * static_cast<std::size_t>(period) + static_cast<std::size_t>(ix);
+      cos_[node] = std::cos(angle);
+      sin_[node] = std::sin(angle);
+    }
+  }
+}
+
+double PeriodicNoise::operator()(double x, double y) const {
+  return gradient_noise(x, y, [&](int ix, int iy, double dx, double dy) {
+    const std::size_t node = static_cast<std::size_t>(wrap(iy, period_)) * static_cast<std::size_t>(period_) +
+                             static_cast<std::size_t>(wrap(ix, period_));
+    return cos_[node] * dx + sin_[node] * dy;
+  });
 }
 
 RegionImage synthesize_region(const MaterialProperties& material, const RegionOptions& options) {

@@ -37,6 +37,19 @@ struct RegionImage {
 // Periodic gradient (Perlin) noise with period `period` lattice cells in x and y, about [-1, 1].
 double periodic_noise(double x, double y, int period, std::uint64_t seed);
 
+// The same noise with its period x period gradients drawn once, for a field of many samples:
+// the same values as periodic_noise to the last bit, without a hash, a sine and a cosine for
+// each of a sample's four corners.
+class PeriodicNoise {
+ public:
+  PeriodicNoise(int period, std::uint64_t seed);
+  double operator()(double x, double y) const;
+
+ private:
+  int period_;
+  std::vector<double> cos_, sin_;  // per lattice node, row-major
+};
+
 RegionImage synthesize_region(const MaterialProperties& material, const RegionOptions& options);
 
 // How much larger the jump across the tile's wrap is than between neighbours inside it (mean

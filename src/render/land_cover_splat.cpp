@@ -62,12 +62,12 @@ LandCoverSplat::LandCoverSplat(const lcc::MaterialTable& table, const SplatOptio
   for (std::size_t c = 0; c < 2; ++c) {
     std::vector<double> field(static_cast<std::size_t>(noise_px) * noise_px);
     double largest = 1e-12;
+    const auto seed = options.regions.seed * 7 + c * 2;
+    const lcc::PeriodicNoise coarse(kNoiseCells / 2, seed), fine(kNoiseCells, seed + 1);
     for (int y = 0; y < noise_px; ++y) {
       for (int x = 0; x < noise_px; ++x) {
         const double u = (x + 0.5) / noise_px * kNoiseCells, v = (y + 0.5) / noise_px * kNoiseCells;
-        const auto seed = options.regions.seed * 7 + c * 2;
-        const double value = 0.67 * lcc::periodic_noise(u / 2, v / 2, kNoiseCells / 2, seed) +
-                             0.33 * lcc::periodic_noise(u, v, kNoiseCells, seed + 1);
+        const double value = 0.67 * coarse(u / 2, v / 2) + 0.33 * fine(u, v);
         field[static_cast<std::size_t>(y * noise_px + x)] = value;
         largest = std::max(largest, std::abs(value));
       }

@@ -37,6 +37,15 @@ TEST(RegionTextureTest, NoiseRepeatsWithItsPeriodAndIsContinuous) {
   EXPECT_NE(periodic_noise(0.3, 0.4, 4, 1), periodic_noise(0.3, 0.4, 4, 2));
 }
 
+TEST(RegionTextureTest, NoiseWithItsGradientsDrawnOnceIsTheSameToTheLastBit) {
+  for (const int period : {1, 3, 8, 64}) {
+    const PeriodicNoise noise(period, 11);
+    for (double x = -2.3; x < 70.0; x += 0.53) {
+      for (double y = -1.1; y < 9.0; y += 0.47) ASSERT_EQ(noise(x, y), periodic_noise(x, y, period, 11)) << x << ", " << y;
+    }
+  }
+}
+
 // Every class's synthesized region: mean exactly 1 (RGB) and 0 (A), A in [-1, 1], non-negative
 // albedo, contrast as the table says, seamless across the wrap, and deterministic.
 TEST(RegionTextureTest, SynthesizedRegionsHaveTheTableMeansAndWrapSeamlessly) {
