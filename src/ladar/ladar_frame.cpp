@@ -101,6 +101,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
   const double focal = grid.focal_length_px();
   const glm::dvec3 forward = pose.forward();
   const GaussianBeam beam = model.beam(frame.beam_axis_enu);
+  const FrameLight light = model.frame_light(frame);
 
   LadarImages images;
   images.subsamples = n;
@@ -140,7 +141,7 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
           const double cos_alpha = glm::dot(s.direction, forward);
           s.solid_angle_sr = cos_alpha * cos_alpha * cos_alpha / (focal * focal);
           labels[count] = {surface[3], incidence_deg(s.direction, s.normal)};
-          signals[count] = model.sample(s, beam, frame);
+          signals[count] = model.sample(s, beam, light);
           signals[count].tag = static_cast<int>(count);
           ++count;
           if (veiled) count += add_veil(model, gbuffer, index, s, beam, frame, signals[count - 1], &signals[count], &labels[count], count);

@@ -88,19 +88,24 @@ SampleSignal SignalModel::veil_sample(double range_m, const glm::dvec3& directio
   return out;
 }
 
-SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& beam,
-                                 const FrameGeometry& frame) const {
+FrameLight SignalModel::frame_light(const FrameGeometry& frame) const {
+  FrameLight light;
+  light.geometry = frame;
+  const glm::dvec3& sun = frame.sun_direction_enu;
+  light.sun = atmosphere_.sun_path(std::asin(std::clamp(sun.z, -1.0, 1.0)));
+  const double level_sun = sun.z > 0.0 ? sun_w_m2_ * sun.z * atmosphere_.sun_transmission(0.0, light.sun) : 0.0;
+  light.sky_daylight = background_.daylight_radiance(level_sun);
+  return light;
+}
+
+SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& beam, const FrameLight& light) const {
   SampleSignal out;
   const double scale = config_.optics_transmission * s.solid_angle_sr;  // radiance to W/m^2
-  const double z_sensor = frame.sensor_altitude_m;
-  const glm::dvec3& sun = frame.sun_direction_enu;
-  const double sun_elevation = std::asin(std::clamp(sun.z, -1.0, 1.0));
+  const double z_sensor = light.geometry.sensor_altitude_m;
+  const glm::dvec3& sun = light.geometry.sun_direction_enu;
   if (!(s.range_m >= near_m_ && s.range_m <= max_range_m_)) {
     if (s.direction.z > 0.0) {  // the sky, as the sky map holds it
-      const double level_sun =
-          sun.z > 0.0 ? sun_w_m2_ * sun.z * atmosphere_.sun_transmission(0.0, sun_elevation) : 0.0;
-      out.passive.sky =
-          scale * background_.sky_radiance(s.direction, background_.daylight_radiance(level_sun));
+      out.passive.sky = scale * background_.sky_radiance(s.direction, light.sky_daylight);
     } else {
       const double z_end = z_sensor + max_range_m_ * s.direction.z;
       out.passive.path = scale * atmosphere_.path(z_sensor, z_end, max_range_m_).path_radiance;
@@ -121,8 +126,7 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
   }
   PassiveTerms leaving;
   const double cos_sun = glm::dot(s.normal, sun);
-  const double sun_here =
-      sun.z > 0.0 ? sun_w_m2_ * atmosphere_.sun_transmission(z_target, sun_elevation) : 0.0;
+  const double sun_here = sun.z > 0.0 ? sun_w_m2_ * atmosphere_.sun_transmission(z_target, light.sun) : 0.0;
   if (cos_sun > 0.0 && cos_incidence > 0.0) {
     leaving.sun = sun_here * cos_sun * surfaces_.brdf(s.blend, s.normal, sun, to_sensor);
   }
@@ -136,15 +140,17 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
 }
 
 double SignalModel::measure(double mean_w_m2, const RandomKey& key) const {
+  return measure(mean_w_m2, key, config_.noise_sigma_w_m2 > 0.0 ? random_normal_pair(key, 0).first : 0.0);
+}
+
+double SignalModel::measure(double mean_w_m2, const RandomKey& key, double normal) const {
   double value = mean_w_m2;
   if (config_.noise == LadarNoise::kPoisson) {
     const double joules_per_w_m2 = aperture_area_m2_ * config_.pulse_width_ns * 1e-9;
     const double photons = random_poisson(mean_w_m2 * joules_per_w_m2 / photon_energy_j_, key, 3);
     value = photons * photon_energy_j_ / joules_per_w_m2;
   }
-  if (config_.noise_sigma_w_m2 > 0.0) {
-    value += config_.noise_sigma_w_m2 * random_normal_pair(key, 0).first;
-  }
+  if (config_.noise_sigma_w_m2 > 0.0) value += config_.noise_sigma_w_m2 * normal;
   return value;
 }
 
@@ -224,7 +230,8 @@ DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, Rando
   for (std::size_t k = 0; k < count; ++k) {
     Candidate& c = candidates[k];
     key.c = k;
-    c.measured_w_m2 = measure(c.laser_w_m2 + passive, key);
+    const auto [noise_normal, range_normal] = random_normal_pair(key, 0);  // drawn once for both
+    c.measured_w_m2 = measure(c.laser_w_m2 + passive, key, noise_normal);
     if (c.measured_w_m2 > candidates[static_cast<std::size_t>(loudest)].measured_w_m2) {
       loudest = static_cast<int>(k);
     }
@@ -232,7 +239,7 @@ DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, Rando
     c.detected = true;
     c.reported_m = std::isnan(c.range_m)
                        ? near_m_ + (max_range_m_ - near_m_) * random_uniform(key, 2)
-                       : c.range_m + config_.range_sigma_m * random_normal_pair(key, 0).second;
+                       : c.range_m + config_.range_sigma_m * range_normal;
     if (first < 0) first = static_cast<int>(k);
     last = static_cast<int>(k);
     if (strongest < 0 || c.measured_w_m2 > candidates[static_cast<std::size_t>(strongest)].measured_w_m2) {

@@ -85,6 +85,14 @@ struct FrameGeometry {
   glm::dvec3 sun_direction_enu{0.0, 0.0, 1.0};
 };
 
+// What sample() needs of a frame that stays the same from sample to sample, worked out once a
+// frame (SignalModel::frame_light).
+struct FrameLight {
+  FrameGeometry geometry;
+  radiometry::SunPath sun;       // the sun's path down to a surface
+  double sky_daylight = 0.0;     // PassiveBackground::daylight_radiance of the sun on level ground at sea level
+};
+
 inline constexpr std::uint64_t kLadarNoiseStream = 0x6c616461722d6e6fULL;  // "ladar-no"
 
 class SignalModel {
@@ -109,8 +117,11 @@ class SignalModel {
     return GaussianBeam(peak_power_w_, beam_sigma_rad_, axis_enu);
   }
 
-  SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam,
-                      const FrameGeometry& frame) const;
+  FrameLight frame_light(const FrameGeometry& frame) const;
+  SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam, const FrameLight& light) const;
+  SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam, const FrameGeometry& frame) const {
+    return sample(s, beam, frame_light(frame));
+  }
 
   // The return of a veil of puffs (render/puff_pass.hpp) covering `coverage` of a sample at
   // `range_m`, seen face on with diffuse `reflectance`: E_L = eta I(phi) (A rho / pi) Omega T^2 / R^2.
@@ -136,6 +147,9 @@ class SignalModel {
   LadarConfig config_;
   double near_m_, max_range_m_;
   double peak_power_w_, beam_sigma_rad_, aperture_area_m2_, sun_w_m2_, photon_energy_j_;
+  // measure() given the first of random_normal_pair(key, 0), which detect() also uses for the range.
+  double measure(double mean_w_m2, const RandomKey& key, double normal) const;
+
   LaserSurfaces surfaces_;
   radiometry::SlantPath atmosphere_;
   PassiveBackground background_;

@@ -144,12 +144,16 @@ PathOptics SlantPath::path(double sensor_altitude_m, double target_altitude_m,
   return beer_lambert(model_, sensor_altitude_m, target_altitude_m, slant_range_m);
 }
 
-double SlantPath::sun_transmission(double altitude_m, double sun_elevation_rad) const {
-  if (sun_elevation_rad <= 0.0) return 0.0;
+SunPath SlantPath::sun_path(double sun_elevation_rad) const {
+  if (sun_elevation_rad <= 0.0) return {};
   // Ten scale heights (or 100 km) up: the rest of the column is below e^-10 of it.
   const double depth = table_ ? 1.0e5 : std::min(10.0 * model_.scale_height_m, 1.0e5);
-  const double slant = depth / std::sin(sun_elevation_rad);
-  return path(altitude_m + depth, altitude_m, slant).transmission;
+  return {true, depth, depth / std::sin(sun_elevation_rad)};
+}
+
+double SlantPath::sun_transmission(double altitude_m, const SunPath& sun) const {
+  if (!sun.above_horizon) return 0.0;
+  return path(altitude_m + sun.depth_m, altitude_m, sun.slant_m).transmission;
 }
 
 }  // namespace littoral::radiometry

@@ -55,6 +55,14 @@ class AtmosphereTable {
   std::vector<PathOptics> values_;  // sensor-major, then target, then range
 };
 
+// The sun's path down through the atmosphere at one elevation: how deep a column it crosses and
+// along how long a slant (SlantPath::sun_path), so that many altitudes under one sun share them.
+struct SunPath {
+  bool above_horizon = false;
+  double depth_m = 0.0;  // the column's height above the altitude asked for
+  double slant_m = 0.0;  // depth / sin(elevation)
+};
+
 // One band's slant path: Beer-Lambert with an altitude scale height by default, or a table.
 class SlantPath {
  public:
@@ -64,7 +72,11 @@ class SlantPath {
   PathOptics path(double sensor_altitude_m, double target_altitude_m, double slant_range_m) const;
   // Transmission from the top of the atmosphere down to `altitude_m` along the sun's direction
   // (0 with the sun at or below the horizon).
-  double sun_transmission(double altitude_m, double sun_elevation_rad) const;
+  double sun_transmission(double altitude_m, double sun_elevation_rad) const {
+    return sun_transmission(altitude_m, sun_path(sun_elevation_rad));
+  }
+  SunPath sun_path(double sun_elevation_rad) const;
+  double sun_transmission(double altitude_m, const SunPath& sun) const;
   bool tabulated() const { return table_.has_value(); }
 
  private:
