@@ -66,7 +66,7 @@ double worst_ratio(const std::vector<Hit>& hits, const glm::dvec3& centre) {
 }  // namespace
 
 LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,
-                       const SurfaceUp& surface, double max_range_m, double step_m) {
+                       const SurfaceUp& surface, double max_range_m, double step_m, bool was_on_footprint) {
   LITTORAL_CHECK(step_m > 0.0, "a positive step along the axis");
   const glm::dvec3& camera = pose.position_enu;
   LevelFocus focus;
@@ -101,7 +101,7 @@ LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::Sens
   focus.gain = best > 0.0        ? at_viewer / best
                : at_viewer > 0.0 ? std::numeric_limits<double>::infinity()
                                  : 1.0;
-  if (focus.gain < kFocusMinGain) return focus;
+  if (focus.gain < (was_on_footprint ? kFocusKeepGain : kFocusMinGain)) return focus;
   focus.centre_enu = best_centre;
   focus.range_m = glm::length(best_centre - camera);
   focus.on_footprint = true;

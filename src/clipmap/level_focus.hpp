@@ -12,7 +12,9 @@
 // scale with max_p |p - c|_inf / r(p). The centre is the point on the segment from the viewer's
 // ground point to the axis's hit that minimises that ratio; the levels leave the viewer only
 // when that at least halves it (the worst pixel one level finer), so wide fields keep the
-// viewer-centred levels they suit. Plain C++.
+// viewer-centred levels they suit. Levels already on a footprint stay there while the gain is
+// at least kFocusKeepGain: a flight whose gain wanders about 2 does not move its levels back
+// and forth, each move refilling every level. Plain C++.
 
 #include "geo/sensor_pose.hpp"
 
@@ -22,8 +24,10 @@
 
 namespace littoral::clipmap {
 
-// The levels move off the viewer when the worst pixel's ratio falls by this factor at least.
+// The levels move off the viewer when the worst pixel's ratio falls by this factor at least,
+// and back to it when the factor falls below kFocusKeepGain.
 inline constexpr double kFocusMinGain = 2.0;
+inline constexpr double kFocusKeepGain = 1.5;
 
 struct LevelFocus {
   glm::dvec3 centre_enu{0.0};  // on the surface plane: the viewer's ground point unless moved
@@ -38,8 +42,11 @@ using SurfaceUp = std::function<double(double x_m, double y_m)>;
 // The centre of the levels for a sensor with `intrinsics` at `pose` over `surface`, seeing to
 // `max_range_m`; the axis is marched in steps of `step_m` (the surface's own cells: a ridge
 // narrower than a step may be stepped over) and its hit refined by bisection. Looking above
-// the horizon (no axis hit within reach), the levels stay on the viewer.
+// the horizon (no axis hit within reach), the levels stay on the viewer. `was_on_footprint`:
+// whether the sensor's levels were on its footprint at its last frame (the gain they need to
+// be there is then kFocusKeepGain rather than kFocusMinGain).
 LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,
-                       const SurfaceUp& surface, double max_range_m, double step_m);
+                       const SurfaceUp& surface, double max_range_m, double step_m,
+                       bool was_on_footprint = false);
 
 }  // namespace littoral::clipmap

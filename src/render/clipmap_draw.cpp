@@ -44,14 +44,16 @@ double focus_step_m(const clipmap::LevelSet& levels, const SensorView& view) {
 
 }  // namespace
 
-LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view) {
+LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view,
+                           bool was_on_footprint) {
   const LocalPosition map = frame.to_local(frame.enu_to_geodetic(view.pose.position_enu));
   const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
                            static_cast<double>(view.intrinsics.width_px);
   const LevelsCentre on_viewer{false, map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad};
   if (!levels.options().footprint_focus) return on_viewer;
   const clipmap::LevelFocus focus = clipmap::level_focus(view.intrinsics, view.pose, surface_up(levels, frame, view),
-                                                         view.max_range_m, focus_step_m(levels, view));
+                                                         view.max_range_m, focus_step_m(levels, view),
+                                                         was_on_footprint);
   if (!focus.on_footprint) return on_viewer;
   const LocalPosition centre = frame.to_local(frame.enu_to_geodetic(focus.centre_enu));
   log::debug("levels centred on the footprint at map ({:.0f}, {:.0f}), {:.0f} m away (gain {:.2f})",

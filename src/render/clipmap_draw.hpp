@@ -36,7 +36,10 @@ struct LevelsCentre {
   double height_m = 0.0;        // the viewer's above the ellipsoid; on the footprint, the range
   double pixel_rad = 0.0;
 };
-LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view);
+// `was_on_footprint`: where the view's sensor had its levels at its last frame (the threshold's
+// hysteresis, clipmap/level_focus.hpp).
+LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view,
+                           bool was_on_footprint = false);
 
 // The level set's update for a centre, or for a view (at levels_centre()).
 const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const LevelsCentre& centre);

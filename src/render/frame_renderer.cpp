@@ -169,7 +169,9 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   ClipmapLandPass* land = clipmap_land_.get();
   WaterPass* water = water_.get();
   if (levels_) {
-    const LevelsCentre centre = levels_centre(*levels_, world_->frame(), view);
+    bool& on_footprint = on_footprint_[frame.sensor->name];
+    const LevelsCentre centre = levels_centre(*levels_, world_->frame(), view, on_footprint);
+    on_footprint = centre.on_footprint;
     if (centre.on_footprint) {
       FootprintLevels& f = footprint_levels();
       std::tie(set, land, water) = std::tuple{f.set.get(), f.land.get(), f.water.get()};

@@ -24,6 +24,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace littoral::render {
@@ -129,6 +130,7 @@ class FrameRenderer {
   std::unique_ptr<PuffPass> puffs_;
   std::map<PassKind, Pass*> passes_;
   FootprintLevels footprint_;
+  std::map<std::string, bool, std::less<>> on_footprint_;  // by sensor: its levels' last centre
   const clipmap::LevelSet* last_levels_ = nullptr;
   world::RenderRecord record_;
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name

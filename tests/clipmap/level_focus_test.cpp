@@ -112,6 +112,31 @@ TEST(LevelFocusTest, AOneRayFieldCentresOnTheAxisHit) {
   EXPECT_NEAR(f.range_m, height / std::sin(depression * kDeg), 1.0);
 }
 
+// The ladar above widening its field (a zoom): the gain falls through 2 near 15 degrees. Levels
+// already on the footprint stay there down to a gain of 1.5, so a gain that wanders about 2
+// does not move them back and forth.
+TEST(LevelFocusTest, LevelsOnTheFootprintStayThereUntilTheGainFallsBelowTheKeepThreshold) {
+  const double range = 5000.0, depression = 15.0;
+  const double height = range * std::sin(depression * kDeg);
+  const auto focus = [&](double fov, bool was_on_footprint) {
+    return level_focus(camera(128, 128, fov), pose_at({0.0, 0.0, height}, 90.0, -depression), plane(0.0), 3.0e4,
+                       50.0, was_on_footprint);
+  };
+  for (const bool was : {false, true}) {
+    const LevelFocus narrow = focus(12.0, was), between = focus(16.0, was), wide = focus(22.0, was);
+    EXPECT_GT(narrow.gain, kFocusMinGain);
+    EXPECT_TRUE(narrow.on_footprint) << was;
+    EXPECT_GT(between.gain, kFocusKeepGain);
+    EXPECT_LT(between.gain, kFocusMinGain);
+    EXPECT_EQ(between.on_footprint, was) << "between the thresholds the levels stay where they were";
+    EXPECT_LT(wide.gain, kFocusKeepGain);
+    EXPECT_FALSE(wide.on_footprint) << was;
+    EXPECT_DOUBLE_EQ(wide.range_m, height);
+  }
+  // On the footprint, the centre is the same whichever threshold let it be there.
+  EXPECT_EQ(focus(12.0, true).centre_enu, focus(12.0, false).centre_enu);
+}
+
 TEST(LevelFocusTest, LookingAboveTheHorizonOrBeyondReachStaysOnTheViewer) {
   EXPECT_FALSE(level_focus(camera(128, 128, 8.0), pose_at({0.0, 0.0, 300.0}, 0.0, 5.0), plane(0.0),
                            3.0e4, 50.0)
