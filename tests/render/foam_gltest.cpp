@@ -8,6 +8,7 @@
 #include "gl/context.hpp"
 #include "lcc/material_class.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/support/patrol_boat.hpp"
 #include "terrain/geoid.hpp"
 
 #include <gtest/gtest.h>
@@ -44,16 +45,7 @@ class FoamGLTest : public ::testing::Test {
     s.ocean->foam = false;
     s.sun.elevation_deg = -10.0;  // night: no passive background for the ladar
     s.frames = {1.0, kFrame + 1};
-    BoatConfig boat;
-    boat.name = "patrol";
-    boat.length_m = 24.0;
-    boat.beam_m = 5.0;
-    boat.draft_m = 1.2;
-    boat.freeboard_m = 2.0;
-    boat.position = LocalPosition{9500.0, -5200.0, 0.0};
-    boat.heading_deg = 270.0;
-    boat.speed_mps = 6.0;
-    s.boats = {boat};
+    s.boats = {test::patrol_boat()};
     s.wakes.foam.enabled = wake_foam;
     SensorConfig sensor;
     sensor.name = "sea";

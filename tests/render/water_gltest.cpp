@@ -12,6 +12,7 @@
 #include "clipmap/sea_levels.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/support/flat_package.hpp"
+#include "render/support/patrol_boat.hpp"
 #include "support/test_paths.hpp"
 
 #include <glm/geometric.hpp>
@@ -255,19 +256,7 @@ TEST_F(WaterGLTest, NoSeaOrNoOceanTableBuildsNoOcean) {
   }
 }
 
-// A 24 m Wigley hull at 6 m/s heading west, on the open water of the first test.
-BoatConfig patrol_boat() {
-  BoatConfig boat;
-  boat.name = "patrol";
-  boat.length_m = 24.0;
-  boat.beam_m = 5.0;
-  boat.draft_m = 1.2;
-  boat.freeboard_m = 2.0;
-  boat.position = LocalPosition{9500.0, -5200.0, 0.0};
-  boat.heading_deg = 270.0;
-  boat.speed_mps = 6.0;
-  return boat;
-}
+using test::patrol_boat;  // a 24 m Wigley hull at 6 m/s heading west, on the open water of the first test
 
 // Boats: a Wigley hull under a nadir camera is drawn with its deck at the
 // freeboard above the sea level and the vessel_hull class in the G-buffer, radiates as that class
