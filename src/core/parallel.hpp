@@ -1,6 +1,7 @@
 #pragma once
 // parallel_for: runs body(i) for i in [0, count) on the process's threads (all hardware threads
-// unless set_parallel_threads() says otherwise: `littoral --threads N`), in contiguous chunks.
+// unless set_parallel_threads() says otherwise: `littoral --threads N`), the calling one among
+// them, in contiguous chunks that the threads take in turn as they come free.
 // Each index is processed exactly once and independently, so results do not depend on the
 // thread count. The first exception thrown by a body is rethrown on the calling thread.
 
@@ -48,21 +49,29 @@ void parallel_for(std::size_t count, Body&& body) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }
+  // Chunks of about 1/8 of a thread's share, taken in turn by whichever thread is free (the
+  // calling one among them): work that is uneven across the indices (an image whose top rows
+  // are sky) still keeps every thread busy to the end. After a failure no new chunk is begun.
+  const std::size_t grain = std::max<std::size_t>(1, count / (8 * threads));
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  std::vector<std::thread> workers;
-  const std::size_t chunk = (count + threads - 1) / threads;
-  for (std::size_t t = 0; t < threads; ++t) {
-    const std::size_t begin = t * chunk, end = std::min(count, begin + chunk);
-    workers.emplace_back([&, begin, end] {
-      try {
+  const auto work = [&] {
+    try {
+      for (std::size_t begin; !failed && (begin = next.fetch_add(grain)) < count;) {
+        const std::size_t end = std::min(count, begin + grain);
         for (std::size_t i = begin; i < end; ++i) body(i);
-      } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
       }
-    });
-  }
+    } catch (...) {
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(work);
+  work();
   for (std::thread& worker : workers) worker.join();
   if (failure) std::rethrow_exception(failure);
 }
