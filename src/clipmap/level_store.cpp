@@ -43,7 +43,7 @@ LevelStore::LevelStore(const package::TerrainPackage& package, const geo::SceneF
   const auto& manifest = package.manifest();
   spacing_m_ = manifest.geotransform[1];
   grid_corner_m_ = {manifest.geotransform[0], manifest.geotransform[3]};
-  if (manifest.vertical_datum == "egm96") geoid_ = terrain::Egm96Geoid::load();
+  if (manifest.vertical_datum == "egm96") geoid_ = terrain::Egm96Geoid::shared();
 }
 
 double LevelStore::sea_level_m(double x_m, double y_m) const {

@@ -58,7 +58,7 @@
 
 #include <array>
 #include <cmath>
-#include <optional>
+#include <memory>
 #include <vector>
 
 namespace littoral::clipmap {
@@ -197,7 +197,7 @@ class LevelStore {
   int level_offset_;
   bool sea_beyond_data_ = false;
   package::WindowReader reader_;
-  std::optional<terrain::Egm96Geoid> geoid_;
+  std::shared_ptr<const terrain::Egm96Geoid> geoid_;
   double spacing_m_ = 0.0;                 // level 0 cell size
   std::array<double, 2> grid_corner_m_{};  // package x_min, y_max
   std::vector<Int2> origins_;

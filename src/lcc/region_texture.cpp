@@ -4,6 +4,7 @@
 #include "core/counter_rng.hpp"
 #include "core/error.hpp"
 #include "core/image_files.hpp"
+#include "core/parallel.hpp"
 
 #include <algorithm>
 #include <array>
@@ -237,14 +238,21 @@ std::vector<RegionImage> build_regions(const MaterialTable& table, const RegionO
   LITTORAL_CHECK(options.size >= 8 && options.size <= 1024 && (options.size & (options.size - 1)) == 0,
                  "a power-of-two region size in [8, 1024]");
   std::vector<RegionImage> regions;
-  for (const MaterialProperties& m : table.all()) {
+  std::vector<const MaterialProperties*> synthesized;
+  for (const MaterialProperties& m : table.all()) {  // user images in table order (their errors too)
     const auto code = static_cast<std::size_t>(m.material);
     if (code >= static_cast<std::size_t>(kFirstExtraMaterial)) continue;  // no land cover draws it
     if (regions.size() <= code) regions.resize(code + 1);
     const auto image = images.find(m.material);
-    regions[code] = image == images.end() ? synthesize_region(m, options)
-                                          : region_from_image(image->second, options);
+    if (image == images.end()) {
+      synthesized.push_back(&m);
+    } else {
+      regions[code] = region_from_image(image->second, options);
+    }
   }
+  parallel_for(synthesized.size(), [&](std::size_t k) {  // each class's on its own, on every core
+    regions[static_cast<std::size_t>(synthesized[k]->material)] = synthesize_region(*synthesized[k], options);
+  });
   return regions;
 }
 

@@ -140,8 +140,8 @@ DemGrid read_dem(const DemSource& terrain, const geo::SceneFrame& frame) {
   // Units and scale: value_m = (raw * scale + offset) * metres_per_unit, then datum and offset.
   const double scale = info.scale * info.metres_per_unit;
   const double offset = info.offset * info.metres_per_unit + terrain.height_offset_m;
-  std::optional<Egm96Geoid> geoid;
-  if (terrain.vertical_datum == VerticalDatum::kEgm96) geoid = Egm96Geoid::load();
+  std::shared_ptr<const Egm96Geoid> geoid;
+  if (terrain.vertical_datum == VerticalDatum::kEgm96) geoid = Egm96Geoid::shared();
   for (int row = 0; row < grid.height; ++row) {
     for (int column = 0; column < grid.width; ++column) {
       float& height = grid.heights_m[grid.index(column, row)];

@@ -26,6 +26,11 @@ Egm96Geoid Egm96Geoid::load() {
       "package proj-data, or give terrain.height_offset_m instead of vertical_datum = \"egm96\"");
 }
 
+std::shared_ptr<const Egm96Geoid> Egm96Geoid::shared() {
+  static const std::shared_ptr<const Egm96Geoid> grid = std::make_shared<const Egm96Geoid>(load());
+  return grid;
+}
+
 Egm96Geoid Egm96Geoid::load(const std::string& path) {
   detail::DatasetPtr dataset = detail::open_raster(path);
   std::array<double, 6> gt{};

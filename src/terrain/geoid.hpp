@@ -4,6 +4,7 @@
 // egm96_15.gtx (Debian package proj-data) and interpolates it bilinearly, which agrees with the
 // full-resolution model to about 0.1-0.5 m (NGA's note on the 15' grid).
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ class Egm96Geoid {
   // Finds egm96_15.gtx on PROJ's search path; RuntimeFailure when it is not installed.
   static Egm96Geoid load();
   static Egm96Geoid load(const std::string& path);
+  // load()'s grid, read once per process (4 MB, some 50 ms through GDAL) and shared by every
+  // level store and DEM reader after; thread-safe. A failed read is retried at the next call.
+  static std::shared_ptr<const Egm96Geoid> shared();
 
   // Undulation in metres at a latitude in [-90, 90] and any longitude (degrees).
   double undulation_m(double lat_deg, double lon_deg) const;
