@@ -24,15 +24,17 @@ TEST_F(ParallelTest, EveryIndexRunsOnceWhateverTheThreadCount) {
     set_parallel_threads(threads);
     std::vector<std::atomic<int>> runs(1001);
     parallel_for(runs.size(), [&](std::size_t i) { ++runs[i]; });
-    for (std::size_t i = 0; i < runs.size(); ++i) ASSERT_EQ(runs[i], 1) << "index " << i << ", " << threads << " threads";
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      ASSERT_EQ(runs[i], 1) << "index " << i << ", " << threads << " threads";
   }
 }
 
 TEST_F(ParallelTest, ABodysExceptionReachesTheCaller) {
   set_parallel_threads(4);
-  EXPECT_THROW(parallel_for(100, [](std::size_t i) {
-                 if (i == 77) throw std::runtime_error("index 77");
-               }),
+  EXPECT_THROW(parallel_for(100,
+                            [](std::size_t i) {
+                              if (i == 77) throw std::runtime_error("index 77");
+                            }),
                std::runtime_error);
 }
 
@@ -44,9 +46,8 @@ std::size_t bodies_run_elsewhere() {
     ids[i] = std::this_thread::get_id();
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   });
-  return static_cast<std::size_t>(std::count_if(ids.begin(), ids.end(), [](std::thread::id id) {
-    return id != std::this_thread::get_id();
-  }));
+  return static_cast<std::size_t>(std::count_if(
+      ids.begin(), ids.end(), [](std::thread::id id) { return id != std::this_thread::get_id(); }));
 }
 
 TEST_F(ParallelTest, UnevenWorkIsSharedAndTheCallingThreadTakesPart) {
@@ -71,9 +72,7 @@ TEST_F(ParallelTest, UnderSerialOnThisThreadEveryBodyRunsOnTheCallingThread) {
   {
     const SerialOnThisThread serial;
     EXPECT_EQ(bodies_run_elsewhere(), 0u);
-    {
-      const SerialOnThisThread nested;
-    }
+    { const SerialOnThisThread nested; }
     EXPECT_EQ(bodies_run_elsewhere(), 0u) << "a nested guard's end keeps the outer one";
     // Another thread is not affected.
     EXPECT_GT(std::async(std::launch::async, bodies_run_elsewhere).get(), 0u);

@@ -8,7 +8,7 @@
 #include "gl/context.hpp"
 #include "lcc/material_class.hpp"
 #include "render/frame_renderer.hpp"
-#include "render/support/patrol_boat.hpp"
+#include "support/patrol_boat.hpp"
 #include "terrain/geoid.hpp"
 
 #include <gtest/gtest.h>

@@ -12,7 +12,7 @@
 #include "clipmap/sea_levels.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/support/flat_package.hpp"
-#include "render/support/patrol_boat.hpp"
+#include "support/patrol_boat.hpp"
 #include "support/test_paths.hpp"
 
 #include <glm/geometric.hpp>

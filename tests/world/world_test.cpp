@@ -6,6 +6,7 @@
 
 #include "data-prep/prep_fixtures.hpp"
 #include "scene/plan.hpp"
+#include "support/patrol_boat.hpp"
 #include "support/test_paths.hpp"
 #include "terrain/geoid.hpp"
 #include "world/world.hpp"
@@ -34,15 +35,7 @@ class WorldTest : public ::testing::Test {
     s.terrain.package = *package_;
     s.ocean = OceanSceneConfig{};
     s.ocean->wind_speed_mps = 9.0;
-    BoatConfig patrol;
-    patrol.name = "patrol";
-    patrol.length_m = 24.0;
-    patrol.beam_m = 5.0;
-    patrol.draft_m = 1.2;
-    patrol.freeboard_m = 2.0;
-    patrol.position = LocalPosition{9500.0, -5200.0, 0.0};
-    patrol.heading_deg = 270.0;
-    patrol.speed_mps = 6.0;
+    const BoatConfig patrol = test::patrol_boat();
     BoatConfig barge = patrol;
     barge.name = "barge";
     barge.hull = HullShape::kBox;

@@ -1,5 +1,5 @@
 #pragma once
-// The boat of the render tests on the Kilauea coast package (prep::test::prepare_kilauea_coast):
+// The boat of the tests on the Kilauea coast package (prep::test::prepare_kilauea_coast):
 // a 24 m Wigley hull at 6 m/s heading west on open water, 9.5 km east and 5.2 km south of the
 // anchor.
 
