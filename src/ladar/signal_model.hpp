@@ -89,8 +89,9 @@ struct FrameGeometry {
 // frame (SignalModel::frame_light).
 struct FrameLight {
   FrameGeometry geometry;
-  radiometry::SunPath sun;       // the sun's path down to a surface
-  double sky_daylight = 0.0;     // PassiveBackground::daylight_radiance of the sun on level ground at sea level
+  radiometry::SunPath sun;    // the sun's path down to a surface
+  double sky_daylight = 0.0;  // the sky's daylight (PassiveBackground::daylight_radiance) of
+                              // the sun on level ground at sea level
 };
 
 inline constexpr std::uint64_t kLadarNoiseStream = 0x6c616461722d6e6fULL;  // "ladar-no"

@@ -135,7 +135,7 @@ PeriodicNoise::PeriodicNoise(int period, std::uint64_t seed) : period_(period) {
   for (int iy = 0; iy < period; ++iy) {
     for (int ix = 0; ix < period; ++ix) {
       const double angle = gradient_angle(ix, iy, period, seed);
-      const std::size_t node = static_cast<std::size_t>(iy) * static_cast<std::size_t>(period) + static_cast<std::size_t>(ix);
+      const std::size_t node = static_cast<std::size_t>(iy * period + ix);
       cos_[node] = std::cos(angle);
       sin_[node] = std::sin(angle);
     }
@@ -144,8 +144,7 @@ PeriodicNoise::PeriodicNoise(int period, std::uint64_t seed) : period_(period) {
 
 double PeriodicNoise::operator()(double x, double y) const {
   return gradient_noise(x, y, [&](int ix, int iy, double dx, double dy) {
-    const std::size_t node = static_cast<std::size_t>(wrap(iy, period_)) * static_cast<std::size_t>(period_) +
-                             static_cast<std::size_t>(wrap(ix, period_));
+    const auto node = static_cast<std::size_t>(wrap(iy, period_) * period_ + wrap(ix, period_));
     return cos_[node] * dx + sin_[node] * dy;
   });
 }
