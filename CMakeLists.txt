@@ -17,6 +17,12 @@ option(LITTORAL_BUILD_TESTS "Build the test suite" ON)
 option(LITTORAL_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(LITTORAL_FUZZ "Build the libFuzzer targets (clang; fuzz/, scripts/fuzz.sh)" OFF)
 
+# Debug sections compressed (zlib) in objects and binaries: uncompressed, the test tree takes
+# 2.4 GB and the sanitized one more, and CI builds both on one disk. GDB, addr2line and the
+# sanitizers' symbolizer read them.
+add_compile_options($<$<CONFIG:Debug,RelWithDebInfo>:-gz>)
+add_link_options($<$<CONFIG:Debug,RelWithDebInfo>:-gz>)
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" /usr/share/cmake/geographiclib)
 include(LittoralModule)
 

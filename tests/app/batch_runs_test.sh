@@ -13,7 +13,7 @@
 #                one message naming the file and the frames kept, no partial frame
 # Usage: batch_runs_test.sh LITTORAL SOURCE_DIR WORK_DIR CASE   (run by CTest, one test per case)
 set -euo pipefail
-source "$(dirname "$0")/frame_set_checks.sh"   # same_files, no_temporaries, frames_complete
+source "$(dirname "$0")/frame_set_checks.sh"   # same_files, no_temporaries, frames_complete, passed
 littoral=$1 source_dir=$2 work=$3 case=$4
 scene="$source_dir/data/demo/lanjaron_flight.toml"
 export LITTORAL_CACHE_DIR="$work/../batch-cache"  # the prepared package, shared by the cases
@@ -104,10 +104,11 @@ disk-full)
       fail "the message does not name the file, the space and the frames kept: $(cat log.txt)"
     no_temporaries small/frames
     frames_complete small/frames
+    umount "$work/small" && trap - EXIT
   else
     echo "skipped the full tmpfs: mount -t tmpfs is not permitted here (the file-size limit was tested)"
   fi
   ;;
 *) fail "unknown case" ;;
 esac
-echo "ok: $case"
+passed

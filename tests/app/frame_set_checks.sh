@@ -1,6 +1,14 @@
 # Checks of a directory of rendered frames, sourced by the binary's shell tests (batch_runs_test.sh,
 # stream_faults_test.sh); each calls the sourcing script's fail().
 
+# The case passed: its frames (tens of MB a case) are removed unless LITTORAL_KEEP_TEST_OUTPUT is
+# set, so that a suite run twice over (plain and sanitized, as CI does) fits a small disk; a
+# failing case keeps them for a look.
+passed() {
+  echo "ok: $case"
+  [ -n "${LITTORAL_KEEP_TEST_OUTPUT:-}" ] || { cd / && rm -rf "$work"; }
+}
+
 # Every file of directory $1 is in $2 with the same bytes, and $2 has no other file.
 same_files() {
   local a=$1 b=$2 name

@@ -15,7 +15,7 @@
 #                  the GL tests under Xvfb)
 # Usage: stream_faults_test.sh LITTORAL SOURCE_DIR WORK_DIR CASE   (run by CTest, one test per case)
 set -euo pipefail
-source "$(dirname "$0")/frame_set_checks.sh"   # same_files, no_temporaries, frames_complete
+source "$(dirname "$0")/frame_set_checks.sh"   # same_files, no_temporaries, frames_complete, passed
 littoral=$1 source_dir=$2 work=$3 case=$4
 flight="$source_dir/data/demo/lanjaron_flight.toml"
 packages="$work/../stream-packages"   # the prepared package, shared by the cases
@@ -175,4 +175,5 @@ fly)
   ;;
 *) fail "unknown case" ;;
 esac
-echo "ok: $case"
+stop_nginx
+passed
