@@ -13,7 +13,7 @@ endforeach()
 configure_file(builtin_legends.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/builtin_legends.cpp" @ONLY)
 
 add_library(littoral_dataprep STATIC
-  components.cpp fractal_detail.cpp legend.cpp progress.cpp prep_grid.cpp prep_passes.cpp prep.cpp
+  components.cpp fractal_detail.cpp height_error.cpp legend.cpp progress.cpp prep_grid.cpp prep_passes.cpp prep.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/builtin_legends.cpp")
 add_library(littoral::dataprep ALIAS littoral_dataprep)
 target_include_directories(littoral_dataprep PUBLIC "${PROJECT_SOURCE_DIR}")

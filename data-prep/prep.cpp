@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/version.hpp"
+#include "data-prep/height_error.hpp"
 #include "data-prep/prep_passes.hpp"
 #include "package/manifest.hpp"
 
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <span>
 #include <fstream>
 #include <cmath>
 #include <ctime>
@@ -111,6 +113,48 @@ std::vector<package::LevelSize> level_sizes(const std::filesystem::path& cog, co
   return levels;
 }
 
+// Samples of level 0 for the levels' height errors: about a million, every few cells.
+constexpr std::int64_t kHeightErrorSamples = 1 << 20;
+
+// Row `row` of a band (or of one of its overviews) as float; throws naming the file.
+void read_row(GDALRasterBand& band, const std::filesystem::path& cog, int row, std::span<float> out) {
+  if (band.RasterIO(GF_Read, 0, row, band.GetXSize(), 1, out.data(), static_cast<int>(out.size()), 1,
+                    GDT_Float32, 0, 0) != CE_None) {
+    throw RuntimeFailure(cog.string() + ": reading row " + std::to_string(row) + " back failed");
+  }
+}
+
+// Each clipmap level's height error (height_error.hpp) from the written COGs.
+void add_height_errors(package::PackageManifest& manifest, const std::filesystem::path& elevation_cog,
+                       const Grid& grid) {
+  DatasetPtr dataset = terrain::detail::open_raster(elevation_cog.string());
+  DatasetPtr water = terrain::detail::open_raster(
+      (elevation_cog.parent_path() / package::layer_file(package::Layer::kWater)).string());
+  GDALRasterBand* band = dataset->GetRasterBand(1);
+  GDALRasterBand* mask = water->GetRasterBand(1);
+  const auto level_band = [&](int level) { return level == 0 ? band : band->GetOverview(level - 1); };
+  PyramidRows pyramid;
+  for (int l = 0; l <= band->GetOverviewCount(); ++l) {
+    pyramid.sizes.emplace_back(level_band(l)->GetXSize(), level_band(l)->GetYSize());
+  }
+  pyramid.elevation = [&](int level, int row, std::span<float> out) { read_row(*level_band(level), elevation_cog, row, out); };
+  pyramid.water = [&](int row, std::span<std::uint8_t> out) {
+    if (mask->RasterIO(GF_Read, 0, row, mask->GetXSize(), 1, out.data(), static_cast<int>(out.size()), 1,
+                       GDT_Byte, 0, 0) != CE_None) {
+      throw RuntimeFailure(elevation_cog.parent_path().string() + "/water.tif: reading row " +
+                           std::to_string(row) + " back failed");
+    }
+  };
+  const int stride = sample_stride(grid.width, grid.height, kHeightErrorSamples);
+  const auto start = std::chrono::steady_clock::now();
+  manifest.height_errors = level_height_errors(pyramid, grid.spacing, height_error_levels(grid.width, grid.height), stride);
+  manifest.height_error_stride_px = stride;
+  manifest.height_error_slope_deg = median_slope_deg(pyramid, grid.spacing, stride);
+  log::info("prep: the height errors of {} clipmap levels from every {} cells, median slope {:.1f} degrees ({:.0f} ms)",
+            manifest.height_errors.size(), stride, manifest.height_error_slope_deg,
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+}
+
 std::string utc_now() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char text[32];
@@ -191,6 +235,7 @@ PrepReport make_report(const PrepOptions& options, const Grid& grid, const geo::
   manifest.vertical_datum = options.vertical_datum;
   manifest.geotransform = grid.geotransform();
   manifest.levels = level_sizes(elevation_cog, grid);
+  add_height_errors(manifest, elevation_cog, grid);
   manifest.has_classes = lcc != nullptr;
   if (legend) manifest.legend = legend->name;
   for (const package::Layer layer : package::kLayers) {

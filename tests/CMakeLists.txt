@@ -123,7 +123,8 @@ endforeach()
 # CTest runs each test in its own process: they take a lock so that two never run at once.
 littoral_test(dataprep_test LOCK dataprep SOURCES data-prep/components_test.cpp data-prep/legend_test.cpp
               data-prep/prep_fixtures.cpp data-prep/prep_test.cpp data-prep/prep_sources_test.cpp data-prep/prep_input_test.cpp
-              data-prep/package_reader_test.cpp data-prep/fractal_detail_test.cpp DEPENDS littoral::dataprep)
+              data-prep/package_reader_test.cpp data-prep/fractal_detail_test.cpp data-prep/height_error_test.cpp
+              DEPENDS littoral::dataprep)
 add_test(NAME LittoralBinary.PrepBuildsAPackageAndRefusesBadInput
          COMMAND ${CMAKE_COMMAND} -DLITTORAL=$<TARGET_FILE:littoral>
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/prep-binary

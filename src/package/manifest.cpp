@@ -40,6 +40,16 @@ nlohmann::json to_json(const PackageManifest& manifest) {
                       {"resolution_m", level.resolution_m}});
   }
   document["levels"] = levels;
+  if (!manifest.height_errors.empty()) {
+    nlohmann::json errors = nlohmann::json::array();
+    for (std::size_t i = 0; i < manifest.height_errors.size(); ++i) {
+      const LevelHeightError& e = manifest.height_errors[i];
+      errors.push_back({{"level", i}, {"cell_m", e.cell_m}, {"p95_m", e.p95_m}, {"rms_m", e.rms_m}, {"max_m", e.max_m},
+                        {"samples", e.samples}});
+    }
+    document["height_error"] = {{"stride_px", manifest.height_error_stride_px},
+                                {"slope_p50_deg", manifest.height_error_slope_deg}, {"levels", errors}};
+  }
   document["layers"]["classes"]["present"] = manifest.has_classes;
   if (manifest.has_classes) document["layers"]["classes"]["legend"] = manifest.legend;
   for (const Layer layer : kLayers) {
@@ -83,6 +93,20 @@ PackageManifest manifest_from_json(const nlohmann::json& document, const std::st
       if (!entry.contains("bytes")) continue;
       manifest.files[static_cast<std::size_t>(layer)] =
           FileRecord{entry.at("bytes").get<std::uint64_t>(), entry.at("sha256").get<std::string>()};
+    }
+    if (document.contains("height_error")) {
+      const auto& errors = document.at("height_error");
+      manifest.height_error_stride_px = errors.at("stride_px").get<int>();
+      manifest.height_error_slope_deg = errors.at("slope_p50_deg").get<double>();
+      for (const auto& e : errors.at("levels")) {
+        manifest.height_errors.push_back({e.at("cell_m").get<double>(), e.at("p95_m").get<double>(),
+                                          e.at("rms_m").get<double>(), e.at("max_m").get<double>(),
+                                          e.at("samples").get<std::int64_t>()});
+        const LevelHeightError& added = manifest.height_errors.back();
+        if (!(added.p95_m >= 0.0 && added.max_m >= added.p95_m)) {
+          throw DataError(source, "has a height_error level whose p95_m is negative or above its max_m");
+        }
+      }
     }
     manifest.document = document;
     return manifest;

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,16 @@ struct LevelSize {
   double resolution_m = 0.0;
 };
 
+// How far clipmap level l's surface (cells cell_m = level 0's times 2^l) stands from the
+// package's full-resolution one over its land cells (data-prep/height_error.hpp).
+struct LevelHeightError {
+  double cell_m = 0.0;
+  double p95_m = 0.0;
+  double rms_m = 0.0;
+  double max_m = 0.0;
+  std::int64_t samples = 0;
+};
+
 struct PackageManifest {
   GeodeticPosition anchor;
   std::string vertical_datum;                // "egm96" or "ellipsoid": what elevation is above
@@ -51,6 +62,11 @@ struct PackageManifest {
   // Each layer file's size and SHA-256 (layers.<name>.bytes, .sha256); empty in packages
   // prepared before the manifest carried them.
   std::array<std::optional<FileRecord>, 3> files{};
+  // Clipmap levels 0, 1, ... (height_error.levels); empty in packages prepared before the
+  // manifest carried them.
+  std::vector<LevelHeightError> height_errors;
+  int height_error_stride_px = 0;            // the samples' stride in level-0 cells
+  double height_error_slope_deg = 0.0;       // the samples' median slope (height_error.slope_p50_deg)
   nlohmann::json document;                   // the whole manifest as written
 };
 
