@@ -51,6 +51,7 @@ namespace {
 
 constexpr GeodeticPosition kAnchor{36.958, -3.459, 0.0};
 constexpr int kFootprintRays = 4;  // the footprint reference's rays a pixel, each way
+constexpr double kBudgetM = 0.5;   // the range-error budget of the budgeted rows (the scenes' default)
 
 // A view of the bench: its camera `above_ground_m` over the ground at the start looking north
 // at `pitch_deg`; the ladar's stands `ahead_m` south of its footprint, `above_ground_m` over the
@@ -202,7 +203,7 @@ class ClipmapBench {
       "package,altitude,renderer,n,levels,first_level,triangles,frame_ms,draw_ms,range_rms_m,"
       "range_max_m,over_1m_share,holes,height_rms_m,gpu_bytes,gpu_bytes_per_level,"
       "fp_mean_p50_m,fp_mean_p95_m,fp_mean_p99_m,fp_mean_over_1m,fp_nearest_p50_m,fp_nearest_p95_m,"
-      "fp_nearest_p99_m,fp_nearest_over_1m,footprint_ms,centre\n";
+      "fp_nearest_p99_m,fp_nearest_over_1m,footprint_ms,centre,point_p95_m,predicted_p95_m\n";
   static constexpr const char* kStaticColumns =
       "package,altitude,n,levels,frame_median_ms,frame_p99_ms,draw_ms,triangles,draw_unculled_ms,"
       "triangles_unculled,bare_draw_ms,bare_triangles,unculled_over_bare,frame_over_bare\n";
@@ -240,7 +241,7 @@ class ClipmapBench {
       return std::string(text);
     };
     char line[768];
-    std::snprintf(line, sizeof line, "%s,%s,reference,,,,%zu,%.2f,%.2f,0,0,0,0,%.4f,,,%s,%.1f,\n",
+    std::snprintf(line, sizeof line, "%s,%s,reference,,,,%zu,%.2f,%.2f,0,0,0,0,%.4f,,,%s,%.1f,,0,\n",
                   package.name.c_str(), pose.altitude->name, triangles, median(frame_ms),
                   median(draw_ms), height_rms_m(truth, view, *frame_, dem), footprint_columns(truth).c_str(),
                   footprint_ms);
@@ -251,10 +252,20 @@ class ClipmapBench {
     const bool focused = probe.last_update().on_footprint;
     for (const int n : sizes(*pose.altitude)) {
       const int cover = covering_levels(store, n, sensor_.max_range_m);
-      for (const auto& [levels, on_footprint] : {std::pair{std::max(1, cover - 2), true}, {cover, true}, {cover, false}}) {
+      // Fewer levels, all that cover the view, those on the viewer, and all with the scenes'
+      // default range-error budget (0.5 m).
+      struct Case {
+        int levels;
+        bool on_footprint;
+        double budget_m;
+      };
+      for (const Case& c : {Case{std::max(1, cover - 2), true, 0.0}, Case{cover, true, 0.0}, Case{cover, false, 0.0},
+                            Case{cover, true, kBudgetM}}) {
+        const auto [levels, on_footprint, budget_m] = c;
         if (!on_footprint && !focused) continue;
         render::ClipmapRenderer clipmap(package.package, *frame_, n, levels, false);
         clipmap.set_footprint_focus(on_footprint);
+        clipmap.set_range_error_budget(budget_m);
         output::FrameImages images;
         frame_ms.clear();
         draw_ms.clear();
@@ -266,12 +277,14 @@ class ClipmapBench {
         }
         const RangeError e = range_error(truth, images);
         const render::ClipmapRenderer::GpuMemory memory = clipmap.gpu_memory();
-        std::snprintf(line, sizeof line, "%s,%s,%s,%d,%d,%d,%zu,%.2f,%.2f,%.4f,%.3f,%.5f,%zu,%.4f,%zu,%zu,%s,,%s\n",
-                      package.name.c_str(), pose.altitude->name, on_footprint ? "clipmap" : "clipmap_viewer", n, levels,
+        std::snprintf(line, sizeof line, "%s,%s,%s,%d,%d,%d,%zu,%.2f,%.2f,%.4f,%.3f,%.5f,%zu,%.4f,%zu,%zu,%s,,%s,%.4f,%s\n",
+                      package.name.c_str(), pose.altitude->name,
+                      budget_m > 0.0 ? "clipmap_budget" : on_footprint ? "clipmap" : "clipmap_viewer", n, levels,
                       clipmap.last_timings().first_level, clipmap.last_timings().triangles,
                       median(frame_ms), median(draw_ms), e.rms_m, e.max_m, e.over_1m_share, e.holes,
                       height_rms_m(images, view, *frame_, dem), memory.total(), memory.level_texture_bytes,
-                      footprint_columns(images).c_str(), centre(clipmap));
+                      footprint_columns(images).c_str(), centre(clipmap),
+                      error_percentiles(truth.range_m, images.range_m).p95_m, predicted(clipmap).c_str());
         error_ << line;
         log::info("bench {} {} n={} L={}: {:.2f} ms, range RMS {:.3f} m", package.name,
                   pose.altitude->name, n, levels, median(frame_ms), e.rms_m);
@@ -280,6 +293,15 @@ class ClipmapBench {
       supersampled(package, pose, n, cover, true, fine_view, footprint);
       if (focused) supersampled(package, pose, n, cover, false, fine_view, footprint);
     }
+  }
+
+  // The level set's predicted p95 range error (clipmap/range_error.hpp), empty if none.
+  static std::string predicted(const render::ClipmapRenderer& clipmap) {
+    const double p = clipmap.last_update().range_error_m;
+    if (std::isnan(p)) return "";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4f", p);
+    return text;
   }
 
   static const char* centre(const render::ClipmapRenderer& clipmap) {
@@ -304,12 +326,12 @@ class ClipmapBench {
     const ErrorPercentiles nearest = error_percentiles(footprint.nearest_m, seen.nearest_m);
     char line[768];
     std::snprintf(line, sizeof line,
-                  "%s,%s,clipmap_x%d%s,%d,%d,%d,%zu,%.2f,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,,%s\n",
+                  "%s,%s,clipmap_x%d%s,%d,%d,%d,%zu,%.2f,,,,,,,,,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.5f,,%s,,%s\n",
                   package.name.c_str(), pose.altitude->name, kFootprintRays * kFootprintRays,
                   on_footprint ? "" : "_viewer", n, levels,
                   clipmap.last_timings().first_level, clipmap.last_timings().triangles, median(frame_ms),
                   mean.p50_m, mean.p95_m, mean.p99_m, mean.over_1m_share, nearest.p50_m, nearest.p95_m,
-                  nearest.p99_m, nearest.over_1m_share, centre(clipmap));
+                  nearest.p99_m, nearest.over_1m_share, centre(clipmap), predicted(clipmap).c_str());
     error_ << line;
   }
 

@@ -17,21 +17,16 @@ namespace {
 constexpr int kImageSamples = 9;  // rays a side of the image grid, its edges included
 constexpr int kCandidates = 32;   // centres tried along the segment, beyond the viewer's
 
-struct Hit {
-  glm::dvec3 point;
-  double range_m;
-};
-
-std::optional<Hit> hit_plane(const glm::dvec3& origin, const glm::dvec3& direction, double up_m,
-                             double max_range_m) {
+std::optional<SightHit> hit_plane(const glm::dvec3& origin, const glm::dvec3& direction, double up_m,
+                                  double max_range_m) {
   if (direction.z >= 0.0) return std::nullopt;
   const double t = (up_m - origin.z) / direction.z;
   if (t <= 0.0 || t > max_range_m) return std::nullopt;
-  return Hit{origin + t * direction, t};
+  return SightHit{origin + t * direction, t, -direction.z / glm::length(direction)};
 }
 
 // The first point along the ray below the surface, in steps, then bisected to a millimetre.
-std::optional<Hit> march(const glm::dvec3& origin, const glm::dvec3& direction,
+std::optional<glm::dvec3> march(const glm::dvec3& origin, const glm::dvec3& direction,
                          const SurfaceUp& surface, double max_range_m, double step_m) {
   const auto below = [&](double t) {
     const glm::dvec3 p = origin + t * direction;
@@ -46,7 +41,7 @@ std::optional<Hit> march(const glm::dvec3& origin, const glm::dvec3& direction,
         const double mid = 0.5 * (above + under);
         (below(mid) ? under : above) = mid;
       }
-      return Hit{origin + under * direction, under};
+      return origin + under * direction;
     }
     if (t >= max_range_m) return std::nullopt;
     above = t;
@@ -54,10 +49,10 @@ std::optional<Hit> march(const glm::dvec3& origin, const glm::dvec3& direction,
 }
 
 // max over the hits of |p - c|_inf / r(p), on the plane.
-double worst_ratio(const std::vector<Hit>& hits, const glm::dvec3& centre) {
+double worst_ratio(const std::vector<SightHit>& hits, const glm::dvec3& centre) {
   double worst = 0.0;
-  for (const Hit& h : hits) {
-    const double d = std::max(std::abs(h.point.x - centre.x), std::abs(h.point.y - centre.y));
+  for (const SightHit& h : hits) {
+    const double d = std::max(std::abs(h.point_enu.x - centre.x), std::abs(h.point_enu.y - centre.y));
     worst = std::max(worst, d / h.range_m);
   }
   return worst;
@@ -65,32 +60,45 @@ double worst_ratio(const std::vector<Hit>& hits, const glm::dvec3& centre) {
 
 }  // namespace
 
-LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,
-                       const SurfaceUp& surface, double max_range_m, double step_m, bool was_on_footprint) {
+Sight sensor_sight(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose, const SurfaceUp& surface,
+                   double max_range_m, double step_m) {
   LITTORAL_CHECK(step_m > 0.0, "a positive step along the axis");
   const glm::dvec3& camera = pose.position_enu;
-  LevelFocus focus;
-  focus.centre_enu = {camera.x, camera.y, surface(camera.x, camera.y)};
-  focus.range_m = std::abs(camera.z - focus.centre_enu.z);
-  const std::optional<Hit> axis = march(camera, pose.forward(), surface, max_range_m, step_m);
-  if (!axis) return focus;
-  const double surface_up_m = axis->point.z;
+  Sight sight;
+  const std::optional<glm::dvec3> axis = march(camera, pose.forward(), surface, max_range_m, step_m);
+  if (!axis) return sight;
+  sight.axis = true;
+  sight.axis_hit_enu = *axis;
   const geo::PixelRays rays(intrinsics, pose);
-  std::vector<Hit> hits;
   for (int j = 0; j < kImageSamples; ++j) {
     for (int i = 0; i < kImageSamples; ++i) {
       const glm::dvec2 uv{intrinsics.width_px * i / (kImageSamples - 1.0),
                           intrinsics.height_px * j / (kImageSamples - 1.0)};
-      if (const auto hit = hit_plane(camera, rays(uv), surface_up_m, max_range_m))
-        hits.push_back(*hit);
+      if (const auto hit = hit_plane(camera, rays(uv), axis->z, max_range_m)) sight.hits.push_back(*hit);
     }
   }
+  return sight;
+}
+
+LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,
+                       const SurfaceUp& surface, double max_range_m, double step_m, bool was_on_footprint) {
+  return level_focus(sensor_sight(intrinsics, pose, surface, max_range_m, step_m), pose, surface, was_on_footprint);
+}
+
+LevelFocus level_focus(const Sight& sight, const geo::SensorPose& pose, const SurfaceUp& surface,
+                       bool was_on_footprint) {
+  const glm::dvec3& camera = pose.position_enu;
+  LevelFocus focus;
+  focus.centre_enu = {camera.x, camera.y, surface(camera.x, camera.y)};
+  focus.range_m = std::abs(camera.z - focus.centre_enu.z);
+  if (!sight.axis) return focus;
+  const std::vector<SightHit>& hits = sight.hits;
   const double at_viewer = worst_ratio(hits, focus.centre_enu);
   double best = at_viewer;
   glm::dvec3 best_centre = focus.centre_enu;
   for (int k = 1; k <= kCandidates; ++k) {
     const glm::dvec3 c =
-        glm::mix(focus.centre_enu, axis->point, k / static_cast<double>(kCandidates));
+        glm::mix(focus.centre_enu, sight.axis_hit_enu, k / static_cast<double>(kCandidates));
     const double ratio = worst_ratio(hits, c);
     if (ratio < best) {
       best = ratio;

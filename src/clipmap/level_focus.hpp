@@ -21,6 +21,7 @@
 #include <glm/vec3.hpp>
 
 #include <functional>
+#include <vector>
 
 namespace littoral::clipmap {
 
@@ -39,12 +40,35 @@ struct LevelFocus {
 // The surface the sensor looks at: its ENU up at ENU (x, y).
 using SurfaceUp = std::function<double(double x_m, double y_m)>;
 
-// The centre of the levels for a sensor with `intrinsics` at `pose` over `surface`, seeing to
-// `max_range_m`; the axis is marched in steps of `step_m` (the surface's own cells: a ridge
-// narrower than a step may be stepped over) and its hit refined by bisection. Looking above
-// the horizon (no axis hit within reach), the levels stay on the viewer. `was_on_footprint`:
-// whether the sensor's levels were on its footprint at its last frame (the gain they need to
-// be there is then kFocusKeepGain rather than kFocusMinGain).
+// Where a sensor looks: its view axis marched to the surface (`axis`: whether it met it within
+// reach), and the rays through a 9 x 9 grid of its image (edges included) met with the level
+// plane through the axis's hit, ENU, each with its range and the sine of its angle below the
+// horizontal (the grazing angle on that plane).
+struct SightHit {
+  glm::dvec3 point_enu{0.0};
+  double range_m = 0.0;
+  double sin_grazing = 1.0;
+};
+struct Sight {
+  bool axis = false;
+  glm::dvec3 axis_hit_enu{0.0};
+  std::vector<SightHit> hits;
+};
+
+// The sight of a sensor with `intrinsics` at `pose` over `surface`, seeing to `max_range_m`;
+// the axis is marched in steps of `step_m` (the surface's own cells: a ridge narrower than a
+// step may be stepped over) and its hit refined by bisection. Looking above the horizon (no
+// axis hit within reach), no hits.
+Sight sensor_sight(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose, const SurfaceUp& surface,
+                   double max_range_m, double step_m);
+
+// The centre of the levels for a sensor at `pose` with `sight` over `surface`. Without an axis
+// hit (looking above the horizon), the levels stay on the viewer. `was_on_footprint`: whether
+// the sensor's levels were on its footprint at its last frame (the gain they need to be there
+// is then kFocusKeepGain rather than kFocusMinGain).
+LevelFocus level_focus(const Sight& sight, const geo::SensorPose& pose, const SurfaceUp& surface,
+                       bool was_on_footprint = false);
+// The same with the sight worked out here (sensor_sight()).
 LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,
                        const SurfaceUp& surface, double max_range_m, double step_m,
                        bool was_on_footprint = false);

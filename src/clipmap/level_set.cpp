@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 namespace littoral::clipmap {
 namespace {
@@ -45,7 +46,22 @@ LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame
   LITTORAL_CHECK(!options.water || options.levels >= options.water_finer + options.land_levels,
                  "the water's levels hold the land's");
   LITTORAL_CHECK(options.water || options.water_finer == 0, "finer levels only for the water");
-  if (options.land_levels > 0) land_ = std::make_unique<LevelStore>(package, frame, land_layout_);
+  if (options.land_levels > 0) {
+    land_ = std::make_unique<LevelStore>(package, frame, land_layout_);
+    land_errors_.n = options.n;
+    land_errors_.cell_m = land_->cell_size_m(0);
+    const package::PackageManifest& manifest = package.manifest();
+    for (const package::LevelHeightError& e : manifest.height_errors) {
+      land_errors_.height_error_m.push_back(e.p95_m);
+      land_errors_.height_error_max_m.push_back(e.max_m);
+    }
+    land_errors_.slope_rad = manifest.height_error_slope_deg * std::numbers::pi / 180.0;
+    // The level-0 grid's extent, map frame (the geotransform's x_min, dx, 0, y_max, 0, -dy).
+    const std::array<double, 6>& g = manifest.geotransform;
+    const package::LevelSize& level0 = manifest.levels.front();
+    land_errors_.data_min = {g[0], g[3] + level0.height_px * g[5]};
+    land_errors_.data_max = {g[0] + level0.width_px * g[1], g[3]};
+  }
   if (options.water) {
     water_ = std::make_unique<LevelStore>(package, frame, layout_, StoreLayer::kWater,
                                           -options.water_finer);
@@ -105,26 +121,42 @@ double LevelSet::surface_height_m(double x_m, double y_m) {
   return std::isnan(ground) ? sea : std::max(ground, sea);
 }
 
-const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, double pixel_rad) {
+const LevelSetUpdate& LevelSet::update(double x_m, double y_m, double height_m, double pixel_rad,
+                                       std::span<const SightPoint> sight) {
   // Signed over land alone (as Losasso & Hoppe's height); either side of the sea surface.
   const double surface = surface_height_m(x_m, y_m);
-  return update_levels(x_m, y_m, water_ ? std::abs(height_m - surface) : height_m - surface, pixel_rad);
+  return update_levels(x_m, y_m, water_ ? std::abs(height_m - surface) : height_m - surface, pixel_rad, sight);
 }
 
-const LevelSetUpdate& LevelSet::update_on_footprint(double x_m, double y_m, double range_m, double pixel_rad) {
-  const LevelSetUpdate& u = update_levels(x_m, y_m, range_m, pixel_rad);
+const LevelSetUpdate& LevelSet::update_on_footprint(double x_m, double y_m, double range_m, double pixel_rad,
+                                                    std::span<const SightPoint> sight) {
+  const LevelSetUpdate& u = update_levels(x_m, y_m, range_m, pixel_rad, sight);
   update_.on_footprint = true;
   return u;
 }
 
-const LevelSetUpdate& LevelSet::update_levels(double x_m, double y_m, double above_m, double pixel_rad) {
+int LevelSet::land_first_by_budget(int by_height, std::span<const SightPoint> sight, LevelSetUpdate& u) const {
+  if (!land_errors_.known() || sight.empty()) return by_height;
+  const int last = land_layout_.level_count() - 1;
+  int first = by_height;
+  if (options_.range_error_m > 0.0) {
+    first = coarsest_first_within(options_.range_error_m, sight, u.centre_map, by_height, last, land_errors_);
+  }
+  u.land_by_budget = first - by_height;
+  u.range_error_m = predicted_range_error_m(sight, u.centre_map, first, last, land_errors_);
+  return first;
+}
+
+const LevelSetUpdate& LevelSet::update_levels(double x_m, double y_m, double above_m, double pixel_rad,
+                                              std::span<const SightPoint> sight) {
   const auto start = std::chrono::steady_clock::now();
   update_ = LevelSetUpdate{};
   LevelSetUpdate& u = update_;
   u.centre_map = {x_m, y_m};
   u.first = first_drawn_level(options_.drop, layout_, water_ ? *water_ : *land_, above_m, pixel_rad);
   const int land_by_height =
-      land_ ? std::clamp(u.first - land_offset(), 0, land_layout_.level_count() - 1) : 0;
+      land_ ? land_first_by_budget(std::clamp(u.first - land_offset(), 0, land_layout_.level_count() - 1), sight, u)
+            : 0;
   // The sea's waves need vertices finer than the pixels of a high sensor may: the coarsest
   // level whose cells carry them, if finer than the drop rule's.
   int water_first = u.first;

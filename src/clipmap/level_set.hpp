@@ -16,15 +16,18 @@
 #include "clipmap/layout.hpp"
 #include "clipmap/level_drop.hpp"
 #include "clipmap/level_store.hpp"
+#include "clipmap/range_error.hpp"
 #include "clipmap/streamer.hpp"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
 #include <chrono>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 
 namespace littoral::clipmap {
@@ -46,6 +49,10 @@ struct LevelSetOptions {
   // The levels centred on a sensor's footprint where that serves its pixels better than the
   // viewer (level_focus.hpp; the caller decides with level_focus()); false: always the viewer.
   bool footprint_focus = true;
+  // The range-error budget (range_error.hpp), metres: finer land levels are dropped while the
+  // predicted p95 range error of the sensor's sight lines stays within it (0: the drop rule
+  // alone). Needs the package's height errors (prep records them).
+  double range_error_m = 0.0;
 };
 
 // The finest level to draw for a sensor `height_m` above the surface under it whose pixels
@@ -63,6 +70,10 @@ struct LevelSetUpdate {
   StreamUpdate land, water;    // uploads, bytes
   // Streaming: a level's data had not arrived, and a coarser one is drawn in its place.
   bool land_lowered = false, water_lowered = false;
+  // The predicted p95 range error of the land levels drawn at the sensor's sight lines
+  // (range_error.hpp); NaN without sight lines or without the package's height errors.
+  double range_error_m = std::numeric_limits<double>::quiet_NaN();
+  int land_by_budget = 0;      // land levels the budget dropped beyond the height rule's
   double data_ms = 0.0;  // CPU: both layers' level data read (or taken from the streamer)
   bool detail_lowered() const { return land_lowered || water_lowered; }
 };
@@ -79,6 +90,7 @@ class LevelSet {
   void set_level_drop(LevelDrop rule) { options_.drop = rule; }
   void set_culling(bool on) { options_.culling = on; }
   void set_footprint_focus(bool on) { options_.footprint_focus = on; }
+  void set_range_error_budget(double metres) { options_.range_error_m = metres; }
   const LevelSetOptions& options() const { return options_; }
 
   const ClipmapLayout& layout() const { return layout_; }
@@ -98,11 +110,17 @@ class LevelSet {
   // subtend `pixel_rad`: one snap, one level decision (the height above the surface under the
   // viewer: the land's, or the sea level where the sea lies above it), every layer's texels.
   // The update is kept (last_update()) until the next: the passes upload from it.
-  const LevelSetUpdate& update(double x_m, double y_m, double height_m, double pixel_rad);
+  // `sight`: the sensor's sight lines on the surface (map frame), for the range-error budget
+  // and prediction (range_error.hpp); none: neither.
+  const LevelSetUpdate& update(double x_m, double y_m, double height_m, double pixel_rad,
+                               std::span<const SightPoint> sight = {});
   // The same with the levels centred on a point of the sensor's footprint at map (x, y),
   // `range_m` from the sensor (level_focus.hpp): the level decision takes that range for the
   // height above the surface.
-  const LevelSetUpdate& update_on_footprint(double x_m, double y_m, double range_m, double pixel_rad);
+  const LevelSetUpdate& update_on_footprint(double x_m, double y_m, double range_m, double pixel_rad,
+                                            std::span<const SightPoint> sight = {});
+  // The land levels' height errors for the prediction (empty: the package records none).
+  const LandErrorModel& land_errors() const { return land_errors_; }
   const LevelSetUpdate& last_update() const { return update_; }
 
   // The height above the ellipsoid of the surface at map (x, y): the land's coarsest level at
@@ -123,7 +141,10 @@ class LevelSet {
               int level, const LevelLayout& laid_out, const Region& region) const;
 
  private:
-  const LevelSetUpdate& update_levels(double x_m, double y_m, double above_m, double pixel_rad);
+  const LevelSetUpdate& update_levels(double x_m, double y_m, double above_m, double pixel_rad,
+                                      std::span<const SightPoint> sight);
+  // The land's finest level from the height rule's, by the budget; the prediction into `u`.
+  int land_first_by_budget(int by_height, std::span<const SightPoint> sight, LevelSetUpdate& u) const;
   double ground_at_node(std::pair<std::int64_t, std::int64_t> node);
   // The layer's bounds on unified level `level` merged with the coarser one where it blends.
   DeltaBounds bounds(Layer layer, int level) const;
@@ -136,6 +157,7 @@ class LevelSet {
   std::unique_ptr<LevelStore> land_;
   std::unique_ptr<LevelStore> water_;
   std::unique_ptr<LevelStreamer> streamer_;  // its layers: the land's (if any), then the water's
+  LandErrorModel land_errors_;
   // The ground's memo: coarsest-level nodes already read (a handful a flight: the viewer's and
   // its footprint's), the last height read.
   std::map<std::pair<std::int64_t, std::int64_t>, double> grounds_;

@@ -4,6 +4,7 @@
 #include "core/log.hpp"
 
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 namespace littoral::render {
@@ -16,23 +17,34 @@ int positive_mod(std::int64_t value, int modulus) {
 
 constexpr double kEarthRadiusM = 6.371e6;
 
+// ENU (x, y) about the camera to the map frame: the affine map that matches the exact one at
+// the camera and 1 km east and north of it (0.1 m off at 20 km).
+struct EnuToMap {
+  EnuToMap(const geo::SceneFrame& frame, const glm::dvec3& camera_enu) : camera(camera_enu) {
+    const auto map_of = [&](double dx, double dy) {
+      const LocalPosition m = frame.to_local(frame.enu_to_geodetic(camera + glm::dvec3{dx, dy, 0.0}));
+      return glm::dvec2{m.x_m, m.y_m};
+    };
+    origin = map_of(0.0, 0.0);
+    east = (map_of(1000.0, 0.0) - origin) / 1000.0;
+    north = (map_of(0.0, 1000.0) - origin) / 1000.0;
+  }
+  glm::dvec2 operator()(double x, double y) const {
+    return origin + (x - camera.x) * east + (y - camera.y) * north;
+  }
+  glm::dvec3 camera;
+  glm::dvec2 origin{0.0}, east{0.0}, north{0.0};
+};
+
 // The level set's surface for the focus's march, in the camera's ENU: ENU (x, y) taken to the
-// map frame by the affine map that matches the exact one at the camera and 1 km east and north
-// of it (0.1 m off at 20 km), and a height above the ellipsoid to ENU up by the Earth's
-// curvature about the anchor, with the camera's own pair for the datum.
-clipmap::SurfaceUp surface_up(clipmap::LevelSet& levels, const geo::SceneFrame& frame, const SensorView& view) {
+// map frame (EnuToMap), and a height above the ellipsoid to ENU up by the Earth's curvature
+// about the anchor, with the camera's own pair for the datum.
+clipmap::SurfaceUp surface_up(clipmap::LevelSet& levels, const EnuToMap& to_map, const SensorView& view) {
   const glm::dvec3 c = view.pose.position_enu;
-  const auto map_of = [&](double dx, double dy) {
-    const LocalPosition m = frame.to_local(frame.enu_to_geodetic(c + glm::dvec3{dx, dy, 0.0}));
-    return glm::dvec2{m.x_m, m.y_m};
-  };
-  const glm::dvec2 origin = map_of(0.0, 0.0);
-  const glm::dvec2 east = (map_of(1000.0, 0.0) - origin) / 1000.0;
-  const glm::dvec2 north = (map_of(0.0, 1000.0) - origin) / 1000.0;
   const auto drop = [](double x, double y) { return (x * x + y * y) / (2.0 * kEarthRadiusM); };
   const double datum = view.pose.geodetic.height_m - c.z - drop(c.x, c.y);
-  return [&levels, c, origin, east, north, datum, drop](double x, double y) {
-    const glm::dvec2 m = origin + (x - c.x) * east + (y - c.y) * north;
+  return [&levels, to_map, datum, drop](double x, double y) {
+    const glm::dvec2 m = to_map(x, y);
     return levels.surface_height_m(m.x, m.y) - datum - drop(x, y);
   };
 }
@@ -49,21 +61,33 @@ LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& fra
   const LocalPosition map = frame.to_local(frame.enu_to_geodetic(view.pose.position_enu));
   const double pixel_rad = view.intrinsics.fov_x_deg * std::numbers::pi / 180.0 /
                            static_cast<double>(view.intrinsics.width_px);
-  const LevelsCentre on_viewer{false, map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad};
-  if (!levels.options().footprint_focus) return on_viewer;
-  const clipmap::LevelFocus focus = clipmap::level_focus(view.intrinsics, view.pose, surface_up(levels, frame, view),
-                                                         view.max_range_m, focus_step_m(levels, view),
-                                                         was_on_footprint);
-  if (!focus.on_footprint) return on_viewer;
-  const LocalPosition centre = frame.to_local(frame.enu_to_geodetic(focus.centre_enu));
+  LevelsCentre centre{false, map.x_m, map.y_m, view.pose.geodetic.height_m, pixel_rad, {}};
+  const bool focus = levels.options().footprint_focus;
+  const bool predict = levels.has_land() && levels.land_errors().known();
+  if (!focus && !predict) return centre;
+  const EnuToMap to_map(frame, view.pose.position_enu);
+  const clipmap::SurfaceUp surface = surface_up(levels, to_map, view);
+  const clipmap::Sight sight =
+      clipmap::sensor_sight(view.intrinsics, view.pose, surface, view.max_range_m, focus_step_m(levels, view));
+  if (predict) {
+    for (const clipmap::SightHit& hit : sight.hits) {
+      centre.sight.push_back({to_map(hit.point_enu.x, hit.point_enu.y), hit.sin_grazing});
+    }
+  }
+  if (!focus) return centre;
+  const clipmap::LevelFocus f = clipmap::level_focus(sight, view.pose, surface, was_on_footprint);
+  if (!f.on_footprint) return centre;
+  const LocalPosition at = frame.to_local(frame.enu_to_geodetic(f.centre_enu));
   log::debug("levels centred on the footprint at map ({:.0f}, {:.0f}), {:.0f} m away (gain {:.2f})",
-             centre.x_m, centre.y_m, focus.range_m, focus.gain);
-  return {true, centre.x_m, centre.y_m, focus.range_m, pixel_rad};
+             at.x_m, at.y_m, f.range_m, f.gain);
+  centre.on_footprint = true;
+  std::tie(centre.x_m, centre.y_m, centre.height_m) = std::tuple{at.x_m, at.y_m, f.range_m};
+  return centre;
 }
 
 const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const LevelsCentre& c) {
-  return c.on_footprint ? levels.update_on_footprint(c.x_m, c.y_m, c.height_m, c.pixel_rad)
-                        : levels.update(c.x_m, c.y_m, c.height_m, c.pixel_rad);
+  return c.on_footprint ? levels.update_on_footprint(c.x_m, c.y_m, c.height_m, c.pixel_rad, c.sight)
+                        : levels.update(c.x_m, c.y_m, c.height_m, c.pixel_rad, c.sight);
 }
 
 const clipmap::LevelSetUpdate& update_levels(clipmap::LevelSet& levels, const geo::SceneFrame& frame,

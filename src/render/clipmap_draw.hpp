@@ -18,6 +18,7 @@
 #include <functional>
 #include <map>
 #include <utility>
+#include <vector>
 
 namespace littoral::render {
 
@@ -35,6 +36,9 @@ struct LevelsCentre {
   double x_m = 0.0, y_m = 0.0;  // map frame
   double height_m = 0.0;        // the viewer's above the ellipsoid; on the footprint, the range
   double pixel_rad = 0.0;
+  // The sensor's sight lines on the surface (clipmap/level_focus.hpp), map frame, for the
+  // range-error prediction and budget (clipmap/range_error.hpp); empty looking above the horizon.
+  std::vector<clipmap::SightPoint> sight;
 };
 // `was_on_footprint`: where the view's sensor had its levels at its last frame (the threshold's
 // hysteresis, clipmap/level_focus.hpp).

@@ -21,6 +21,8 @@ void add_land_stats(const LandStats& land, const clipmap::LevelSetUpdate& update
   timings.first_level = land.first_level;
   timings.level_data_ms = update.data_ms;
   timings.on_footprint = update.on_footprint;
+  timings.range_error_m = update.range_error_m;
+  timings.land_by_budget = update.land_by_budget;
   timings.upload_bytes = land.upload_bytes;
   timings.texels_uploaded = land.texels_uploaded;
   timings.detail_lowered = update.land_lowered;

@@ -18,6 +18,7 @@
 #include "render/view.hpp"
 #include "render/water_pass.hpp"
 
+#include <limits>
 #include <optional>
 
 namespace littoral::render {
@@ -37,6 +38,11 @@ struct ClipmapTimings {
   std::size_t regions_culled = 0;  // outside the view frustum
   int first_level = 0;             // the finest land level drawn (height rule, then streaming)
   bool on_footprint = false;       // the levels centred on the sensor's footprint, not on it
+  double first_level_cell_m = 0.0; // that level's cells
+  // The land levels' predicted p95 range error at the sensor's sight lines (NaN: not
+  // predicted), and the levels the range-error budget dropped (clipmap/range_error.hpp).
+  double range_error_m = std::numeric_limits<double>::quiet_NaN();
+  int land_by_budget = 0;
   WaterTimings water;              // the water pass's part (in update_ms, draw_ms, triangles)
   double total_ms() const { return update_ms + draw_ms + read_back_ms; }
 };
@@ -49,6 +55,8 @@ class ClipmapRenderer {
   // Per-region frustum culling (clipmap/culling.hpp); on by default.
   void set_culling(bool on) { levels_.set_culling(on); }
   void set_footprint_focus(bool on) { levels_.set_footprint_focus(on); }
+  // The range-error budget (clipmap/range_error.hpp); 0 (the default here): the drop rule alone.
+  void set_range_error_budget(double metres) { levels_.set_range_error_budget(metres); }
   // Blends the land cover's tileable regions across class boundaries from now on.
   void enable_splatting(const SplatOptions& options) { land_.enable_splatting(options); }
   bool splatting() const { return land_.splatting(); }

@@ -51,6 +51,7 @@ clipmap::LevelSetOptions level_set_options(const world::World& world) {
   o.sea_beyond_data = world.scene().ocean ? world.scene().ocean->sea_beyond_data : true;
   o.drop = plan.levels.drop;
   o.footprint_focus = plan.levels.centre_auto;
+  o.range_error_m = plan.levels.range_error_m;
   if (world.ocean()) {
     o.water_reach_m = water_culling_reach_m(*world.ocean());
     o.water_relief_cell_m = ocean::peak_wavelength(world.ocean()->config().sea) / kPeakWavelengthCells;
@@ -194,7 +195,10 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   output::FrameImages images = draw_frame(targets_, passes, view, lighting_, with_visual_, drawn);
   c.draw_ms = drawn.draw_ms;
   c.read_back_ms = drawn.read_back_ms;
-  if (land) add_land_stats(land->last_stats(), set->last_update(), c);
+  if (land) {
+    add_land_stats(land->last_stats(), set->last_update(), c);
+    c.first_level_cell_m = set->land_store().cell_size_m(c.first_level);
+  }
   if (set) {
     c.level_data_ms = set->last_update().data_ms;
     c.on_footprint = set->last_update().on_footprint;
@@ -363,7 +367,13 @@ std::vector<SensorFrame> FrameRenderer::render_all(int frame_index) {
 }
 
 world::FrameRecord FrameRenderer::frame_record(const SensorFrame& frame) const {
-  return {&frame.posed, frame.frame, frame.pose, &frame.images, record_, frame.ladar};
+  world::FrameRecord record{&frame.posed, frame.frame, frame.pose, &frame.images, record_, frame.ladar, {}};
+  if (clipmap_land_) {
+    const ClipmapTimings& c = frame.clipmap;
+    record.levels = world::LevelsRecord{c.first_level, c.first_level_cell_m, c.on_footprint,
+                                        plan_->levels.range_error_m, c.range_error_m, c.land_by_budget};
+  }
+  return record;
 }
 
 }  // namespace littoral::render

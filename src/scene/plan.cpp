@@ -139,6 +139,7 @@ void plan_levels(const Scene& scene, const std::optional<PackageFacts>& package,
   l.n = render.clipmap_n;
   l.drop = render.clipmap_level_drop;
   l.centre_auto = render.clipmap_centre_auto;
+  l.range_error_m = render.range_error_m;
   l.upload_budget_kib = render.clipmap_upload_budget_kib;
   l.io_threads = render.clipmap_io_threads;
   if (!clipmap && !plan.ocean.decision.in) {
@@ -177,8 +178,9 @@ void plan_levels(const Scene& scene, const std::optional<PackageFacts>& package,
                       : ", the land the reference mesh's");
   }
   l.decision = {true, "n = " + std::to_string(l.n) + ", " + layers + ", level drop rule " +
-                          clipmap::to_string(l.drop) + ", " +
-                          (l.centre_auto ? "centred on each sensor or its footprint, "
+                          clipmap::to_string(l.drop) +
+                          (l.range_error_m > 0.0 ? " within a range-error budget of " + format_metres(l.range_error_m) : "") +
+                          ", " + (l.centre_auto ? "centred on each sensor or its footprint, "
                                          : "centred on each sensor, ") +
                           (l.streaming.in ? "streamed by " + std::to_string(l.io_threads) +
                                                 " I/O threads within " +
@@ -496,6 +498,7 @@ nlohmann::json plan_json(const Plan& plan) {
                  {"water_finer", plan.levels.water_finer},
                  {"level_drop", clipmap::to_string(plan.levels.drop)},
                  {"centre", plan.levels.centre_auto ? "auto" : "viewer"},
+                 {"range_error_m", plan.levels.range_error_m},
                  {"streaming", plan.levels.streaming.in}};
   json sensors = json::array();
   for (const SensorPlan& s : plan.sensors) {

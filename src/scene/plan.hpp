@@ -64,6 +64,7 @@ struct LevelSetPlan {
   std::optional<int> levels;       // in all
   clipmap::LevelDrop drop = clipmap::LevelDrop::kPixel;
   bool centre_auto = true;  // render.clipmap_centre: on the footprint where it serves better
+  double range_error_m = 0.0;  // render.range_error_m (0: the drop rule alone)
   Decision streaming;
   int upload_budget_kib = 0;
   int io_threads = 0;

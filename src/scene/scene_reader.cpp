@@ -359,6 +359,7 @@ RenderConfig read_render(TomlTableReader& root) {
       static_cast<LevelDrop>(table->choice("clipmap_level_drop", kLevelDropNames, 1));
   constexpr std::array<std::string_view, 2> kCentres{"auto", "viewer"};
   render.clipmap_centre_auto = table->choice("clipmap_centre", kCentres, 0) == 0;
+  render.range_error_m = table->number_or("range_error_m", 0.5, {0.0, 1.0e4, "metres"});
   if (table->has("clipmap_levels")) {
     render.clipmap_levels = static_cast<int>(table->integer_or("clipmap_levels", 1, 1, 20));
   }

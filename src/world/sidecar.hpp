@@ -28,6 +28,16 @@ struct RenderRecord {
   std::string gl_version;
 };
 
+// The clipmap's land levels for the frame (clipmap/level_set.hpp, clipmap/range_error.hpp).
+struct LevelsRecord {
+  int finest_land_level = 0;
+  double finest_land_cell_m = 0.0;
+  bool on_footprint = false;
+  double range_error_budget_m = 0.0;
+  double predicted_range_error_m = 0.0;  // p95 at the sight lines; NaN: not predicted
+  int dropped_by_budget = 0;
+};
+
 struct FrameRecord {
   const SensorConfig* sensor = nullptr;  // as posed for the frame
   int frame = 0;
@@ -35,6 +45,7 @@ struct FrameRecord {
   const output::FrameImages* images = nullptr;
   RenderRecord render;
   std::optional<ladar::LadarSummary> ladar;  // a flash ladar's frame
+  std::optional<LevelsRecord> levels;        // the land drawn by the clipmap
 };
 
 // The sidecar of `record`'s frame in `world` as it is at the frame's time.

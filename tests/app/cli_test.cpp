@@ -136,12 +136,23 @@ TEST(CliTest, BenchClipmapQuickWritesItsTables) {
     return table;
   };
   const auto error = rows("clipmap_error.csv");
-  ASSERT_EQ(error.size(), 6u);   // header, reference, n 63 and 127 with two level counts each
+  // Header, reference, and for n 63 and 127 two level counts and the budgeted levels.
+  ASSERT_EQ(error.size(), 8u);
   EXPECT_EQ(error[1][2], "reference");
   EXPECT_LT(std::stod(error[1][13]), 1.0);   // the reference's surface: the DEM's own triangles
-  const double coarse = std::stod(error[2][13]), fine = std::stod(error[4][13]);
+  const double coarse = std::stod(error[2][13]), fine = std::stod(error[5][13]);
   EXPECT_EQ(error[2][3], "63");
-  EXPECT_EQ(error[4][3], "127");
+  EXPECT_EQ(error[5][3], "127");
+  // The budgeted rows (columns 26, 27: the p95 against the reference, the prediction) draw no
+  // finer a level and no more triangles than the same levels without a budget.
+  for (const std::size_t row : {4u, 7u}) {
+    ASSERT_EQ(error[row].size(), 28u);
+    EXPECT_EQ(error[row][2], "clipmap_budget");
+    EXPECT_GE(std::stoi(error[row][5]), std::stoi(error[row - 1][5]));
+    EXPECT_LE(std::stoul(error[row][6]), std::stoul(error[row - 1][6]));
+    EXPECT_GE(std::stod(error[row][26]), 0.0);
+    EXPECT_GE(std::stod(error[row][27]), std::stod(error[row - 1][27]));
+  }
   EXPECT_LT(fine, coarse);
   EXPECT_GT(std::stod(error[2][9]), 0.0);
   // The footprint reference (columns 16-23: mean p50, p95, p99, > 1 m; nearest the same): the
@@ -263,6 +274,22 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   const nlohmann::json sidecar = read_json(out / "a/nadir_000000.json");
   EXPECT_THAT(sidecar["render"]["renderer"].get<std::string>(), HasSubstr("clipmap n=255"));
   EXPECT_FALSE(sidecar["render"].contains("gpu_bytes")) << "a figure of the run: in --timings";
+  // The land's levels for the frame, with the range-error budget's prediction from the
+  // package's recorded height errors (one entry a clipmap level, level 0's zero).
+  const nlohmann::json manifest = read_json(package / "manifest.json");
+  const nlohmann::json& errors = manifest["height_error"]["levels"];
+  ASSERT_GE(errors.size(), 4u);  // the 100 m grid's levels until one lacks data all round
+  EXPECT_EQ(errors[0]["p95_m"].get<double>(), 0.0);
+  EXPECT_GT(errors[3]["p95_m"].get<double>(), errors[1]["p95_m"].get<double>());
+  const nlohmann::json& levels = sidecar["render"]["land_levels"];
+  EXPECT_EQ(levels["range_error_budget_m"].get<double>(), 0.5);
+  ASSERT_TRUE(levels["predicted_range_error_p95_m"].is_number()) << levels;
+  const double predicted = levels["predicted_range_error_p95_m"].get<double>();
+  EXPECT_GE(predicted, 0.0);
+  if (levels["dropped_by_budget"].get<int>() > 0) {
+    EXPECT_LE(predicted, 0.5);
+  }
+  EXPECT_GT(levels["finest_cell_m"].get<double>(), 0.0);
   const CsvRow value(timings);
   EXPECT_GT(value["gpu_bytes"], 255.0 * 255.0 * 16.0);
   EXPECT_GT(value["level_data_ms"], 0.0) << "the first frame reads every level";

@@ -186,5 +186,58 @@ TEST_F(LevelSetFocusTest, TheLevelDecisionTakesTheFootprintsRange) {
   EXPECT_EQ(viewer.first, 0);
 }
 
+// The range-error budget on the Lanjarón DTM (prep records each level's height error): a
+// nadir view's sight lines around the centre, each at the level the set draws there. Without a
+// budget the prediction is that level's p95 height error; a budget above a coarser level's
+// largest error drops the finer ones, and one below the next level's keeps them.
+TEST_F(LevelSetFocusTest, TheRangeErrorBudgetDropsFinerLevelsWhileThePredictionStaysWithinIt) {
+  const std::vector<package::LevelHeightError>& errors = package_->manifest().height_errors;
+  ASSERT_GE(errors.size(), 6u);
+  EXPECT_EQ(errors[0].p95_m, 0.0);
+  for (std::size_t l = 2; l < 6; ++l) {
+    EXPECT_GT(errors[l].p95_m, errors[l - 1].p95_m) << "level " << l;
+    EXPECT_GE(errors[l].max_m, errors[l].p95_m) << "level " << l;
+  }
+  std::vector<SightPoint> sight;
+  for (int j = -4; j <= 4; ++j)
+    for (int i = -4; i <= 4; ++i) sight.push_back({{1000.0 + 50.0 * i, 2000.0 + 50.0 * j}, 1.0});
+  LevelSetOptions options;
+  options.n = 63;
+  options.land_levels = 6;
+  LevelSet set(*package_, frame_, options);
+  const double pixel = 8.0 * kDeg / 128.0;
+  const LevelSetUpdate& unbudgeted = set.update_on_footprint(1000.0, 2000.0, 5000.0, pixel, sight);
+  EXPECT_EQ(unbudgeted.land_first, 0);
+  EXPECT_EQ(unbudgeted.land_by_budget, 0);
+  EXPECT_DOUBLE_EQ(unbudgeted.range_error_m, 0.0);  // level 0 is the package's own surface
+  EXPECT_TRUE(std::isnan(set.update_on_footprint(1000.0, 2000.0, 5000.0, pixel).range_error_m));
+
+  options.range_error_m = 0.5 * (errors[2].max_m + errors[3].max_m);
+  LevelSet budgeted(*package_, frame_, options);
+  const LevelSetUpdate& u = budgeted.update_on_footprint(1000.0, 2000.0, 5000.0, pixel, sight);
+  EXPECT_EQ(u.land_first, 2);
+  EXPECT_EQ(u.land_by_budget, 2);
+  EXPECT_DOUBLE_EQ(u.range_error_m, errors[2].p95_m);
+  // Lines 10 degrees below the horizontal meet the land at 10 degrees plus its median slope:
+  // the same heights are 1 / sin of that in range, and the coarsest level whose largest error
+  // so grown is within the budget is drawn.
+  const double slope = package_->manifest().height_error_slope_deg;
+  EXPECT_GT(slope, 10.0);  // the Sierra Nevada's flank
+  EXPECT_LT(slope, 40.0);
+  const double stretch = 1.0 / std::sin((10.0 + slope) * kDeg);
+  for (SightPoint& s : sight) s.sin_grazing = std::sin(10.0 * kDeg);
+  int expected = 0;
+  while (expected + 1 < 6 && stretch * errors[static_cast<std::size_t>(expected) + 1].max_m <= options.range_error_m) {
+    ++expected;
+  }
+  const LevelSetUpdate& oblique = budgeted.update_on_footprint(1000.0, 2000.0, 5000.0, pixel, sight);
+  EXPECT_EQ(oblique.land_first, expected);
+  EXPECT_LT(oblique.land_first, 2);
+  EXPECT_NEAR(oblique.range_error_m, stretch * errors[static_cast<std::size_t>(expected)].p95_m, 1e-9);
+  // Lines that all leave the package's data are not predicted.
+  for (SightPoint& s : sight) s.map_m += glm::dvec2{1e6, 0.0};
+  EXPECT_TRUE(std::isnan(budgeted.update_on_footprint(1000.0, 2000.0, 5000.0, pixel, sight).range_error_m));
+}
+
 }  // namespace
 }  // namespace littoral::clipmap

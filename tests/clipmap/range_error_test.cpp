@@ -1,0 +1,121 @@
+// The range-error prediction and budget (clipmap/range_error.hpp): which level draws a point,
+// the p95 over the sight lines of e_l / sin g, and the coarsest finest-level within a budget.
+
+#include "clipmap/range_error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace littoral::clipmap {
+namespace {
+
+LandErrorModel model(std::vector<double> errors) {
+  LandErrorModel m;
+  m.n = 255;
+  m.cell_m = 1.0;
+  m.height_error_m = std::move(errors);
+  return m;
+}
+
+TEST(RangeErrorTest, APointIsDrawnByTheFinestLevelWhoseSquareHoldsIt) {
+  const LandErrorModel m = model({0.0, 0.1, 0.2, 0.4});
+  const glm::dvec2 c{1000.0, -500.0};
+  // Level l holds Chebyshev distances up to 126 of its cells (n = 255): 126, 252, 504 m.
+  EXPECT_EQ(drawing_level(c + glm::dvec2{100.0, -90.0}, c, 0, 3, m), 0);
+  EXPECT_EQ(drawing_level(c + glm::dvec2{-20.0, 200.0}, c, 0, 3, m), 1);
+  EXPECT_EQ(drawing_level(c + glm::dvec2{300.0, 0.0}, c, 0, 3, m), 2);
+  EXPECT_EQ(drawing_level(c + glm::dvec2{5000.0, 0.0}, c, 0, 3, m), 3);  // beyond: the coarsest
+  EXPECT_EQ(drawing_level(c + glm::dvec2{100.0, 0.0}, c, 2, 3, m), 2);   // finer levels not drawn
+}
+
+TEST(RangeErrorTest, TheErrorIsTheLevelsHeightErrorOverTheSineOfTheGrazingAngle) {
+  const LandErrorModel m = model({0.0, 0.3, 0.8});
+  const glm::dvec2 c{0.0, 0.0};
+  const std::vector<SightPoint> nadir(10, SightPoint{{50.0, 0.0}, 1.0});
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(nadir, c, 0, 2, m), 0.0);
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(nadir, c, 1, 2, m), 0.3);
+  const std::vector<SightPoint> grazing(10, SightPoint{{50.0, 0.0}, 0.25});
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(grazing, c, 2, 2, m), 3.2);
+  // A level beyond the recorded ones takes the last one's error.
+  EXPECT_DOUBLE_EQ(model({0.0, 0.3}).error_m(5), 0.3);
+  EXPECT_TRUE(std::isnan(predicted_range_error_m({}, c, 0, 2, m)));
+}
+
+TEST(RangeErrorTest, TheLandsSlopeSteepensTheGrazingAngleAndLinesOffTheDataAreLeftOut) {
+  LandErrorModel m = model({0.0, 1.0});
+  m.slope_rad = 30.0 * std::numbers::pi / 180.0;
+  m.data_min = {-100.0, -100.0};
+  m.data_max = {100.0, 100.0};
+  const glm::dvec2 c{0.0, 0.0};
+  // 30 degrees below the horizontal on a 30 degree slope: 60 degrees; 80 degrees: 90.
+  EXPECT_NEAR(predicted_range_error_m(std::vector<SightPoint>(4, {{10.0, 0.0}, 0.5}), c, 1, 1, m),
+              1.0 / std::sin(std::numbers::pi / 3.0), 1e-12);
+  EXPECT_NEAR(predicted_range_error_m(std::vector<SightPoint>(4, {{10.0, 0.0}, std::sin(80.0 * std::numbers::pi / 180.0)}),
+                                      c, 1, 1, m),
+              1.0, 1e-12);
+  // Beyond the data a line meets no land: left out, and with none on it, no prediction.
+  std::vector<SightPoint> sight(4, {{10.0, 0.0}, 1.0});
+  sight.push_back({{500.0, 0.0}, 0.01});
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(sight, c, 1, 1, m), 1.0);
+  EXPECT_TRUE(std::isnan(predicted_range_error_m(std::vector<SightPoint>(3, {{500.0, 0.0}, 1.0}), c, 1, 1, m)));
+  EXPECT_EQ(coarsest_first_within(5.0, std::vector<SightPoint>(3, {{500.0, 0.0}, 1.0}), c, 0, 1, m), 0);
+}
+
+TEST(RangeErrorTest, ThePredictionIsTheNinetyFifthPercentileOfTheSightLines) {
+  const LandErrorModel m = model({0.0, 1.0});
+  const glm::dvec2 c{0.0, 0.0};
+  // 100 lines through level 1 (1 m of height error), 94 at 1 (1 m of range), 6 at 0.1 (10 m).
+  std::vector<SightPoint> sight(94, SightPoint{{200.0, 0.0}, 1.0});
+  sight.insert(sight.end(), 6, SightPoint{{200.0, 0.0}, 0.1});
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(sight, c, 1, 1, m), 10.0);
+  sight.pop_back();
+  sight.push_back({{200.0, 0.0}, 1.0});  // 5 of 100 over: the 95th is 1 m
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(sight, c, 1, 1, m), 1.0);
+}
+
+TEST(RangeErrorTest, TheBudgetDropsFinerLevelsWhileThePredictionStaysWithinIt) {
+  const LandErrorModel m = model({0.0, 0.3, 0.8, 2.0});
+  const glm::dvec2 c{0.0, 0.0};
+  const std::vector<SightPoint> nadir(9, SightPoint{{10.0, 10.0}, 1.0});
+  EXPECT_EQ(coarsest_first_within(0.5, nadir, c, 0, 3, m), 1);
+  EXPECT_EQ(coarsest_first_within(1.0, nadir, c, 0, 3, m), 2);
+  EXPECT_EQ(coarsest_first_within(5.0, nadir, c, 0, 3, m), 3);
+  EXPECT_EQ(coarsest_first_within(0.1, nadir, c, 0, 3, m), 0);
+  // At 30 degrees grazing (sin 0.5) the same heights are twice the range.
+  const std::vector<SightPoint> oblique(9, SightPoint{{10.0, 10.0}, 0.5});
+  EXPECT_EQ(coarsest_first_within(0.5, oblique, c, 0, 3, m), 0);
+  EXPECT_EQ(coarsest_first_within(1.0, oblique, c, 0, 3, m), 1);
+  // Never finer than the other rules' level; without sight lines or height errors, that level.
+  EXPECT_EQ(coarsest_first_within(0.1, nadir, c, 2, 3, m), 2);
+  EXPECT_EQ(coarsest_first_within(5.0, {}, c, 1, 3, m), 1);
+  EXPECT_EQ(coarsest_first_within(5.0, nadir, c, 0, 3, model({})), 0);
+}
+
+TEST(RangeErrorTest, TheBudgetTakesEachLevelsLargestErrorThePredictionItsP95) {
+  // A cliff in flat land: level 1's p95 is small, its largest the cliff's.
+  LandErrorModel m = model({0.0, 0.1, 0.3});
+  m.height_error_max_m = {0.0, 12.0, 25.0};
+  const glm::dvec2 c{0.0, 0.0};
+  const std::vector<SightPoint> nadir(9, SightPoint{{10.0, 10.0}, 1.0});
+  EXPECT_EQ(coarsest_first_within(0.5, nadir, c, 0, 2, m), 0);
+  EXPECT_EQ(coarsest_first_within(15.0, nadir, c, 0, 2, m), 1);
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(nadir, c, 1, 2, m), 0.1);
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(nadir, c, 1, 2, m, true), 12.0);
+}
+
+TEST(RangeErrorTest, PointsOutsideTheDroppedLevelsAreUnaffectedByTheDrop) {
+  // Far points already drawn by level 3 keep its error whatever the finest level: a budget that
+  // they exceed drops nothing (the prediction cannot get within it).
+  const LandErrorModel m = model({0.0, 0.3, 0.8, 2.0});
+  const glm::dvec2 c{0.0, 0.0};
+  std::vector<SightPoint> sight(9, SightPoint{{10.0, 0.0}, 1.0});
+  sight.insert(sight.end(), 9, SightPoint{{900.0, 0.0}, 1.0});
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(sight, c, 0, 3, m), 2.0);
+  EXPECT_EQ(coarsest_first_within(1.0, sight, c, 0, 3, m), 0);
+  EXPECT_EQ(coarsest_first_within(2.0, sight, c, 0, 3, m), 3);
+}
+
+}  // namespace
+}  // namespace littoral::clipmap
