@@ -170,8 +170,11 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
   ClipmapLandPass* land = clipmap_land_.get();
   WaterPass* water = water_.get();
   if (levels_) {
+    // The hysteresis on the footprint only while streaming (fly): a synchronous render's levels
+    // depend on its frame alone, so that any shard split gives the same bytes.
     bool& on_footprint = on_footprint_[frame.sensor->name];
-    const LevelsCentre centre = levels_centre(*levels_, world_->frame(), view, on_footprint);
+    const bool remembered = levels_->streamer() != nullptr && on_footprint;
+    const LevelsCentre centre = levels_centre(*levels_, world_->frame(), view, remembered);
     on_footprint = centre.on_footprint;
     if (centre.on_footprint) {
       FootprintLevels& f = footprint_levels();

@@ -130,7 +130,8 @@ class FrameRenderer {
   std::unique_ptr<PuffPass> puffs_;
   std::map<PassKind, Pass*> passes_;
   FootprintLevels footprint_;
-  std::map<std::string, bool, std::less<>> on_footprint_;  // by sensor: its levels' last centre
+  // By sensor: its levels' last centre (the focus's hysteresis, while streaming).
+  std::map<std::string, bool, std::less<>> on_footprint_;
   const clipmap::LevelSet* last_levels_ = nullptr;
   world::RenderRecord record_;
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
