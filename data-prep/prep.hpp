@@ -24,4 +24,8 @@ namespace littoral::prep {
 // DataError naming the file or option, and leaves nothing behind.
 PrepReport run_prep(const PrepOptions& options, Progress& progress);
 
+// What prep writes, as a number that grows whenever a package gains something (2: the levels'
+// height errors); a render's cached package from an older prep is prepared again.
+inline constexpr int kPrepRevision = 2;
+
 }  // namespace littoral::prep

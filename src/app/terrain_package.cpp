@@ -31,9 +31,11 @@ nlohmann::json file_stamp(const std::string& path) {
   return stamp;
 }
 
-// The DEM, and the land cover, legend, bathymetry, water mask and shelf where the scene names them.
+// The DEM, and the land cover, legend, bathymetry, water mask and shelf where the scene names
+// them; and prep's revision (a package from an older prep lacks what a newer one writes).
 nlohmann::json inputs_stamp(const TerrainConfig& terrain) {
-  nlohmann::json stamp = {{"dem", terrain.dem}, {"dem_file", file_stamp(terrain.dem)}};
+  nlohmann::json stamp = {{"dem", terrain.dem}, {"dem_file", file_stamp(terrain.dem)},
+                          {"prep_revision", prep::kPrepRevision}};
   if (terrain.lcc) stamp["lcc_file"] = file_stamp(*terrain.lcc);
   if (terrain.legend) stamp["legend"] = file_stamp(*terrain.legend);
   if (terrain.bathymetry) stamp["bathymetry_file"] = file_stamp(*terrain.bathymetry);

@@ -2,6 +2,7 @@
 
 #include "app/cli.hpp"
 #include "app/cli_support.hpp"
+#include "data-prep/prep.hpp"
 #include "support/test_paths.hpp"
 
 #include <gmock/gmock.h>
@@ -271,6 +272,17 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   const Result second = run_cli({"-q", "render", scene.string(), "--out", (out / "b").string()});
   ASSERT_EQ(second.code, kExitSuccess) << second.err;
   EXPECT_EQ(std::filesystem::last_write_time(package / "manifest.json"), prepared_at) << "reused";
+  EXPECT_EQ(read_json(package / "littoral-cache.json")["prep_revision"], prep::kPrepRevision);
+  {
+    // A package from an older prep (its stamp's revision lower) is prepared again.
+    nlohmann::json older = read_json(package / "littoral-cache.json");
+    older["prep_revision"] = prep::kPrepRevision - 1;
+    std::ofstream(package / "littoral-cache.json") << older.dump();
+    const Result again = run_cli({"-q", "render", scene.string(), "--out", (out / "c").string()});
+    ASSERT_EQ(again.code, kExitSuccess) << again.err;
+    EXPECT_EQ(read_json(package / "littoral-cache.json")["prep_revision"], prep::kPrepRevision);
+    EXPECT_NE(std::filesystem::last_write_time(package / "manifest.json"), prepared_at) << "prepared again";
+  }
   const nlohmann::json sidecar = read_json(out / "a/nadir_000000.json");
   EXPECT_THAT(sidecar["render"]["renderer"].get<std::string>(), HasSubstr("clipmap n=255"));
   EXPECT_FALSE(sidecar["render"].contains("gpu_bytes")) << "a figure of the run: in --timings";
