@@ -36,7 +36,9 @@ class RowCache {
 class VertexRows {
  public:
   VertexRows(const PyramidRows& pyramid, int level, int source)
-      : source_rows_(pyramid, source), step_(1 << level), scale_(1 << source),
+      : source_rows_(pyramid, source),
+        step_(1 << level),
+        scale_(1 << source),
         width_(pyramid.sizes[static_cast<std::size_t>(source)].first),
         height_(pyramid.sizes[static_cast<std::size_t>(source)].second),
         columns_((pyramid.sizes[0].first - 1) / step_ + 2) {}
@@ -66,7 +68,8 @@ class VertexRows {
       add(a[c1], fu * (1.0 - fv));
       add(b[c0], (1.0 - fu) * fv);
       add(b[c1], fu * fv);
-      out[static_cast<std::size_t>(k)] = weights > 0.0 ? static_cast<float>(sum / weights) : std::nanf("");
+      out[static_cast<std::size_t>(k)] =
+          weights > 0.0 ? static_cast<float>(sum / weights) : std::nanf("");
     }
     return out;
   }
@@ -78,7 +81,8 @@ class VertexRows {
   };
   // Vertex index v (level-0 cell v step) in the source level's cells (centres at integers).
   Span source_span(int v, int size) const {
-    const double u = std::clamp((static_cast<double>(v) * step_ + 0.5) / scale_ - 0.5, 0.0, size - 1.0);
+    const double u =
+        std::clamp((static_cast<double>(v) * step_ + 0.5) / scale_ - 0.5, 0.0, size - 1.0);
     const int lo = std::min(static_cast<int>(u), size - 1);
     const int hi = std::min(lo + 1, size - 1);
     return {lo, hi, u - lo};
@@ -100,7 +104,8 @@ package::LevelHeightError summarise(std::vector<float>& errors, double cell_m) {
     e.max_m = std::max(e.max_m, static_cast<double>(d));
   }
   e.rms_m = std::sqrt(sum / static_cast<double>(errors.size()));
-  const auto k = static_cast<std::ptrdiff_t>(std::ceil(0.95 * static_cast<double>(errors.size()))) - 1;
+  const auto k =
+      static_cast<std::ptrdiff_t>(std::ceil(0.95 * static_cast<double>(errors.size()))) - 1;
   std::nth_element(errors.begin(), errors.begin() + k, errors.end());
   e.p95_m = errors[static_cast<std::size_t>(k)];
   return e;
@@ -109,7 +114,8 @@ package::LevelHeightError summarise(std::vector<float>& errors, double cell_m) {
 }  // namespace
 
 double median_slope_deg(const PyramidRows& pyramid, double cell_m, int stride) {
-  LITTORAL_CHECK(!pyramid.sizes.empty() && cell_m > 0.0 && stride >= 1, "a pyramid, its cells and a stride");
+  LITTORAL_CHECK(!pyramid.sizes.empty() && cell_m > 0.0 && stride >= 1,
+                 "a pyramid, its cells and a stride");
   const auto [width, height] = pyramid.sizes[0];
   RowCache rows(pyramid, 0);
   std::vector<std::uint8_t> water(static_cast<std::size_t>(width), package::kWaterLand);
@@ -118,12 +124,15 @@ double median_slope_deg(const PyramidRows& pyramid, double cell_m, int stride) {
     const std::vector<float> north = rows.row(b - 1), row = rows.row(b), south = rows.row(b + 1);
     if (pyramid.water) pyramid.water(b, water);
     for (int a = std::max(1, stride / 2); a + 1 < width; a += stride) {
-      const auto at = [](const std::vector<float>& r, int column) { return r[static_cast<std::size_t>(column)]; };
+      const auto at = [](const std::vector<float>& r, int column) {
+        return r[static_cast<std::size_t>(column)];
+      };
       if (water[static_cast<std::size_t>(a)] != package::kWaterLand) continue;
       const double dx = (at(row, a + 1) - at(row, a - 1)) / (2.0 * cell_m);
       const double dy = (at(south, a) - at(north, a)) / (2.0 * cell_m);
       if (std::isnan(dx) || std::isnan(dy)) continue;
-      slopes.push_back(static_cast<float>(std::atan(std::hypot(dx, dy)) * 180.0 / std::numbers::pi));
+      slopes.push_back(
+          static_cast<float>(std::atan(std::hypot(dx, dy)) * 180.0 / std::numbers::pi));
     }
   }
   if (slopes.empty()) return 0.0;
@@ -135,7 +144,8 @@ double median_slope_deg(const PyramidRows& pyramid, double cell_m, int stride) {
 int sample_stride(int width, int height, std::int64_t max_samples) {
   LITTORAL_CHECK(width > 0 && height > 0 && max_samples > 0, "a level 0 and a sample count");
   int stride = 1;
-  while ((static_cast<std::int64_t>((width + stride - 1) / stride) * ((height + stride - 1) / stride)) > max_samples) {
+  while ((static_cast<std::int64_t>((width + stride - 1) / stride) *
+          ((height + stride - 1) / stride)) > max_samples) {
     ++stride;
   }
   return stride;
@@ -147,9 +157,10 @@ int height_error_levels(int width, int height) {
   return levels;
 }
 
-std::vector<package::LevelHeightError> level_height_errors(const PyramidRows& pyramid, double cell_m,
-                                                           int levels, int stride) {
-  LITTORAL_CHECK(!pyramid.sizes.empty() && levels >= 1 && stride >= 1, "a pyramid, levels and a stride");
+std::vector<package::LevelHeightError> level_height_errors(const PyramidRows& pyramid,
+                                                           double cell_m, int levels, int stride) {
+  LITTORAL_CHECK(!pyramid.sizes.empty() && levels >= 1 && stride >= 1,
+                 "a pyramid, levels and a stride");
   const int coarsest = static_cast<int>(pyramid.sizes.size()) - 1;
   const auto [width, height] = pyramid.sizes[0];
   std::vector<VertexRows> vertices;
@@ -178,7 +189,8 @@ std::vector<package::LevelHeightError> level_height_errors(const PyramidRows& py
         const int k = a / step;
         const double fu = static_cast<double>(a - k * step) / step;
         const auto at = [&](const std::vector<float>& row) {
-          return row[static_cast<std::size_t>(k)] + fu * (row[static_cast<std::size_t>(k) + 1] - row[static_cast<std::size_t>(k)]);
+          return row[static_cast<std::size_t>(k)] +
+                 fu * (row[static_cast<std::size_t>(k) + 1] - row[static_cast<std::size_t>(k)]);
         };
         const double drawn = at(top) + fv * (at(bottom) - at(top));
         if (!std::isnan(drawn)) out.push_back(static_cast<float>(std::abs(drawn - h)));

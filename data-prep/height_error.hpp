@@ -32,8 +32,8 @@ struct PyramidRows {
 // The errors of clipmap levels 0 .. levels - 1 (cells of cell_m 2^l) over the samples every
 // `stride` cells of level 0 (level 0's cells are cell_m); the list ends before the first level
 // with no sample (every one of its vertices around them without data: no triangle drawn).
-std::vector<package::LevelHeightError> level_height_errors(const PyramidRows& pyramid, double cell_m,
-                                                           int levels, int stride);
+std::vector<package::LevelHeightError> level_height_errors(const PyramidRows& pyramid,
+                                                           double cell_m, int levels, int stride);
 
 // The median over the same land samples of level 0's slope (central differences), degrees:
 // the slope a sensor's rays mostly meet (range_error.hpp adds it to their grazing angle).

@@ -14,12 +14,15 @@ constexpr double kMinSinGrazing = 1e-3;
 }  // namespace
 
 double LandErrorModel::error_m(int level, bool largest) const {
-  const std::vector<double>& errors = largest && !height_error_max_m.empty() ? height_error_max_m : height_error_m;
+  const std::vector<double>& errors =
+      largest && !height_error_max_m.empty() ? height_error_max_m : height_error_m;
   if (errors.empty()) return 0.0;
-  return errors[static_cast<std::size_t>(std::clamp(level, 0, static_cast<int>(errors.size()) - 1))];
+  return errors[static_cast<std::size_t>(
+      std::clamp(level, 0, static_cast<int>(errors.size()) - 1))];
 }
 
-int drawing_level(const glm::dvec2& p, const glm::dvec2& c, int first, int last, const LandErrorModel& model) {
+int drawing_level(const glm::dvec2& p, const glm::dvec2& c, int first, int last,
+                  const LandErrorModel& model) {
   const double d = std::max(std::abs(p.x - c.x), std::abs(p.y - c.y));
   const double half_cells = 0.5 * (model.n - 1) - 1.0;
   int level = first;
@@ -27,25 +30,26 @@ int drawing_level(const glm::dvec2& p, const glm::dvec2& c, int first, int last,
   return level;
 }
 
-double predicted_range_error_m(std::span<const SightPoint> sight, const glm::dvec2& c, int first, int last,
-                               const LandErrorModel& model, bool largest) {
+double predicted_range_error_m(std::span<const SightPoint> sight, const glm::dvec2& c, int first,
+                               int last, const LandErrorModel& model, bool largest) {
   std::vector<double> errors;
   errors.reserve(sight.size());
   for (const SightPoint& s : sight) {
     if (!model.on_data(s.map_m)) continue;
-    const double grazing =
-        std::min(std::asin(std::clamp(s.sin_grazing, 0.0, 1.0)) + model.slope_rad, 0.5 * std::numbers::pi);
+    const double grazing = std::min(
+        std::asin(std::clamp(s.sin_grazing, 0.0, 1.0)) + model.slope_rad, 0.5 * std::numbers::pi);
     errors.push_back(model.error_m(drawing_level(s.map_m, c, first, last, model), largest) /
                      std::max(std::sin(grazing), kMinSinGrazing));
   }
   if (errors.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto k = static_cast<std::ptrdiff_t>(std::ceil(0.95 * static_cast<double>(errors.size()))) - 1;
+  const auto k =
+      static_cast<std::ptrdiff_t>(std::ceil(0.95 * static_cast<double>(errors.size()))) - 1;
   std::nth_element(errors.begin(), errors.begin() + k, errors.end());
   return errors[static_cast<std::size_t>(k)];
 }
 
-int coarsest_first_within(double budget_m, std::span<const SightPoint> sight, const glm::dvec2& c, int first,
-                          int last, const LandErrorModel& model) {
+int coarsest_first_within(double budget_m, std::span<const SightPoint> sight, const glm::dvec2& c,
+                          int first, int last, const LandErrorModel& model) {
   if (!model.known() || sight.empty()) return first;
   int chosen = first;
   for (int l = first + 1; l <= last; ++l) {

@@ -28,12 +28,13 @@ struct SightPoint {
 };
 
 struct LandErrorModel {
-  int n = 255;                        // vertices a side of a level
-  double cell_m = 0.0;                // level 0's cells
-  std::vector<double> height_error_m; // p95 per land level (a level beyond the list: the last)
+  int n = 255;                             // vertices a side of a level
+  double cell_m = 0.0;                     // level 0's cells
+  std::vector<double> height_error_m;      // p95 per land level (a level beyond the list: the last)
   std::vector<double> height_error_max_m;  // the largest per land level (the budget's)
-  double slope_rad = 0.0;             // the land's median slope, added to each ray's grazing angle
-  glm::dvec2 data_min{-1e300}, data_max{1e300};  // the land's data, map frame: sight lines beyond meet none
+  double slope_rad = 0.0;  // the land's median slope, added to each ray's grazing angle
+  // The land's data, map frame: sight lines beyond it meet none.
+  glm::dvec2 data_min{-1e300}, data_max{1e300};
   bool known() const { return !height_error_m.empty(); }
   double error_m(int level, bool largest = false) const;
   bool on_data(const glm::dvec2& p) const {
@@ -42,18 +43,19 @@ struct LandErrorModel {
 };
 
 // The land level that draws map point p, for levels centred at c from `first` to `last`.
-int drawing_level(const glm::dvec2& p, const glm::dvec2& c, int first, int last, const LandErrorModel& model);
+int drawing_level(const glm::dvec2& p, const glm::dvec2& c, int first, int last,
+                  const LandErrorModel& model);
 
 // The p95 over the sight lines on the land's data of the predicted range error, in metres;
 // NaN when none is. `largest`: with each level's largest height error instead of its p95.
-double predicted_range_error_m(std::span<const SightPoint> sight, const glm::dvec2& c, int first, int last,
-                               const LandErrorModel& model, bool largest = false);
+double predicted_range_error_m(std::span<const SightPoint> sight, const glm::dvec2& c, int first,
+                               int last, const LandErrorModel& model, bool largest = false);
 
 // The coarsest finest-level in [first, last] whose prediction with the levels' largest height
 // errors is within `budget_m` (`first` when none is: the finest the other rules allow). The
 // largest, not the p95: a drop must lose no feature of the package (a cliff, a dike) that a
 // p95 over all its land would not see.
-int coarsest_first_within(double budget_m, std::span<const SightPoint> sight, const glm::dvec2& c, int first,
-                          int last, const LandErrorModel& model);
+int coarsest_first_within(double budget_m, std::span<const SightPoint> sight, const glm::dvec2& c,
+                          int first, int last, const LandErrorModel& model);
 
 }  // namespace littoral::clipmap

@@ -52,15 +52,19 @@ TEST(RangeErrorTest, TheLandsSlopeSteepensTheGrazingAngleAndLinesOffTheDataAreLe
   // 30 degrees below the horizontal on a 30 degree slope: 60 degrees; 80 degrees: 90.
   EXPECT_NEAR(predicted_range_error_m(std::vector<SightPoint>(4, {{10.0, 0.0}, 0.5}), c, 1, 1, m),
               1.0 / std::sin(std::numbers::pi / 3.0), 1e-12);
-  EXPECT_NEAR(predicted_range_error_m(std::vector<SightPoint>(4, {{10.0, 0.0}, std::sin(80.0 * std::numbers::pi / 180.0)}),
-                                      c, 1, 1, m),
-              1.0, 1e-12);
+  EXPECT_NEAR(
+      predicted_range_error_m(
+          std::vector<SightPoint>(4, {{10.0, 0.0}, std::sin(80.0 * std::numbers::pi / 180.0)}), c,
+          1, 1, m),
+      1.0, 1e-12);
   // Beyond the data a line meets no land: left out, and with none on it, no prediction.
   std::vector<SightPoint> sight(4, {{10.0, 0.0}, 1.0});
   sight.push_back({{500.0, 0.0}, 0.01});
   EXPECT_DOUBLE_EQ(predicted_range_error_m(sight, c, 1, 1, m), 1.0);
-  EXPECT_TRUE(std::isnan(predicted_range_error_m(std::vector<SightPoint>(3, {{500.0, 0.0}, 1.0}), c, 1, 1, m)));
-  EXPECT_EQ(coarsest_first_within(5.0, std::vector<SightPoint>(3, {{500.0, 0.0}, 1.0}), c, 0, 1, m), 0);
+  EXPECT_TRUE(std::isnan(
+      predicted_range_error_m(std::vector<SightPoint>(3, {{500.0, 0.0}, 1.0}), c, 1, 1, m)));
+  EXPECT_EQ(coarsest_first_within(5.0, std::vector<SightPoint>(3, {{500.0, 0.0}, 1.0}), c, 0, 1, m),
+            0);
 }
 
 TEST(RangeErrorTest, ThePredictionIsTheNinetyFifthPercentileOfTheSightLines) {

@@ -22,14 +22,18 @@ struct Pyramid {
     sizes.emplace_back(size, size);
     levels.emplace_back(static_cast<std::size_t>(size) * size);
     for (int r = 0; r < size; ++r)
-      for (int c = 0; c < size; ++c) levels[0][static_cast<std::size_t>(r) * size + c] = static_cast<float>(height(c, r));
+      for (int c = 0; c < size; ++c)
+        levels[0][static_cast<std::size_t>(r) * size + c] = static_cast<float>(height(c, r));
     for (int s = size / 2; s >= 8; s /= 2) {
       const std::vector<float>& fine = levels.back();
       std::vector<float> coarse(static_cast<std::size_t>(s) * s);
       for (int r = 0; r < s; ++r) {
         for (int c = 0; c < s; ++c) {
-          const auto at = [&](int dc, int dr) { return fine[static_cast<std::size_t>(2 * r + dr) * (2 * s) + 2 * c + dc]; };
-          coarse[static_cast<std::size_t>(r) * s + c] = (at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1)) / 4.0f;
+          const auto at = [&](int dc, int dr) {
+            return fine[static_cast<std::size_t>(2 * r + dr) * (2 * s) + 2 * c + dc];
+          };
+          coarse[static_cast<std::size_t>(r) * s + c] =
+              (at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1)) / 4.0f;
         }
       }
       sizes.emplace_back(s, s);
@@ -42,11 +46,15 @@ struct Pyramid {
     p.sizes = sizes;
     p.elevation = [this](int level, int row, std::span<float> out) {
       const std::vector<float>& l = levels[static_cast<std::size_t>(level)];
-      std::copy_n(l.begin() + static_cast<std::ptrdiff_t>(row) * static_cast<std::ptrdiff_t>(out.size()), out.size(), out.begin());
+      std::copy_n(
+          l.begin() + static_cast<std::ptrdiff_t>(row) * static_cast<std::ptrdiff_t>(out.size()),
+          out.size(), out.begin());
     };
     if (!water.empty()) {
       p.water = [this](int row, std::span<std::uint8_t> out) {
-        std::copy_n(water.begin() + static_cast<std::ptrdiff_t>(row) * static_cast<std::ptrdiff_t>(out.size()), out.size(), out.begin());
+        std::copy_n(water.begin() +
+                        static_cast<std::ptrdiff_t>(row) * static_cast<std::ptrdiff_t>(out.size()),
+                    out.size(), out.begin());
       };
     }
     return p;
@@ -70,15 +78,18 @@ TEST(HeightErrorTest, APlaneIsDrawnExactlyByEveryLevelAwayFromTheEdges) {
 TEST(HeightErrorTest, APlanesSlopeIsItsGradientsAngle) {
   // 0.3 m and -0.2 m a 2 m cell: a gradient of sqrt(0.13) / 2.
   const Pyramid plane(128, [](int c, int r) { return 100.0 + 0.3 * c - 0.2 * r; });
-  EXPECT_NEAR(median_slope_deg(plane.rows(), 2.0, 1), std::atan(std::sqrt(0.13) / 2.0) * 180.0 / std::numbers::pi, 1e-4);
-  EXPECT_NEAR(median_slope_deg(Pyramid(64, [](int, int) { return 7.0; }).rows(), 25.0, 3), 0.0, 1e-9);
+  EXPECT_NEAR(median_slope_deg(plane.rows(), 2.0, 1),
+              std::atan(std::sqrt(0.13) / 2.0) * 180.0 / std::numbers::pi, 1e-4);
+  EXPECT_NEAR(median_slope_deg(Pyramid(64, [](int, int) { return 7.0; }).rows(), 25.0, 3), 0.0,
+              1e-9);
 }
 
 TEST(HeightErrorTest, ACheckerboardAveragesAwayToItsAmplitude) {
   // +-A about 5 m on alternate cells: every 2 x 2 average is 5 m, so every coarser level draws
   // a flat 5 m and misses each cell by exactly A.
   const double amplitude = 0.75;
-  const Pyramid board(256, [&](int c, int r) { return 5.0 + ((c + r) % 2 == 0 ? amplitude : -amplitude); });
+  const Pyramid board(
+      256, [&](int c, int r) { return 5.0 + ((c + r) % 2 == 0 ? amplitude : -amplitude); });
   const auto errors = level_height_errors(board.rows(), 1.0, 4, 1);
   for (int l = 1; l < 4; ++l) {
     EXPECT_NEAR(errors[static_cast<std::size_t>(l)].p95_m, amplitude, 1e-6) << "level " << l;
@@ -92,7 +103,8 @@ TEST(HeightErrorTest, ASineBetweenVerticesIsOffByItsSagitta) {
   // averages, and between them the chord misses the curve by at most the sagitta. The level
   // whose vertices are 32 cells apart (level 5: half a wavelength) sees almost nothing of it.
   const double amplitude = 10.0;
-  const Pyramid sine(512, [&](int c, int) { return amplitude * std::sin(2.0 * std::numbers::pi * c / 64.0); });
+  const Pyramid sine(
+      512, [&](int c, int) { return amplitude * std::sin(2.0 * std::numbers::pi * c / 64.0); });
   const auto errors = level_height_errors(sine.rows(), 1.0, 6, 1);
   const double k = 2.0 * std::numbers::pi / 64.0;
   // The average of s = 2^l cells keeps sin(k s / 2) / (s sin(k / 2)) of the amplitude; a chord
@@ -105,7 +117,8 @@ TEST(HeightErrorTest, ASineBetweenVerticesIsOffByItsSagitta) {
     EXPECT_LT(errors[static_cast<std::size_t>(l)].p95_m, bound) << "level " << l;
     EXPECT_GT(errors[static_cast<std::size_t>(l)].p95_m, 0.1 * bound) << "level " << l;
   }
-  for (std::size_t l = 2; l < errors.size(); ++l) EXPECT_GT(errors[l].p95_m, errors[l - 1].p95_m) << "level " << l;
+  for (std::size_t l = 2; l < errors.size(); ++l)
+    EXPECT_GT(errors[l].p95_m, errors[l - 1].p95_m) << "level " << l;
   EXPECT_GT(errors[5].rms_m, 0.5 * amplitude);
 }
 
@@ -113,7 +126,8 @@ TEST(HeightErrorTest, WaterAndNoDataAreLeftOutAndStridesThinTheSamples) {
   Pyramid board(256, [](int c, int r) { return (c + r) % 2 == 0 ? 1.0 : -1.0; });
   board.water.assign(256 * 256, package::kWaterLand);
   for (int r = 0; r < 256; ++r)
-    for (int c = 128; c < 256; ++c) board.water[static_cast<std::size_t>(r) * 256 + c] = package::kWaterWater;
+    for (int c = 128; c < 256; ++c)
+      board.water[static_cast<std::size_t>(r) * 256 + c] = package::kWaterWater;
   board.levels[0][0] = std::nanf("");
   const auto errors = level_height_errors(board.rows(), 1.0, 3, 1);
   EXPECT_EQ(errors[0].samples, 256 * 128 - 1);
