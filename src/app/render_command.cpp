@@ -43,7 +43,7 @@ class TimingLog {
     file_ << "frame,time_s,sensor,update_ms,draw_ms,read_back_ms,ladar_gbuffer_ms,"
              "ladar_signal_ms,write_ms,triangles,water_levels_ms,ocean_ms,ocean_upload_ms,"
              "water_triangles,fleet_ms,wakes_ms,regions_drawn,regions_culled,index_bytes,gpu_bytes,"
-             "level_data_ms\n";
+             "level_data_ms,predicted_range_error_m\n";
   }
   Row row(int frame, double time_s, const render::SensorFrame& f, const render::FrameRenderer& renderer) const {
     if (!file_.is_open()) return {};
@@ -56,7 +56,7 @@ class TimingLog {
           << f.clipmap.water.wakes_ms << ','
           << f.clipmap.regions_drawn + f.clipmap.water.draw.regions_drawn << ','
           << f.clipmap.regions_culled + f.clipmap.water.draw.regions_culled << ',' << renderer.index_bytes() << ','
-          << renderer.gpu_bytes() << ',' << f.clipmap.level_data_ms << '\n';
+          << renderer.gpu_bytes() << ',' << f.clipmap.level_data_ms << ',' << f.clipmap.range_error_m << '\n';
     return {before.str(), after.str()};
   }
   void add(const Row& row, double write_ms) {

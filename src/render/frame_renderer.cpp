@@ -374,7 +374,7 @@ world::FrameRecord FrameRenderer::frame_record(const SensorFrame& frame) const {
   if (clipmap_land_) {
     const ClipmapTimings& c = frame.clipmap;
     record.levels = world::LevelsRecord{c.first_level, c.first_level_cell_m, c.on_footprint,
-                                        plan_->levels.range_error_m, c.range_error_m, c.land_by_budget};
+                                        plan_->levels.range_error_m, c.land_by_budget};
   }
   return record;
 }

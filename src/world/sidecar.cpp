@@ -309,14 +309,11 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
   };
   if (record.levels) {
     const LevelsRecord& l = *record.levels;
-    const double predicted = l.predicted_range_error_m;
-    document["render"]["land_levels"] = {
-        {"finest_level", l.finest_land_level},
-        {"finest_cell_m", l.finest_land_cell_m},
-        {"centre", l.on_footprint ? "footprint" : "viewer"},
-        {"range_error_budget_m", l.range_error_budget_m},
-        {"predicted_range_error_p95_m", std::isnan(predicted) ? json(nullptr) : json(predicted)},
-        {"dropped_by_budget", l.dropped_by_budget}};
+    document["render"]["land_levels"] = {{"finest_level", l.finest_land_level},
+                                         {"finest_cell_m", l.finest_land_cell_m},
+                                         {"centre", l.on_footprint ? "footprint" : "viewer"},
+                                         {"range_error_budget_m", l.range_error_budget_m},
+                                         {"dropped_by_budget", l.dropped_by_budget}};
   }
   if (world.ocean()) document["ocean"] = ocean_record(world);
   if (world.fleet() || world.puffs()) {

@@ -34,7 +34,6 @@ struct LevelsRecord {
   double finest_land_cell_m = 0.0;
   bool on_footprint = false;
   double range_error_budget_m = 0.0;
-  double predicted_range_error_m = 0.0;  // p95 at the sight lines; NaN: not predicted
   int dropped_by_budget = 0;
 };
 

@@ -295,14 +295,14 @@ TEST(CliTest, ClipmapRenderPreparesThePackageOnceAndReusesIt) {
   EXPECT_GT(errors[3]["p95_m"].get<double>(), errors[1]["p95_m"].get<double>());
   const nlohmann::json& levels = sidecar["render"]["land_levels"];
   EXPECT_EQ(levels["range_error_budget_m"].get<double>(), 0.5);
-  ASSERT_TRUE(levels["predicted_range_error_p95_m"].is_number()) << levels;
-  const double predicted = levels["predicted_range_error_p95_m"].get<double>();
-  EXPECT_GE(predicted, 0.0);
-  if (levels["dropped_by_budget"].get<int>() > 0) {
-    EXPECT_LE(predicted, 0.5);
-  }
+  EXPECT_EQ(levels["centre"], "viewer");
   EXPECT_GT(levels["finest_cell_m"].get<double>(), 0.0);
   const CsvRow value(timings);
+  // The prediction, a diagnostic of the run (--timings): the nadir view's p95 on its levels.
+  EXPECT_GE(value["predicted_range_error_m"], 0.0);
+  if (levels["dropped_by_budget"].get<int>() > 0) {
+    EXPECT_LE(value["predicted_range_error_m"], 0.5);
+  }
   EXPECT_GT(value["gpu_bytes"], 255.0 * 255.0 * 16.0);
   EXPECT_GT(value["level_data_ms"], 0.0) << "the first frame reads every level";
   EXPECT_EQ(read_json(out / "b/nadir_000000.json")["range_statistics"], sidecar["range_statistics"]);
