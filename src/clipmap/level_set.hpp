@@ -50,8 +50,9 @@ struct LevelSetOptions {
   // viewer (level_focus.hpp; the caller decides with level_focus()); false: always the viewer.
   bool footprint_focus = true;
   // The range-error budget (range_error.hpp), metres: finer land levels are dropped while the
-  // predicted p95 range error of the sensor's sight lines stays within it (0: the drop rule
-  // alone). Needs the package's height errors (prep records them).
+  // predicted p95 range error of the sensor's sight lines, with each level's largest height
+  // error, stays within it (0: the drop rule alone). Needs the package's height errors (prep
+  // records them).
   double range_error_m = 0.0;
 };
 

@@ -74,7 +74,8 @@ struct RenderConfig {
   // (clipmap/level_focus.hpp); "viewer": always on the sensor (Losasso & Hoppe's).
   bool clipmap_centre_auto = true;
   // The range-error budget, metres (clipmap/range_error.hpp): finer land levels are dropped
-  // while a sensor's predicted p95 range error stays within it; 0: the drop rule alone.
+  // while a sensor's predicted p95 range error, with each level's largest height error, stays
+  // within it; 0: the drop rule alone.
   double range_error_m = 0.5;
   // Land levels from I/O threads within an upload budget per frame (clipmap/streamer.hpp)
   // instead of complete before each frame; `littoral fly` always streams.

@@ -309,6 +309,7 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_EQ(scene.render.clipmap_levels, 7);
   EXPECT_EQ(scene.render.clipmap_level_drop, LevelDrop::kExtent);
   EXPECT_FALSE(scene.render.clipmap_centre_auto);
+  EXPECT_DOUBLE_EQ(scene.render.range_error_m, 1.5);
   EXPECT_TRUE(scene.render.clipmap_streaming);
   EXPECT_EQ(scene.render.clipmap_upload_budget_kib, 512);
   EXPECT_EQ(scene.render.clipmap_io_threads, 3);
