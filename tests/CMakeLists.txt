@@ -27,8 +27,8 @@ target_compile_definitions(littoral_test_support PRIVATE
   LITTORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LITTORAL_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
-littoral_test(core_test SOURCES core/closest_match_test.cpp core/frame_selection_test.cpp core/image_files_test.cpp
-              core/parallel_test.cpp
+littoral_test(core_test SOURCES core/closest_match_test.cpp core/counter_rng_test.cpp core/frame_selection_test.cpp
+              core/image_files_test.cpp core/order_statistics_test.cpp core/parallel_test.cpp
               DEPENDS littoral::core)
 littoral_test(scene_test SOURCES scene/scene_reader_test.cpp scene/plan_test.cpp scene/scene_doc_test.cpp
               scene/sensors_test.cpp DEPENDS littoral::scene)

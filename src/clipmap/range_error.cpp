@@ -1,5 +1,7 @@
 #include "clipmap/range_error.hpp"
 
+#include "core/order_statistics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -42,10 +44,7 @@ double predicted_range_error_m(std::span<const SightPoint> sight, const glm::dve
                      std::max(std::sin(grazing), kMinSinGrazing));
   }
   if (errors.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto k =
-      static_cast<std::ptrdiff_t>(std::ceil(0.95 * static_cast<double>(errors.size()))) - 1;
-  std::nth_element(errors.begin(), errors.begin() + k, errors.end());
-  return errors[static_cast<std::size_t>(k)];
+  return nearest_rank(std::span(errors), 0.95);
 }
 
 int coarsest_first_within(double budget_m, std::span<const SightPoint> sight, const glm::dvec2& c,

@@ -1,6 +1,7 @@
 #include "points/height_raster.hpp"
 
 #include "core/error.hpp"
+#include "core/order_statistics.hpp"
 #include "points/point_crs.hpp"
 
 #include <cpl_string.h>
@@ -41,8 +42,9 @@ HeightRaster height_raster(std::span<const float> range_m, const geo::PinholeInt
   if (points.empty()) return raster;
   utm.transform(points);
   std::vector<float> sorted(ranges);
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  double cell = std::max(1e-3, std::round(1000.0 * sorted[sorted.size() / 2] / intrinsics.focal_length_px()) / 1000.0);
+  const double median_range = upper_median(std::span(sorted));
+  double cell =
+      std::max(1e-3, std::round(1000.0 * median_range / intrinsics.focal_length_px()) / 1000.0);
   glm::dvec3 low = points.front(), high = points.front();
   for (const glm::dvec3& p : points) {
     low = glm::min(low, p);

@@ -5,6 +5,7 @@
 // header only.
 
 #include "core/check.hpp"
+#include "core/order_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -76,8 +77,8 @@ class DiscIndex {
       y_lo = std::min(y_lo, d.y - d.radius), y_hi = std::max(y_hi, d.y + d.radius);
       radii.push_back(d.radius);
     }
-    std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
-    cell_ = std::max({1.0, radii[radii.size() / 2], std::sqrt((x_hi - x_lo) * (y_hi - y_lo) / 4.0e6)});
+    cell_ = std::max(
+        {1.0, upper_median(std::span(radii)), std::sqrt((x_hi - x_lo) * (y_hi - y_lo) / 4.0e6)});
     x0_ = x_lo;
     y0_ = y_lo;
     bounds_ = {x_lo, y_lo, x_hi, y_hi};
