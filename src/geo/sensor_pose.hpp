@@ -26,6 +26,7 @@ struct PinholeIntrinsics {
 
   double focal_length_px() const;  // width / (2 tan(fov_x / 2))
   double fov_y_deg() const;        // square pixels
+  bool operator==(const PinholeIntrinsics&) const = default;
 };
 
 struct SensorPose {

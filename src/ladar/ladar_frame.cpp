@@ -29,9 +29,10 @@ float incidence_deg(const glm::dvec3& direction, const glm::dvec3& normal) {
 
 // The veil of puffs over sample `index`: dims its surface's signal and returns 1 with the veil's
 // own return (and its label) written at `signal`, `label`, tagged `tag`; 0 without a veil there.
-std::size_t add_veil(const SignalModel& model, const GBuffer& gbuffer, std::size_t index, const SurfaceSample& s,
-                     const GaussianBeam& beam, const FrameGeometry& frame, SampleSignal& surface,
-                     SampleSignal* signal, SampleLabel* label, std::size_t tag) {
+std::size_t add_veil(const SignalModel& model, const GBuffer& gbuffer, std::size_t index,
+                     const SurfaceSample& s, double beam_w_sr, const FrameGeometry& frame,
+                     SampleSignal& surface, SampleSignal* signal, SampleLabel* label,
+                     std::size_t tag) {
   const double coverage = gbuffer.veil[4 * index + 3];
   if (!(coverage > 0.0)) return 0;
   const double clear = std::max(0.0, 1.0 - coverage);
@@ -40,7 +41,7 @@ std::size_t add_veil(const SignalModel& model, const GBuffer& gbuffer, std::size
   surface.passive_w_m2 = surface.passive.total();
   const SampleSignal veil = model.veil_sample(gbuffer.veil_range_m[index], s.direction,
                                               gbuffer.veil[4 * index + 2] / coverage, coverage,
-                                              s.solid_angle_sr, beam, frame);
+                                              s.solid_angle_sr, beam_w_sr, frame);
   if (std::isnan(veil.range_m)) return 0;
   *signal = veil;
   signal->tag = static_cast<int>(tag);
@@ -63,16 +64,18 @@ void store(EchoImages& images, std::size_t pixel, const Echo& echo, std::span<co
   images.incidence_deg[pixel] = labels[static_cast<std::size_t>(echo.tag)].incidence_deg;
 }
 
+// The beam axis in the camera frame (x right, y up, z backwards), not normalised.
+glm::dvec3 beam_axis_camera(const LadarConfig& config) {
+  constexpr double kDegree = std::numbers::pi / 180.0;
+  return {std::tan(config.beam_right_deg * kDegree), std::tan(config.beam_up_deg * kDegree), -1.0};
+}
+
 }  // namespace
 
 FrameGeometry frame_geometry(const SignalModel& model, const geo::SensorPose& pose,
                              const glm::dvec3& sun_direction_enu) {
-  constexpr double kDegree = std::numbers::pi / 180.0;
-  const LadarConfig& config = model.config();
-  const glm::dvec3 axis_camera(std::tan(config.beam_right_deg * kDegree),
-                               std::tan(config.beam_up_deg * kDegree), -1.0);
   FrameGeometry frame;
-  frame.beam_axis_enu = glm::normalize(pose.camera_to_enu * axis_camera);
+  frame.beam_axis_enu = glm::normalize(pose.camera_to_enu * beam_axis_camera(model.config()));
   frame.sensor_altitude_m = pose.geodetic.height_m;
   frame.sun_direction_enu = sun_direction_enu;
   return frame;
@@ -84,10 +87,47 @@ RandomKey frame_key(std::uint64_t seed, std::string_view sensor_name, std::uint6
   return RandomKey{seed, stream, frame, 0, 0};
 }
 
+geo::PinholeIntrinsics sample_grid(const geo::PinholeIntrinsics& detector, int subsamples) {
+  return {detector.width_px * subsamples, detector.height_px * subsamples, detector.fov_x_deg,
+          detector.distortion};
+}
+
+SampleOptics sample_optics(const SignalModel& model, const geo::PinholeIntrinsics& grid) {
+  SampleOptics optics;
+  optics.grid = grid;
+  const std::size_t samples = static_cast<std::size_t>(grid.width_px) * grid.height_px;
+  optics.beam_w_sr.resize(samples);
+  optics.solid_angle_sr.resize(samples);
+  const geo::SensorPose camera_frame;  // camera_to_enu the identity: directions in the camera frame
+  const geo::PixelRays pixel_ray(grid, camera_frame);
+  const GaussianBeam beam = model.beam(beam_axis_camera(model.config()));
+  const double focal = grid.focal_length_px();
+  parallel_for(static_cast<std::size_t>(grid.height_px), [&](std::size_t y) {
+    for (int x = 0; x < grid.width_px; ++x) {
+      const std::size_t index =
+          y * static_cast<std::size_t>(grid.width_px) + static_cast<std::size_t>(x);
+      const glm::dvec3 direction = pixel_ray(glm::dvec2(x + 0.5, static_cast<double>(y) + 0.5));
+      const double cos_alpha = -direction.z;  // against the optical axis, -z
+      optics.beam_w_sr[index] = beam.intensity_w_sr(direction);
+      optics.solid_angle_sr[index] = cos_alpha * cos_alpha * cos_alpha / (focal * focal);
+    }
+  });
+  return optics;
+}
+
 LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
-                                         const geo::PinholeIntrinsics& detector,
-                                         const geo::SensorPose& pose, const FrameGeometry& frame,
-                                         const RandomKey& key) {
+                                 const geo::PinholeIntrinsics& detector,
+                                 const geo::SensorPose& pose, const FrameGeometry& frame,
+                                 const RandomKey& key) {
+  const int n = detector.width_px > 0 ? gbuffer.width / detector.width_px : 0;
+  return simulate_ladar_frame(model, gbuffer, detector,
+                              sample_optics(model, sample_grid(detector, n)), pose, frame, key);
+}
+
+LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
+                                 const geo::PinholeIntrinsics& detector, const SampleOptics& optics,
+                                 const geo::SensorPose& pose, const FrameGeometry& frame,
+                                 const RandomKey& key) {
   LITTORAL_CHECK(gbuffer.width % detector.width_px == 0 && gbuffer.width > 0,
                  "a G-buffer a whole number of detectors wide");
   const int n = gbuffer.width / detector.width_px;
@@ -96,11 +136,10 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
   const std::size_t samples = static_cast<std::size_t>(gbuffer.width) * gbuffer.height;
   LITTORAL_CHECK(gbuffer.range_m.size() == samples && gbuffer.surface.size() == 4 * samples,
                  "range and surface for every sample");
-
-  const geo::PinholeIntrinsics grid{gbuffer.width, gbuffer.height, detector.fov_x_deg, detector.distortion};
-  const double focal = grid.focal_length_px();
-  const glm::dvec3 forward = pose.forward();
-  const GaussianBeam beam = model.beam(frame.beam_axis_enu);
+  const geo::PinholeIntrinsics grid = sample_grid(detector, n);
+  LITTORAL_CHECK(optics.grid == grid && optics.beam_w_sr.size() == samples &&
+                     optics.solid_angle_sr.size() == samples,
+                 "sample optics of the G-buffer's grid");
   const FrameLight light = model.frame_light(frame);
 
   LadarImages images;
@@ -138,13 +177,16 @@ LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffe
           const double length = glm::length(s.normal);
           s.normal = length > 0.0 ? s.normal / length : glm::dvec3(0.0, 0.0, 1.0);
           s.blend = lcc::surface_blend(gbuffer.surface, gbuffer.blend, index);
-          const double cos_alpha = glm::dot(s.direction, forward);
-          s.solid_angle_sr = cos_alpha * cos_alpha * cos_alpha / (focal * focal);
+          s.solid_angle_sr = optics.solid_angle_sr[index];
+          const double beam_w_sr = optics.beam_w_sr[index];
           labels[count] = {surface[3], incidence_deg(s.direction, s.normal)};
-          signals[count] = model.sample(s, beam, light);
+          signals[count] = model.sample(s, beam_w_sr, light);
           signals[count].tag = static_cast<int>(count);
           ++count;
-          if (veiled) count += add_veil(model, gbuffer, index, s, beam, frame, signals[count - 1], &signals[count], &labels[count], count);
+          if (veiled) {
+            count += add_veil(model, gbuffer, index, s, beam_w_sr, frame, signals[count - 1],
+                              &signals[count], &labels[count], count);
+          }
         }
       }
       const std::size_t pixel = row * detector.width_px + static_cast<std::size_t>(column);

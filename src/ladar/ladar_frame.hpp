@@ -13,6 +13,7 @@
 
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace littoral::ladar {
 
@@ -37,10 +38,29 @@ FrameGeometry frame_geometry(const SignalModel& model, const geo::SensorPose& po
 // The key of a sensor's frame: the scene seed, a stream from the sensor name, the frame number.
 RandomKey frame_key(std::uint64_t seed, std::string_view sensor_name, std::uint64_t frame);
 
-// `detector`: the sensor's intrinsics; the G-buffer must be subsamples times its size.
+// What each sample of a sample grid keeps from frame to frame, fixed in the sensor's own frame:
+// the beam's intensity toward it (its angle off the beam axis does not depend on the pose) and
+// its solid angle. Built once per sensor and grid, it saves every sample an atan2 and an exp a
+// frame.
+struct SampleOptics {
+  geo::PinholeIntrinsics grid;    // the samples' grid (sample_grid)
+  std::vector<double> beam_w_sr;  // one a sample, rows from the top
+  std::vector<double> solid_angle_sr;
+};
+SampleOptics sample_optics(const SignalModel& model, const geo::PinholeIntrinsics& grid);
+
+// `detector`: the sensor's intrinsics; the G-buffer must be subsamples times its size, and
+// `optics` of its grid (the detector's intrinsics at subsamples times its pixels).
 LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
-                                         const geo::PinholeIntrinsics& detector,
-                                         const geo::SensorPose& pose, const FrameGeometry& frame,
-                                         const RandomKey& key);
+                                 const geo::PinholeIntrinsics& detector, const SampleOptics& optics,
+                                 const geo::SensorPose& pose, const FrameGeometry& frame,
+                                 const RandomKey& key);
+// The same with the grid's optics worked out for this frame alone.
+LadarImages simulate_ladar_frame(const SignalModel& model, const GBuffer& gbuffer,
+                                 const geo::PinholeIntrinsics& detector,
+                                 const geo::SensorPose& pose, const FrameGeometry& frame,
+                                 const RandomKey& key);
+// The sample grid of a G-buffer `subsamples` times the detector's size.
+geo::PinholeIntrinsics sample_grid(const geo::PinholeIntrinsics& detector, int subsamples);
 
 }  // namespace littoral::ladar

@@ -75,16 +75,17 @@ double SignalModel::range_resolution_m() const {
   return 0.5 * radiometry::kLightSpeed * config_.pulse_width_ns * 1e-9;
 }
 
-SampleSignal SignalModel::veil_sample(double range_m, const glm::dvec3& direction, double reflectance,
-                                      double coverage, double solid_angle_sr, const GaussianBeam& beam,
-                                      const FrameGeometry& frame) const {
+SampleSignal SignalModel::veil_sample(double range_m, const glm::dvec3& direction,
+                                      double reflectance, double coverage, double solid_angle_sr,
+                                      double beam_w_sr, const FrameGeometry& frame) const {
   SampleSignal out;
   if (!(range_m >= near_m_ && range_m <= max_range_m_) || !(coverage > 0.0)) return out;
   const double z_sensor = frame.sensor_altitude_m;
   const radiometry::PathOptics path = atmosphere_.path(z_sensor, z_sensor + range_m * direction.z, range_m);
   out.range_m = range_m;
-  out.laser_w_m2 = config_.optics_transmission * beam.intensity_w_sr(direction) * coverage * reflectance /
-                   std::numbers::pi * solid_angle_sr * path.transmission * path.transmission / (range_m * range_m);
+  out.laser_w_m2 = config_.optics_transmission * beam_w_sr * coverage * reflectance /
+                   std::numbers::pi * solid_angle_sr * path.transmission * path.transmission /
+                   (range_m * range_m);
   return out;
 }
 
@@ -98,7 +99,8 @@ FrameLight SignalModel::frame_light(const FrameGeometry& frame) const {
   return light;
 }
 
-SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& beam, const FrameLight& light) const {
+SampleSignal SignalModel::sample(const SurfaceSample& s, double beam_w_sr,
+                                 const FrameLight& light) const {
   SampleSignal out;
   const double scale = config_.optics_transmission * s.solid_angle_sr;  // radiance to W/m^2
   const double z_sensor = light.geometry.sensor_altitude_m;
@@ -116,17 +118,18 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
   const double range = s.range_m;
   const glm::dvec3 to_sensor = -s.direction;
   const double z_target = z_sensor + range * s.direction.z;
-  const radiometry::PathOptics path = atmosphere_.path(z_sensor, z_target, range);
+  const radiometry::LitPath lit = atmosphere_.lit_path(z_sensor, z_target, range, light.sun);
+  const radiometry::PathOptics& path = lit.sensor;
   out.range_m = range;
   const double cos_incidence = glm::dot(s.normal, to_sensor);
   if (cos_incidence > 0.0) {
-    out.laser_w_m2 = config_.optics_transmission * beam.intensity_w_sr(s.direction) *
+    out.laser_w_m2 = config_.optics_transmission * beam_w_sr *
                      surfaces_.monostatic_brdf(s.blend, cos_incidence) * cos_incidence *
                      s.solid_angle_sr * path.transmission * path.transmission / (range * range);
   }
   PassiveTerms leaving;
   const double cos_sun = glm::dot(s.normal, sun);
-  const double sun_here = sun.z > 0.0 ? sun_w_m2_ * atmosphere_.sun_transmission(z_target, light.sun) : 0.0;
+  const double sun_here = sun.z > 0.0 ? sun_w_m2_ * lit.sun_transmission : 0.0;
   if (cos_sun > 0.0 && cos_incidence > 0.0) {
     leaving.sun = sun_here * cos_sun * surfaces_.brdf(s.blend, s.normal, sun, to_sensor);
   }
@@ -140,14 +143,16 @@ SampleSignal SignalModel::sample(const SurfaceSample& s, const GaussianBeam& bea
 }
 
 double SignalModel::measure(double mean_w_m2, const RandomKey& key) const {
-  return measure(mean_w_m2, key, config_.noise_sigma_w_m2 > 0.0 ? random_normal_pair(key, 0).first : 0.0);
+  const RandomDraws draws(key);
+  return measure(mean_w_m2, draws,
+                 config_.noise_sigma_w_m2 > 0.0 ? draws.normal_pair(0).first : 0.0);
 }
 
-double SignalModel::measure(double mean_w_m2, const RandomKey& key, double normal) const {
+double SignalModel::measure(double mean_w_m2, const RandomDraws& draws, double normal) const {
   double value = mean_w_m2;
   if (config_.noise == LadarNoise::kPoisson) {
     const double joules_per_w_m2 = aperture_area_m2_ * config_.pulse_width_ns * 1e-9;
-    const double photons = random_poisson(mean_w_m2 * joules_per_w_m2 / photon_energy_j_, key, 3);
+    const double photons = random_poisson(mean_w_m2 * joules_per_w_m2 / photon_energy_j_, draws, 3);
     value = photons * photon_energy_j_ / joules_per_w_m2;
   }
   if (config_.noise_sigma_w_m2 > 0.0) value += config_.noise_sigma_w_m2 * normal;
@@ -208,7 +213,8 @@ std::size_t group_returns(std::span<const SampleSignal> samples, double gap,
 
 }  // namespace
 
-DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, RandomKey key) const {
+DetectorReading SignalModel::detect(std::span<const SampleSignal> samples,
+                                    const RandomKey& key) const {
   LITTORAL_CHECK(!samples.empty() && samples.size() <= kMaxSamples, "1 to 64 samples a detector");
   double passive = 0.0;
   PassiveTerms terms;
@@ -227,19 +233,19 @@ DetectorReading SignalModel::detect(std::span<const SampleSignal> samples, Rando
   reading.passive_w_m2 = static_cast<float>(passive);
   reading.passive = terms;
   int first = -1, last = -1, strongest = -1, loudest = 0;
+  const RandomKeyPrefix detector(key);
   for (std::size_t k = 0; k < count; ++k) {
     Candidate& c = candidates[k];
-    key.c = k;
-    const auto [noise_normal, range_normal] = random_normal_pair(key, 0);  // drawn once for both
-    c.measured_w_m2 = measure(c.laser_w_m2 + passive, key, noise_normal);
+    const RandomDraws draws = detector.draws(k);
+    const auto [noise_normal, range_normal] = draws.normal_pair(0);  // drawn once for both
+    c.measured_w_m2 = measure(c.laser_w_m2 + passive, draws, noise_normal);
     if (c.measured_w_m2 > candidates[static_cast<std::size_t>(loudest)].measured_w_m2) {
       loudest = static_cast<int>(k);
     }
     if (!(c.measured_w_m2 > config_.threshold_w_m2)) continue;
     c.detected = true;
-    c.reported_m = std::isnan(c.range_m)
-                       ? near_m_ + (max_range_m_ - near_m_) * random_uniform(key, 2)
-                       : c.range_m + config_.range_sigma_m * range_normal;
+    c.reported_m = std::isnan(c.range_m) ? near_m_ + (max_range_m_ - near_m_) * draws.uniform(2)
+                                         : c.range_m + config_.range_sigma_m * range_normal;
     if (first < 0) first = static_cast<int>(k);
     last = static_cast<int>(k);
     if (strongest < 0 || c.measured_w_m2 > candidates[static_cast<std::size_t>(strongest)].measured_w_m2) {
@@ -293,9 +299,13 @@ std::optional<double> SignalModel::detection_range_m(double reflectance, double 
 }
 
 double random_poisson(double mean, const RandomKey& key, std::uint64_t first_draw) {
+  return random_poisson(mean, RandomDraws(key), first_draw);
+}
+
+double random_poisson(double mean, const RandomDraws& draws, std::uint64_t first_draw) {
   if (!(mean > 0.0)) return 0.0;
   if (mean < 10.0) {
-    const double u = random_uniform(key, first_draw);
+    const double u = draws.uniform(first_draw);
     double p = std::exp(-mean), cumulative = p;
     int k = 0;
     while (u > cumulative && k < 1000) {
@@ -309,7 +319,7 @@ double random_poisson(double mean, const RandomKey& key, std::uint64_t first_dra
   const double b = 0.931 + 2.53 * root, a = -0.059 + 0.02483 * b;
   const double inv_alpha = 1.1239 + 1.1328 / (b - 3.4), vr = 0.9277 - 3.6224 / (b - 2.0);
   for (std::uint64_t draw = first_draw; draw < first_draw + 2000; draw += 2) {
-    const double u = random_uniform(key, draw) - 0.5, v = random_uniform(key, draw + 1);
+    const double u = draws.uniform(draw) - 0.5, v = draws.uniform(draw + 1);
     const double us = 0.5 - std::abs(u);
     const double k = std::floor((2.0 * a / us + b) * u + mean + 0.43);
     if (us >= 0.07 && v <= vr) return k;

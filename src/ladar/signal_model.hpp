@@ -119,7 +119,13 @@ class SignalModel {
   }
 
   FrameLight frame_light(const FrameGeometry& frame) const;
-  SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam, const FrameLight& light) const;
+  // `beam_w_sr`: the beam's intensity toward s.direction (a table of them is SampleOptics,
+  // ladar_frame.hpp).
+  SampleSignal sample(const SurfaceSample& s, double beam_w_sr, const FrameLight& light) const;
+  SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam,
+                      const FrameLight& light) const {
+    return sample(s, beam.intensity_w_sr(s.direction), light);
+  }
   SampleSignal sample(const SurfaceSample& s, const GaussianBeam& beam, const FrameGeometry& frame) const {
     return sample(s, beam, frame_light(frame));
   }
@@ -128,11 +134,18 @@ class SignalModel {
   // `range_m`, seen face on with diffuse `reflectance`: E_L = eta I(phi) (A rho / pi) Omega T^2 / R^2.
   // Its own passive radiance at the laser line is left out (the puffs are thin or cool there);
   // the surface behind it is dimmed by the caller: (1 - A)^2 its laser, (1 - A) its passive.
-  SampleSignal veil_sample(double range_m, const glm::dvec3& direction, double reflectance, double coverage,
-                           double solid_angle_sr, const GaussianBeam& beam, const FrameGeometry& frame) const;
+  SampleSignal veil_sample(double range_m, const glm::dvec3& direction, double reflectance,
+                           double coverage, double solid_angle_sr, double beam_w_sr,
+                           const FrameGeometry& frame) const;
+  SampleSignal veil_sample(double range_m, const glm::dvec3& direction, double reflectance,
+                           double coverage, double solid_angle_sr, const GaussianBeam& beam,
+                           const FrameGeometry& frame) const {
+    return veil_sample(range_m, direction, reflectance, coverage, solid_angle_sr,
+                       beam.intensity_w_sr(direction), frame);
+  }
 
   // `key` names the detector (its stream, a, b); the return index goes into key.c.
-  DetectorReading detect(std::span<const SampleSignal> samples, RandomKey key) const;
+  DetectorReading detect(std::span<const SampleSignal> samples, const RandomKey& key) const;
 
   // The measured irradiance for a noise-free total `mean_w_m2`, with draw index base `draw`.
   double measure(double mean_w_m2, const RandomKey& key) const;
@@ -148,8 +161,8 @@ class SignalModel {
   LadarConfig config_;
   double near_m_, max_range_m_;
   double peak_power_w_, beam_sigma_rad_, aperture_area_m2_, sun_w_m2_, photon_energy_j_;
-  // measure() given the first of random_normal_pair(key, 0), which detect() also uses for the range.
-  double measure(double mean_w_m2, const RandomKey& key, double normal) const;
+  // measure() given the first of draws.normal_pair(0), which detect() also uses for the range.
+  double measure(double mean_w_m2, const RandomDraws& draws, double normal) const;
 
   LaserSurfaces surfaces_;
   radiometry::SlantPath atmosphere_;
@@ -160,5 +173,6 @@ class SignalModel {
 // `first_draw` on): inversion below a mean of 10, Hormann's transformed rejection (PTRS, 1993)
 // above.
 double random_poisson(double mean, const RandomKey& key, std::uint64_t first_draw);
+double random_poisson(double mean, const RandomDraws& draws, std::uint64_t first_draw);
 
 }  // namespace littoral::ladar

@@ -34,25 +34,41 @@ double koschmieder_extinction(double visibility_m) {
   return 3.912 / visibility_m;
 }
 
-PathOptics beer_lambert(const BeerLambert& model, double sensor_altitude_m,
-                        double target_altitude_m, double slant_range_m) {
+namespace {
+
+// e^{-z/H}: the air's density at z relative to sea level's (1 with no scale height).
+double relative_density(const BeerLambert& model, double altitude_m) {
+  return std::isfinite(model.scale_height_m) ? std::exp(-altitude_m / model.scale_height_m) : 1.0;
+}
+
+// The optical depth from z1 to z2 along `slant_range_m`, given the relative density at the
+// lower of the two.
+double optical_depth(const BeerLambert& model, double z1, double z2, double slant_range_m,
+                     double density_lo) {
   LITTORAL_CHECK(slant_range_m >= 0.0 && model.extinction_per_m >= 0.0, "range and extinction >= 0");
   const double h = model.scale_height_m;
-  const double z1 = sensor_altitude_m, z2 = target_altitude_m;
-  double depth;
-  if (!std::isfinite(h)) {
-    depth = model.extinction_per_m * slant_range_m;
-  } else if (std::abs(z2 - z1) < 1e-6 * h) {
-    depth = model.extinction_per_m * slant_range_m * std::exp(-0.5 * (z1 + z2) / h);
-  } else {
-    // Mean of e^{-z/H} along the path, (e^{-z1/H} - e^{-z2/H}) H / (z2 - z1), written with
-    // expm1 so that nearly equal altitudes keep their precision.
-    const double lo = std::min(z1, z2), dz = std::abs(z2 - z1);
-    depth = model.extinction_per_m * slant_range_m * std::exp(-lo / h) * (-std::expm1(-dz / h)) *
-            h / dz;
+  if (!std::isfinite(h)) return model.extinction_per_m * slant_range_m;
+  if (std::abs(z2 - z1) < 1e-6 * h) {
+    return model.extinction_per_m * slant_range_m * std::exp(-0.5 * (z1 + z2) / h);
   }
+  // Mean of e^{-z/H} along the path, (e^{-z1/H} - e^{-z2/H}) H / (z2 - z1), written with
+  // expm1 so that nearly equal altitudes keep their precision.
+  const double dz = std::abs(z2 - z1);
+  return model.extinction_per_m * slant_range_m * density_lo * (-std::expm1(-dz / h)) * h / dz;
+}
+
+PathOptics optics_of(const BeerLambert& model, double depth) {
   const double tau = std::exp(-depth);
   return {tau, (1.0 - tau) * model.air_radiance};
+}
+
+}  // namespace
+
+PathOptics beer_lambert(const BeerLambert& model, double sensor_altitude_m,
+                        double target_altitude_m, double slant_range_m) {
+  const double lo = std::min(sensor_altitude_m, target_altitude_m);
+  return optics_of(model, optical_depth(model, sensor_altitude_m, target_altitude_m, slant_range_m,
+                                        relative_density(model, lo)));
 }
 
 AtmosphereTable AtmosphereTable::read_csv(const std::filesystem::path& path) {
@@ -148,12 +164,32 @@ SunPath SlantPath::sun_path(double sun_elevation_rad) const {
   if (sun_elevation_rad <= 0.0) return {};
   // Ten scale heights (or 100 km) up: the rest of the column is below e^-10 of it.
   const double depth = table_ ? 1.0e5 : std::min(10.0 * model_.scale_height_m, 1.0e5);
-  return {true, depth, depth / std::sin(sun_elevation_rad)};
+  const double slant = depth / std::sin(sun_elevation_rad);
+  const double h = model_.scale_height_m;
+  const double mean_density = std::isfinite(h) ? -std::expm1(-depth / h) * h / depth : 1.0;
+  return {true, depth, slant, slant * mean_density};
 }
 
 double SlantPath::sun_transmission(double altitude_m, const SunPath& sun) const {
   if (!sun.above_horizon) return 0.0;
-  return path(altitude_m + sun.depth_m, altitude_m, sun.slant_m).transmission;
+  if (table_) return table_->at(altitude_m + sun.depth_m, altitude_m, sun.slant_m).transmission;
+  return std::exp(-model_.extinction_per_m * relative_density(model_, altitude_m) *
+                  sun.relative_slant_m);
+}
+
+LitPath SlantPath::lit_path(double sensor_altitude_m, double target_altitude_m,
+                            double slant_range_m, const SunPath& sun) const {
+  if (table_ || !sun.above_horizon) {
+    return {path(sensor_altitude_m, target_altitude_m, slant_range_m),
+            sun_transmission(target_altitude_m, sun)};
+  }
+  const double density_target = relative_density(model_, target_altitude_m);
+  const double density_lo = target_altitude_m <= sensor_altitude_m
+                                ? density_target
+                                : relative_density(model_, sensor_altitude_m);
+  return {optics_of(model_, optical_depth(model_, sensor_altitude_m, target_altitude_m,
+                                          slant_range_m, density_lo)),
+          std::exp(-model_.extinction_per_m * density_target * sun.relative_slant_m)};
 }
 
 }  // namespace littoral::radiometry

@@ -61,6 +61,15 @@ struct SunPath {
   bool above_horizon = false;
   double depth_m = 0.0;  // the column's height above the altitude asked for
   double slant_m = 0.0;  // depth / sin(elevation)
+  // Beer-Lambert: the slant times the column's mean density relative to its foot's,
+  // (1 - e^{-depth/H}) H / depth, so that the optical depth down to z is beta0 e^{-z/H} of it.
+  double relative_slant_m = 0.0;
+};
+
+// A lit sample's two paths: the sensor's to it and the sun's down to it (SlantPath::lit_path).
+struct LitPath {
+  PathOptics sensor;
+  double sun_transmission = 0.0;
 };
 
 // One band's slant path: Beer-Lambert with an altitude scale height by default, or a table.
@@ -77,6 +86,10 @@ class SlantPath {
   }
   SunPath sun_path(double sun_elevation_rad) const;
   double sun_transmission(double altitude_m, const SunPath& sun) const;
+  // path() to the target and sun_transmission() at its altitude, the same values, with the
+  // exponential of the target's altitude worked out once for both.
+  LitPath lit_path(double sensor_altitude_m, double target_altitude_m, double slant_range_m,
+                   const SunPath& sun) const;
   bool tabulated() const { return table_.has_value(); }
 
  private:

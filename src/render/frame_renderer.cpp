@@ -250,6 +250,18 @@ const ladar::SignalModel& FrameRenderer::ladar_model(const SensorConfig& sensor)
   return found->second;
 }
 
+// Kept while the sensor's sample grid stays the same (it does unless its intrinsics change).
+const ladar::SampleOptics& FrameRenderer::ladar_optics(const SensorConfig& sensor,
+                                                       const geo::PinholeIntrinsics& grid) {
+  auto found = ladar_optics_.find(sensor.name);
+  if (found == ladar_optics_.end() || !(found->second.grid == grid)) {
+    found =
+        ladar_optics_.insert_or_assign(sensor.name, ladar::sample_optics(ladar_model(sensor), grid))
+            .first;
+  }
+  return found->second;
+}
+
 // The G-buffer is the frame's own attachments with one sample a detector, else a second draw
 // at subsamples times the sensor's resolution (finer clipmap levels kept accordingly).
 void FrameRenderer::run_ladar(const SensorView& view, int frame_index, SensorFrame& frame) {
@@ -279,7 +291,8 @@ void FrameRenderer::run_ladar(const SensorView& view, int frame_index, SensorFra
   const ladar::FrameGeometry geometry =
       ladar::frame_geometry(model, frame.pose, lighting_.sun_direction_enu);
   frame.images.ladar = ladar::simulate_ladar_frame(
-      model, gbuffer, view.intrinsics, frame.pose, geometry,
+      model, gbuffer, view.intrinsics, ladar_optics(sensor, ladar::sample_grid(view.intrinsics, n)),
+      frame.pose, geometry,
       ladar::frame_key(world_->scene().seed, sensor.name, static_cast<std::uint64_t>(frame_index)));
   frame.images.surface.clear();
   frame.images.blend.clear();

@@ -9,6 +9,7 @@
 
 #include "clipmap/level_set.hpp"
 #include "gl/objects.hpp"
+#include "ladar/ladar_frame.hpp"
 #include "ladar/ladar_summary.hpp"
 #include "ladar/signal_model.hpp"
 #include "lcc/infrared.hpp"
@@ -113,6 +114,8 @@ class FrameRenderer {
   void run_ladar(const SensorView& view, int frame_index, SensorFrame& frame);
   void run_infrared(const SensorView& view, SensorFrame& frame) const;
   const ladar::SignalModel& ladar_model(const SensorConfig& sensor);
+  const ladar::SampleOptics& ladar_optics(const SensorConfig& sensor,
+                                          const geo::PinholeIntrinsics& grid);
 
   world::World* world_;
   const Plan* plan_;
@@ -135,6 +138,7 @@ class FrameRenderer {
   const clipmap::LevelSet* last_levels_ = nullptr;
   world::RenderRecord record_;
   std::map<std::string, ladar::SignalModel> ladars_;  // by sensor name
+  std::map<std::string, ladar::SampleOptics> ladar_optics_;  // by sensor name, of its last grid
   // The infrared bands the scene asks for, converted once (the "mode switch").
   std::vector<std::pair<ImageKind, lcc::InfraredBand>> infrared_;
   std::map<ImageKind, lcc::InfraredConditions> ir_conditions_;  // read once (tables) per band

@@ -39,6 +39,39 @@ TEST(AtmosphereTest, ExponentialProfileMatchesTheIntegral) {
   }
 }
 
+TEST(AtmosphereTest, SunTransmissionIsTheColumnAboveAlongTheSunsSlant) {
+  const BeerLambert air{1.5e-4, 8000.0, 0.0};
+  const SlantPath path(air);
+  const double elevation = 0.6;
+  const SunPath sun = path.sun_path(elevation);
+  for (const double z : {0.0, 350.0, 2400.0}) {
+    // Ten scale heights of air above z, crossed at the sun's elevation.
+    const double depth = adaptive_simpson(
+        [&](double h) { return air.extinction_per_m * std::exp(-(z + h) / 8000.0); }, 0.0, 80000.0,
+        1e-13);
+    EXPECT_NEAR(path.sun_transmission(z, sun), std::exp(-depth / std::sin(elevation)), 1e-12) << z;
+  }
+  EXPECT_EQ(path.sun_transmission(0.0, path.sun_path(-0.1)), 0.0);
+  // No scale height: the slant through 100 km of sea-level air.
+  const SlantPath homogeneous(BeerLambert{1e-5, std::numeric_limits<double>::infinity(), 0.0});
+  EXPECT_NEAR(homogeneous.sun_transmission(500.0, elevation), std::exp(-1.0 / std::sin(elevation)),
+              1e-14);
+}
+
+TEST(AtmosphereTest, ALitPathIsThePathAndTheSunsTransmissionBitForBit) {
+  const SlantPath path(BeerLambert{2e-4, 8000.0, 1.7});
+  const SunPath sun = path.sun_path(0.4);
+  for (const auto& [zs, zt, r] :
+       {std::tuple{2300.0, 800.0, 4000.0}, std::tuple{100.0, 900.0, 3000.0},
+        std::tuple{500.0, 500.0, 7000.0}, std::tuple{60.0, 0.0, 60.0}}) {
+    const LitPath lit = path.lit_path(zs, zt, r, sun);
+    EXPECT_EQ(lit.sensor.transmission, path.path(zs, zt, r).transmission) << zs << " " << zt;
+    EXPECT_EQ(lit.sensor.path_radiance, path.path(zs, zt, r).path_radiance);
+    EXPECT_EQ(lit.sun_transmission, path.sun_transmission(zt, sun));
+  }
+  EXPECT_EQ(path.lit_path(100.0, 0.0, 100.0, path.sun_path(-0.2)).sun_transmission, 0.0);
+}
+
 std::filesystem::path table_file(const std::string& name, const std::string& text) {
   return test::write_text_file("atmosphere", name, text);
 }
