@@ -31,13 +31,16 @@ struct PyramidRows {
 
 // The errors of clipmap levels 0 .. levels - 1 (cells of cell_m 2^l) over the samples every
 // `stride` cells of level 0 (level 0's cells are cell_m); the list ends before the first level
-// with no sample (every one of its vertices around them without data: no triangle drawn).
-std::vector<package::LevelHeightError> level_height_errors(const PyramidRows& pyramid,
-                                                           double cell_m, int levels, int stride);
-
-// The median over the same land samples of level 0's slope (central differences), degrees:
-// the slope a sensor's rays mostly meet (range_error.hpp adds it to their grazing angle).
-double median_slope_deg(const PyramidRows& pyramid, double cell_m, int stride);
+// with no sample (every one of its vertices around them without data: no triangle drawn). With
+// them, in the same pass over level 0, the median over the same land samples (those off the
+// grid's edges) of level 0's slope by central differences, degrees: the slope a sensor's rays
+// mostly meet (range_error.hpp adds it to their grazing angle).
+struct HeightErrorSurvey {
+  std::vector<package::LevelHeightError> levels;
+  double median_slope_deg = 0.0;
+};
+HeightErrorSurvey survey_height_errors(const PyramidRows& pyramid, double cell_m, int levels,
+                                       int stride);
 
 // The stride that keeps a width x height level 0's samples at or under `max_samples`.
 int sample_stride(int width, int height, std::int64_t max_samples);

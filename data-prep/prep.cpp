@@ -147,9 +147,11 @@ void add_height_errors(package::PackageManifest& manifest, const std::filesystem
   };
   const int stride = sample_stride(grid.width, grid.height, kHeightErrorSamples);
   const auto start = std::chrono::steady_clock::now();
-  manifest.height_errors = level_height_errors(pyramid, grid.spacing, height_error_levels(grid.width, grid.height), stride);
+  HeightErrorSurvey survey = survey_height_errors(
+      pyramid, grid.spacing, height_error_levels(grid.width, grid.height), stride);
+  manifest.height_errors = std::move(survey.levels);
   manifest.height_error_stride_px = stride;
-  manifest.height_error_slope_deg = median_slope_deg(pyramid, grid.spacing, stride);
+  manifest.height_error_slope_deg = survey.median_slope_deg;
   log::info("prep: the height errors of {} clipmap levels from every {} cells, median slope {:.1f} degrees ({:.0f} ms)",
             manifest.height_errors.size(), stride, manifest.height_error_slope_deg,
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

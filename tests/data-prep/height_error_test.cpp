@@ -63,7 +63,7 @@ struct Pyramid {
 
 TEST(HeightErrorTest, APlaneIsDrawnExactlyByEveryLevelAwayFromTheEdges) {
   const Pyramid plane(1024, [](int c, int r) { return 100.0 + 0.3 * c - 0.2 * r; });
-  const auto errors = level_height_errors(plane.rows(), 2.0, 4, 1);
+  const auto errors = survey_height_errors(plane.rows(), 2.0, 4, 1).levels;
   ASSERT_EQ(errors.size(), 4u);
   EXPECT_EQ(errors[0].p95_m, 0.0);
   EXPECT_EQ(errors[0].samples, 1024 * 1024);
@@ -78,10 +78,11 @@ TEST(HeightErrorTest, APlaneIsDrawnExactlyByEveryLevelAwayFromTheEdges) {
 TEST(HeightErrorTest, APlanesSlopeIsItsGradientsAngle) {
   // 0.3 m and -0.2 m a 2 m cell: a gradient of sqrt(0.13) / 2.
   const Pyramid plane(128, [](int c, int r) { return 100.0 + 0.3 * c - 0.2 * r; });
-  EXPECT_NEAR(median_slope_deg(plane.rows(), 2.0, 1),
+  EXPECT_NEAR(survey_height_errors(plane.rows(), 2.0, 2, 1).median_slope_deg,
               std::atan(std::sqrt(0.13) / 2.0) * 180.0 / std::numbers::pi, 1e-4);
-  EXPECT_NEAR(median_slope_deg(Pyramid(64, [](int, int) { return 7.0; }).rows(), 25.0, 3), 0.0,
-              1e-9);
+  EXPECT_NEAR(survey_height_errors(Pyramid(64, [](int, int) { return 7.0; }).rows(), 25.0, 2, 3)
+                  .median_slope_deg,
+              0.0, 1e-9);
 }
 
 TEST(HeightErrorTest, ACheckerboardAveragesAwayToItsAmplitude) {
@@ -90,7 +91,7 @@ TEST(HeightErrorTest, ACheckerboardAveragesAwayToItsAmplitude) {
   const double amplitude = 0.75;
   const Pyramid board(
       256, [&](int c, int r) { return 5.0 + ((c + r) % 2 == 0 ? amplitude : -amplitude); });
-  const auto errors = level_height_errors(board.rows(), 1.0, 4, 1);
+  const auto errors = survey_height_errors(board.rows(), 1.0, 4, 1).levels;
   for (int l = 1; l < 4; ++l) {
     EXPECT_NEAR(errors[static_cast<std::size_t>(l)].p95_m, amplitude, 1e-6) << "level " << l;
     EXPECT_NEAR(errors[static_cast<std::size_t>(l)].rms_m, amplitude, 1e-6) << "level " << l;
@@ -105,7 +106,7 @@ TEST(HeightErrorTest, ASineBetweenVerticesIsOffByItsSagitta) {
   const double amplitude = 10.0;
   const Pyramid sine(
       512, [&](int c, int) { return amplitude * std::sin(2.0 * std::numbers::pi * c / 64.0); });
-  const auto errors = level_height_errors(sine.rows(), 1.0, 6, 1);
+  const auto errors = survey_height_errors(sine.rows(), 1.0, 6, 1).levels;
   const double k = 2.0 * std::numbers::pi / 64.0;
   // The average of s = 2^l cells keeps sin(k s / 2) / (s sin(k / 2)) of the amplitude; a chord
   // between points s apart misses the curve by at most A (1 - cos(k s / 2)), and the surface
@@ -129,9 +130,9 @@ TEST(HeightErrorTest, WaterAndNoDataAreLeftOutAndStridesThinTheSamples) {
     for (int c = 128; c < 256; ++c)
       board.water[static_cast<std::size_t>(r) * 256 + c] = package::kWaterWater;
   board.levels[0][0] = std::nanf("");
-  const auto errors = level_height_errors(board.rows(), 1.0, 3, 1);
+  const auto errors = survey_height_errors(board.rows(), 1.0, 3, 1).levels;
   EXPECT_EQ(errors[0].samples, 256 * 128 - 1);
-  const auto thinned = level_height_errors(board.rows(), 1.0, 3, 4);
+  const auto thinned = survey_height_errors(board.rows(), 1.0, 3, 4).levels;
   EXPECT_EQ(thinned[0].samples, 64 * 32);
   EXPECT_NEAR(thinned[2].p95_m, 1.0, 1e-6);
 }
