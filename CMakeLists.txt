@@ -57,15 +57,8 @@ add_library(littoral_geographiclib INTERFACE)
 target_include_directories(littoral_geographiclib SYSTEM INTERFACE ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(littoral_geographiclib INTERFACE ${GeographicLib_LIBRARIES})
 
-# Version string recorded in every output sidecar.
+# Git, for the commit every output sidecar records (src/core/CMakeLists.txt).
 find_package(Git QUIET)
-set(LITTORAL_GIT_DESCRIBE "unknown")
-if(GIT_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git")
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-                  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
-                  OUTPUT_VARIABLE LITTORAL_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                  ERROR_QUIET)
-endif()
 set(LITTORAL_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(LITTORAL_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
