@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "app/gl_platform.hpp"
 #include "app/session.hpp"
+#include "clipmap/culling.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/reference_renderer.hpp"
@@ -23,16 +24,26 @@ namespace littoral::app {
 namespace {
 
 // The static mesh of the levels the frame lays out at its viewer, the land's then the water's:
-// with `culled`, only the regions the frame drew (the level set's culling for `view`).
+// with `culled`, only the regions and pieces the frame drew (the level set's culling for `view`).
 terrain::TerrainMesh floor_mesh(const world::World& world, const clipmap::LevelSet& set,
                                 const render::SensorView& view, bool culled) {
   const glm::dmat4 view_projection = geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
   const auto drawn = [&](clipmap::LevelSet::Layer layer, int offset, std::vector<clipmap::LevelLayout> levels) {
     if (!culled) return levels;
+    // As the frame culls them: whole regions, then the pieces of the blocks it meets.
+    const auto culled_here = [&](const clipmap::LevelLayout& level, const clipmap::Region& region) {
+      return set.culled(layer, view_projection, view.pose.position_enu, level.level + offset, level, region);
+    };
     for (clipmap::LevelLayout& level : levels) {
-      std::erase_if(level.regions, [&](const clipmap::Region& region) {
-        return set.culled(layer, view_projection, view.pose.position_enu, level.level + offset, level, region);
-      });
+      std::vector<clipmap::Region> kept;
+      for (const clipmap::Region& whole : level.regions) {
+        if (culled_here(level, whole)) continue;
+        const std::vector<clipmap::Region> parts = clipmap::cull_pieces(whole);
+        for (const clipmap::Region& part : parts) {
+          if (parts.size() == 1 || !culled_here(level, part)) kept.push_back(part);
+        }
+      }
+      level.regions = std::move(kept);
     }
     return levels;
   };

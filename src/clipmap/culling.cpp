@@ -45,4 +45,19 @@ DeltaBounds merged(const DeltaBounds& a, const DeltaBounds& b) {
   return m;
 }
 
+std::vector<Region> cull_pieces(const Region& r) {
+  const int k = std::min(std::min(r.width, r.height) / kCullPieceCells, kCullPiecesMax);
+  if (r.kind != RegionKind::kBlock || k < 2) return {r};
+  std::vector<Region> out;
+  out.reserve(static_cast<std::size_t>(k) * static_cast<std::size_t>(k));
+  for (int j = 0; j < k; ++j) {
+    const int y0 = r.height * j / k, y1 = r.height * (j + 1) / k;
+    for (int i = 0; i < k; ++i) {
+      const int x0 = r.width * i / k, x1 = r.width * (i + 1) / k;
+      out.push_back({r.kind, r.x + x0, r.y + y0, x1 - x0, y1 - y0});
+    }
+  }
+  return out;
+}
+
 }  // namespace littoral::clipmap

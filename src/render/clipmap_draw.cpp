@@ -1,8 +1,10 @@
 #include "render/clipmap_draw.hpp"
 
+#include "clipmap/culling.hpp"
 #include "clipmap/level_focus.hpp"
 #include "core/log.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <tuple>
 #include <vector>
@@ -179,18 +181,26 @@ ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLay
                 static_cast<float>((centre_map.y - offset) / s - static_cast<double>(level.origin.y)));
     glUniform1i(location("boundary"), 0);
     if (per_level) per_level(level.level);
-    for (const clipmap::Region& region : level.regions) {
-      if (culled && culled(level, region)) {
+    for (const clipmap::Region& whole : level.regions) {
+      if (culled && culled(level, whole)) {
         ++stats.regions_culled;
         continue;
       }
-      ++stats.regions_drawn;
-      const auto [indices, count] = grid_indices(region.width, region.height);
-      glVertexArrayElementBuffer(vertex_array_.name(), indices);
-      glUniform2i(location("region"), region.x, region.y);
-      glUniform1i(location("region_width"), region.width);
-      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
-      stats.triangles += static_cast<std::size_t>(count / 3);
+      // A block the frustum meets is culled again by pieces (clipmap/culling.hpp).
+      const std::vector<clipmap::Region> parts = clipmap::cull_pieces(whole);
+      for (const clipmap::Region& region : parts) {
+        if (culled && parts.size() > 1 && culled(level, region)) {
+          ++stats.regions_culled;
+          continue;
+        }
+        ++stats.regions_drawn;
+        const auto [indices, count] = grid_indices(region.width, region.height);
+        glVertexArrayElementBuffer(vertex_array_.name(), indices);
+        glUniform2i(location("region"), region.x, region.y);
+        glUniform1i(location("region_width"), region.width);
+        glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+        stats.triangles += static_cast<std::size_t>(count / 3);
+      }
     }
     if (blends) {
       glUniform1i(location("boundary"), 1);

@@ -62,7 +62,9 @@ class ClipmapGeometry {
   using Culled = std::function<bool(const clipmap::LevelLayout& level, const clipmap::Region& region)>;
 
   // Draws `layout`'s levels from `first_level` on, their cells those of `store`, with `program`
-  // (bound by the caller); `per_level` sets a pass's own uniforms for a level.
+  // (bound by the caller); `per_level` sets a pass's own uniforms for a level. With `culled`, a
+  // block that is not culled whole is culled again in pieces of about 16 cells a side, each
+  // drawn on its own: the same triangles, fewer of them where the view sees part of a block.
   ClipmapDrawStats draw(GLuint program, const clipmap::ClipmapLayout& layout,
                         const clipmap::LevelStore& store, const glm::dvec2& centre_map,
                         int first_level, const SensorView& view, const Culled& culled,

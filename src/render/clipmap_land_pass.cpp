@@ -108,10 +108,13 @@ void ClipmapLandPass::draw(const SensorView& view, const Lighting& lighting) {
   const glm::dmat4 view_projection =
       geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
   const clipmap::LevelSet& set = *levels_;
-  const auto culled = [&](const clipmap::LevelLayout& level, const clipmap::Region& region) {
-    return set.culled(clipmap::LevelSet::Layer::kLand, view_projection, view.pose.position_enu,
-                      level.level + set.land_offset(), level, region);
-  };
+  // No culling function when culling is off: the regions are drawn whole.
+  ClipmapGeometry::Culled culled;
+  if (set.options().culling)
+    culled = [&](const clipmap::LevelLayout& level, const clipmap::Region& region) {
+      return set.culled(clipmap::LevelSet::Layer::kLand, view_projection, view.pose.position_enu,
+                        level.level + set.land_offset(), level, region);
+    };
   stats_.draw = geometry_->draw(program_.name(), set.land_layout(), set.land_store(),
                                 set.last_update().centre_map, stats_.first_level, view, culled);
 }

@@ -256,10 +256,13 @@ void WaterPass::draw(const SensorView& view, const Lighting& lighting) {
   const glm::dmat4 view_projection =
       geo::camera_relative_view_projection(view.intrinsics, view.pose, view.near_m);
   const clipmap::LevelSet& set = *levels_;
-  const auto culled = [&](const clipmap::LevelLayout& level, const clipmap::Region& region) {
-    return set.culled(clipmap::LevelSet::Layer::kWater, view_projection, view.pose.position_enu,
-                      level.level, level, region);
-  };
+  // No culling function when culling is off: the regions are drawn whole.
+  ClipmapGeometry::Culled culled;
+  if (set.options().culling)
+    culled = [&](const clipmap::LevelLayout& level, const clipmap::Region& region) {
+      return set.culled(clipmap::LevelSet::Layer::kWater, view_projection, view.pose.position_enu,
+                        level.level, level, region);
+    };
   timings_.draw = geometry_->draw(p, set.layout(), set.water_store(), set.last_update().centre_map,
                                   timings_.first_level, view, culled,
                                   [this](int level) { set_level_uniforms(level); });

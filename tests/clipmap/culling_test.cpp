@@ -55,5 +55,49 @@ TEST(CullingTest, RegionBoxIsTheLatticeRectangleWidenedByTheDeltas) {
   EXPECT_FLOAT_EQ(merged(DeltaBounds{}, other).lo[0], -5.0f);
 }
 
+TEST(CullingTest, ABlocksPiecesTileItExactlyAndOtherRegionsStayWhole) {
+  const Region block{RegionKind::kBlock, 10, 20, 63, 63};  // n = 255: m - 1 = 63 cells
+  const std::vector<Region> pieces = cull_pieces(block);
+  ASSERT_EQ(pieces.size(), 9u);  // 63 / 16 = 3 a side, of 21 cells
+  std::vector<int> covered(63 * 63, 0);
+  for (const Region& p : pieces) {
+    EXPECT_EQ(p.kind, RegionKind::kBlock);
+    EXPECT_GE(p.width, 16);
+    for (int y = p.y; y < p.y + p.height; ++y) {
+      for (int x = p.x; x < p.x + p.width; ++x) {
+        ASSERT_TRUE(x >= 10 && x < 73 && y >= 20 && y < 83);
+        ++covered[static_cast<std::size_t>((y - 20) * 63 + (x - 10))];
+      }
+    }
+  }
+  for (const int c : covered) ASSERT_EQ(c, 1);  // every cell once
+  // Fix-ups, trims and small blocks are drawn as they are.
+  for (const Region& whole : {Region{RegionKind::kFixup, 0, 0, 63, 2}, Region{RegionKind::kTrim, 0, 0, 1, 129},
+                              Region{RegionKind::kBlock, 0, 0, 31, 31}}) {
+    const std::vector<Region> one = cull_pieces(whole);
+    ASSERT_EQ(one.size(), 1u);
+    EXPECT_EQ(one[0].width, whole.width);
+    EXPECT_EQ(one[0].height, whole.height);
+  }
+  EXPECT_EQ(cull_pieces(Region{RegionKind::kBlock, 0, 0, 255, 255}).size(), 4u * 4u);  // n = 1023: at most 4 a side
+}
+
+TEST(CullingTest, ANarrowViewKeepsSomePiecesOfABlockItMeets) {
+  // A block 0..64 cells east and 0..64 north of a camera looking north at 1 m cells: the view's
+  // 60 degrees see the block's middle columns ahead but not its near corners.
+  DeltaBounds bounds;
+  bounds.add({0.0f, 0.0f, -1.0f, 1.0f});
+  LevelLayout level;
+  level.origin = {-32, 0};
+  const Region block{RegionKind::kBlock, 0, 0, 64, 64};
+  const glm::dmat4 camera = north_looking_camera();
+  ASSERT_FALSE(outside_frustum(camera, region_box(level, block, 1.0, glm::dvec3(0.0), bounds)));
+  int kept = 0;
+  const std::vector<Region> pieces = cull_pieces(block);
+  for (const Region& p : pieces) kept += !outside_frustum(camera, region_box(level, p, 1.0, glm::dvec3(0.0), bounds));
+  EXPECT_GT(kept, 0);
+  EXPECT_LT(kept, static_cast<int>(pieces.size()));
+}
+
 }  // namespace
 }  // namespace littoral::clipmap
