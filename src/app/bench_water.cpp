@@ -36,12 +36,12 @@ terrain::TerrainMesh floor_mesh(const world::World& world, const clipmap::LevelS
     };
     for (clipmap::LevelLayout& level : levels) {
       std::vector<clipmap::Region> kept;
+      const auto culled_in_level = [&](const clipmap::Region& region) {
+        return culled_here(level, region);
+      };
       for (const clipmap::Region& whole : level.regions) {
-        if (culled_here(level, whole)) continue;
-        const std::vector<clipmap::Region> parts = clipmap::cull_pieces(whole);
-        for (const clipmap::Region& part : parts) {
-          if (parts.size() == 1 || !culled_here(level, part)) kept.push_back(part);
-        }
+        const clipmap::DrawnPieces parts = clipmap::drawn_pieces(whole, culled_in_level);
+        kept.insert(kept.end(), parts.drawn.begin(), parts.drawn.end());
       }
       level.regions = std::move(kept);
     }

@@ -45,11 +45,13 @@ DeltaBounds merged(const DeltaBounds& a, const DeltaBounds& b) {
   return m;
 }
 
-std::vector<Region> cull_pieces(const Region& r) {
+Pieces cull_pieces(const Region& r) {
   const int k = std::min(std::min(r.width, r.height) / kCullPieceCells, kCullPiecesMax);
-  if (r.kind != RegionKind::kBlock || k < 2) return {r};
-  std::vector<Region> out;
-  out.reserve(static_cast<std::size_t>(k) * static_cast<std::size_t>(k));
+  Pieces out;
+  if (r.kind != RegionKind::kBlock || k < 2) {
+    out.push_back(r);
+    return out;
+  }
   for (int j = 0; j < k; ++j) {
     const int y0 = r.height * j / k, y1 = r.height * (j + 1) / k;
     for (int i = 0; i < k; ++i) {

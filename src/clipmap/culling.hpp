@@ -12,7 +12,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include <vector>
+#include <array>
+#include <cstddef>
 
 namespace littoral::clipmap {
 
@@ -39,6 +40,47 @@ DeltaBounds merged(const DeltaBounds& a, const DeltaBounds& b);
 // same diagonal, the same triangles), fewer of them where a narrow view sees a corner of it.
 inline constexpr int kCullPieceCells = 16;
 inline constexpr int kCullPiecesMax = 4;
-std::vector<Region> cull_pieces(const Region& region);
+
+// At most kCullPiecesMax^2 regions, held in place (the draw asks for them every region and
+// frame, so they are not allocated).
+class Pieces {
+ public:
+  void push_back(const Region& region) { regions_.at(count_++) = region; }
+  std::size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  const Region& operator[](std::size_t i) const { return regions_[i]; }
+  const Region* begin() const { return regions_.data(); }
+  const Region* end() const { return regions_.data() + count_; }
+
+ private:
+  std::array<Region, static_cast<std::size_t>(kCullPiecesMax) * kCullPiecesMax> regions_{};
+  std::size_t count_ = 0;
+};
+Pieces cull_pieces(const Region& region);
+
+// What a frame draws of a region: nothing when `culled(region)`, else the region whole or, when
+// it has pieces, those that `culled` keeps; `culled_count` counts the culled region or pieces.
+// The one rule the clipmap's draw and any mesh built to match it (the bare-draw floor) follow.
+struct DrawnPieces {
+  Pieces drawn;
+  int culled_count = 0;
+};
+template <class Culled>
+DrawnPieces drawn_pieces(const Region& region, const Culled& culled) {
+  DrawnPieces out;
+  if (culled(region)) {
+    out.culled_count = 1;
+    return out;
+  }
+  const Pieces pieces = cull_pieces(region);
+  for (const Region& piece : pieces) {
+    if (pieces.size() > 1 && culled(piece)) {
+      ++out.culled_count;
+    } else {
+      out.drawn.push_back(piece);
+    }
+  }
+  return out;
+}
 
 }  // namespace littoral::clipmap

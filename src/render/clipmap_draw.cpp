@@ -181,18 +181,14 @@ ClipmapDrawStats ClipmapGeometry::draw(GLuint program, const clipmap::ClipmapLay
                 static_cast<float>((centre_map.y - offset) / s - static_cast<double>(level.origin.y)));
     glUniform1i(location("boundary"), 0);
     if (per_level) per_level(level.level);
+    const auto culled_here = [&](const clipmap::Region& region) {
+      return culled && culled(level, region);
+    };
     for (const clipmap::Region& whole : level.regions) {
-      if (culled && culled(level, whole)) {
-        ++stats.regions_culled;
-        continue;
-      }
       // A block the frustum meets is culled again by pieces (clipmap/culling.hpp).
-      const std::vector<clipmap::Region> parts = clipmap::cull_pieces(whole);
-      for (const clipmap::Region& region : parts) {
-        if (culled && parts.size() > 1 && culled(level, region)) {
-          ++stats.regions_culled;
-          continue;
-        }
+      const clipmap::DrawnPieces parts = clipmap::drawn_pieces(whole, culled_here);
+      stats.regions_culled += static_cast<std::size_t>(parts.culled_count);
+      for (const clipmap::Region& region : parts.drawn) {
         ++stats.regions_drawn;
         const auto [indices, count] = grid_indices(region.width, region.height);
         glVertexArrayElementBuffer(vertex_array_.name(), indices);

@@ -57,7 +57,7 @@ TEST(CullingTest, RegionBoxIsTheLatticeRectangleWidenedByTheDeltas) {
 
 TEST(CullingTest, ABlocksPiecesTileItExactlyAndOtherRegionsStayWhole) {
   const Region block{RegionKind::kBlock, 10, 20, 63, 63};  // n = 255: m - 1 = 63 cells
-  const std::vector<Region> pieces = cull_pieces(block);
+  const Pieces pieces = cull_pieces(block);
   ASSERT_EQ(pieces.size(), 9u);  // 63 / 16 = 3 a side, of 21 cells
   std::vector<int> covered(63 * 63, 0);
   for (const Region& p : pieces) {
@@ -74,7 +74,7 @@ TEST(CullingTest, ABlocksPiecesTileItExactlyAndOtherRegionsStayWhole) {
   // Fix-ups, trims and small blocks are drawn as they are.
   for (const Region& whole : {Region{RegionKind::kFixup, 0, 0, 63, 2}, Region{RegionKind::kTrim, 0, 0, 1, 129},
                               Region{RegionKind::kBlock, 0, 0, 31, 31}}) {
-    const std::vector<Region> one = cull_pieces(whole);
+    const Pieces one = cull_pieces(whole);
     ASSERT_EQ(one.size(), 1u);
     EXPECT_EQ(one[0].width, whole.width);
     EXPECT_EQ(one[0].height, whole.height);
@@ -93,10 +93,50 @@ TEST(CullingTest, ANarrowViewKeepsSomePiecesOfABlockItMeets) {
   const glm::dmat4 camera = north_looking_camera();
   ASSERT_FALSE(outside_frustum(camera, region_box(level, block, 1.0, glm::dvec3(0.0), bounds)));
   int kept = 0;
-  const std::vector<Region> pieces = cull_pieces(block);
+  const Pieces pieces = cull_pieces(block);
   for (const Region& p : pieces) kept += !outside_frustum(camera, region_box(level, p, 1.0, glm::dvec3(0.0), bounds));
   EXPECT_GT(kept, 0);
   EXPECT_LT(kept, static_cast<int>(pieces.size()));
+}
+
+TEST(CullingTest, DrawnPiecesCullTheWholeFirstThenEachPieceOfASplitBlock) {
+  const Region block{RegionKind::kBlock, 0, 0, 64, 64};  // 4 x 4 pieces of 16 cells
+  int asked = 0;
+  // Everything culled: one question, the region counted once, nothing drawn.
+  const DrawnPieces none = drawn_pieces(block, [&](const Region&) {
+    ++asked;
+    return true;
+  });
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(none.culled_count, 1);
+  EXPECT_TRUE(none.drawn.empty());
+  // The whole kept, the pieces west of x = 32 culled: the eastern half's eight pieces drawn.
+  asked = 0;
+  const auto west_culled = [&](const Region& r) {
+    ++asked;
+    return r.width < 64 && r.x + r.width <= 32;  // a piece wholly west of x = 32
+  };
+  const DrawnPieces half = drawn_pieces(block, west_culled);
+  EXPECT_EQ(asked, 1 + 16);
+  EXPECT_EQ(half.culled_count, 8);
+  ASSERT_EQ(half.drawn.size(), 8u);
+  int cells = 0;
+  for (const Region& r : half.drawn) {
+    EXPECT_GE(r.x, 32);
+    cells += r.width * r.height;
+  }
+  EXPECT_EQ(cells, 32 * 64);
+  // A region with no pieces (a trim) is asked about once and drawn whole.
+  asked = 0;
+  const Region trim{RegionKind::kTrim, 0, 0, 1, 129};
+  const DrawnPieces whole = drawn_pieces(trim, [&](const Region&) {
+    ++asked;
+    return false;
+  });
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(whole.culled_count, 0);
+  ASSERT_EQ(whole.drawn.size(), 1u);
+  EXPECT_EQ(whole.drawn[0].height, 129);
 }
 
 }  // namespace
