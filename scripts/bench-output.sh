@@ -13,10 +13,7 @@ cd "$(dirname "$0")/.."
 export LITTORAL_CACHE_DIR="${LITTORAL_CACHE_DIR:-$PWD/out/cache}"
 runs="${1:-3}"
 cases="${2:-.}"
-scripts/setup.sh
-cmake --preset release
-cmake --build --preset release --target littoral
-littoral=build/release/src/app/littoral
+littoral=$(scripts/release-littoral.sh)
 work=out/bench/output
 rm -rf "$work" && mkdir -p "$work/scenes"
 python3 scripts/bench_output_scenes.py data/demo/lanjaron_flight.toml "$work/scenes"

@@ -8,10 +8,7 @@
 # and ratios to out/bench/prep_summary.txt, and a plot to out/bench/prep.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
-cmake --preset release
-cmake --build --preset release --target littoral
-littoral=build/release/src/app/littoral
+littoral=$(scripts/release-littoral.sh)
 work=out/bench/prep-work
 rm -rf "$work" && mkdir -p "$work"
 dem=data/lanjaron/cnig_mdt_lanjaron_25m.tif

@@ -12,12 +12,7 @@ export LITTORAL_CACHE_DIR="${LITTORAL_CACHE_DIR:-$PWD/out/cache}"
 runs=${1:-3}
 littoral=${2:-}
 baseline=${3:-}
-if [ -z "$littoral" ]; then
-  scripts/setup.sh
-  cmake --preset release >/dev/null
-  cmake --build --preset release --target littoral
-  littoral=build/release/src/app/littoral
-fi
+[ -n "$littoral" ] || littoral=$(scripts/release-littoral.sh)
 work=$(mktemp -d /tmp/littoral-signal.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 python3 scripts/bench_output_scenes.py data/demo/lanjaron_flight.toml "$work"

@@ -7,11 +7,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export LITTORAL_CACHE_DIR="${LITTORAL_CACHE_DIR:-$PWD/out/cache}"
-scripts/setup.sh
-cmake --preset release
-cmake --build --preset release --target littoral
+littoral=$(scripts/release-littoral.sh)
 mkdir -p out/bench
-littoral=build/release/src/app/littoral
 sed 's/^splat = true/splat = false/' bench/scenes/orchard_flight.toml > bench/scenes/.orchard_flight_off.toml
 trap 'rm -f bench/scenes/.orchard_flight_off.toml' EXIT
 for round in 1 2; do

@@ -10,12 +10,7 @@ cd "$(dirname "$0")/.."
 runs=${1:-7}
 littoral=${2:-}
 baseline=${3:-}
-if [ -z "$littoral" ]; then
-  scripts/setup.sh
-  cmake --preset release >/dev/null
-  cmake --build --preset release --target littoral
-  littoral=build/release/src/app/littoral
-fi
+[ -n "$littoral" ] || littoral=$(scripts/release-littoral.sh)
 work=$(mktemp -d /tmp/littoral-startup.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 scene=data/demo/lanjaron.toml

@@ -8,11 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export LITTORAL_CACHE_DIR="${LITTORAL_CACHE_DIR:-$PWD/out/cache}"
-scripts/setup.sh
-cmake --preset release
-cmake --build --preset release --target littoral
+littoral=$(scripts/release-littoral.sh)
 mkdir -p out/bench
-littoral=build/release/src/app/littoral
 sed '/^\[ocean\]/,/^$/d' bench/scenes/coast_flight.toml > bench/scenes/.coast_flight_land.toml
 trap 'rm -f bench/scenes/.coast_flight_land.toml' EXIT
 for run in sea land; do

@@ -13,12 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 minutes=${1:-10}
 littoral=${2:-}
-if [ -z "$littoral" ]; then
-  scripts/setup.sh
-  cmake --preset release >/dev/null
-  cmake --build --preset release --target littoral
-  littoral=build/release/src/app/littoral
-fi
+[ -n "$littoral" ] || littoral=$(scripts/release-littoral.sh)
 out=$PWD/out/soak
 mkdir -p "$out"
 "$littoral" -q bench clipmap --packages-only --out "$out" >/dev/null
