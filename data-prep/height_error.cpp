@@ -133,7 +133,35 @@ class VertexRows {
   RowWindow<2> vertices_;  // vertex rows m and m + 1
 };
 
-package::LevelHeightError summarise(std::vector<float>& errors, double cell_m) {
+// A level's errors at its samples, each with the tile it lies in.
+struct LevelSamples {
+  std::vector<float> errors;
+  std::vector<std::uint16_t> tiles;
+  void add(float error, std::uint16_t tile) {
+    errors.push_back(error);
+    tiles.push_back(tile);
+  }
+};
+
+// Level 0's cells cut into columns x rows tiles as evenly as they go: cell (a, b) is in tile
+// (floor((a + 1/2) columns / width), floor((b + 1/2) rows / height)), as a map point's fraction of
+// the grid's extent puts it (clipmap/range_error.hpp).
+struct TileGrid {
+  int columns, rows, width, height;
+  std::uint16_t of(int a, int b) const {
+    const auto part = [](int cell, int count, int size) {
+      return static_cast<int>((2 * static_cast<std::int64_t>(cell) + 1) * count /
+                              (2 * static_cast<std::int64_t>(size)));
+    };
+    return static_cast<std::uint16_t>(part(b, rows, height) * columns + part(a, columns, width));
+  }
+  std::size_t count() const {
+    return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
+  }
+};
+
+package::LevelHeightError summarise(LevelSamples& samples, double cell_m, const TileGrid& grid) {
+  std::vector<float>& errors = samples.errors;
   package::LevelHeightError e;
   e.cell_m = cell_m;
   e.samples = static_cast<std::int64_t>(errors.size());
@@ -144,6 +172,22 @@ package::LevelHeightError summarise(std::vector<float>& errors, double cell_m) {
     e.max_m = std::max(e.max_m, static_cast<double>(d));
   }
   e.rms_m = std::sqrt(sum / static_cast<double>(errors.size()));
+  // The errors grouped by tile (a counting sort), each group's p95 and largest.
+  std::vector<std::size_t> start(grid.count() + 1, 0);
+  for (const std::uint16_t t : samples.tiles) ++start[t + 1u];
+  for (std::size_t t = 0; t < grid.count(); ++t) start[t + 1] += start[t];
+  std::vector<float> grouped(errors.size());
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < errors.size(); ++i) grouped[next[samples.tiles[i]]++] = errors[i];
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  e.tile_p95_m.assign(grid.count(), none);
+  e.tile_max_m.assign(grid.count(), none);
+  for (std::size_t t = 0; t < grid.count(); ++t) {
+    const std::span tile(grouped.data() + start[t], start[t + 1] - start[t]);
+    if (tile.empty()) continue;
+    e.tile_max_m[t] = *std::max_element(tile.begin(), tile.end());
+    e.tile_p95_m[t] = nearest_rank(tile, 0.95);
+  }
   e.p95_m = nearest_rank(std::span(errors), 0.95);
   return e;
 }
@@ -169,7 +213,7 @@ void add_slopes(const std::vector<float>& row, const std::vector<float>& north,
 // Level `level`'s surface against level 0's row `b` at its land samples.
 template <typename Land>
 void add_level_errors(VertexRows& level, const std::vector<float>& fine, int b, int stride,
-                      const Land& land, std::vector<float>& out) {
+                      const Land& land, const TileGrid& grid, LevelSamples& out) {
   const int step = level.step(), m = b / step;
   const double fv = static_cast<double>(b - m * step) / step;
   const auto [top, bottom] = level.rows(m);
@@ -184,7 +228,8 @@ void add_level_errors(VertexRows& level, const std::vector<float>& fine, int b, 
     };
     const double drawn = at(top) + fv * (at(bottom) - at(top));
     if (!std::isnan(drawn))
-      out.push_back(static_cast<float>(std::abs(drawn - fine[static_cast<std::size_t>(a)])));
+      out.add(static_cast<float>(std::abs(drawn - fine[static_cast<std::size_t>(a)])),
+              grid.of(a, b));
   }
 }
 
@@ -207,14 +252,16 @@ int height_error_levels(int width, int height) {
 }
 
 HeightErrorSurvey survey_height_errors(const PyramidRows& pyramid, double cell_m, int levels,
-                                       int stride) {
+                                       int stride, int tiles) {
   LITTORAL_CHECK(!pyramid.sizes.empty() && cell_m > 0.0 && levels >= 1 && stride >= 1,
                  "a pyramid, its cells, levels and a stride");
+  LITTORAL_CHECK(tiles >= 1 && tiles <= package::kMaxHeightErrorTiles, "1 to 64 tiles a side");
   const int coarsest = static_cast<int>(pyramid.sizes.size()) - 1;
   const auto [width, height] = pyramid.sizes[0];
+  const TileGrid grid{std::min(tiles, width), std::min(tiles, height), width, height};
   std::vector<VertexRows> vertices;
   for (int l = 1; l < levels; ++l) vertices.emplace_back(pyramid, l, std::min(l, coarsest));
-  std::vector<std::vector<float>> errors(static_cast<std::size_t>(levels));
+  std::vector<LevelSamples> errors(static_cast<std::size_t>(levels));
   std::vector<float> slopes;
   RowWindow<3> level0(height);  // rows b - 1, b, b + 1
   const auto level0_rows = level_rows(pyramid, 0);
@@ -230,17 +277,21 @@ HeightErrorSurvey survey_height_errors(const PyramidRows& pyramid, double cell_m
     if (b > 0 && b + 1 < height)
       add_slopes(fine, level0.row(b - 1), level0.row(b + 1), cell_m, stride, land, slopes);
     for (int a = stride / 2; a < width; a += stride) {
-      if (land(fine, a)) errors[0].push_back(0.0f);
+      if (land(fine, a)) errors[0].add(0.0f, grid.of(a, b));
     }
     for (std::size_t i = 0; i < vertices.size(); ++i) {
-      add_level_errors(vertices[i], fine, b, stride, land, errors[i + 1]);
+      add_level_errors(vertices[i], fine, b, stride, land, grid, errors[i + 1]);
     }
   }
   // Levels whose surface meets no data at every sample (vertices beyond the grid, where the
   // clipmap draws no triangle) end the list.
   HeightErrorSurvey survey;
-  for (int l = 0; l < levels && !errors[static_cast<std::size_t>(l)].empty(); ++l) {
-    survey.levels.push_back(summarise(errors[static_cast<std::size_t>(l)], std::ldexp(cell_m, l)));
+  survey.tile_columns = grid.columns;
+  survey.tile_rows = grid.rows;
+  for (int l = 0; l < levels && !errors[static_cast<std::size_t>(l)].errors.empty(); ++l) {
+    survey.levels.push_back(
+        summarise(errors[static_cast<std::size_t>(l)], std::ldexp(cell_m, l), grid));
+    errors[static_cast<std::size_t>(l)] = {};  // one level's grouped copy at a time
   }
   survey.median_slope_deg = slopes.empty() ? 0.0 : upper_median(std::span(slopes));
   return survey;

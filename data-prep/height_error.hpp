@@ -35,12 +35,17 @@ struct PyramidRows {
 // them, in the same pass over level 0, the median over the same land samples (those off the
 // grid's edges) of level 0's slope by central differences, degrees: the slope a sensor's rays
 // mostly meet (range_error.hpp adds it to their grazing angle).
+// Each level's p95 and largest error are also taken per tile of a grid of `tiles` x `tiles`
+// (fewer where level 0 has fewer cells a side) cut from level 0 as evenly as its cells go, so
+// that the range-error budget sees where the relief is (a plain next to a cliff).
 struct HeightErrorSurvey {
   std::vector<package::LevelHeightError> levels;
   double median_slope_deg = 0.0;
+  int tile_columns = 0, tile_rows = 0;
 };
+inline constexpr int kHeightErrorTiles = 8;
 HeightErrorSurvey survey_height_errors(const PyramidRows& pyramid, double cell_m, int levels,
-                                       int stride);
+                                       int stride, int tiles = kHeightErrorTiles);
 
 // The stride that keeps a width x height level 0's samples at or under `max_samples`.
 int sample_stride(int width, int height, std::int64_t max_samples);

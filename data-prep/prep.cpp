@@ -152,6 +152,8 @@ void add_height_errors(package::PackageManifest& manifest, const std::filesystem
   manifest.height_errors = std::move(survey.levels);
   manifest.height_error_stride_px = stride;
   manifest.height_error_slope_deg = survey.median_slope_deg;
+  manifest.height_error_tile_columns = survey.tile_columns;
+  manifest.height_error_tile_rows = survey.tile_rows;
   log::info("prep: the height errors of {} clipmap levels from every {} cells, median slope {:.1f} degrees ({:.0f} ms)",
             manifest.height_errors.size(), stride, manifest.height_error_slope_deg,
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

@@ -25,7 +25,7 @@ namespace littoral::prep {
 PrepReport run_prep(const PrepOptions& options, Progress& progress);
 
 // What prep writes, as a number that grows whenever a package gains something (2: the levels'
-// height errors); a render's cached package from an older prep is prepared again.
-inline constexpr int kPrepRevision = 2;
+// height errors; 3: per tile too); a render's cached package from an older prep is prepared again.
+inline constexpr int kPrepRevision = 3;
 
 }  // namespace littoral::prep

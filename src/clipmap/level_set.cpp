@@ -51,9 +51,18 @@ LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame
     land_errors_.n = options.n;
     land_errors_.cell_m = land_->cell_size_m(0);
     const package::PackageManifest& manifest = package.manifest();
+    const bool tiled = manifest.height_error_tile_columns > 0;
     for (const package::LevelHeightError& e : manifest.height_errors) {
       land_errors_.height_error_m.push_back(e.p95_m);
       land_errors_.height_error_max_m.push_back(e.max_m);
+      if (tiled) {
+        land_errors_.tile_error_m.push_back(e.tile_p95_m);
+        land_errors_.tile_error_max_m.push_back(e.tile_max_m);
+      }
+    }
+    if (tiled) {
+      land_errors_.tile_columns = manifest.height_error_tile_columns;
+      land_errors_.tile_rows = manifest.height_error_tile_rows;
     }
     land_errors_.slope_rad = manifest.height_error_slope_deg * std::numbers::pi / 180.0;
     // The level-0 grid's extent, map frame (the geotransform's x_min, dx, 0, y_max, 0, -dy).

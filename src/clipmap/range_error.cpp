@@ -23,6 +23,30 @@ double LandErrorModel::error_m(int level, bool largest) const {
       std::clamp(level, 0, static_cast<int>(errors.size()) - 1))];
 }
 
+double LandErrorModel::error_m(int level, bool largest, const glm::dvec2& p) const {
+  const std::vector<std::vector<double>>& tiles = largest ? tile_error_max_m : tile_error_m;
+  if (tiles.empty() || tile_columns < 1 || tile_rows < 1) return error_m(level, largest);
+  const std::vector<double>& here =
+      tiles[static_cast<std::size_t>(std::clamp(level, 0, static_cast<int>(tiles.size()) - 1))];
+  // The tile holding p, as prep cut level 0's cells (a cell centre's fraction of the extent).
+  const auto part = [](double f, int count) {
+    return std::clamp(static_cast<int>(std::floor(f * count)), 0, count - 1);
+  };
+  const int column = part((p.x - data_min.x) / (data_max.x - data_min.x), tile_columns);
+  const int row = part((data_max.y - p.y) / (data_max.y - data_min.y), tile_rows);
+  const int reach = largest ? 1 : 0;
+  double error = std::numeric_limits<double>::quiet_NaN();
+  for (int r = std::max(row - reach, 0); r <= std::min(row + reach, tile_rows - 1); ++r) {
+    for (int c = std::max(column - reach, 0); c <= std::min(column + reach, tile_columns - 1);
+         ++c) {
+      const double e = here[static_cast<std::size_t>(r) * static_cast<std::size_t>(tile_columns) +
+                            static_cast<std::size_t>(c)];
+      if (!std::isnan(e)) error = std::isnan(error) ? e : std::max(error, e);
+    }
+  }
+  return std::isnan(error) ? error_m(level, largest) : error;
+}
+
 int drawing_level(const glm::dvec2& p, const glm::dvec2& c, int first, int last,
                   const LandErrorModel& model) {
   const double d = std::max(std::abs(p.x - c.x), std::abs(p.y - c.y));
@@ -40,8 +64,9 @@ double predicted_range_error_m(std::span<const SightPoint> sight, const glm::dve
     if (!model.on_data(s.map_m)) continue;
     const double grazing = std::min(
         std::asin(std::clamp(s.sin_grazing, 0.0, 1.0)) + model.slope_rad, 0.5 * std::numbers::pi);
-    errors.push_back(model.error_m(drawing_level(s.map_m, c, first, last, model), largest) /
-                     std::max(std::sin(grazing), kMinSinGrazing));
+    errors.push_back(
+        model.error_m(drawing_level(s.map_m, c, first, last, model), largest, s.map_m) /
+        std::max(std::sin(grazing), kMinSinGrazing));
   }
   if (errors.empty()) return std::numeric_limits<double>::quiet_NaN();
   return nearest_rank(std::span(errors), 0.95);

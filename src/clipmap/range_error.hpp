@@ -8,7 +8,11 @@
 // distance d from the levels' centre when d is within its square, (n - 1) / 2 - 1 of its cells,
 // and no finer drawn level's square holds it. The prediction is the p95 over the sensor's
 // sight lines on the package's data (level_focus.hpp: rays through a 9 x 9 grid of its image);
-// the budget's decision takes each level's largest height error instead of its p95.
+// the budget's decision takes each level's largest height error instead of its p95. Where
+// prep recorded them per tile of the package (data-prep/height_error.hpp), a sight line takes
+// the errors of the tile it meets (the largest: of that tile and the eight around it, so that a
+// cliff between two sight lines is not missed), so a plain is judged as a plain beside a
+// mountain.
 // Rays mostly meet slopes that face them: the land's median slope s (recorded by prep) is added
 // to each one's angle below the horizontal, g = min(90, elevation + s). The budget drops
 // finer levels while the prediction stays within it: fewer vertices, the ranges as good as the
@@ -35,8 +39,14 @@ struct LandErrorModel {
   double slope_rad = 0.0;  // the land's median slope, added to each ray's grazing angle
   // The land's data, map frame: sight lines beyond it meet none.
   glm::dvec2 data_min{-1e300}, data_max{1e300};
+  // Per land level, the same per tile of a columns x rows grid over the data, row-major from
+  // the north-west (NaN: no sample; the level's own then); empty: none recorded.
+  int tile_columns = 0, tile_rows = 0;
+  std::vector<std::vector<double>> tile_error_m, tile_error_max_m;
   bool known() const { return !height_error_m.empty(); }
   double error_m(int level, bool largest = false) const;
+  // At map point p: its tile's (the largest: around it), else the level's.
+  double error_m(int level, bool largest, const glm::dvec2& p) const;
   bool on_data(const glm::dvec2& p) const {
     return p.x >= data_min.x && p.x <= data_max.x && p.y >= data_min.y && p.y <= data_max.y;
   }

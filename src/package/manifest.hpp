@@ -26,6 +26,7 @@ namespace littoral::package {
 inline constexpr const char* kManifestFile = "manifest.json";
 inline constexpr const char* kFormatName = "littoral-terrain-package";
 inline constexpr int kFormatVersion = 1;
+inline constexpr int kMaxHeightErrorTiles = 64;  // a side of the height errors' tile grid
 
 enum class Layer { kElevation, kClasses, kWater };
 inline constexpr std::array kLayers = {Layer::kElevation, Layer::kClasses, Layer::kWater};
@@ -50,6 +51,10 @@ struct LevelHeightError {
   double rms_m = 0.0;
   double max_m = 0.0;
   std::int64_t samples = 0;
+  // The same per tile of the manifest's tile grid (row-major from the north-west; NaN where a
+  // tile holds no sample of this level); empty in packages prepared before the manifest had
+  // them.
+  std::vector<double> tile_p95_m, tile_max_m;
 };
 
 struct PackageManifest {
@@ -67,6 +72,9 @@ struct PackageManifest {
   std::vector<LevelHeightError> height_errors;
   int height_error_stride_px = 0;            // the samples' stride in level-0 cells
   double height_error_slope_deg = 0.0;       // the samples' median slope (height_error.slope_p50_deg)
+  // The tiles of the levels' tile errors: level 0's cells cut into columns x rows as evenly as
+  // they go (height_error.tiles); 0 x 0 without them.
+  int height_error_tile_columns = 0, height_error_tile_rows = 0;
   nlohmann::json document;                   // the whole manifest as written
 };
 

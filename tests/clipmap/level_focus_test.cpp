@@ -212,12 +212,24 @@ TEST_F(LevelSetFocusTest, TheRangeErrorBudgetDropsFinerLevelsWhileThePredictionS
   EXPECT_DOUBLE_EQ(unbudgeted.range_error_m, 0.0);  // level 0 is the package's own surface
   EXPECT_TRUE(std::isnan(set.update_on_footprint(1000.0, 2000.0, 5000.0, pixel).range_error_m));
 
-  options.range_error_m = 0.5 * (errors[2].max_m + errors[3].max_m);
+  // The budget between what levels 2 and 3 would cost where the lines meet the land: the
+  // errors of the tiles they meet (range_error.hpp), the largest for the budget, the p95 for
+  // the prediction.
+  const LandErrorModel& model = set.land_errors();
+  ASSERT_EQ(model.tile_columns, 8);
+  const glm::dvec2 centre{1000.0, 2000.0};
+  const auto largest = [&](int level) {
+    return predicted_range_error_m(sight, centre, level, 5, model, true);
+  };
+  ASSERT_LE(largest(1), largest(2));
+  ASSERT_LT(largest(2), largest(3));
+  EXPECT_LT(largest(2), errors[2].max_m) << "the lines' tiles hold less than the package's worst";
+  options.range_error_m = 0.5 * (largest(2) + largest(3));
   LevelSet budgeted(*package_, frame_, options);
   const LevelSetUpdate& u = budgeted.update_on_footprint(1000.0, 2000.0, 5000.0, pixel, sight);
   EXPECT_EQ(u.land_first, 2);
   EXPECT_EQ(u.land_by_budget, 2);
-  EXPECT_DOUBLE_EQ(u.range_error_m, errors[2].p95_m);
+  EXPECT_DOUBLE_EQ(u.range_error_m, predicted_range_error_m(sight, centre, 2, 5, model));
   // Lines 10 degrees below the horizontal meet the land at 10 degrees plus its median slope:
   // the same heights are 1 / sin of that in range, and the coarsest level whose largest error
   // so grown is within the budget is drawn.
@@ -225,15 +237,14 @@ TEST_F(LevelSetFocusTest, TheRangeErrorBudgetDropsFinerLevelsWhileThePredictionS
   EXPECT_GT(slope, 10.0);  // the Sierra Nevada's flank
   EXPECT_LT(slope, 40.0);
   const double stretch = 1.0 / std::sin((10.0 + slope) * kDeg);
-  for (SightPoint& s : sight) s.sin_grazing = std::sin(10.0 * kDeg);
   int expected = 0;
-  while (expected + 1 < 6 && stretch * errors[static_cast<std::size_t>(expected) + 1].max_m <= options.range_error_m) {
-    ++expected;
-  }
+  while (expected + 1 < 6 && stretch * largest(expected + 1) <= options.range_error_m) ++expected;
+  const double nadir_p95 = predicted_range_error_m(sight, centre, expected, 5, model);
+  for (SightPoint& s : sight) s.sin_grazing = std::sin(10.0 * kDeg);
   const LevelSetUpdate& oblique = budgeted.update_on_footprint(1000.0, 2000.0, 5000.0, pixel, sight);
   EXPECT_EQ(oblique.land_first, expected);
   EXPECT_LT(oblique.land_first, 2);
-  EXPECT_NEAR(oblique.range_error_m, stretch * errors[static_cast<std::size_t>(expected)].p95_m, 1e-9);
+  EXPECT_NEAR(oblique.range_error_m, stretch * nadir_p95, 1e-9);
   // Lines that all leave the package's data are not predicted.
   for (SightPoint& s : sight) s.map_m += glm::dvec2{1e6, 0.0};
   EXPECT_TRUE(std::isnan(budgeted.update_on_footprint(1000.0, 2000.0, 5000.0, pixel, sight).range_error_m));

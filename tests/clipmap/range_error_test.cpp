@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace littoral::clipmap {
@@ -119,6 +120,41 @@ TEST(RangeErrorTest, PointsOutsideTheDroppedLevelsAreUnaffectedByTheDrop) {
   EXPECT_DOUBLE_EQ(predicted_range_error_m(sight, c, 0, 3, m), 2.0);
   EXPECT_EQ(coarsest_first_within(1.0, sight, c, 0, 3, m), 0);
   EXPECT_EQ(coarsest_first_within(2.0, sight, c, 0, 3, m), 3);
+}
+
+TEST(RangeErrorTest, ASightLineTakesTheErrorsOfTheTileItMeets) {
+  // 400 m x 400 m of data in 4 x 4 tiles of 100 m: a plain (0.05 m at level 1) but for the
+  // north-east tile's cliff (p95 2 m, largest 9 m). The whole level says 2 m / 9 m.
+  LandErrorModel m = model({0.0, 2.0});
+  m.height_error_max_m = {0.0, 9.0};
+  m.data_min = {0.0, 0.0};
+  m.data_max = {400.0, 400.0};
+  m.tile_columns = m.tile_rows = 4;
+  std::vector<double> p95(16, 0.05), largest(16, 0.1);
+  p95[3] = 2.0;  // row 0 (north), column 3 (east)
+  largest[3] = 9.0;
+  largest[6] = std::numeric_limits<double>::quiet_NaN();  // a tile of water
+  m.tile_error_m = {std::vector<double>(16, 0.0), p95};
+  m.tile_error_max_m = {std::vector<double>(16, 0.0), largest};
+  const glm::dvec2 c{200.0, 200.0};
+  EXPECT_DOUBLE_EQ(m.error_m(1, false, {350.0, 350.0}), 2.0);  // the cliff's tile
+  EXPECT_DOUBLE_EQ(m.error_m(1, false, {50.0, 50.0}), 0.05);   // the plain's
+  // The largest: the tile and its neighbours, so a line next to the cliff's tile sees it.
+  EXPECT_DOUBLE_EQ(m.error_m(1, true, {250.0, 350.0}), 9.0);
+  EXPECT_DOUBLE_EQ(m.error_m(1, true, {50.0, 50.0}), 0.1);
+  // A tile without samples: the whole level's.
+  EXPECT_DOUBLE_EQ(m.error_m(1, false, {250.0, 250.0}), 0.05);
+  m.tile_error_m[1][6] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_DOUBLE_EQ(m.error_m(1, false, {250.0, 250.0}), 2.0);
+  // Lines over the plain: the budget drops level 0 there, not over the cliff.
+  const std::vector<SightPoint> plain(9, SightPoint{{50.0, 50.0}, 1.0});
+  const std::vector<SightPoint> cliff(9, SightPoint{{350.0, 350.0}, 1.0});
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(plain, c, 1, 1, m), 0.05);
+  EXPECT_EQ(coarsest_first_within(0.5, plain, c, 0, 1, m), 1);
+  EXPECT_EQ(coarsest_first_within(0.5, cliff, c, 0, 1, m), 0);
+  // Without tiles, the whole level's: the plain keeps level 0 too.
+  m.tile_columns = m.tile_rows = 0;
+  EXPECT_EQ(coarsest_first_within(0.5, plain, c, 0, 1, m), 0);
 }
 
 }  // namespace

@@ -145,5 +145,45 @@ TEST(HeightErrorTest, TheStrideKeepsTheSamplesWithinTheirCount) {
   EXPECT_EQ(height_error_levels(745, 474), 11);  // 2^10 = 1024 cells >= 745
 }
 
+TEST(HeightErrorTest, EachTileHasTheErrorsOfItsOwnCells) {
+  // A plain at 10 m in the west half, a checkerboard of +-A about 10 m in the east: 2 x 2 tiles
+  // see the plain's zero in the west and A in the east at every coarser level; the whole
+  // level's p95 is A.
+  const double amplitude = 0.5;
+  const Pyramid half(256, [&](int c, int r) {
+    return c < 128 ? 10.0 : 10.0 + ((c + r) % 2 == 0 ? amplitude : -amplitude);
+  });
+  const HeightErrorSurvey survey = survey_height_errors(half.rows(), 1.0, 3, 1, 2);
+  ASSERT_EQ(survey.tile_columns, 2);
+  ASSERT_EQ(survey.tile_rows, 2);
+  const package::LevelHeightError& e = survey.levels[2];
+  ASSERT_EQ(e.tile_p95_m.size(), 4u);
+  EXPECT_NEAR(e.p95_m, amplitude, 1e-6);
+  for (const int row : {0, 1}) {
+    EXPECT_LT(e.tile_max_m[static_cast<std::size_t>(2 * row)], 1e-6) << "row " << row;
+    EXPECT_NEAR(e.tile_p95_m[static_cast<std::size_t>(2 * row + 1)], amplitude, 1e-6)
+        << "row " << row;
+    EXPECT_NEAR(e.tile_max_m[static_cast<std::size_t>(2 * row + 1)], amplitude, 1e-6)
+        << "row " << row;
+  }
+  // Level 0 is exact everywhere; more tiles than cells a side are as many as the cells.
+  for (const double t : survey.levels[0].tile_max_m) EXPECT_EQ(t, 0.0);
+  EXPECT_EQ(survey_height_errors(Pyramid(8, [](int, int) { return 1.0; }).rows(), 1.0, 1, 1, 16)
+                .tile_columns,
+            8);
+}
+
+TEST(HeightErrorTest, ATileWithoutLandHasNoError) {
+  // Water over the northern half: the northern tiles hold no sample (NaN), the southern do.
+  Pyramid sea(64, [](int c, int r) { return 5.0 + ((c + r) % 2 == 0 ? 0.25 : -0.25); });
+  sea.water.assign(64 * 64, package::kWaterLand);
+  std::fill_n(sea.water.begin(), 32 * 64, package::kWaterWater);
+  const HeightErrorSurvey survey = survey_height_errors(sea.rows(), 1.0, 2, 1, 2);
+  const package::LevelHeightError& e = survey.levels[1];
+  EXPECT_TRUE(std::isnan(e.tile_p95_m[0]) && std::isnan(e.tile_max_m[1]));
+  EXPECT_NEAR(e.tile_p95_m[2], 0.25, 1e-6);
+  EXPECT_NEAR(e.tile_max_m[3], 0.25, 1e-6);
+}
+
 }  // namespace
 }  // namespace littoral::prep

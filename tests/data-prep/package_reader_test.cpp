@@ -2,10 +2,11 @@
 // nginx on loopback (started by the test) through GDAL's /vsicurl/; layer files checked against
 // the manifest's sizes and SHA-256 on open.
 
+#include "package/package_reader.hpp"
 #include "core/error.hpp"
+#include "data-prep/height_error.hpp"
 #include "data-prep/prep_fixtures.hpp"
 #include "package/file_check.hpp"
-#include "package/package_reader.hpp"
 #include "support/nginx.hpp"
 
 #include <cpl_vsi.h>
@@ -160,6 +161,38 @@ TEST_F(PackageReaderTest, TheManifestRecordsEachLayerFilesSizeAndSha256) {
   std::ofstream(empty).close();
   EXPECT_EQ(package::sha256_of(empty.string()),
             "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+}
+
+TEST_F(PackageReaderTest, TheManifestRecordsEachLevelsHeightErrorsPerTile) {
+  const auto package = package::TerrainPackage::open(options_->out.string());
+  const package::PackageManifest& manifest = package.manifest();
+  ASSERT_EQ(manifest.height_error_tile_columns, kHeightErrorTiles);
+  ASSERT_EQ(manifest.height_error_tile_rows, kHeightErrorTiles);
+  ASSERT_GE(manifest.height_errors.size(), 3u);
+  for (const package::LevelHeightError& e : manifest.height_errors) {
+    ASSERT_EQ(e.tile_p95_m.size(), 64u);
+    // The level's largest is its largest tile's; a tile's p95 is within its largest.
+    double largest = 0.0;
+    for (std::size_t t = 0; t < 64; ++t) {
+      if (std::isnan(e.tile_max_m[t])) continue;
+      largest = std::max(largest, e.tile_max_m[t]);
+      EXPECT_LE(e.tile_p95_m[t], e.tile_max_m[t]);
+    }
+    EXPECT_DOUBLE_EQ(largest, e.max_m);
+  }
+  // Written and read back the same; a tile list of the wrong length is refused by name.
+  const package::PackageManifest again =
+      package::manifest_from_json(package::to_json(manifest), "again.json");
+  EXPECT_EQ(again.height_errors[2].tile_max_m, manifest.height_errors[2].tile_max_m);
+  nlohmann::json bad = package::to_json(manifest);
+  bad["height_error"]["levels"][1]["tile_p95_m"].erase(0);
+  try {
+    package::manifest_from_json(bad, "bad.json");
+    ADD_FAILURE() << "a short tile list read";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("bad.json"));
+    EXPECT_THAT(e.what(), HasSubstr("not 64 numbers"));
+  }
 }
 
 TEST_F(PackageReaderTest, ADamagedOrShortenedLayerFileIsRefusedWithItsPath) {
