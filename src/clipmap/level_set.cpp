@@ -55,10 +55,7 @@ LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame
     for (const package::LevelHeightError& e : manifest.height_errors) {
       land_errors_.height_error_m.push_back(e.p95_m);
       land_errors_.height_error_max_m.push_back(e.max_m);
-      if (tiled) {
-        land_errors_.tile_error_m.push_back(e.tile_p95_m);
-        land_errors_.tile_error_max_m.push_back(e.tile_max_m);
-      }
+      if (tiled) land_errors_.tile_error_max_m.push_back(e.tile_max_m);
     }
     if (tiled) {
       land_errors_.tile_columns = manifest.height_error_tile_columns;

@@ -24,27 +24,26 @@ double LandErrorModel::error_m(int level, bool largest) const {
 }
 
 double LandErrorModel::error_m(int level, bool largest, const glm::dvec2& p) const {
-  const std::vector<std::vector<double>>& tiles = largest ? tile_error_max_m : tile_error_m;
-  if (tiles.empty() || tile_columns < 1 || tile_rows < 1) return error_m(level, largest);
-  const std::vector<double>& here =
-      tiles[static_cast<std::size_t>(std::clamp(level, 0, static_cast<int>(tiles.size()) - 1))];
+  if (!largest || tile_error_max_m.empty() || tile_columns < 1 || tile_rows < 1) {
+    return error_m(level, largest);
+  }
+  const std::vector<double>& here = tile_error_max_m[static_cast<std::size_t>(
+      std::clamp(level, 0, static_cast<int>(tile_error_max_m.size()) - 1))];
   // The tile holding p, as prep cut level 0's cells (a cell centre's fraction of the extent).
   const auto part = [](double f, int count) {
     return std::clamp(static_cast<int>(std::floor(f * count)), 0, count - 1);
   };
   const int column = part((p.x - data_min.x) / (data_max.x - data_min.x), tile_columns);
   const int row = part((data_max.y - p.y) / (data_max.y - data_min.y), tile_rows);
-  const int reach = largest ? 1 : 0;
   double error = std::numeric_limits<double>::quiet_NaN();
-  for (int r = std::max(row - reach, 0); r <= std::min(row + reach, tile_rows - 1); ++r) {
-    for (int c = std::max(column - reach, 0); c <= std::min(column + reach, tile_columns - 1);
-         ++c) {
+  for (int r = std::max(row - 1, 0); r <= std::min(row + 1, tile_rows - 1); ++r) {
+    for (int c = std::max(column - 1, 0); c <= std::min(column + 1, tile_columns - 1); ++c) {
       const double e = here[static_cast<std::size_t>(r) * static_cast<std::size_t>(tile_columns) +
                             static_cast<std::size_t>(c)];
       if (!std::isnan(e)) error = std::isnan(error) ? e : std::max(error, e);
     }
   }
-  return std::isnan(error) ? error_m(level, largest) : error;
+  return std::isnan(error) ? error_m(level, true) : error;
 }
 
 int drawing_level(const glm::dvec2& p, const glm::dvec2& c, int first, int last,

@@ -9,10 +9,12 @@
 // and no finer drawn level's square holds it. The prediction is the p95 over the sensor's
 // sight lines on the package's data (level_focus.hpp: rays through a 9 x 9 grid of its image);
 // the budget's decision takes each level's largest height error instead of its p95. Where
-// prep recorded them per tile of the package (data-prep/height_error.hpp), a sight line takes
-// the errors of the tile it meets (the largest: of that tile and the eight around it, so that a
-// cliff between two sight lines is not missed), so a plain is judged as a plain beside a
-// mountain.
+// prep recorded the largest per tile of the package (data-prep/height_error.hpp), the budget
+// takes, for each sight line, the largest of the tile it meets and the eight around it (so
+// that a cliff between two sight lines is not missed): a plain beside a mountain is judged as a
+// plain. The p95 prediction keeps the level's own p95: the sight lines' points are placed on a
+// plane, not the terrain, and a tile's p95 at a misplaced point agreed worse with the measured
+// range errors than the whole level's (docs/bench/README.md, "The range-error budget").
 // Rays mostly meet slopes that face them: the land's median slope s (recorded by prep) is added
 // to each one's angle below the horizontal, g = min(90, elevation + s). The budget drops
 // finer levels while the prediction stays within it: fewer vertices, the ranges as good as the
@@ -39,13 +41,14 @@ struct LandErrorModel {
   double slope_rad = 0.0;  // the land's median slope, added to each ray's grazing angle
   // The land's data, map frame: sight lines beyond it meet none.
   glm::dvec2 data_min{-1e300}, data_max{1e300};
-  // Per land level, the same per tile of a columns x rows grid over the data, row-major from
-  // the north-west (NaN: no sample; the level's own then); empty: none recorded.
+  // Per land level, its largest height error per tile of a columns x rows grid over the data,
+  // row-major from the north-west (NaN: no sample; the level's own then); empty: none recorded.
   int tile_columns = 0, tile_rows = 0;
-  std::vector<std::vector<double>> tile_error_m, tile_error_max_m;
+  std::vector<std::vector<double>> tile_error_max_m;
   bool known() const { return !height_error_m.empty(); }
   double error_m(int level, bool largest = false) const;
-  // At map point p: its tile's (the largest: around it), else the level's.
+  // At map point p: the largest, of its tile and those around it where recorded; the p95, the
+  // level's.
   double error_m(int level, bool largest, const glm::dvec2& p) const;
   bool on_data(const glm::dvec2& p) const {
     return p.x >= data_min.x && p.x <= data_max.x && p.y >= data_min.y && p.y <= data_max.y;

@@ -122,34 +122,33 @@ TEST(RangeErrorTest, PointsOutsideTheDroppedLevelsAreUnaffectedByTheDrop) {
   EXPECT_EQ(coarsest_first_within(2.0, sight, c, 0, 3, m), 3);
 }
 
-TEST(RangeErrorTest, ASightLineTakesTheErrorsOfTheTileItMeets) {
-  // 400 m x 400 m of data in 4 x 4 tiles of 100 m: a plain (0.05 m at level 1) but for the
-  // north-east tile's cliff (p95 2 m, largest 9 m). The whole level says 2 m / 9 m.
+TEST(RangeErrorTest, TheBudgetTakesTheLargestErrorOfTheTilesASightLineMeets) {
+  // 400 m x 400 m of data in 4 x 4 tiles of 100 m: a plain (largest 0.1 m at level 1) but for
+  // the north-east tile's cliff (9 m). The whole level: p95 2 m, largest 9 m.
   LandErrorModel m = model({0.0, 2.0});
   m.height_error_max_m = {0.0, 9.0};
   m.data_min = {0.0, 0.0};
   m.data_max = {400.0, 400.0};
   m.tile_columns = m.tile_rows = 4;
-  std::vector<double> p95(16, 0.05), largest(16, 0.1);
-  p95[3] = 2.0;  // row 0 (north), column 3 (east)
-  largest[3] = 9.0;
-  largest[6] = std::numeric_limits<double>::quiet_NaN();  // a tile of water
-  m.tile_error_m = {std::vector<double>(16, 0.0), p95};
+  std::vector<double> largest(16, 0.1);
+  largest[3] = 9.0;  // row 0 (north), column 3 (east)
   m.tile_error_max_m = {std::vector<double>(16, 0.0), largest};
   const glm::dvec2 c{200.0, 200.0};
-  EXPECT_DOUBLE_EQ(m.error_m(1, false, {350.0, 350.0}), 2.0);  // the cliff's tile
-  EXPECT_DOUBLE_EQ(m.error_m(1, false, {50.0, 50.0}), 0.05);   // the plain's
-  // The largest: the tile and its neighbours, so a line next to the cliff's tile sees it.
-  EXPECT_DOUBLE_EQ(m.error_m(1, true, {250.0, 350.0}), 9.0);
+  // The largest of a line's tile and the eight around it: next to the cliff's tile, the cliff's.
+  EXPECT_DOUBLE_EQ(m.error_m(1, true, {350.0, 350.0}), 9.0);
+  EXPECT_DOUBLE_EQ(m.error_m(1, true, {250.0, 250.0}), 9.0);
   EXPECT_DOUBLE_EQ(m.error_m(1, true, {50.0, 50.0}), 0.1);
-  // A tile without samples: the whole level's.
-  EXPECT_DOUBLE_EQ(m.error_m(1, false, {250.0, 250.0}), 0.05);
-  m.tile_error_m[1][6] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_DOUBLE_EQ(m.error_m(1, false, {250.0, 250.0}), 2.0);
-  // Lines over the plain: the budget drops level 0 there, not over the cliff.
+  EXPECT_DOUBLE_EQ(m.error_m(1, true, {150.0, 350.0}), 0.1);
+  // The p95 stays the level's own (range_error.hpp); tiles without samples give the level's.
+  EXPECT_DOUBLE_EQ(m.error_m(1, false, {50.0, 50.0}), 2.0);
+  for (const int t : {0, 1, 4, 5}) m.tile_error_max_m[1][static_cast<std::size_t>(t)] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_DOUBLE_EQ(m.error_m(1, true, {50.0, 350.0}), 9.0);
+  m.tile_error_max_m[1] = largest;
+  // Lines over the plain: the budget drops level 0 there, not near the cliff.
   const std::vector<SightPoint> plain(9, SightPoint{{50.0, 50.0}, 1.0});
-  const std::vector<SightPoint> cliff(9, SightPoint{{350.0, 350.0}, 1.0});
-  EXPECT_DOUBLE_EQ(predicted_range_error_m(plain, c, 1, 1, m), 0.05);
+  const std::vector<SightPoint> cliff(9, SightPoint{{250.0, 250.0}, 1.0});
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(plain, c, 1, 1, m, true), 0.1);
+  EXPECT_DOUBLE_EQ(predicted_range_error_m(plain, c, 1, 1, m), 2.0);
   EXPECT_EQ(coarsest_first_within(0.5, plain, c, 0, 1, m), 1);
   EXPECT_EQ(coarsest_first_within(0.5, cliff, c, 0, 1, m), 0);
   // Without tiles, the whole level's: the plain keeps level 0 too.
