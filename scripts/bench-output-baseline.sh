@@ -16,6 +16,7 @@ runs=${3:-3}
 littoral=$(scripts/release-littoral.sh)
 work=$(mktemp -d /tmp/littoral-output-baseline.XXXXXX)
 trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/scenes"
 python3 scripts/bench_output_scenes.py data/demo/lanjaron_flight.toml "$work/scenes"
 for s in flight ladar128 ladar256; do  # the older binary knows no writer threads
   grep -v '^writer_threads' "$work/scenes/${s}_render_thread.toml" > "$work/${s}_baseline.toml"

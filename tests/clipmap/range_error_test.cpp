@@ -141,7 +141,8 @@ TEST(RangeErrorTest, TheBudgetTakesTheLargestErrorOfTheTilesASightLineMeets) {
   EXPECT_DOUBLE_EQ(m.error_m(1, true, {150.0, 350.0}), 0.1);
   // The p95 stays the level's own (range_error.hpp); tiles without samples give the level's.
   EXPECT_DOUBLE_EQ(m.error_m(1, false, {50.0, 50.0}), 2.0);
-  for (const int t : {0, 1, 4, 5}) m.tile_error_max_m[1][static_cast<std::size_t>(t)] = std::numeric_limits<double>::quiet_NaN();
+  for (const int t : {0, 1, 4, 5})
+    m.tile_error_max_m[1][static_cast<std::size_t>(t)] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_DOUBLE_EQ(m.error_m(1, true, {50.0, 350.0}), 9.0);
   m.tile_error_max_m[1] = largest;
   // Lines over the plain: the budget drops level 0 there, not near the cliff.
