@@ -48,6 +48,12 @@ std::optional<glm::dvec3> march(const glm::dvec3& origin, const glm::dvec3& dire
   }
 }
 
+// Point (i, j) of the image's kImageSamples x kImageSamples grid, its edges included.
+glm::dvec2 image_point(const geo::PinholeIntrinsics& intrinsics, int i, int j) {
+  return {intrinsics.width_px * i / (kImageSamples - 1.0),
+          intrinsics.height_px * j / (kImageSamples - 1.0)};
+}
+
 // max over the hits of |p - c|_inf / r(p), on the plane.
 double worst_ratio(const std::vector<SightHit>& hits, const glm::dvec3& centre) {
   double worst = 0.0;
@@ -72,12 +78,30 @@ Sight sensor_sight(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPo
   const geo::PixelRays rays(intrinsics, pose);
   for (int j = 0; j < kImageSamples; ++j) {
     for (int i = 0; i < kImageSamples; ++i) {
-      const glm::dvec2 uv{intrinsics.width_px * i / (kImageSamples - 1.0),
-                          intrinsics.height_px * j / (kImageSamples - 1.0)};
-      if (const auto hit = hit_plane(camera, rays(uv), axis->z, max_range_m)) sight.hits.push_back(*hit);
+      if (const auto hit =
+              hit_plane(camera, rays(image_point(intrinsics, i, j)), axis->z, max_range_m))
+        sight.hits.push_back(*hit);
     }
   }
   return sight;
+}
+
+std::vector<SightHit> terrain_sight(const geo::PinholeIntrinsics& intrinsics,
+                                    const geo::SensorPose& pose, const SurfaceUp& surface,
+                                    double max_range_m, double step_m) {
+  LITTORAL_CHECK(step_m > 0.0, "a positive step along the rays");
+  const glm::dvec3& camera = pose.position_enu;
+  const geo::PixelRays rays(intrinsics, pose);
+  std::vector<SightHit> hits;
+  for (int j = 0; j < kImageSamples; ++j) {
+    for (int i = 0; i < kImageSamples; ++i) {
+      const glm::dvec3 ray = rays(image_point(intrinsics, i, j));
+      if (const auto met = march(camera, ray, surface, max_range_m, step_m)) {
+        hits.push_back({*met, glm::length(*met - camera), -ray.z / glm::length(ray)});
+      }
+    }
+  }
+  return hits;
 }
 
 LevelFocus level_focus(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose,

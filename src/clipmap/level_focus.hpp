@@ -43,7 +43,8 @@ using SurfaceUp = std::function<double(double x_m, double y_m)>;
 // Where a sensor looks: its view axis marched to the surface (`axis`: whether it met it within
 // reach), and the rays through a 9 x 9 grid of its image (edges included) met with the level
 // plane through the axis's hit, ENU, each with its range and the sine of its angle below the
-// horizontal (the grazing angle on that plane).
+// horizontal (the grazing angle on that plane): the geometry the levels' centre is chosen
+// from.
 struct SightHit {
   glm::dvec3 point_enu{0.0};
   double range_m = 0.0;
@@ -61,6 +62,14 @@ struct Sight {
 // axis hit within reach), no hits.
 Sight sensor_sight(const geo::PinholeIntrinsics& intrinsics, const geo::SensorPose& pose, const SurfaceUp& surface,
                    double max_range_m, double step_m);
+
+// The same 9 x 9 rays marched to the surface itself as the axis is (those that meet it within
+// reach), each with its range and its angle below the horizontal: where the range-error
+// prediction places a sensor's sight lines when its levels are on its footprint
+// (range_error.hpp; 81 marches a frame).
+std::vector<SightHit> terrain_sight(const geo::PinholeIntrinsics& intrinsics,
+                                    const geo::SensorPose& pose, const SurfaceUp& surface,
+                                    double max_range_m, double step_m);
 
 // The centre of the levels for a sensor at `pose` with `sight` over `surface`. Without an axis
 // hit (looking above the horizon), the levels stay on the viewer. `was_on_footprint`: whether

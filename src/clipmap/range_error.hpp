@@ -7,14 +7,16 @@
 // error). Level l draws a point at Chebyshev
 // distance d from the levels' centre when d is within its square, (n - 1) / 2 - 1 of its cells,
 // and no finer drawn level's square holds it. The prediction is the p95 over the sensor's
-// sight lines on the package's data (level_focus.hpp: rays through a 9 x 9 grid of its image);
-// the budget's decision takes each level's largest height error instead of its p95. Where
-// prep recorded the largest per tile of the package (data-prep/height_error.hpp), the budget
-// takes, for each sight line, the largest of the tile it meets and the eight around it (so
-// that a cliff between two sight lines is not missed): a plain beside a mountain is judged as a
-// plain. The p95 prediction keeps the level's own p95: the sight lines' points are placed on a
-// plane, not the terrain, and a tile's p95 at a misplaced point agreed worse with the measured
-// range errors than the whole level's (docs/bench/README.md, "The range-error budget").
+// sight lines on the package's data (level_focus.hpp: rays through a 9 x 9 grid of its image,
+// met with the plane through the axis's hit for levels on the viewer, marched to the level
+// set's surface for levels on the footprint: each placement the one that agreed better with
+// the measured errors, docs/bench/README.md, "The range-error budget"); the budget's decision
+// takes each level's largest height error instead of its p95. Where prep recorded the largest
+// per tile of the package (data-prep/height_error.hpp), the budget takes, for each sight line,
+// the largest of the tile it meets and the eight around it (so that a cliff between two sight
+// lines is not missed): a plain beside a mountain is judged as a plain. The p95 prediction
+// keeps the level's own p95: a tile's p95 at the sight lines' points agreed worse with the
+// measured range errors than the whole level's.
 // Rays mostly meet slopes that face them: the land's median slope s (recorded by prep) is added
 // to each one's angle below the horizontal, g = min(90, elevation + s). The budget drops
 // finer levels while the prediction stays within it: fewer vertices, the ranges as good as the

@@ -71,14 +71,23 @@ LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& fra
   const clipmap::SurfaceUp surface = surface_up(levels, to_map, view);
   const clipmap::Sight sight =
       clipmap::sensor_sight(view.intrinsics, view.pose, surface, view.max_range_m, focus_step_m(levels, view));
-  if (predict) {
-    for (const clipmap::SightHit& hit : sight.hits) {
+  // The prediction's sight lines (clipmap/range_error.hpp): on the plane through the axis's hit
+  // for levels on the viewer, marched to the terrain for levels on the footprint.
+  const auto predict_on = [&](const std::vector<clipmap::SightHit>& hits) {
+    if (!predict) return;
+    for (const clipmap::SightHit& hit : hits) {
       centre.sight.push_back({to_map(hit.point_enu.x, hit.point_enu.y), hit.sin_grazing});
     }
+  };
+  const clipmap::LevelFocus f =
+      focus ? clipmap::level_focus(sight, view.pose, surface, was_on_footprint)
+            : clipmap::LevelFocus{};
+  if (!f.on_footprint) {
+    predict_on(sight.hits);
+    return centre;
   }
-  if (!focus) return centre;
-  const clipmap::LevelFocus f = clipmap::level_focus(sight, view.pose, surface, was_on_footprint);
-  if (!f.on_footprint) return centre;
+  predict_on(clipmap::terrain_sight(view.intrinsics, view.pose, surface, view.max_range_m,
+                                    focus_step_m(levels, view)));
   const LocalPosition at = frame.to_local(frame.enu_to_geodetic(f.centre_enu));
   log::debug("levels centred on the footprint at map ({:.0f}, {:.0f}), {:.0f} m away (gain {:.2f})",
              at.x_m, at.y_m, f.range_m, f.gain);

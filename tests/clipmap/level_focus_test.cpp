@@ -78,6 +78,43 @@ TEST(LevelFocusTest, TheAxisIsMarchedOverTheTerrain) {
   EXPECT_GT(f.centre_enu.x, 2.5 * (height - 1900.0) / std::tan(depression * kDeg));
 }
 
+TEST(LevelFocusTest, TheSightLinesAreAlsoMarchedToTheTerrain) {
+  // Looking east 20 degrees down from 1 km over a plain at 0 m, with a 300 m ridge 1.5 to 2 km
+  // east on the view's left (north of y = 50 m): the axis meets the plain, so every ray meets
+  // the plane through its hit where it would meet the plain, while the rays marched to the
+  // terrain stop on the ridge where they cross it.
+  const SurfaceUp ridge = [](double x, double y) {
+    return x > 1500.0 && x < 2000.0 && y > 50.0 ? 300.0 : 0.0;
+  };
+  const geo::SensorPose pose = pose_at({0.0, 0.0, 1000.0}, 90.0, -20.0);
+  const Sight sight = sensor_sight(camera(64, 64, 40.0), pose, ridge, 3.0e4, 5.0);
+  const std::vector<SightHit> marched =
+      terrain_sight(camera(64, 64, 40.0), pose, ridge, 3.0e4, 5.0);
+  ASSERT_TRUE(sight.axis);
+  EXPECT_NEAR(sight.axis_hit_enu.z, 0.0, 1e-2);
+  ASSERT_GT(sight.hits.size(), 60u);  // the top row looks along the horizon: no hit
+  ASSERT_EQ(marched.size(), sight.hits.size());
+  int on_ridge = 0;
+  for (std::size_t k = 0; k < sight.hits.size(); ++k) {
+    const SightHit& flat = sight.hits[k];
+    const SightHit& terrain = marched[k];
+    EXPECT_EQ(terrain.sin_grazing, flat.sin_grazing);
+    EXPECT_NEAR(glm::length(terrain.point_enu - pose.position_enu), terrain.range_m, 1e-9);
+    if (terrain.point_enu.z > 0.01) {  // on the ridge's top or its western face
+      ++on_ridge;
+      EXPECT_LT(terrain.range_m, flat.range_m);
+      EXPECT_LE(terrain.point_enu.z, 300.01);
+      EXPECT_GT(terrain.point_enu.x, 1499.99);
+      EXPECT_LT(terrain.point_enu.x, 2000.01);
+      EXPECT_GT(terrain.point_enu.y, 49.99);
+    } else {  // on the plain, as on the plane
+      EXPECT_NEAR(terrain.range_m, flat.range_m, 0.01);
+    }
+  }
+  EXPECT_GT(on_ridge, 0);
+  EXPECT_LT(on_ridge, static_cast<int>(sight.hits.size()));
+}
+
 // A 128 x 128, 8 degree ladar looking 15 degrees down from 5 km: the levels move to its
 // footprint, near where its axis meets the ground, and the level decision's range is the
 // footprint's.
