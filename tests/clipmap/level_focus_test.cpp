@@ -250,8 +250,8 @@ TEST_F(LevelSetFocusTest, TheRangeErrorBudgetDropsFinerLevelsWhileThePredictionS
   EXPECT_TRUE(std::isnan(set.update_on_footprint(1000.0, 2000.0, 5000.0, pixel).range_error_m));
 
   // The budget between what levels 2 and 3 would cost where the lines meet the land: the
-  // errors of the tiles they meet (range_error.hpp), the largest for the budget, the p95 for
-  // the prediction.
+  // largest errors of the tiles around them for the budget, each level's own p95 for the
+  // prediction (range_error.hpp).
   const LandErrorModel& model = set.land_errors();
   ASSERT_EQ(model.tile_columns, 8);
   const glm::dvec2 centre{1000.0, 2000.0};
