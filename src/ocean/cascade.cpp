@@ -82,7 +82,7 @@ WaveCascade::WaveCascade(const SeaState& sea, const CascadeSpec& spec, double de
     }
   }
   rotation_.resize(omega_.size());
-  fields_ = std::make_unique<detail::InverseFftBatch>(n, field_count());
+  fields_ = std::make_unique<detail::InverseFftBatch>(n, field_count(), max_mode());
 }
 
 double WaveCascade::synthesized_variance() const {
@@ -128,18 +128,31 @@ void WaveCascade::fill_spectra(detail::InverseFftBatch& batch) {
   const float dk = static_cast<float>(2.0 * kPi / spec_.patch_m);
   const float lambda = static_cast<float>(options_.choppiness);
   const bool velocities = kFull && options_.velocities;
+  const bool derivatives = !kFull || options_.derivatives;
+  // out[f]: field f's plane; the Jacobian's own batch holds the three derivatives alone.
   float* out[kFieldCount] = {};
-  for (int p = 0; p < batch.count(); ++p) out[p] = reinterpret_cast<float*>(batch.spectrum(p));
+  for (int f = 0; f < kFieldCount; ++f) {
+    const int p = kFull ? plane(static_cast<Field>(f)) : f - static_cast<int>(Field::kDxx);
+    if (p >= 0 && p < batch.count()) out[f] = reinterpret_cast<float*>(batch.spectrum(p));
+  }
   const float* h0 = reinterpret_cast<const float*>(h0_.data());
   const float* rotation = reinterpret_cast<const float*>(rotation_.data());
   auto put = [](float* plane, std::size_t e, float re, float im) {
     plane[2 * e] = re;
     plane[2 * e + 1] = im;
   };
+  // Past the band's largest mode number the spectra are zero (batch.max_mode()).
+  const int limit = batch.max_mode();
   for (int j = 0; j < n; ++j) {
     const int jn = (n - j) % n;
     const float ky = static_cast<float>(signed_mode(j, n)) * dk;
-    for (int i = 0; i < half; ++i) {
+    const int columns = std::abs(signed_mode(j, n)) <= limit ? limit + 1 : 0;
+    for (float* plane : out) {
+      if (plane == nullptr) continue;
+      const std::size_t row = static_cast<std::size_t>(j) * half;
+      std::fill(plane + 2 * (row + columns), plane + 2 * (row + half), 0.0f);
+    }
+    for (int i = 0; i < columns; ++i) {
       const std::size_t e = static_cast<std::size_t>(j) * half + i;
       const std::size_t p = 2 * (static_cast<std::size_t>(j) * n + i);
       const std::size_t q = 2 * (static_cast<std::size_t>(jn) * n + (n - i) % n);
@@ -157,9 +170,11 @@ void WaveCascade::fill_spectra(detail::InverseFftBatch& batch) {
         put(out[2], e, lambda * uy * hi, -lambda * uy * hr);
         put(out[3], e, -kx * hi, kx * hr);                    // i kx h
         put(out[4], e, -ky * hi, ky * hr);
-        put(out[5], e, lambda * kx * ux * hr, lambda * kx * ux * hi);
-        put(out[6], e, lambda * ky * uy * hr, lambda * ky * uy * hi);
-        put(out[7], e, lambda * kx * uy * hr, lambda * kx * uy * hi);
+        if (derivatives) {
+          put(out[5], e, lambda * kx * ux * hr, lambda * kx * ux * hi);
+          put(out[6], e, lambda * ky * uy * hr, lambda * ky * uy * hi);
+          put(out[7], e, lambda * kx * uy * hr, lambda * kx * uy * hi);
+        }
         if (velocities) {
           const float omega = static_cast<float>(omega_[radius_index_[e]]);
           const float dr = omega * (ai - bi), di = -omega * (ar - br);  // -i w (a - b)
@@ -168,9 +183,9 @@ void WaveCascade::fill_spectra(detail::InverseFftBatch& batch) {
           put(out[10], e, dr, di);
         }
       } else {
-        put(out[0], e, lambda * kx * ux * hr, lambda * kx * ux * hi);
-        put(out[1], e, lambda * ky * uy * hr, lambda * ky * uy * hi);
-        put(out[2], e, lambda * kx * uy * hr, lambda * kx * uy * hi);
+        put(out[5], e, lambda * kx * ux * hr, lambda * kx * ux * hi);
+        put(out[6], e, lambda * ky * uy * hr, lambda * ky * uy * hi);
+        put(out[7], e, lambda * kx * uy * hr, lambda * kx * uy * hi);
       }
     }
   }
@@ -185,15 +200,36 @@ void WaveCascade::evaluate(double t) {
   evaluated_ = true;
 }
 
+// The largest |mode number| along either axis of a wavenumber below k_hi (all n / 2 for the
+// last cascade, whose band ends at its Nyquist wavenumber).
+int WaveCascade::max_mode() const {
+  const double dk = 2.0 * kPi / spec_.patch_m;
+  return static_cast<int>(std::min(std::ceil(spec_.k_hi / dk), spec_.n / 2.0));
+}
+
+int WaveCascade::field_count() const {
+  return 5 + (options_.derivatives ? 3 : 0) + (options_.velocities ? 3 : 0);
+}
+
+int WaveCascade::plane(Field f) const {
+  const int i = static_cast<int>(f);
+  if (i < static_cast<int>(Field::kDxx)) return i;
+  if (i < static_cast<int>(Field::kVelX)) return options_.derivatives ? i : -1;
+  if (!options_.velocities) return -1;
+  return options_.derivatives ? i : i - 3;
+}
+
+bool WaveCascade::has(Field f) const { return plane(f) >= 0; }
+
 const float* WaveCascade::field(Field f) const {
-  const int p = static_cast<int>(f);
+  const int p = plane(f);
   LITTORAL_CHECK(evaluated_, "evaluate() before field()");
-  LITTORAL_CHECK(p < field_count(), "a field this cascade computes (velocities off?)");
+  LITTORAL_CHECK(p >= 0, "a field this cascade computes (velocities or derivatives off?)");
   return fields_->field(p);
 }
 
 void WaveCascade::jacobian(double t, std::vector<float>& out) {
-  if (!jacobian_) jacobian_ = std::make_unique<detail::InverseFftBatch>(spec_.n, 3);
+  if (!jacobian_) jacobian_ = std::make_unique<detail::InverseFftBatch>(spec_.n, 3, max_mode());
   phases(t);
   fill_spectra<false>(*jacobian_);
   jacobian_->execute();

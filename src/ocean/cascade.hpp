@@ -48,6 +48,9 @@ struct CascadeOptions {
   double choppiness = 1.0;     // lambda
   bool velocities = true;      // also the three velocity fields (physics needs them)
   double amplitude_scale = 1.0;
+  // Also Dxx, Dyy, Dxy (the choppy map's Jacobian: whitecap foam, and the physics query's
+  // inversion and normal); a cascade only drawn needs height, displacement and slopes.
+  bool derivatives = true;
 };
 
 class WaveCascade {
@@ -58,7 +61,9 @@ class WaveCascade {
   const CascadeSpec& spec() const { return spec_; }
   double depth_m() const { return depth_m_; }
   double choppiness() const { return options_.choppiness; }
-  int field_count() const { return options_.velocities ? kFieldCount : kRenderFieldCount; }
+  // The transforms evaluate() runs: 5 fields, 3 more with derivatives, 3 more with velocities.
+  int field_count() const;
+  bool has(Field f) const;
 
   // Time mean of the height variance, sum over k of 2 |h0|^2 (m^2).
   double synthesized_variance() const;
@@ -70,13 +75,15 @@ class WaveCascade {
   // (i L / N, j L / N) of the patch.
   void evaluate(double t);
   double time() const { return time_; }
-  const float* field(Field f) const;
+  const float* field(Field f) const;  // a field the options asked for (has(f))
   // The Jacobian determinant (1 + Dxx)(1 + Dyy) - Dxy^2 of the choppy map at time t, N x N,
   // computed in its own buffers (evaluate()'s fields are left as they are).
   void jacobian(double t, std::vector<float>& out);
 
  private:
   void phases(double t);
+  int plane(Field f) const;  // of fields_, -1 when not computed
+  int max_mode() const;
   template <bool kFull>
   void fill_spectra(detail::InverseFftBatch& batch);
 

@@ -75,6 +75,7 @@ OceanSurface::OceanSurface(const OceanConfig& config) : config_(config) {
     for (int c = 0; c < static_cast<int>(specs_.size()); ++c) {
       CascadeOptions o = options;
       o.amplitude_scale = scale;
+      o.derivatives = !std::isfinite(depth) || config.band_derivatives;
       cascades_.push_back(std::make_unique<WaveCascade>(config.sea, specs_[c], depth, config.seed, c, o));
     }
   }
@@ -154,10 +155,14 @@ FoamHistory::Lattice OceanSurface::foam_lattice(int index) const {
 }
 
 std::vector<float> OceanSurface::foam(int index) {
-  LITTORAL_CHECK(config_.foam, "foam enabled");
   std::vector<float> coverage;
-  foam_history_.at(index)->coverage(*cascades_[index], time_, coverage);
+  foam(index, coverage);
   return coverage;
+}
+
+void OceanSurface::foam(int index, std::vector<float>& out) {
+  LITTORAL_CHECK(config_.foam, "foam enabled");
+  foam_history_.at(index)->coverage(*cascades_[index], time_, out);
 }
 
 std::size_t OceanSurface::field_bytes() const {
@@ -215,6 +220,8 @@ SurfaceSample OceanSurface::sample(const WaterPoint& point) const {
   for (int k = 0; k < 2; ++k) {
     LITTORAL_CHECK(w.weight[k] == 0.0 || band_time_[static_cast<std::size_t>(w.band[k])] == time_,
                    "the depth band sampled was evaluated at the surface's time");
+    LITTORAL_CHECK(w.weight[k] == 0.0 || cascade(w.band[k], 0).has(Field::kDxx),
+                   "the depth band sampled has its derivatives (OceanConfig::band_derivatives)");
   }
   double px = point.x_m, py = point.y_m;
   PointFields f = inversion_fields_at(*this, w, px, py);

@@ -35,6 +35,10 @@ struct OceanConfig {
   double first_patch_m = 0.0;         // 0: ten peak wavelengths
   double choppiness = 1.0;            // lambda
   bool velocities = true;             // needed by the physics query's velocity
+  // The depth bands' displacement derivatives, which the physics query needs over shallow
+  // water (its inversion and normal); drawing needs them for deep water only (its whitecaps),
+  // so a sea nothing queries saves three of each band cascade's eight transforms.
+  bool band_derivatives = true;
   std::vector<double> depth_bands_m;  // shallow bands besides deep water, e.g. {20, 6, 2}
   double breaking_ratio = 0.55;       // Hs <= ratio * depth in each band
   bool foam = true;
@@ -87,8 +91,10 @@ class OceanSurface {
   bool complete() const { return complete_; }
   // The foam lattice of deep-water cascade `index` around time().
   FoamHistory::Lattice foam_lattice(int index) const;
-  // Foam coverage of deep-water cascade `index` at time(), N x N in [0, 1] (computed on call).
+  // Foam coverage of deep-water cascade `index` at time(), N x N in [0, 1] (computed on call;
+  // calls for different cascades may run on different threads at once).
   std::vector<float> foam(int index);
+  void foam(int index, std::vector<float>& out);
 
   SurfaceSample sample(const WaterPoint& point) const;
   void sample(std::span<const WaterPoint> points, std::span<SurfaceSample> out) const;

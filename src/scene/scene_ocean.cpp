@@ -16,7 +16,7 @@ ocean::SpectrumModel model_of(OceanSpectrum spectrum) {
 }  // namespace
 
 ocean::OceanConfig ocean_config(const OceanSceneConfig& scene_ocean, std::uint64_t scene_seed,
-                         bool velocities) {
+                                bool queried) {
   ocean::OceanConfig config;
   config.sea.model = model_of(scene_ocean.spectrum);
   config.sea.wind_speed_mps = scene_ocean.wind_speed_mps;
@@ -29,7 +29,8 @@ ocean::OceanConfig ocean_config(const OceanSceneConfig& scene_ocean, std::uint64
   config.cascades = scene_ocean.cascades;
   config.first_patch_m = scene_ocean.first_patch_m.value_or(0.0);
   config.choppiness = scene_ocean.choppiness;
-  config.velocities = velocities;
+  config.velocities = queried;
+  config.band_derivatives = queried;
   config.depth_bands_m = scene_ocean.depth_bands_m;
   config.breaking_ratio = scene_ocean.breaking_ratio;
   config.foam = scene_ocean.foam;

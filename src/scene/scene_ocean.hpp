@@ -10,8 +10,9 @@
 
 namespace littoral {
 
-// `velocities`: also the orbital velocity fields (the physics query needs them; drawing does not).
+// `queried`: the physics query samples this sea (boats), so it has the orbital velocities and the
+// depth bands' derivatives as well as what drawing needs.
 ocean::OceanConfig ocean_config(const OceanSceneConfig& scene_ocean, std::uint64_t scene_seed,
-                         bool velocities);
+                                bool queried);
 
 }  // namespace littoral

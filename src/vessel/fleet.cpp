@@ -113,6 +113,7 @@ Fleet::Fleet(std::vector<BoatStart> boats, const std::optional<ocean::OceanConfi
   if (ocean) {
     ocean::OceanConfig config = *ocean;
     config.velocities = true;  // the drag uses the water's orbital velocity
+    config.band_derivatives = true;  // and the query over shallow water the bands' derivatives
     config.foam = false;
     // The same cascades (seed, spectra, depth bands) as the drawn sea; without depths, deep
     // water alone.
@@ -128,6 +129,8 @@ Fleet::Fleet(std::vector<BoatStart> boats, ocean::OceanSurface* ocean, double st
     : starts_(std::move(boats)), frame_(&frame), ocean_(ocean), depth_(std::move(depth)),
       start_s_(start_time_s) {
   LITTORAL_CHECK(!ocean || ocean->config().velocities, "a shared ocean with orbital velocities");
+  LITTORAL_CHECK(!ocean || ocean->config().band_derivatives,
+                 "a shared ocean with its depth bands' derivatives");
   reset();
 }
 

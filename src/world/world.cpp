@@ -3,6 +3,7 @@
 #include "clipmap/level_store.hpp"
 #include "core/check.hpp"
 #include "core/log.hpp"
+#include "core/parallel.hpp"
 #include "scene/scene_ocean.hpp"
 #include "scene/sensors.hpp"
 
@@ -192,11 +193,16 @@ void World::advance_to(double t_s) {
   start = std::chrono::steady_clock::now();
   if (ocean_ && !(ocean_->complete() && ocean_->time() == t_s)) {
     ocean_->update(t_s);
-    foam_.assign(ocean_->specs().size(), {});
+    // Each deep cascade's foam on a thread of its own, into the planes of the last frame.
+    foam_.resize(ocean_->specs().size());
     const auto texels = static_cast<std::size_t>(ocean_->config().n) * ocean_->config().n;
-    for (int c = 0; c < static_cast<int>(foam_.size()); ++c) {
-      foam_[static_cast<std::size_t>(c)] = ocean_->config().foam ? ocean_->foam(c) : std::vector<float>(texels, 0.0f);
-    }
+    parallel_for(foam_.size(), [&](std::size_t c) {
+      if (ocean_->config().foam) {
+        ocean_->foam(static_cast<int>(c), foam_[c]);
+      } else {
+        foam_[c].assign(texels, 0.0f);
+      }
+    });
     ocean_ms_ = milliseconds_since(start);
   }
   time_s_ = t_s;

@@ -26,7 +26,8 @@ double field_at_node(const WaveCascade& c, Field f, int i, int j) {
 }
 
 bool all_finite(const WaveCascade& c) {
-  for (int f = 0; f < c.field_count(); ++f) {
+  for (int f = 0; f < kFieldCount; ++f) {
+    if (!c.has(static_cast<Field>(f))) continue;
     const float* v = c.field(static_cast<Field>(f));
     for (int s = 0; s < c.spec().n * c.spec().n; ++s) {
       if (!std::isfinite(v[s])) return false;
@@ -160,6 +161,39 @@ TEST(OceanSurfaceTest, SomeBandsOnlySampleAsAFullUpdateAndTheRestAreRefused) {
   EXPECT_THROW(some.sample({13.0, -7.0, 1.0}), ContractError);  // the 2 m band fading out
   some.update(5.0);  // a full update makes every band current again
   EXPECT_NO_THROW(some.sample({13.0, -7.0, 1.0}));
+}
+
+// A sea only drawn (no boats query it) leaves out the depth bands' derivatives: the fields drawn
+// are the same bytes, deep water keeps its derivatives (its whitecaps), the transforms fall from
+// 8 to 5 a band cascade, and the query over a band is refused rather than read unset fields.
+TEST(OceanSurfaceTest, ASeaOnlyDrawnLeavesOutTheBandsDerivatives) {
+  OceanConfig config = small_config();
+  config.velocities = false;
+  config.depth_bands_m = {20.0, 6.0, 2.0};
+  OceanSurface queried(config);
+  config.band_derivatives = false;
+  OceanSurface drawn(config);
+  EXPECT_EQ(queried.transforms_per_update(), 4 * 2 * 8);
+  EXPECT_EQ(drawn.transforms_per_update(), 2 * 8 + 3 * 2 * 5);
+  queried.update(7.0);
+  drawn.update(7.0);
+  const std::size_t bytes = 64 * 64 * sizeof(float);
+  for (int b = 0; b < 4; ++b) {
+    for (int c = 0; c < 2; ++c) {
+      for (const Field f :
+           {Field::kHeight, Field::kDispX, Field::kDispY, Field::kSlopeX, Field::kSlopeY}) {
+        EXPECT_EQ(std::memcmp(queried.cascade(b, c).field(f), drawn.cascade(b, c).field(f), bytes),
+                  0)
+            << "band " << b << ", cascade " << c << ", field " << static_cast<int>(f);
+      }
+      EXPECT_EQ(drawn.cascade(b, c).has(Field::kDxx), b == 0);
+    }
+  }
+  EXPECT_EQ(std::memcmp(queried.foam(0).data(), drawn.foam(0).data(), bytes), 0);
+  EXPECT_EQ(drawn.sample({13.0, -7.0, kDeep}).height_m,
+            queried.sample({13.0, -7.0, kDeep}).height_m);
+  EXPECT_THROW(drawn.sample({13.0, -7.0, 10.0}), ContractError);
+  EXPECT_THROW(drawn.cascade(1, 0).field(Field::kDxy), ContractError);
 }
 
 TEST(OceanSurfaceTest, SameSeedSameBytesWhateverTheFrameOrder) {

@@ -3,6 +3,12 @@
 // buffers. Planning is serialised (FFTW's planner is not thread-safe); execution is not, so each
 // cascade runs its batch on its own thread. Plans use FFTW_ESTIMATE: the same plan every run, so
 // the same input gives the same bytes (FFTW_MEASURE may pick a different algorithm each time).
+// A band-limited batch (spectra zero wherever |mx| or |my| > max_mode) runs the inverse as its
+// two passes by hand and skips the columns the limit leaves zero: the transforms along y of
+// columns kx = 0 .. max_mode only, then the complex-to-real ones along x of every row. A
+// first cascade's modes reach only a quarter of its Nyquist wavenumber (cascade.hpp), so its
+// transforms take 0.6 of the whole 2-D one's time, and FFTW_ESTIMATE's 2-D plan splits into the
+// same passes, so the fields are the same bytes.
 
 #include <complex>
 #include <cstddef>
@@ -12,13 +18,15 @@ namespace littoral::ocean::detail {
 
 class InverseFftBatch {
  public:
-  InverseFftBatch(int n, int count);
+  // max_mode < 0 or >= n / 2: the whole 2-D transform.
+  InverseFftBatch(int n, int count, int max_mode = -1);
   ~InverseFftBatch();
   InverseFftBatch(const InverseFftBatch&) = delete;
   InverseFftBatch& operator=(const InverseFftBatch&) = delete;
 
   int n() const { return n_; }
   int count() const { return count_; }
+  int max_mode() const { return max_mode_; }
   std::size_t spectral_size() const { return static_cast<std::size_t>(n_) * (n_ / 2 + 1); }
   std::size_t spatial_size() const { return static_cast<std::size_t>(n_) * n_; }
 
@@ -31,10 +39,11 @@ class InverseFftBatch {
   void execute();  // destroys the spectra
 
  private:
-  int n_ = 0, count_ = 0;
+  int n_ = 0, count_ = 0, max_mode_ = 0;
   std::complex<float>* spectra_ = nullptr;
   float* fields_ = nullptr;
-  void* plan_ = nullptr;
+  void* plan_ = nullptr;     // the 2-D transforms, or the row pass of a band-limited batch
+  void* columns_ = nullptr;  // a band-limited batch's column pass
 };
 
 }  // namespace littoral::ocean::detail
