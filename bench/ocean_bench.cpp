@@ -1,16 +1,21 @@
-// Error against run time of the FFT ocean (docs/design.md, "Ocean"). For N in {64 .. 1024} and 1 to 3
-// cascades of a JONSWAP sea (U10 = 10 m/s, fetch 100 km, deep water, choppiness 1, velocities
+// Error against run time of the FFT ocean (docs/design.md, "Ocean"). For N in {64 .. 1024} and 1 to
+// 3 cascades of a JONSWAP sea (U10 = 10 m/s, fetch 100 km, deep water, choppiness 1, velocities
 // on), per frame:
 //   work_ms   the cascades' evaluation on one thread (spectrum evolution + FFTs), median;
-//   bare_ms   the same number of bare FFTW c2r transforms of the same size, one thread, median;
+//   bare_ms   the same number of bare FFTW c2r transforms of the same size, one thread, median
+//             (whole 2-D ones: a band-limited cascade skips the columns its band leaves zero,
+//             ocean/detail/fft.hpp, so its work can be under its bare transforms);
 //   update_ms OceanSurface::update() on all hardware threads, foam included, median and p99;
 // with the three velocity fields (physics) and without them (a scene with no boats), and the
 // error against the continuous spectrum:
-//   hs_bias         (Hs of the realised height fields, variance averaged over 16 seeds) / 4 sqrt(m0)
+//   hs_bias         (Hs of the realised height fields, variance averaged over 16 seeds) / 4
+//   sqrt(m0)
 //                   - 1: what the discretisation (patch, N, band edges) loses or adds;
 //   hs_scatter      the standard deviation over seeds of one realisation's Hs / 4 sqrt(m0);
 // The last rows vary the first patch size (5, 20, 40 peak wavelengths against the default 10) at
-// N = 256 with 2 cascades. Columns:
+// N = 256 with 2 cascades, then a coastal sea's update (N = 256, 2 cascades and the default depth
+// bands 20, 6 and 2 m, no velocities) with the bands' derivatives (a sea boats query) and
+// without them (a sea only drawn): columns `bands` and `band_derivatives`. Columns:
 //   spectrum_error  sum over log-k bins (10 a decade, 0.25 kp .. 100 kp) of |E - E_continuous| /
 //                   sum of E_continuous, E the expected discrete spectrum sum F dk^2 (no seed
 //                   scatter), and spectrum_error_16 the same for the realised spectrum averaged
@@ -114,13 +119,16 @@ Errors errors(const OceanConfig& base) {
   return e;
 }
 
-void run(int n, int cascades, bool velocities, double patch_over_peak = 0.0) {
+void run(int n, int cascades, bool velocities, double patch_over_peak = 0.0,
+         const std::vector<double>& bands = {}, bool band_derivatives = true) {
   OceanConfig config;
   config.n = n;
   config.cascades = cascades;
   config.seed = 1;
   config.velocities = velocities;
   config.first_patch_m = patch_over_peak * peak_wavelength(config.sea);
+  config.depth_bands_m = bands;
+  config.band_derivatives = band_derivatives;
   OceanSurface surface(config);
   const int frames = n >= 1024 ? 12 : 40;
   const double dt = 1.0 / 30.0;
@@ -147,10 +155,10 @@ void run(int n, int cascades, bool velocities, double patch_over_peak = 0.0) {
   }
   const Errors e = errors(config);
   const double w = percentile(work, 0.5), b = percentile(bare, 0.5);
-  std::printf("%d,%d,%d,%.1f,%d,%.4f,%.4f,%.3f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f\n", n, cascades,
+  std::printf("%d,%d,%d,%.1f,%d,%.4f,%.4f,%.3f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%zu,%d\n", n, cascades,
               velocities ? 1 : 0, surface.specs()[0].patch_m, transforms, w, b, w / b,
               percentile(update, 0.5), percentile(update, 0.99), e.hs_bias, e.hs_scatter,
-              e.spectrum, e.spectrum_realised);
+              e.spectrum, e.spectrum_realised, bands.size(), band_derivatives ? 1 : 0);
   std::fflush(stdout);
 }
 
@@ -161,8 +169,10 @@ int main(int argc, char** argv) {
   const int only_n = argc > 1 ? std::atoi(argv[1]) : 0;  // a single N, for quick checks
   std::printf("# JONSWAP U10 10 m/s, fetch 100 km, deep; %u hardware threads\n",
               std::thread::hardware_concurrency());
-  std::printf("n,cascades,velocities,patch_m,transforms,work_ms,bare_ms,work_over_bare,update_ms,"
-              "update_p99_ms,hs_bias,hs_scatter,spectrum_error,spectrum_error_16\n");
+  std::printf(
+      "n,cascades,velocities,patch_m,transforms,work_ms,bare_ms,work_over_bare,update_ms,"
+      "update_p99_ms,hs_bias,hs_scatter,spectrum_error,spectrum_error_16,bands,"
+      "band_derivatives\n");
   for (bool velocities : {true, false}) {
     for (int n : {64, 128, 256, 512, 1024}) {
       if (only_n != 0 && n != only_n) continue;
@@ -173,5 +183,7 @@ int main(int argc, char** argv) {
   // the peak against more of the spectrum's high end, at N = 256 with 2 cascades.
   if (only_n == 0 || only_n == 256) {
     for (double patch : {5.0, 20.0, 40.0}) littoral::ocean::run(256, 2, false, patch);
+    for (bool derivatives : {true, false})
+      littoral::ocean::run(256, 2, false, 0.0, {20.0, 6.0, 2.0}, derivatives);
   }
 }

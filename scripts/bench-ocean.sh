@@ -20,7 +20,7 @@ set logscale xy
 set key top right
 plot "out/bench/ocean.csv" every ::2 using ($3 == 1 ? $9 : NaN):13:(sprintf("%d/%d", $1, $2)) \
        with labels point pt 7 offset char 1.5,0.5 title "with velocities", \
-     "" every ::2 using ($3 == 0 ? $9 : NaN):13 with points pt 6 ps 1.5 title "render fields only"
+     "" every ::2 using ($3 == 0 && $15 == 0 ? $9 : NaN):13 with points pt 6 ps 1.5 title "render fields only"
 set xlabel "N"
 set ylabel "cascade work / bare FFTW transforms (1 thread)"
 set logscale x 2
