@@ -1,5 +1,6 @@
 #include "clipmap/range_error.hpp"
 
+#include "core/check.hpp"
 #include "core/order_statistics.hpp"
 
 #include <algorithm>
@@ -29,6 +30,9 @@ double LandErrorModel::error_m(int level, bool largest, const glm::dvec2& p) con
   }
   const std::vector<double>& here = tile_error_max_m[static_cast<std::size_t>(
       std::clamp(level, 0, static_cast<int>(tile_error_max_m.size()) - 1))];
+  LITTORAL_CHECK(
+      here.size() == static_cast<std::size_t>(tile_columns) * static_cast<std::size_t>(tile_rows),
+      "a level's tile errors, one per tile of the grid");
   // The tile holding p, as prep cut level 0's cells (a cell centre's fraction of the extent).
   const auto part = [](double f, int count) {
     return std::clamp(static_cast<int>(std::floor(f * count)), 0, count - 1);

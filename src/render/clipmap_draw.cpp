@@ -86,8 +86,10 @@ LevelsCentre levels_centre(clipmap::LevelSet& levels, const geo::SceneFrame& fra
     predict_on(sight.hits);
     return centre;
   }
-  predict_on(clipmap::terrain_sight(view.intrinsics, view.pose, surface, view.max_range_m,
-                                    focus_step_m(levels, view)));
+  if (predict) {  // 81 marches, only for a prediction to feed
+    predict_on(clipmap::terrain_sight(view.intrinsics, view.pose, surface, view.max_range_m,
+                                      focus_step_m(levels, view)));
+  }
   const LocalPosition at = frame.to_local(frame.enu_to_geodetic(f.centre_enu));
   log::debug("levels centred on the footprint at map ({:.0f}, {:.0f}), {:.0f} m away (gain {:.2f})",
              at.x_m, at.y_m, f.range_m, f.gain);

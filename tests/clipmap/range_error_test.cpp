@@ -3,6 +3,8 @@
 
 #include "clipmap/range_error.hpp"
 
+#include "core/check.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -144,6 +146,8 @@ TEST(RangeErrorTest, TheBudgetTakesTheLargestErrorOfTheTilesASightLineMeets) {
   for (const int t : {0, 1, 4, 5})
     m.tile_error_max_m[1][static_cast<std::size_t>(t)] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_DOUBLE_EQ(m.error_m(1, true, {50.0, 350.0}), 9.0);
+  m.tile_error_max_m[1] = {9.0};  // a list not of the grid's 16 tiles is refused, not read past
+  EXPECT_THROW(m.error_m(1, true, {50.0, 50.0}), ContractError);
   m.tile_error_max_m[1] = largest;
   // Lines over the plain: the budget drops level 0 there, not near the cliff.
   const std::vector<SightPoint> plain(9, SightPoint{{50.0, 50.0}, 1.0});
