@@ -5,10 +5,10 @@
 // the same input gives the same bytes (FFTW_MEASURE may pick a different algorithm each time).
 // A band-limited batch (spectra zero wherever |mx| or |my| > max_mode) runs the inverse as its
 // two passes by hand and skips the columns the limit leaves zero: the transforms along y of
-// columns kx = 0 .. max_mode only, then the complex-to-real ones along x of every row. A
-// first cascade's modes reach only a quarter of its Nyquist wavenumber (cascade.hpp), so its
-// transforms take 0.6 of the whole 2-D one's time, and FFTW_ESTIMATE's 2-D plan splits into the
-// same passes, so the fields are the same bytes.
+// columns kx = 0 .. max_mode only, then the complex-to-real ones along x of every row. Every
+// cascade but the last ends its band at sqrt(14.6 / N) of its Nyquist wavenumber (cascade.hpp;
+// a quarter at N = 256), where this takes 0.6 of the whole 2-D transform's time; FFTW_ESTIMATE's
+// 2-D plan splits into the same two passes, so the fields come out the same bytes.
 
 #include <complex>
 #include <cstddef>
