@@ -3,6 +3,7 @@
 #include "core/check.hpp"
 #include "core/parallel.hpp"
 #include "gl/shader_program.hpp"
+#include "ocean/field_texels.hpp"
 #include "ocean/slopes.hpp"
 #include "radiometry/fresnel.hpp"
 #include "render/view_uniforms.hpp"
@@ -113,33 +114,27 @@ std::size_t WaterPass::gpu_bytes() const {
 // coverage, the world's), and the slopes.
 void WaterPass::upload_fields() {
   const auto start = Clock::now();
-  const int fft = ocean_->config().n, cascades = ocean_->config().cascades;
-  const auto texels = static_cast<std::size_t>(fft) * fft;
-  const std::vector<float> none(texels, 0.0f);
-  for (int b = 0; b < static_cast<int>(ocean_->bands().size()); ++b) {
-    for (int c = 0; c < cascades; ++c) {
-      const ocean::WaveCascade& cascade = ocean_->cascade(b, c);
-      const std::vector<float>& foam = b == 0 ? world_->foam(c) : none;
-      staging_.resize(texels * 4);
-      const float* dx = cascade.field(ocean::Field::kDispX);
-      const float* dy = cascade.field(ocean::Field::kDispY);
-      const float* h = cascade.field(ocean::Field::kHeight);
-      for (std::size_t i = 0; i < texels; ++i) {
-        staging_[4 * i] = dx[i], staging_[4 * i + 1] = dy[i];
-        staging_[4 * i + 2] = h[i], staging_[4 * i + 3] = foam[i];
-      }
-      const int layer = b * cascades + c;
-      glTextureSubImage3D(displacement_.name(), 0, 0, 0, layer, fft, fft, 1, GL_RGBA, GL_FLOAT,
-                          staging_.data());
-      const float* sx = cascade.field(ocean::Field::kSlopeX);
-      const float* sy = cascade.field(ocean::Field::kSlopeY);
-      for (std::size_t i = 0; i < texels; ++i) staging_[2 * i] = sx[i], staging_[2 * i + 1] = sy[i];
-      glTextureSubImage3D(slopes_.name(), 0, 0, 0, layer, fft, fft, 1, GL_RG, GL_FLOAT,
-                          staging_.data());
+  const int cascades = ocean_->config().cascades;
+  const auto layers =
+      static_cast<std::size_t>(ocean_->bands().size()) * static_cast<std::size_t>(cascades);
+  // Every layer's texels and mip chain on the threads (ocean/field_texels.hpp), then uploaded.
+  field_texels_.resize(layers);
+  parallel_for(layers, [&](std::size_t layer) {
+    const int b = static_cast<int>(layer) / cascades, c = static_cast<int>(layer) % cascades;
+    const float* foam = b == 0 ? world_->foam(c).data() : nullptr;
+    ocean::field_texels(ocean_->cascade(b, c), foam, field_texels_[layer]);
+  });
+  for (std::size_t layer = 0; layer < layers; ++layer) {
+    const ocean::FieldTexels& t = field_texels_[layer];
+    for (int level = 0; level < std::min(t.levels, field_mip_levels_); ++level) {
+      const int side = t.n >> level;
+      const auto z = static_cast<GLint>(layer);
+      glTextureSubImage3D(displacement_.name(), level, 0, 0, z, side, side, 1, GL_RGBA, GL_FLOAT,
+                          t.displacement.data() + ocean::mip_offset(t.n, 4, level));
+      glTextureSubImage3D(slopes_.name(), level, 0, 0, z, side, side, 1, GL_RG, GL_FLOAT,
+                          t.slopes.data() + ocean::mip_offset(t.n, 2, level));
     }
   }
-  glGenerateTextureMipmap(displacement_.name());
-  glGenerateTextureMipmap(slopes_.name());
   timings_.fields_ms = milliseconds_since(start);
   fields_time_ = ocean_->time();
 }

@@ -4,7 +4,8 @@
 // level of clipmap/level_set.hpp that holds sea, from the finest — finer than the land's, down to
 // [ocean] finest_cell_m — to the horizon (levels without sea are culled whole). prepare()
 // uploads the water levels' texels the level set's update brought and, once per ocean time, the
-// cascades' fields into mipmapped texture arrays; draw() draws the displaced sea surface after
+// cascades' fields into texture arrays with the mip chains ocean/field_texels.hpp builds on the
+// CPU; draw() draws the displaced sea surface after
 // the land, into the same targets (range, visual, and the G-buffer's normal and sea-water class
 // that the ladar and infrared passes read). It draws the same sea whatever draws the land (the
 // clipmap or the reference mesh). With wakes (world::World's fleet, wake/wave_particles.hpp), each
@@ -18,6 +19,7 @@
 
 #include "clipmap/level_set.hpp"
 #include "gl/objects.hpp"
+#include "ocean/field_texels.hpp"
 #include "ocean/ocean_surface.hpp"
 #include "render/clipmap_draw.hpp"
 #include "render/pass.hpp"
@@ -84,7 +86,7 @@ class WaterPass final : public Pass {
   std::uint32_t wake_level_mask_ = 0;  // the levels whose layer holds this frame's wakes
   std::vector<float> wake_staging_;
   gl::Program program_;
-  std::vector<float> staging_;
+  std::vector<ocean::FieldTexels> field_texels_;  // per layer, this frame's
   WaterTimings timings_;
 };
 
