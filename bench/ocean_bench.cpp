@@ -8,8 +8,8 @@
 //   update_ms OceanSurface::update() on all hardware threads, foam included, median and p99;
 // with the three velocity fields (physics) and without them (a scene with no boats), and the
 // error against the continuous spectrum:
-//   hs_bias         (Hs of the realised height fields, variance averaged over 16 seeds) / 4
-//   sqrt(m0)
+//   hs_bias         (Hs of the realised height fields, variance averaged over 16 seeds)
+//                   / 4 sqrt(m0)
 //                   - 1: what the discretisation (patch, N, band edges) loses or adds;
 //   hs_scatter      the standard deviation over seeds of one realisation's Hs / 4 sqrt(m0);
 // The last rows vary the first patch size (5, 20, 40 peak wavelengths against the default 10) at

@@ -3,8 +3,9 @@
 // CPU: an RGBA plane (displacement x, y, height, foam) and an RG plane (slopes), each with its
 // whole mip chain. A texel of level l + 1 is the bilinear sample of level l at its centre, the
 // midpoint of its four parents, taken as a linear-filtered blit takes it (lerp along x, then
-// along y), which is what glGenerateMipmap does for float textures on Mesa; on llvmpipe that blit
-// cost 6.5 ms a frame for a coastal sea's eight cascades, this 1 ms on two threads.
+// along y), which is what glGenerateMipmap does for float textures on Mesa (the same bytes on
+// llvmpipe). There that blit cost 6.5 ms a frame for a coastal sea's eight cascades; built here
+// on the threads and uploaded level by level, the whole upload takes 1.8 ms.
 
 #include "ocean/cascade.hpp"
 
