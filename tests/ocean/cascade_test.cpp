@@ -2,10 +2,12 @@
 // determinism and the time phase at 1e7 s.
 
 #include "ocean/cascade.hpp"
+#include "ocean/detail/fft.hpp"
 #include "ocean/dispersion.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstring>
@@ -110,6 +112,42 @@ std::complex<double> mode_amplitude(const WaveCascade& c, double k) {
     }
   }
   return sum / double(n * n);
+}
+
+// A band-limited batch (its column pass over kx <= max_mode only, then the rows) gives the fields
+// of the whole 2-D transform of the same spectra, here for three planes of 64^2 whose modes end
+// at |m| = 9, with the largest ones on the limit itself.
+TEST(CascadeTest, ABandLimitedBatchTransformsAsTheWhole2DOne) {
+  const int n = 64, planes = 3, limit = 9;
+  detail::InverseFftBatch whole(n, planes), limited(n, planes, limit);
+  ASSERT_EQ(limited.max_mode(), limit);
+  ASSERT_EQ(whole.max_mode(), n / 2);
+  for (int p = 0; p < planes; ++p) {
+    for (int j = 0; j < n; ++j) {
+      const int my = j < n / 2 ? j : j - n;
+      for (int i = 0; i <= n / 2; ++i) {
+        const bool inside = i <= limit && std::abs(my) <= limit;
+        const double x = i, y = j, z = p;
+        const std::complex<float> v =
+            inside ? std::complex<float>(static_cast<float>(std::sin(0.7 * x + 1.3 * y + z)),
+                                         static_cast<float>(std::cos(0.4 * x - 0.9 * y)))
+                   : 0.0f;
+        const std::size_t e = static_cast<std::size_t>(j) * (n / 2 + 1) + i;
+        whole.spectrum(p)[e] = limited.spectrum(p)[e] = v;
+      }
+    }
+  }
+  whole.execute();
+  limited.execute();
+  float largest = 0.0f, apart = 0.0f;
+  for (int p = 0; p < planes; ++p) {
+    for (std::size_t s = 0; s < whole.spatial_size(); ++s) {
+      largest = std::max(largest, std::abs(whole.field(p)[s]));
+      apart = std::max(apart, std::abs(whole.field(p)[s] - limited.field(p)[s]));
+    }
+  }
+  EXPECT_GT(largest, 10.0f);
+  EXPECT_LE(apart, 1e-6f * largest);  // measured on this VM's FFTW: the same bytes
 }
 
 TEST(CascadeTest, SingleModeTravelsDownwindAtThePhaseSpeed) {
