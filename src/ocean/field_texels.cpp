@@ -7,12 +7,6 @@ namespace {
 
 float lerp_half(float a, float b) { return a + 0.5f * (b - a); }
 
-int level_count(int n) {
-  int levels = 1;
-  while ((n >> (levels - 1)) > 1) ++levels;
-  return levels;
-}
-
 void fill_chain(std::vector<float>& chain, int n, int channels, int levels) {
   for (int l = 0; l + 1 < levels; ++l) {
     next_mip_level(chain.data() + mip_offset(n, channels, l), n >> l, channels,
@@ -21,6 +15,12 @@ void fill_chain(std::vector<float>& chain, int n, int channels, int levels) {
 }
 
 }  // namespace
+
+int mip_level_count(int n) {
+  int levels = 1;
+  while ((n >> (levels - 1)) > 1) ++levels;
+  return levels;
+}
 
 std::size_t mip_offset(int n, int channels, int level) {
   std::size_t offset = 0;
@@ -51,7 +51,7 @@ void field_texels(const WaveCascade& cascade, const float* foam, FieldTexels& ou
   const int n = cascade.spec().n;
   LITTORAL_CHECK((n & (n - 1)) == 0, "a cascade of a power-of-two side");
   out.n = n;
-  out.levels = level_count(n);
+  out.levels = mip_level_count(n);
   out.displacement.resize(mip_offset(n, 4, out.levels));
   out.slopes.resize(mip_offset(n, 2, out.levels));
   const float* dx = cascade.field(Field::kDispX);

@@ -21,6 +21,9 @@ struct FieldTexels {
   std::vector<float> slopes;        // 2 floats a texel, likewise
 };
 
+// The levels of a chain from n a side down to 1 (9 at 256): the textures' level count.
+int mip_level_count(int n);
+
 // Where level `level` starts, in floats, in a chain of `channels` floats a texel.
 std::size_t mip_offset(int n, int channels, int level);
 

@@ -25,8 +25,6 @@ using Clock = std::chrono::steady_clock;
 constexpr int kMaxCascades = 4;  // shaders/clipmap_water.vert
 constexpr int kMaxBands = 7;
 
-int mip_levels(int n) { return 1 + static_cast<int>(std::floor(std::log2(n))); }
-
 gl::Texture field_array(GLenum format, int n, int layers, int mips) {
   gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(texture.name(), mips, format, n, n, layers);
@@ -65,7 +63,7 @@ WaterPass::WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, const
   glTextureParameteri(levels_texture_.name(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   const int fft = ocean.n;
   const int layers = static_cast<int>(ocean_->bands().size()) * ocean.cascades;
-  field_mip_levels_ = mip_levels(fft);
+  field_mip_levels_ = ocean::mip_level_count(fft);
   displacement_ = field_array(GL_RGBA32F, fft, layers, field_mip_levels_);
   wake_levels_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(wake_levels_.name(), 1, GL_RGBA32F, n, n, levels.layout().level_count());
@@ -126,7 +124,8 @@ void WaterPass::upload_fields() {
   });
   for (std::size_t layer = 0; layer < layers; ++layer) {
     const ocean::FieldTexels& t = field_texels_[layer];
-    for (int level = 0; level < std::min(t.levels, field_mip_levels_); ++level) {
+    LITTORAL_CHECK(t.levels == field_mip_levels_, "a field's mip chain as long as its texture's");
+    for (int level = 0; level < t.levels; ++level) {
       const int side = t.n >> level;
       const auto z = static_cast<GLint>(layer);
       glTextureSubImage3D(displacement_.name(), level, 0, 0, z, side, side, 1, GL_RGBA, GL_FLOAT,

@@ -16,6 +16,9 @@ TEST(FieldTexelsTest, MipLevelsFollowOneAnotherAndHalveByTheMidpointOfFourParent
   EXPECT_EQ(mip_offset(8, 2, 0), 0u);
   EXPECT_EQ(mip_offset(8, 2, 1), 128u);
   EXPECT_EQ(mip_offset(8, 2, 4), 128u + 32u + 8u + 2u);
+  EXPECT_EQ(mip_level_count(1), 1);
+  EXPECT_EQ(mip_level_count(8), 4);
+  EXPECT_EQ(mip_level_count(256), 9);
   // 4 x 4 of two channels: x + 4 y and its negative; exact in float.
   std::vector<float> level(32), next(8);
   for (int j = 0; j < 4; ++j) {
