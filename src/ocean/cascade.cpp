@@ -66,20 +66,28 @@ WaveCascade::WaveCascade(const SeaState& sea, const CascadeSpec& spec, double de
                                                   static_cast<float>(xi2 * a)};
     }
   }
-  // One angular frequency per distinct |k|^2 = (mx^2 + my^2) dk^2 of the half spectrum.
-  const int half = n / 2 + 1;
+  // One angular frequency per distinct |k|^2 = (mx^2 + my^2) dk^2 of the half spectrum, those of
+  // the modes within the band's largest mode number first (the only ones a band-limited
+  // cascade turns each frame).
+  const int half = n / 2 + 1, limit = max_mode();
   std::vector<std::int32_t> slot(static_cast<std::size_t>(2 * (n / 2) * (n / 2) + 1), -1);
   radius_index_.resize(static_cast<std::size_t>(n) * half);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < half; ++i) {
-      const int my = signed_mode(j, n);
-      const std::size_t r2 = static_cast<std::size_t>(i * i + my * my);
-      if (slot[r2] < 0) {
-        slot[r2] = static_cast<std::int32_t>(omega_.size());
-        omega_.push_back(r2 == 0 ? 0.0 : angular_frequency(std::sqrt(static_cast<double>(r2)) * dk, depth_m));
+  for (const bool in_band : {true, false}) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < half; ++i) {
+        const int my = signed_mode(j, n);
+        if ((i <= limit && std::abs(my) <= limit) != in_band) continue;
+        const std::size_t r2 = static_cast<std::size_t>(i * i + my * my);
+        if (slot[r2] < 0) {
+          slot[r2] = static_cast<std::int32_t>(omega_.size());
+          omega_.push_back(
+              r2 == 0 ? 0.0 : angular_frequency(std::sqrt(static_cast<double>(r2)) * dk, depth_m));
+        }
+        radius_index_[static_cast<std::size_t>(j) * half + i] =
+            static_cast<std::uint32_t>(slot[r2]);
       }
-      radius_index_[static_cast<std::size_t>(j) * half + i] = static_cast<std::uint32_t>(slot[r2]);
     }
+    if (in_band) band_radii_ = omega_.size();
   }
   rotation_.resize(omega_.size());
   fields_ = std::make_unique<detail::InverseFftBatch>(n, field_count(), max_mode());
@@ -111,7 +119,9 @@ void WaveCascade::scale_amplitudes(double factor) {
 }
 
 void WaveCascade::phases(double t) {
-  for (std::size_t d = 0; d < omega_.size(); ++d) {
+  // The radii past the band's largest mode number are never read by a band-limited cascade.
+  const std::size_t radii = max_mode() < spec_.n / 2 ? band_radii_ : omega_.size();
+  for (std::size_t d = 0; d < radii; ++d) {
     // w t in double, wrapped to [-pi, pi] (error ~ 1e-16 w t: 1e-8 rad at t = 1e7 s), then the
     // sine in float.
     const double phase = omega_[d] * t;

@@ -92,7 +92,8 @@ class WaveCascade {
   CascadeOptions options_;
   std::vector<std::complex<float>> h0_;           // N x N, FFT order
   std::vector<std::uint32_t> radius_index_;       // per half-spectrum entry: distinct |k|
-  std::vector<double> omega_;                     // per distinct |k|
+  std::vector<double> omega_;                     // per distinct |k|, those within max_mode() first
+  std::size_t band_radii_ = 0;                    // how many of them lie within max_mode()
   std::vector<std::complex<float>> rotation_;     // e^{-i w t} per distinct |k|
   std::unique_ptr<detail::InverseFftBatch> fields_, jacobian_;
   double time_ = 0.0;
