@@ -49,6 +49,8 @@ out float v_depth_m;
 out float v_valid;
 out vec2 v_wake_slope;
 out float v_wake_foam;
+out vec3 v_sea_offset;  // the waves' displacement and height here, for water.frag's range step
+out float v_lod_cells;  // the vertex spacing the fields are read at, in this level's cells
 
 vec4 water_at(ivec2 local) {
   return texelFetch(water_levels, ivec3((origin_mod_2n + clamp(local, ivec2(0), ivec2(n - 1))) % n, level), 0);
@@ -136,6 +138,8 @@ void main() {
     v_uv[c] = uv[c];
   }
   vec3 offset = sea || shore ? sea_offset(uv, depth, 1.0 + alpha) : vec3(0.0);
+  v_sea_offset = offset;
+  v_lod_cells = 1.0 + alpha;
   v_wake_slope = vec2(0.0);
   v_wake_foam = 0.0;
   if (sea && ((wake_level_mask >> uint(level)) & 1u) != 0u) {

@@ -1,5 +1,6 @@
 #version 450 core
-// The sea's fragments: range as the terrain's; the normal from the cascades' slopes
+// The sea's fragments: range as the terrain's, stepped to the waves' surface where the level's
+// vertices are too coarse to carry it (below); the normal from the cascades' slopes
 // (filtered by the hardware's mipmaps to the pixel's footprint, blended over depth bands like the
 // displacement) plus the wakes' slopes; the G-buffer's surface attachment gets that normal and the sea-water class, so
 // the ladar and infrared passes see the waves (ladar/laser_surface.hpp, lcc/infrared.hpp).
@@ -25,6 +26,8 @@ in float v_depth_m;
 in float v_valid;
 in vec2 v_wake_slope;  // the boats' wakes (clipmap_water.vert)
 in float v_wake_foam;
+in vec3 v_sea_offset;  // the vertices' displacement and height, interpolated
+in float v_lod_cells;
 
 layout(binding = 2) uniform sampler2DArray displacement;  // dispX, dispY, height, foam
 layout(binding = 3) uniform sampler2DArray slopes;        // d height / dx, d height / dy
@@ -32,6 +35,9 @@ layout(binding = 3) uniform sampler2DArray slopes;        // d height / dx, d he
 uniform int cascades;
 uniform int bands;
 uniform float band_depth_m[kMaxBands];
+uniform float texels_per_cell[kMaxCascades];  // as clipmap_water.vert's
+uniform float cell_m;
+uniform bool refine_range;  // this level's cells are coarser than the sea's relief (water_pass.cpp)
 uniform float max_range_m;
 uniform vec3 sun_direction_enu;
 uniform vec3 horizon_radiance;
@@ -74,6 +80,19 @@ void band_weights(float depth, out ivec2 band, out vec2 weight) {
       return;
     }
   }
+}
+
+// The waves' displacement and height here, read as clipmap_water.vert reads them at a vertex.
+vec3 sea_offset(ivec2 band, vec2 weight) {
+  vec3 offset = vec3(0.0);
+  for (int c = 0; c < cascades; ++c) {
+    float lod = max(0.0, log2(v_lod_cells * texels_per_cell[c]) - 1.0);
+    for (int k = 0; k < 2; ++k) {
+      if (weight[k] == 0.0) continue;
+      offset += weight[k] * textureLod(displacement, vec3(v_uv[c], float(band[k] * cascades + c)), lod).xyz;
+    }
+  }
+  return offset;
 }
 
 float fresnel_reflectance(float cos_incidence) {
@@ -119,6 +138,18 @@ void main() {
     foam = max(foam, texture(displacement, vec3(v_uv[c], float(c))).w);  // deep-water whitecaps
   }
   vec3 normal = normalize(vec3(-slope, 1.0));
+  // The range step (docs/design.md "Ocean"): where this level's cells are coarser than the sea's
+  // relief, the triangles' linear interpolation between vertices flattens the waves; the fields
+  // read here as the vertices read them differ from the interpolated offset by that loss, and
+  // one step along the ray to the plane through the surface point with this normal recovers
+  // it. Skipped at grazing incidence, where the plane is a poor guide, and bounded by a cell.
+  if (refine_range && v_depth_m > 0.0) {
+    float facing = dot(v_position_rel_m / range_m, normal);
+    if (facing < -0.25) {
+      vec3 loss = sea_offset(band, weight) - v_sea_offset;
+      out_range_m = range_m + clamp(dot(loss, normal) / facing, -cell_m, cell_m);
+    }
+  }
   out_surface = vec4(normal, 1.0);  // lcc::Material::kSeaWater
   float shore = shore_foam_depth_m > 0.0
                     ? exp(-abs(v_depth_m) / (shore_foam_depth_m * (1.0 + 0.6 * shore_noise(uv_dx, uv_dy))))

@@ -217,6 +217,11 @@ void WaterPass::set_level_uniforms(int level) {
   glUniform2fv(glGetUniformLocation(p, "origin_uv"), kMaxCascades, origin_uv.data());
   glUniform1fv(glGetUniformLocation(p, "cell_uv"), kMaxCascades, cell_uv.data());
   glUniform1fv(glGetUniformLocation(p, "texels_per_cell"), kMaxCascades, texels_per_cell.data());
+  // Cells coarser than those that carry the sea's relief: water.frag steps each pixel's range
+  // to the surface its vertices' linear interpolation flattens.
+  const double relief_m = levels_->options().water_relief_cell_m;
+  glUniform1i(glGetUniformLocation(p, "refine_range"),
+              relief_m > 0.0 && s > relief_m * (1.0 + 1e-9) ? 1 : 0);
 }
 
 void WaterPass::prepare(const SensorView& view) {

@@ -568,12 +568,15 @@ TEST_F(WaterGLTest, TheDrawnSeaKeepsItsSignificantHeightAtAltitude) {
     std::printf("nadir %.0f m: drawn Hs %.3f m, queried %.3f m (ratio %.3f), spectrum %.3f m; heights %.3f m RMS apart\n",
                 height, hs(drawn), hs(queried), ratio, water.ocean().band_significant_height(0), rms);
     RecordProperty("hs_ratio_" + std::to_string(static_cast<int>(height)) + "m", std::to_string(ratio));
-    // Measured on llvmpipe: 0.998, 0.998, 0.987, 0.942 (before the water levels kept a sixteenth
-    // of the peak wavelength and read the fields at half their spacing: 0.998, 0.997, 0.933,
-    // 0.515). At 3 km the footprint reaches 750 m from the centre, where n = 255 levels have
-    // cells of d / 127 = 6 m: their linear interpolation of 46 m waves keeps 92 % of the height.
-    EXPECT_GT(ratio, height < 2000.0 ? 0.97 : 0.92) << height << " m";
+    // Measured on llvmpipe: 0.998, 0.998, 0.987, 0.978, heights 2 / 17 / 37 / 51 mm RMS apart.
+    // At 3 km the footprint reaches 750 m from the centre, where n = 255 levels have cells of
+    // d / 127 = 6 m, coarser than the sixteenth of the peak wavelength that carries the relief:
+    // their linear interpolation of 46 m waves alone kept 0.942 (87 mm RMS), and each pixel's
+    // range is stepped to the surface there (water.frag). Before the water levels kept that
+    // sixteenth and read the fields at half their spacing: 0.998, 0.997, 0.933, 0.515.
+    EXPECT_GT(ratio, height < 2000.0 ? 0.97 : 0.95) << height << " m";
     EXPECT_LT(ratio, 1.02) << height << " m";
+    if (height > 2000.0) EXPECT_LT(rms, 0.07) << "the range step at 3 km";
   }
 }
 
