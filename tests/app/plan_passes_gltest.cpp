@@ -106,7 +106,7 @@ INSTANTIATE_TEST_SUITE_P(EveryScene, PlanPassesGLTest,
                          ::testing::Values("data/demo/lanjaron.toml", "data/demo/lanjaron_flight.toml",
                                            "data/demo/kilauea_coast.toml", "data/demo/kilauea_wake.toml",
                                            "data/demo/sao_tome_coast.toml", "bench/scenes/coast_flight.toml",
-                                           "bench/scenes/orchard_flight.toml",
+                                           "bench/scenes/orchard_flight.toml", "bench/scenes/sea_nadir_3km.toml",
                                            "tests/scene/scenes/minimal.toml"),
                          [](const ::testing::TestParamInfo<const char*>& param_info) {
                            std::string name = std::filesystem::path(param_info.param).stem().string();
