@@ -37,7 +37,7 @@ uniform int bands;
 uniform float band_depth_m[kMaxBands];
 uniform float texels_per_cell[kMaxCascades];  // as clipmap_water.vert's
 uniform float cell_m;
-uniform bool refine_range;  // this level's cells are coarser than the sea's relief (water_pass.cpp)
+uniform bool refine_range;  // this level's cells are too coarse to carry the waves (water_pass.cpp)
 uniform float max_range_m;
 uniform vec3 sun_direction_enu;
 uniform vec3 horizon_radiance;

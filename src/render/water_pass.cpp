@@ -24,6 +24,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr int kMaxCascades = 4;  // shaders/clipmap_water.vert
 constexpr int kMaxBands = 7;
+// Levels whose cells are coarser than the peak wavelength over this step each sea pixel's range
+// to the waves' surface (water.frag): linear interpolation between vertices h apart keeps
+// (2 + cos(2 pi h / lambda)) / 3 of a wave's variance, 99.4 % at lambda / 32 (97.5 % at the
+// sixteenth the water levels keep).
+constexpr double kRangeStepCells = 32.0;
 
 gl::Texture field_array(GLenum format, int n, int layers, int mips) {
   gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
@@ -64,6 +69,7 @@ WaterPass::WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, const
   const int fft = ocean.n;
   const int layers = static_cast<int>(ocean_->bands().size()) * ocean.cascades;
   field_mip_levels_ = ocean::mip_level_count(fft);
+  range_step_cell_m_ = ocean::peak_wavelength(ocean.sea) / kRangeStepCells;
   displacement_ = field_array(GL_RGBA32F, fft, layers, field_mip_levels_);
   wake_levels_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(wake_levels_.name(), 1, GL_RGBA32F, n, n, levels.layout().level_count());
@@ -217,11 +223,9 @@ void WaterPass::set_level_uniforms(int level) {
   glUniform2fv(glGetUniformLocation(p, "origin_uv"), kMaxCascades, origin_uv.data());
   glUniform1fv(glGetUniformLocation(p, "cell_uv"), kMaxCascades, cell_uv.data());
   glUniform1fv(glGetUniformLocation(p, "texels_per_cell"), kMaxCascades, texels_per_cell.data());
-  // Cells coarser than those that carry the sea's relief: water.frag steps each pixel's range
-  // to the surface its vertices' linear interpolation flattens.
-  const double relief_m = levels_->options().water_relief_cell_m;
-  glUniform1i(glGetUniformLocation(p, "refine_range"),
-              relief_m > 0.0 && s > relief_m * (1.0 + 1e-9) ? 1 : 0);
+  // Cells too coarse to carry the waves' relief: water.frag steps each pixel's range to the
+  // surface its vertices' linear interpolation flattens.
+  glUniform1i(glGetUniformLocation(p, "refine_range"), s > range_step_cell_m_ ? 1 : 0);
 }
 
 void WaterPass::prepare(const SensorView& view) {

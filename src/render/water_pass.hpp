@@ -82,6 +82,7 @@ class WaterPass final : public Pass {
   gl::Texture displacement_;  // RGBA32F: dispX, dispY, height, foam (deep cascades)
   gl::Texture slopes_;        // RG32F: slopes
   int field_mip_levels_ = 1;
+  double range_step_cell_m_ = 0.0;   // levels with coarser cells step their ranges (water.frag)
   gl::Texture wake_levels_;          // RGBA32F a level: wake height, d/dx, d/dy, foam (by vertex)
   std::uint32_t wake_level_mask_ = 0;  // the levels whose layer holds this frame's wakes
   std::vector<float> wake_staging_;

@@ -568,15 +568,16 @@ TEST_F(WaterGLTest, TheDrawnSeaKeepsItsSignificantHeightAtAltitude) {
     std::printf("nadir %.0f m: drawn Hs %.3f m, queried %.3f m (ratio %.3f), spectrum %.3f m; heights %.3f m RMS apart\n",
                 height, hs(drawn), hs(queried), ratio, water.ocean().band_significant_height(0), rms);
     RecordProperty("hs_ratio_" + std::to_string(static_cast<int>(height)) + "m", std::to_string(ratio));
-    // Measured on llvmpipe: 0.998, 0.998, 0.987, 0.978, heights 2 / 17 / 37 / 51 mm RMS apart.
-    // At 3 km the footprint reaches 750 m from the centre, where n = 255 levels have cells of
-    // d / 127 = 6 m, coarser than the sixteenth of the peak wavelength that carries the relief:
-    // their linear interpolation of 46 m waves alone kept 0.942 (87 mm RMS), and each pixel's
-    // range is stepped to the surface there (water.frag). Before the water levels kept that
-    // sixteenth and read the fields at half their spacing: 0.998, 0.997, 0.933, 0.515.
-    EXPECT_GT(ratio, height < 2000.0 ? 0.97 : 0.95) << height << " m";
+    // Measured on llvmpipe: 0.998, 0.998, 0.997, 0.979, heights 2 / 17 / 17 / 49 mm RMS apart.
+    // At 1 km and 3 km the footprint reaches levels whose cells are coarser than a 32nd of the
+    // peak wavelength (at 3 km 750 m from the centre, where n = 255 levels have cells of d / 127
+    // = 6 m), and each pixel's range steps to the waves' surface there (water.frag); the
+    // vertices' linear interpolation alone kept 0.987 and 0.942 (37 and 87 mm RMS). Before the
+    // water levels kept a sixteenth of it and read the fields at half their spacing: 0.998,
+    // 0.997, 0.933, 0.515.
+    EXPECT_GT(ratio, height < 2000.0 ? 0.99 : 0.97) << height << " m";
     EXPECT_LT(ratio, 1.02) << height << " m";
-    if (height > 2000.0) EXPECT_LT(rms, 0.07) << "the range step at 3 km";
+    EXPECT_LT(rms, height < 2000.0 ? 0.03 : 0.07) << height << " m";
   }
 }
 
