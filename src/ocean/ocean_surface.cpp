@@ -124,12 +124,23 @@ BandWeights OceanSurface::band_weights(double depth_m) const {
   return w;
 }
 
-void OceanSurface::update(double t) {
-  // One round of threads: each deep-water cascade brings its foam lattice along.
+void OceanSurface::update(double t) { update(t, std::span<std::vector<float>>{}); }
+
+void OceanSurface::update(double t, std::span<std::vector<float>> coverage) {
+  LITTORAL_CHECK(coverage.empty() || coverage.size() == specs_.size(),
+                 "a foam plane per deep-water cascade");
+  const std::size_t texels =
+      static_cast<std::size_t>(config_.n) * static_cast<std::size_t>(config_.n);
+  // One round of threads: each deep-water cascade brings its foam lattice along (and its
+  // coverage when asked; deep water's cascades come first, so their longer work starts first).
   parallel_for(cascades_.size(), [&](std::size_t c) {
     cascades_[c]->evaluate(t);
-    if (config_.foam && c < specs_.size()) {
+    if (c >= specs_.size()) return;
+    if (config_.foam) {
       foam_lattice_[c] = foam_history_[c]->advance(*cascades_[c], t);
+      if (!coverage.empty()) foam_history_[c]->coverage(*cascades_[c], t, coverage[c]);
+    } else if (!coverage.empty()) {
+      coverage[c].assign(texels, 0.0f);
     }
   });
   time_ = t;

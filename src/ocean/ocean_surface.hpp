@@ -82,6 +82,10 @@ class OceanSurface {
   // Evaluates every cascade at time t, cascades in parallel, and brings the deep-water foam
   // lattice up to t (the per-texel foam is left to the consumer: foam() or the GPU).
   void update(double t);
+  // update(t), and each deep-water cascade's foam coverage at t (as foam() gives it) into
+  // `coverage` (one plane per deep cascade; every plane zero when foam is off), on the same
+  // round of threads: each cascade's foam right after its fields, beside the others' transforms.
+  void update(double t, std::span<std::vector<float>> coverage);
   // Evaluates deep water and the depth bands listed (indices into bands()) only, for a consumer
   // that samples a few depths (vessel/fleet.hpp: the water under its boats); sampling a depth
   // whose bands were not evaluated at this time is a contract error. No foam.

@@ -3,7 +3,6 @@
 #include "clipmap/level_store.hpp"
 #include "core/check.hpp"
 #include "core/log.hpp"
-#include "core/parallel.hpp"
 #include "scene/scene_ocean.hpp"
 #include "scene/sensors.hpp"
 
@@ -192,17 +191,9 @@ void World::advance_to(double t_s) {
   }
   start = std::chrono::steady_clock::now();
   if (ocean_ && !(ocean_->complete() && ocean_->time() == t_s)) {
-    ocean_->update(t_s);
-    // Each deep cascade's foam on a thread of its own, into the planes of the last frame.
+    // Each deep cascade's foam beside the transforms, into the planes of the last frame.
     foam_.resize(ocean_->specs().size());
-    const auto texels = static_cast<std::size_t>(ocean_->config().n) * ocean_->config().n;
-    parallel_for(foam_.size(), [&](std::size_t c) {
-      if (ocean_->config().foam) {
-        ocean_->foam(static_cast<int>(c), foam_[c]);
-      } else {
-        foam_[c].assign(texels, 0.0f);
-      }
-    });
+    ocean_->update(t_s, foam_);
     ocean_ms_ = milliseconds_since(start);
   }
   time_s_ = t_s;

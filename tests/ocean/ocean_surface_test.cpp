@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -208,6 +209,38 @@ TEST(OceanSurfaceTest, SameSeedSameBytesWhateverTheFrameOrder) {
     EXPECT_EQ(std::memcmp(a.cascade(0, c).field(Field::kHeight), b.cascade(0, c).field(Field::kHeight), bytes), 0);
     EXPECT_EQ(std::memcmp(a.foam(c).data(), b.foam(c).data(), bytes), 0) << "foam, cascade " << c;
   }
+}
+
+// The foam the update brings along on its threads is foam()'s, byte for byte, frame after
+// frame (each cascade's history advanced once a frame either way); with foam off, zero planes.
+TEST(OceanSurfaceTest, FoamBesideTheUpdateIsTheFoamAskedAfterIt) {
+  OceanConfig config = small_config();
+  config.sea.wind_speed_mps = 20.0;
+  config.choppiness = 4.0;
+  OceanSurface alongside(config), after(config);
+  std::vector<std::vector<float>> planes(2);
+  const std::size_t bytes = 64 * 64 * sizeof(float);
+  for (double t = 0.0; t <= 7.0; t += 0.5) {
+    alongside.update(t, planes);
+    after.update(t);
+    for (int c = 0; c < 2; ++c) {
+      ASSERT_EQ(planes[c].size(), 64u * 64u);
+      EXPECT_EQ(std::memcmp(planes[c].data(), after.foam(c).data(), bytes), 0)
+          << "t " << t << ", cascade " << c;
+    }
+  }
+  float most = 0.0f;
+  for (const std::vector<float>& plane : planes)
+    most = std::max(most, *std::max_element(plane.begin(), plane.end()));
+  EXPECT_GT(most, 0.0f) << "no foam to compare";
+  config.foam = false;
+  OceanSurface calm(config);
+  calm.update(7.0, planes);
+  for (const std::vector<float>& plane : planes) {
+    EXPECT_EQ(plane, std::vector<float>(64 * 64, 0.0f));
+  }
+  std::vector<std::vector<float>> one(1);
+  EXPECT_THROW(calm.update(7.5, one), ContractError);
 }
 
 TEST(OceanSurfaceTest, FoamAppearsPastTheFoldingLimitAndNothingIsNaN) {
