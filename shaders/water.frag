@@ -138,11 +138,12 @@ void main() {
     foam = max(foam, texture(displacement, vec3(v_uv[c], float(c))).w);  // deep-water whitecaps
   }
   vec3 normal = normalize(vec3(-slope, 1.0));
-  // The range step (docs/design.md "Ocean"): where this level's cells are coarser than the sea's
-  // relief, the triangles' linear interpolation between vertices flattens the waves; the fields
-  // read here as the vertices read them differ from the interpolated offset by that loss, and
-  // one step along the ray to the plane through the surface point with this normal recovers
-  // it. Skipped at grazing incidence, where the plane is a poor guide, and bounded by a cell.
+  // The range step (docs/design.md "Ocean"): where this level's cells are coarser than a 32nd of
+  // the peak wavelength, the triangles' linear interpolation between vertices flattens the
+  // waves; the fields read here as the vertices read them differ from the interpolated offset
+  // by that loss, and one step along the ray to the plane through the surface point with this
+  // normal recovers it. Skipped at grazing incidence, where the plane is a poor guide, and
+  // bounded by a cell.
   if (refine_range && v_depth_m > 0.0) {
     float facing = dot(v_position_rel_m / range_m, normal);
     if (facing < -0.25) {
