@@ -19,19 +19,7 @@ flat out uint v_class;
 out vec2 v_level_cells;  // the vertex in its level's cells from the level origin
 out float v_blend;       // the weight of the coarser level's surface here
 
-uniform int level;
-uniform int n;
-uniform bool coarsest;        // no coarser level to blend towards
-uniform ivec2 origin_mod_2n;  // this level's origin (south-west vertex), modulo 2n
-uniform ivec2 region;         // the region's first vertex, relative to the origin
-uniform int region_width;     // cells; region_width + 1 vertices a row
-uniform int boundary;         // 1: vertices of the level's outer ring (degenerate triangles)
-uniform vec2 origin_rel_m;    // origin grid position minus the camera's ENU east/north
-uniform float camera_up_m;    // the camera's ENU up
-uniform float cell_m;         // this level's cell size
-uniform vec2 viewer_cells;    // the viewer in this level's cells from its origin
-uniform float blend_width;    // cells
-uniform mat4 view_projection; // camera-relative ENU -> clip
+#include "clipmap_level.glsl"
 
 out vec3 v_position_rel_m;
 out float v_height_m;
@@ -58,32 +46,19 @@ vec4 coarse_delta(ivec2 mod_2n) {
   return count > 0.0 ? sum / count : vec4(0.0, 0.0, 0.0, uintBitsToFloat(0x7fc00000u));
 }
 
-ivec2 vertex_local() {
-  if (boundary == 1) {
-    int side = gl_VertexID / n, k = gl_VertexID % n;
-    return side == 0 ? ivec2(k, 0) : side == 1 ? ivec2(k, n - 1) : side == 2 ? ivec2(0, k)
-                                                                             : ivec2(n - 1, k);
-  }
-  return region + ivec2(gl_VertexID % (region_width + 1), gl_VertexID / (region_width + 1));
-}
-
 void main() {
   ivec2 local = vertex_local();
   vec4 fine = fetch(origin_mod_2n + local, level);
   vec3 delta = fine.xyz;
   float height = fine.w;
   v_blend = 0.0;
-  if (!coarsest) {
-    vec2 distance = abs(vec2(local) - viewer_cells);
-    vec2 a = clamp((distance - (0.5 * float(n - 1) - blend_width - 1.0)) / blend_width, 0.0, 1.0);
-    float alpha = max(a.x, a.y);
-    if (alpha > 0.0) {
-      vec4 coarse = coarse_delta(origin_mod_2n + local);
-      if (!isnan(coarse.w) && !isnan(height)) {
-        delta = mix(delta, coarse.xyz, alpha);
-        height = mix(height, coarse.w, alpha);
-        v_blend = alpha;
-      }
+  float alpha = coarse_weight(local);
+  if (alpha > 0.0) {
+    vec4 coarse = coarse_delta(origin_mod_2n + local);
+    if (!isnan(coarse.w) && !isnan(height)) {
+      delta = mix(delta, coarse.xyz, alpha);
+      height = mix(height, coarse.w, alpha);
+      v_blend = alpha;
     }
   }
   v_height_m = height;

@@ -16,32 +16,14 @@
 // their foam's coverage there.
 
 layout(binding = 0) uniform sampler2DArray water_levels;
-layout(binding = 2) uniform sampler2DArray displacement;  // dispX, dispY, height, foam
 layout(binding = 4) uniform sampler2DArray wake_levels;   // height, d/dx, d/dy, foam by vertex
 uniform uint wake_level_mask;
 
-uniform int level;
-uniform int n;
-uniform bool coarsest;
-uniform ivec2 origin_mod_2n;
-uniform ivec2 region;
-uniform int region_width;
-uniform int boundary;
-uniform vec2 origin_rel_m;
-uniform float camera_up_m;
-uniform float cell_m;
-uniform vec2 viewer_cells;
-uniform float blend_width;
-uniform mat4 view_projection;
+#include "clipmap_level.glsl"
+#include "sea_waves.glsl"
 
-const int kMaxCascades = 4;
-const int kMaxBands = 7;
-uniform int cascades;
-uniform int bands;
-uniform float band_depth_m[kMaxBands];  // band 0: deep water (any large value)
 uniform vec2 origin_uv[kMaxCascades];   // this level's origin vertex in patch units, wrapped
 uniform float cell_uv[kMaxCascades];    // cell_m / patch side
-uniform float texels_per_cell[kMaxCascades];  // cell_m / (patch side / N)
 
 out vec3 v_position_rel_m;
 out vec2 v_uv[kMaxCascades];
@@ -56,58 +38,6 @@ vec4 water_at(ivec2 local) {
   return texelFetch(water_levels, ivec3((origin_mod_2n + clamp(local, ivec2(0), ivec2(n - 1))) % n, level), 0);
 }
 
-// The two bands and their weights for a depth (OceanSurface::band_weights).
-void band_weights(float depth, out ivec2 band, out vec2 weight) {
-  band = ivec2(0);
-  weight = vec2(0.0);
-  if (!(depth > 0.0)) return;
-  int last = bands - 1;
-  if (last == 0 || depth >= 2.0 * band_depth_m[1]) {
-    weight = vec2(1.0, 0.0);
-    return;
-  }
-  if (depth <= band_depth_m[last]) {
-    band = ivec2(last);
-    weight = vec2(depth / band_depth_m[last], 0.0);
-    return;
-  }
-  for (int b = 0; b < last; ++b) {
-    float upper = b == 0 ? 2.0 * band_depth_m[1] : band_depth_m[b];
-    float lower = band_depth_m[b + 1];
-    if (depth > lower) {
-      float f = log(depth / lower) / log(upper / lower);
-      band = ivec2(b, b + 1);
-      weight = vec2(f, 1.0 - f);
-      return;
-    }
-  }
-}
-
-// Displacement (x, y) and height of the sea at patch coordinates `uv` (one per cascade).
-vec3 sea_offset(vec2 uv[kMaxCascades], float depth, float cells) {
-  ivec2 band;
-  vec2 weight;
-  band_weights(depth, band, weight);
-  vec3 offset = vec3(0.0);
-  for (int c = 0; c < cascades; ++c) {
-    float lod = max(0.0, log2(cells * texels_per_cell[c]) - 1.0);
-    for (int k = 0; k < 2; ++k) {
-      if (weight[k] == 0.0) continue;
-      offset += weight[k] * textureLod(displacement, vec3(uv[c], float(band[k] * cascades + c)), lod).xyz;
-    }
-  }
-  return offset;
-}
-
-ivec2 vertex_local() {
-  if (boundary == 1) {
-    int side = gl_VertexID / n, k = gl_VertexID % n;
-    return side == 0 ? ivec2(k, 0) : side == 1 ? ivec2(k, n - 1) : side == 2 ? ivec2(0, k)
-                                                                             : ivec2(n - 1, k);
-  }
-  return region + ivec2(gl_VertexID % (region_width + 1), gl_VertexID / (region_width + 1));
-}
-
 void main() {
   ivec2 local = vertex_local();
   vec4 water = water_at(local);
@@ -117,12 +47,7 @@ void main() {
   float depth = sea ? water.w : -1.0e3;  // dry: no waves, no shore foam
   // Towards the coarser level near this level's edge: the mip level of its spacing, and its
   // still-water position (the mean of the coarse nodes around, as the terrain does).
-  float alpha = 0.0;
-  if (!coarsest) {
-    vec2 distance = abs(vec2(local) - viewer_cells);
-    vec2 a = clamp((distance - (0.5 * float(n - 1) - blend_width - 1.0)) / blend_width, 0.0, 1.0);
-    alpha = max(a.x, a.y);
-  }
+  float alpha = coarse_weight(local);
   vec3 still = water.xyz;
   if (alpha > 0.0) {
     ivec2 m = origin_mod_2n + local, lo = m >> 1, hi = (m + 1) >> 1;
@@ -137,7 +62,10 @@ void main() {
     uv[c] = c < cascades ? origin_uv[c] + vec2(local) * cell_uv[c] : vec2(0.0);
     v_uv[c] = uv[c];
   }
-  vec3 offset = sea || shore ? sea_offset(uv, depth, 1.0 + alpha) : vec3(0.0);
+  ivec2 band;
+  vec2 weight;
+  band_weights(depth, band, weight);
+  vec3 offset = sea || shore ? sea_offset(uv, band, weight, 1.0 + alpha) : vec3(0.0);
   v_sea_offset = offset;
   v_lod_cells = 1.0 + alpha;
   v_wake_slope = vec2(0.0);

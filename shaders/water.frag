@@ -18,9 +18,9 @@
 // resolved part), the water body's upwelling light, the foam; haze as the terrain's. In the terrain shader's units: a white
 // Lambertian surface facing the sun is 1.
 
+#include "sea_waves.glsl"
+
 in vec3 v_position_rel_m;
-const int kMaxCascades = 4;
-const int kMaxBands = 7;
 in vec2 v_uv[kMaxCascades];
 in float v_depth_m;
 in float v_valid;
@@ -29,13 +29,8 @@ in float v_wake_foam;
 in vec3 v_sea_offset;  // the vertices' displacement and height, interpolated
 in float v_lod_cells;
 
-layout(binding = 2) uniform sampler2DArray displacement;  // dispX, dispY, height, foam
 layout(binding = 3) uniform sampler2DArray slopes;        // d height / dx, d height / dy
 
-uniform int cascades;
-uniform int bands;
-uniform float band_depth_m[kMaxBands];
-uniform float texels_per_cell[kMaxCascades];  // as clipmap_water.vert's
 uniform float cell_m;
 uniform bool refine_range;  // this level's cells are too coarse to carry the waves (water_pass.cpp)
 uniform float max_range_m;
@@ -55,45 +50,6 @@ layout(location = 0) out vec4 out_visual;
 layout(location = 1) out float out_range_m;
 layout(location = 2) out vec4 out_surface;
 layout(location = 3) out vec4 out_blend;  // sea_foam by its coverage, no region variation
-
-void band_weights(float depth, out ivec2 band, out vec2 weight) {
-  band = ivec2(0);
-  weight = vec2(0.0);
-  if (!(depth > 0.0)) return;
-  int last = bands - 1;
-  if (last == 0 || depth >= 2.0 * band_depth_m[1]) {
-    weight = vec2(1.0, 0.0);
-    return;
-  }
-  if (depth <= band_depth_m[last]) {
-    band = ivec2(last);
-    weight = vec2(depth / band_depth_m[last], 0.0);
-    return;
-  }
-  for (int b = 0; b < last; ++b) {
-    float upper = b == 0 ? 2.0 * band_depth_m[1] : band_depth_m[b];
-    float lower = band_depth_m[b + 1];
-    if (depth > lower) {
-      float f = log(depth / lower) / log(upper / lower);
-      band = ivec2(b, b + 1);
-      weight = vec2(f, 1.0 - f);
-      return;
-    }
-  }
-}
-
-// The waves' displacement and height here, read as clipmap_water.vert reads them at a vertex.
-vec3 sea_offset(ivec2 band, vec2 weight) {
-  vec3 offset = vec3(0.0);
-  for (int c = 0; c < cascades; ++c) {
-    float lod = max(0.0, log2(v_lod_cells * texels_per_cell[c]) - 1.0);
-    for (int k = 0; k < 2; ++k) {
-      if (weight[k] == 0.0) continue;
-      offset += weight[k] * textureLod(displacement, vec3(v_uv[c], float(band[k] * cascades + c)), lod).xyz;
-    }
-  }
-  return offset;
-}
 
 float fresnel_reflectance(float cos_incidence) {
   float x = clamp(cos_incidence, 0.0, 1.0) * 32.0;
@@ -147,7 +103,7 @@ void main() {
   if (refine_range && v_depth_m > 0.0) {
     float facing = dot(v_position_rel_m / range_m, normal);
     if (facing < -0.25) {
-      vec3 loss = sea_offset(band, weight) - v_sea_offset;
+      vec3 loss = sea_offset(v_uv, band, weight, v_lod_cells) - v_sea_offset;
       out_range_m = range_m + clamp(dot(loss, normal) / facing, -cell_m, cell_m);
     }
   }

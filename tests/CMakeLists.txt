@@ -49,7 +49,7 @@ littoral_test(world_test LOCK dataprep SOURCES world/world_test.cpp data-prep/pr
 littoral_test(output_test SOURCES output/frame_writer_test.cpp output/frame_queue_test.cpp output/frame_check_test.cpp
               output/infrared_tone_test.cpp DEPENDS littoral::output
               OpenImageIO::OpenImageIO)
-littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp DEPENDS littoral::gl)
+littoral_test(gl_test SOURCES gl/objects_test.cpp gl/shader_log_test.cpp gl/shader_source_test.cpp DEPENDS littoral::gl)
 littoral_test(gl_gltest GL SOURCES gl/context_gltest.cpp gl/shader_program_gltest.cpp
               DEPENDS littoral::gl)
 littoral_test(clipmap_extremes_gltest GL SOURCES render/clipmap_extremes_gltest.cpp

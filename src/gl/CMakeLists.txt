@@ -1,4 +1,5 @@
-set(gl_sources debug_output.cpp egl_context.cpp gl_info.cpp shader_program.cpp detail/shader_log.cpp)
+set(gl_sources debug_output.cpp egl_context.cpp gl_info.cpp shader_program.cpp detail/shader_log.cpp
+    detail/shader_source.cpp)
 if(LITTORAL_WITH_GLFW)
   list(APPEND gl_sources glfw_window.cpp)
 endif()

@@ -2,6 +2,7 @@
 
 #include "core/version.hpp"
 #include "gl/detail/shader_log.hpp"
+#include "gl/detail/shader_source.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -49,26 +50,19 @@ std::filesystem::path shader_directory() {
 
 Shader compile_shader(GLenum stage, const std::string& name, const std::string& source,
                       const std::vector<std::string>& defines) {
-  if (source.rfind("#version", 0) != 0) {
-    throw ShaderError(name + ":1: a shader must start with its #version line");
-  }
-  const std::size_t first_newline = source.find('\n');
-  std::string text = source.substr(0, first_newline == std::string::npos ? source.size()
-                                                                           : first_newline + 1);
-  if (first_newline == std::string::npos) text += '\n';
-  for (const std::string& define : defines) text += "#define " + define + "\n";
-  if (first_newline != std::string::npos) text += source.substr(first_newline + 1);
-
+  const detail::ShaderSource text = detail::assemble_shader_source(
+      name, source, defines,
+      [](const std::string& include) { return read_text(shader_directory() / include); });
   Shader shader = Shader::create(stage);
-  const char* pointer = text.c_str();
+  const char* pointer = text.text.c_str();
   glShaderSource(shader.name(), 1, &pointer, nullptr);
   glCompileShader(shader.name());
   GLint compiled = GL_FALSE;
   glGetShaderiv(shader.name(), GL_COMPILE_STATUS, &compiled);
   if (compiled != GL_TRUE) {
     throw ShaderError("GLSL compilation failed:\n" +
-                      detail::annotate_shader_log(info_log(shader.name(), false), name,
-                                                  static_cast<int>(defines.size())));
+                      detail::annotate_shader_log(info_log(shader.name(), false), text.files,
+                                                  text.defines_source));
   }
   return shader;
 }

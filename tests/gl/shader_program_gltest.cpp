@@ -7,7 +7,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/test_paths.hpp"
+
 #include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 namespace littoral::gl {
 namespace {
@@ -33,6 +38,45 @@ TEST(ShaderProgramGLTest, CompileErrorNamesFileAndLine) {
       EXPECT_THAT(error.what(), HasSubstr("shaders/broken.frag:5:")) << error.what();
     }
   }
+}
+
+// An included file's error names that file and its line; an error after the #include names the
+// shader's own line (the driver honours the #line directives around the included text).
+TEST(ShaderProgramGLTest, ErrorsInAndAfterAnIncludeNameTheirFilesLines) {
+  const auto context = create_headless_context();
+  const std::filesystem::path directory = test::fresh_output_dir("shader_include");
+  std::ofstream(directory / "part.glsl") << "// part\n"
+                                            "float part_value() { return 1.0; }\n"
+                                            "#ifdef BREAK_PART\n"
+                                            "float broken() { return undeclared_part; }\n"
+                                            "#endif\n";
+  const std::string shader =
+      "#version 450 core\n"               // line 1
+      "#include \"part.glsl\"\n"          // line 2
+      "out vec4 colour;\n"                // line 3
+      "void main() {\n"                   // line 4
+      "  colour = vec4(part_value());\n"  // line 5
+      "#ifdef BREAK_MAIN\n"               // line 6
+      "  colour += undeclared_main;\n"    // line 7
+      "#endif\n"
+      "}\n";
+  const char* previous = std::getenv("LITTORAL_SHADER_DIR");
+  const std::string restore = previous ? previous : "";
+  setenv("LITTORAL_SHADER_DIR", directory.c_str(), 1);
+  EXPECT_TRUE(compile_shader(GL_FRAGMENT_SHADER, "main.frag", shader));
+  for (const auto& [define, where] :
+       {std::pair{"BREAK_PART", "part.glsl:4:"}, std::pair{"BREAK_MAIN", "main.frag:7:"}}) {
+    for (const std::vector<std::string>& defines :
+         {std::vector<std::string>{define}, std::vector<std::string>{"A 1", define, "B 2"}}) {
+      try {
+        compile_shader(GL_FRAGMENT_SHADER, "main.frag", shader, defines);
+        ADD_FAILURE() << "compiled with " << define;
+      } catch (const ShaderError& error) {
+        EXPECT_THAT(error.what(), HasSubstr(where)) << error.what();
+      }
+    }
+  }
+  setenv("LITTORAL_SHADER_DIR", restore.c_str(), 1);
 }
 
 TEST(ShaderProgramGLTest, MissingVersionLineAndMissingFile) {

@@ -8,6 +8,7 @@ namespace littoral::gl::detail {
 namespace {
 
 struct Located {
+  int source;
   int line;
   std::string message;
 };
@@ -21,7 +22,9 @@ std::optional<Located> parse_location(const std::string& text) {
     if (i == start) return std::nullopt;
     return std::stoi(text.substr(start, i - start));
   };
-  if (i == std::string::npos || !digits() || i >= text.size()) return std::nullopt;
+  if (i == std::string::npos) return std::nullopt;
+  const std::optional<int> source = digits();
+  if (!source || i >= text.size()) return std::nullopt;
   const char separator = text[i++];
   if (separator != ':' && separator != '(') return std::nullopt;
   const std::optional<int> line = digits();
@@ -35,13 +38,14 @@ std::optional<Located> parse_location(const std::string& text) {
   const std::size_t colon = text.find_first_not_of(" \t", i);
   if (colon == std::string::npos || text[colon] != ':') return std::nullopt;
   const std::size_t message = text.find_first_not_of(" \t", colon + 1);
-  return Located{*line, message == std::string::npos ? "" : text.substr(message)};
+  return Located{*source, *line, message == std::string::npos ? "" : text.substr(message)};
 }
 
 }  // namespace
 
-std::string annotate_shader_log(const std::string& log, const std::string& file,
-                                int injected_lines) {
+std::string annotate_shader_log(const std::string& log, const std::vector<std::string>& files,
+                                int defines_source) {
+  const std::string& shader = files.empty() ? std::string() : files.front();
   std::istringstream lines(log);
   std::ostringstream annotated;
   std::string line;
@@ -49,14 +53,15 @@ std::string annotate_shader_log(const std::string& log, const std::string& file,
     if (line.empty()) continue;
     const std::optional<Located> located = parse_location(line);
     if (!located) {
-      annotated << file << ": " << line << '\n';
+      annotated << shader << ": " << line << '\n';
       continue;
     }
-    const int driver_line = located->line;
-    if (driver_line >= 2 && driver_line < 2 + injected_lines) {
-      annotated << file << " (injected #define " << driver_line - 1 << ")";
+    if (located->source == defines_source) {
+      annotated << shader << " (injected #define " << located->line << ")";
+    } else if (located->source >= 0 && located->source < static_cast<int>(files.size())) {
+      annotated << files[static_cast<std::size_t>(located->source)] << ":" << located->line;
     } else {
-      annotated << file << ":" << (driver_line >= 2 ? driver_line - injected_lines : driver_line);
+      annotated << shader << " (source " << located->source << "):" << located->line;
     }
     annotated << ": " << located->message << '\n';
   }
