@@ -142,7 +142,7 @@ littoral_test(emitters_test SOURCES emitters/flight_test.cpp emitters/particle_c
 littoral_test(wake_test SOURCES wake/wave_particles_test.cpp wake/foam_patches_test.cpp
               DEPENDS littoral::wake littoral::ocean)
 littoral_test(ocean_test SOURCES ocean/spectrum_test.cpp ocean/sea_state_test.cpp
-  ocean/cascade_test.cpp ocean/ocean_surface_test.cpp ocean/field_texels_test.cpp
+  ocean/cascade_test.cpp ocean/ocean_surface_test.cpp ocean/field_texels_test.cpp ocean/drawn_relief_test.cpp
   DEPENDS littoral::ocean)
 littoral_test(radiometry_test SOURCES radiometry/planck_test.cpp radiometry/fresnel_test.cpp
               radiometry/sea_foam_test.cpp

@@ -3,7 +3,7 @@
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 littoral_module(ocean
   SOURCES dispersion.cpp spectrum.cpp sea_state.cpp cascade.cpp foam.cpp ocean_surface.cpp slopes.cpp
-          field_texels.cpp
+          field_texels.cpp drawn_relief.cpp
           detail/fft.cpp
   DEPENDS littoral::core
   PRIVATE_DEPENDS PkgConfig::FFTW3F Threads::Threads)

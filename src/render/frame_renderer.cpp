@@ -6,7 +6,7 @@
 #include "ladar/ladar_frame.hpp"
 #include "output/lens_remap.hpp"
 #include "lcc/material_class.hpp"
-#include "ocean/sea_state.hpp"
+#include "ocean/drawn_relief.hpp"
 #include "render/boat_pass.hpp"
 #include "render/clipmap_land_pass.hpp"
 #include "render/land_cover_splat.hpp"
@@ -36,10 +36,6 @@ SplatOptions splat_options(const Scene& scene) {
   return options;
 }
 
-// The water levels keep cells of the sea's peak wavelength over this however high the sensor
-// (docs/design.md "Ocean": the drawn sea's significant height at altitude).
-constexpr double kPeakWavelengthCells = 16.0;
-
 clipmap::LevelSetOptions level_set_options(const world::World& world) {
   const Plan& plan = world.plan();
   clipmap::LevelSetOptions o;
@@ -54,7 +50,7 @@ clipmap::LevelSetOptions level_set_options(const world::World& world) {
   o.range_error_m = plan.levels.range_error_m;
   if (world.ocean()) {
     o.water_reach_m = water_culling_reach_m(*world.ocean());
-    o.water_relief_cell_m = ocean::peak_wavelength(world.ocean()->config().sea) / kPeakWavelengthCells;
+    o.water_relief_cell_m = ocean::relief_cell_m(world.ocean()->config().sea);
   }
   return o;
 }

@@ -3,6 +3,7 @@
 #include "core/check.hpp"
 #include "core/parallel.hpp"
 #include "gl/shader_program.hpp"
+#include "ocean/drawn_relief.hpp"
 #include "ocean/field_texels.hpp"
 #include "ocean/slopes.hpp"
 #include "radiometry/fresnel.hpp"
@@ -24,11 +25,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr int kMaxCascades = 4;  // shaders/clipmap_water.vert
 constexpr int kMaxBands = 7;
-// Levels whose cells are coarser than the peak wavelength over this step each sea pixel's range
-// to the waves' surface (water.frag): linear interpolation between vertices h apart keeps
-// (2 + cos(2 pi h / lambda)) / 3 of a wave's variance, 99.4 % at lambda / 32 (97.5 % at the
-// sixteenth the water levels keep).
-constexpr double kRangeStepCells = 32.0;
 
 gl::Texture field_array(GLenum format, int n, int layers, int mips) {
   gl::Texture texture = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
@@ -69,7 +65,7 @@ WaterPass::WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, const
   const int fft = ocean.n;
   const int layers = static_cast<int>(ocean_->bands().size()) * ocean.cascades;
   field_mip_levels_ = ocean::mip_level_count(fft);
-  range_step_cell_m_ = ocean::peak_wavelength(ocean.sea) / kRangeStepCells;
+  range_step_cell_m_ = ocean::range_step_cell_m(ocean.sea);
   displacement_ = field_array(GL_RGBA32F, fft, layers, field_mip_levels_);
   wake_levels_ = gl::Texture::create(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(wake_levels_.name(), 1, GL_RGBA32F, n, n, levels.layout().level_count());

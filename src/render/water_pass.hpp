@@ -15,7 +15,7 @@
 // G-buffer and so the ladar and IR see the wakes; their foam (wake/foam_patches.hpp) is evaluated
 // at the same vertices and joins the whitecaps and the shore foam as the G-buffer's foam
 // coverage (the sea_foam class, blended). On levels whose cells are too coarse to carry the
-// waves (a 32nd of the peak wavelength), each pixel's range steps along its ray to the surface
+// waves (ocean::range_step_cell_m), each pixel's range steps along its ray to the surface
 // the fields give there (docs/design.md, "Ocean": the range step). Shaders: clipmap_water.vert,
 // water.frag. Needs a current OpenGL 4.5 context.
 
