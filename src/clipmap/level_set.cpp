@@ -72,6 +72,7 @@ LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame
     water_ = std::make_unique<LevelStore>(package, frame, layout_, StoreLayer::kWater,
                                           -options.water_finer);
     water_->set_sea_beyond_data(options.sea_beyond_data);
+    sea_coverage_ = std::make_unique<SeaCoverage>(layout_.n(), layout_.level_count());
   }
 }
 
@@ -193,6 +194,7 @@ const LevelSetUpdate& LevelSet::update_levels(double x_m, double y_m, double abo
     u.land_lowered = u.land.first_current > land_by_height;
   }
   if (water_) {
+    for (const TexelUpload& upload : u.water.uploads) sea_coverage_->apply(upload);
     u.water_first = u.water.first_current;
     u.water_lowered = u.water.first_current > water_first;
   }
@@ -217,7 +219,9 @@ bool LevelSet::culled(Layer layer, const glm::dmat4& view_projection, const glm:
   const DeltaBounds b = bounds(layer, level);
   const double cell = layer == Layer::kLand ? land_->cell_size_m(level - land_offset())
                                             : water_->cell_size_m(level);
-  return !b.any || outside_frustum(view_projection, region_box(laid_out, region, cell, camera_enu, b));
+  if (!b.any || outside_frustum(view_projection, region_box(laid_out, region, cell, camera_enu, b)))
+    return true;
+  return layer == Layer::kWater && !sea_coverage_->any_water(level, laid_out.origin, region);
 }
 
 }  // namespace littoral::clipmap
