@@ -43,7 +43,7 @@ class TimingLog {
     file_ << "frame,time_s,sensor,update_ms,draw_ms,read_back_ms,ladar_gbuffer_ms,"
              "ladar_signal_ms,write_ms,triangles,water_levels_ms,ocean_ms,ocean_upload_ms,"
              "water_triangles,fleet_ms,wakes_ms,regions_drawn,regions_culled,index_bytes,gpu_bytes,"
-             "level_data_ms,predicted_range_error_m\n";
+             "level_data_ms,predicted_range_error_m,ocean_ahead_ms\n";
   }
   Row row(int frame, double time_s, const render::SensorFrame& f, const render::FrameRenderer& renderer) const {
     if (!file_.is_open()) return {};
@@ -52,11 +52,12 @@ class TimingLog {
            << f.timings.draw_ms << ',' << f.timings.read_back_ms << ',' << f.ladar_timings.gbuffer_ms << ','
            << f.ladar_timings.signal_ms << ',';
     after << ',' << f.triangles << ',' << f.clipmap.water.levels_ms << ',' << f.ocean_ms << ','
-          << f.clipmap.water.fields_ms << ',' << f.clipmap.water.draw.triangles << ',' << f.fleet_ms << ','
-          << f.clipmap.water.wakes_ms << ','
+          << f.clipmap.water.fields_ms << ',' << f.clipmap.water.draw.triangles << ',' << f.fleet_ms
+          << ',' << f.clipmap.water.wakes_ms << ','
           << f.clipmap.regions_drawn + f.clipmap.water.draw.regions_drawn << ','
-          << f.clipmap.regions_culled + f.clipmap.water.draw.regions_culled << ',' << renderer.index_bytes() << ','
-          << renderer.gpu_bytes() << ',' << f.clipmap.level_data_ms << ',' << f.clipmap.range_error_m << '\n';
+          << f.clipmap.regions_culled + f.clipmap.water.draw.regions_culled << ','
+          << renderer.index_bytes() << ',' << renderer.gpu_bytes() << ',' << f.clipmap.level_data_ms
+          << ',' << f.clipmap.range_error_m << ',' << f.ocean_ahead_ms << '\n';
     return {before.str(), after.str()};
   }
   void add(const Row& row, double write_ms) {
@@ -266,8 +267,12 @@ void render_command(const RenderRequest& request, std::ostream& out) {
   output::FrameQueue queue(session.scene().output.writer_threads, session.scene().output.queue_frames);
   const auto run_start = std::chrono::steady_clock::now();
   try {
-    for (const int k : frames) {
+    for (std::size_t i = 0; i < frames.size(); ++i) {
       if (stop.received()) break;
+      const int k = frames[i];
+      // The sea of the next frame is evaluated while this one draws (World::advance_to).
+      session.renderer().set_next_frame(i + 1 < frames.size() ? std::optional<int>(frames[i + 1])
+                                                              : std::nullopt);
       queue.submit(writing.job(k, render_frame(session, k, writing.timings(), warned_oblique)));
     }
     queue.finish();

@@ -187,6 +187,9 @@ output::FrameImages FrameRenderer::draw(const SensorView& view, SensorFrame& fra
     passes.push_back(pass);
   }
   for (Pass* pass : passes) pass->prepare(view);
+  // The next frame's sea while this one draws: after the uploads, which use both cores, beside
+  // the draw's vertex stage, which runs on this thread alone (llvmpipe).
+  if (next_time_s_) world_->evaluate_ahead(*next_time_s_);
   ClipmapTimings& c = frame.clipmap;
   c = {};
   c.update_ms = milliseconds_since(start);
@@ -342,11 +345,14 @@ SensorFrame FrameRenderer::render(const SensorConfig& sensor, int frame_index, s
   const Scene& scene = world_->scene();
   const double t = time_s.value_or(scene.frames.time_of(scene.time_s, frame_index));
   world_->advance_to(t);
+  next_time_s_.reset();
+  if (next_frame_ && !time_s) next_time_s_ = scene.frames.time_of(scene.time_s, *next_frame_);
   SensorFrame frame;
   frame.sensor = &sensor;
   frame.frame = frame_index;
   frame.fleet_ms = world_->last_fleet_ms();
   frame.ocean_ms = world_->last_ocean_ms();
+  frame.ocean_ahead_ms = world_->last_ocean_ahead_ms();
   frame.posed = world_->posed(sensor);
   frame.pose = geo::make_sensor_pose(world_->frame(), frame.posed);
   SensorView view{geo::intrinsics_of(sensor), frame.pose, sensor.near_m, sensor.max_range_m};

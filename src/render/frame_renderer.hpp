@@ -49,6 +49,8 @@ struct SensorFrame {
   std::size_t triangles = 0;
   double fleet_ms = 0.0;   // the world's physics steps up to the frame's time
   double ocean_ms = 0.0;   // the world's ocean evaluated at it (0: already was; in timings.cpu_ms)
+  double ocean_ahead_ms = 0.0;  // its evaluation on a thread of its own while the last frame drew
+
   std::optional<ladar::LadarSummary> ladar;  // a flash ladar's parameters and statistics
   ladar::LadarTimings ladar_timings;
 };
@@ -66,6 +68,9 @@ class FrameRenderer {
   SensorFrame render(const SensorConfig& sensor, int frame_index = 0,
                      std::optional<double> time_s = std::nullopt);
   std::vector<SensorFrame> render_all(int frame_index = 0);
+  // The scenario frame the caller renders after this one (none: unknown): the world then
+  // evaluates the sea for it while this one draws (world::World::evaluate_ahead).
+  void set_next_frame(std::optional<int> frame_index) { next_frame_ = frame_index; }
 
   // Switches the infrared images on or off in the running renderer (the terrain stays loaded):
   // each band newly switched to converts the class table to in-band radiance once. Returns the
@@ -142,6 +147,8 @@ class FrameRenderer {
   // The infrared bands the scene asks for, converted once (the "mode switch").
   std::vector<std::pair<ImageKind, lcc::InfraredBand>> infrared_;
   std::map<ImageKind, lcc::InfraredConditions> ir_conditions_;  // read once (tables) per band
+  std::optional<int> next_frame_;                               // set_next_frame
+  std::optional<double> next_time_s_;  // its time, for the frame being rendered
   bool keep_surface_ = false;
 };
 

@@ -3,6 +3,7 @@
 #include "clipmap/level_store.hpp"
 #include "core/check.hpp"
 #include "core/log.hpp"
+#include "core/parallel.hpp"
 #include "scene/scene_ocean.hpp"
 #include "scene/sensors.hpp"
 
@@ -174,7 +175,7 @@ void World::advance_fleet(double t_s) {
 
 void World::advance_to(double t_s) {
   auto start = std::chrono::steady_clock::now();
-  fleet_ms_ = ocean_ms_ = 0.0;
+  fleet_ms_ = ocean_ms_ = ocean_ahead_ms_ = 0.0;
   advance_fleet(t_s);
   fleet_ms_ = milliseconds_since(start);
   if (fleet_ && fleet_->wakes() && fleet_->wakes()->budget_bound() && !told_wake_budget_) {
@@ -191,12 +192,36 @@ void World::advance_to(double t_s) {
   }
   start = std::chrono::steady_clock::now();
   if (ocean_ && !(ocean_->complete() && ocean_->time() == t_s)) {
-    // Each deep cascade's foam beside the transforms, into the planes of the last frame.
-    foam_.resize(ocean_->specs().size());
-    ocean_->update(t_s, foam_);
+    if (ahead_.valid()) {
+      const double ahead_ms = ahead_.get();  // rethrows what the evaluation ahead threw
+      if (ahead_s_ == t_s) {
+        std::swap(*ocean_, *ocean_ahead_);
+        std::swap(foam_, foam_ahead_);
+        ocean_ahead_ms_ = ahead_ms;
+      }
+    }
+    if (!(ocean_->complete() && ocean_->time() == t_s)) {
+      // Each deep cascade's foam beside the transforms, into the planes of the last frame.
+      foam_.resize(ocean_->specs().size());
+      ocean_->update(t_s, foam_);
+    }
     ocean_ms_ = milliseconds_since(start);
   }
   time_s_ = t_s;
+}
+
+void World::evaluate_ahead(double t_s) {
+  if (!ocean_ || fleet_ || ahead_.valid() || (ocean_->complete() && ocean_->time() == t_s)) return;
+  ahead_s_ = t_s;
+  ahead_ = std::async(std::launch::async, [this, t_s, config = ocean_->config()] {
+    const auto start = std::chrono::steady_clock::now();
+    // One thread: the frame it runs beside has the cores' other work (the rasteriser's threads).
+    const SerialOnThisThread serial;
+    if (!ocean_ahead_) ocean_ahead_ = std::make_unique<ocean::OceanSurface>(config);
+    foam_ahead_.resize(ocean_ahead_->specs().size());
+    ocean_ahead_->update(t_s, foam_ahead_);
+    return milliseconds_since(start);
+  });
 }
 
 SensorConfig World::posed(const SensorConfig& sensor) const {

@@ -22,6 +22,7 @@
 #include "world/ground_truth.hpp"
 #include "world/still_water.hpp"
 
+#include <future>
 #include <memory>
 #include <optional>
 
@@ -74,13 +75,25 @@ class World {
   points::BoatOfMaterial boat_of_material() const;
 
   // Brings the world to scene time `t_s`: the fleet to its last physics step at or before it
-  // (restarting from the start when t goes back), then the ocean's every band at t_s.
+  // (restarting from the start when t goes back), then the ocean's every band at t_s (or the
+  // evaluation ahead at t_s swapped in, below).
   void advance_to(double t_s);
+  // The time the next advance_to() will most likely ask for (a scenario's next frame): without
+  // boats (which step the ocean between frames), the ocean's evaluation at t_s starts at once
+  // on a thread of its own, into a second OceanSurface that advance_to(t_s) swaps in when done,
+  // so that the sea's update overlaps the current frame's drawing instead of preceding the next
+  // frame's. The fields and the foam are a function of time alone (ocean_surface.hpp, foam.hpp):
+  // the bytes are those of the update in place. An advance_to() to another time waits for it
+  // and discards it; a second call while one runs does nothing.
+  void evaluate_ahead(double t_s);
   double time_s() const { return time_s_; }
   // What the last advance_to() cost: the fleet's physics steps and the ocean's evaluation
-  // (fields and foam), ms.
+  // (fields and foam) on the caller's thread, including any wait for the evaluation ahead, ms.
   double last_fleet_ms() const { return fleet_ms_; }
   double last_ocean_ms() const { return ocean_ms_; }
+  // The evaluation ahead that the last advance_to() swapped in: what it took on its own thread,
+  // ms (0: none was swapped in).
+  double last_ocean_ahead_ms() const { return ocean_ahead_ms_; }
 
   // `sensor` with its pose at time_s(): its trajectory's, or its boat mount's (a stabilised
   // mount at an offset in the boat's heading frame, turned with the boat's heading).
@@ -114,7 +127,14 @@ class World {
   bool told_wake_budget_ = false;
   bool told_foam_budget_ = false;
   std::vector<std::vector<float>> foam_;  // per deep cascade, at time_s_
-  double fleet_ms_ = 0.0, ocean_ms_ = 0.0;
+  double fleet_ms_ = 0.0, ocean_ms_ = 0.0, ocean_ahead_ms_ = 0.0;
+  // The ocean evaluated ahead (evaluate_ahead): its surface and foam, the time, and the
+  // evaluation running on its own thread (its ms); declared last, so that it is waited for
+  // before what it writes is destroyed.
+  std::unique_ptr<ocean::OceanSurface> ocean_ahead_;
+  std::vector<std::vector<float>> foam_ahead_;
+  double ahead_s_ = 0.0;
+  std::future<double> ahead_;
 };
 
 }  // namespace littoral::world

@@ -163,6 +163,56 @@ TEST_F(WorldTest, StillWaterFromThePackage) {
 
 // Only what the plan asks for: no [ocean] table, no ocean; no boats, no fleet; the reference
 // renderer's mesh only for it.
+// Every field of every cascade and band, and the foam planes, of the world's sea at its time.
+std::vector<std::vector<float>> sea_of(const World& world) {
+  std::vector<std::vector<float>> planes;
+  const ocean::OceanSurface& sea = *world.ocean();
+  const std::size_t texels = static_cast<std::size_t>(sea.config().n) * sea.config().n;
+  for (int b = 0; b < static_cast<int>(sea.bands().size()); ++b) {
+    for (int c = 0; c < sea.config().cascades; ++c) {
+      for (int f = 0; f < ocean::kFieldCount; ++f) {
+        if (!sea.cascade(b, c).has(static_cast<ocean::Field>(f))) continue;
+        const float* field = sea.cascade(b, c).field(static_cast<ocean::Field>(f));
+        planes.emplace_back(field, field + texels);
+      }
+    }
+  }
+  for (int c = 0; c < sea.config().cascades; ++c) planes.push_back(world.foam(c));
+  return planes;
+}
+
+// The next frame's sea evaluated on its own thread while this one draws is the sea evaluated in
+// place, to the byte; a frame other than the one expected, and a sea that boats step, are
+// evaluated in place.
+TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
+  Scene s = scene();
+  s.boats.clear();
+  s.sensors.front().follow.reset();
+  const Plan plan = make_plan(s, probe_package(*s.terrain.package));
+  World ahead(s, plan), in_place(s, plan);
+  const std::vector<double> times = {0.0, 0.1, 0.2, 0.45, 0.6};
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    ahead.advance_to(times[k]);
+    in_place.advance_to(times[k]);
+    EXPECT_EQ(ahead.last_ocean_ahead_ms() > 0.0, k > 0) << "frame " << k;
+    EXPECT_TRUE(ahead.ocean()->complete());
+    EXPECT_EQ(ahead.ocean()->time(), times[k]);
+    EXPECT_TRUE(sea_of(ahead) == sea_of(in_place)) << "frame " << k;
+    if (k + 1 < times.size()) ahead.evaluate_ahead(times[k + 1]);
+  }
+  ahead.evaluate_ahead(9.0);  // expected, but another frame comes
+  ahead.advance_to(1.5);
+  in_place.advance_to(1.5);
+  EXPECT_EQ(ahead.last_ocean_ahead_ms(), 0.0);
+  EXPECT_TRUE(sea_of(ahead) == sea_of(in_place));
+
+  World with_boats(scene(), make_plan(scene(), probe_package(*s.terrain.package)));
+  with_boats.advance_to(0.0);
+  with_boats.evaluate_ahead(0.1);
+  with_boats.advance_to(0.1);
+  EXPECT_EQ(with_boats.last_ocean_ahead_ms(), 0.0) << "the fleet steps the sea between frames";
+}
+
 TEST_F(WorldTest, BuildsOnlyWhatThePlanAsks) {
   Scene s = scene();
   s.ocean.reset();
