@@ -134,7 +134,7 @@ set_tests_properties(LittoralBinary.PrepBuildsAPackageAndRefusesBadInput PROPERT
 littoral_test(clipmap_test LOCK dataprep SOURCES clipmap/layout_test.cpp clipmap/toroidal_test.cpp
               clipmap/normal_map_test.cpp
               clipmap/culling_test.cpp clipmap/level_focus_test.cpp clipmap/range_error_test.cpp
-              clipmap/sea_coverage_test.cpp
+              clipmap/level_coverage_test.cpp
               clipmap/level_store_test.cpp clipmap/water_layer_test.cpp clipmap/streamer_test.cpp
               data-prep/prep_fixtures.cpp
               DEPENDS littoral::clipmap littoral::dataprep)

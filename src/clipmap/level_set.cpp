@@ -48,6 +48,7 @@ LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame
   LITTORAL_CHECK(options.water || options.water_finer == 0, "finer levels only for the water");
   if (options.land_levels > 0) {
     land_ = std::make_unique<LevelStore>(package, frame, land_layout_);
+    land_coverage_ = std::make_unique<LevelCoverage>(land_layout_.n(), land_layout_.level_count());
     land_errors_.n = options.n;
     land_errors_.cell_m = land_->cell_size_m(0);
     const package::PackageManifest& manifest = package.manifest();
@@ -72,7 +73,7 @@ LevelSet::LevelSet(const package::TerrainPackage& package, const geo::SceneFrame
     water_ = std::make_unique<LevelStore>(package, frame, layout_, StoreLayer::kWater,
                                           -options.water_finer);
     water_->set_sea_beyond_data(options.sea_beyond_data);
-    sea_coverage_ = std::make_unique<SeaCoverage>(layout_.n(), layout_.level_count());
+    water_coverage_ = std::make_unique<LevelCoverage>(layout_.n(), layout_.level_count());
   }
 }
 
@@ -190,11 +191,12 @@ const LevelSetUpdate& LevelSet::update_levels(double x_m, double y_m, double abo
   }
   u.data_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (land_) {
+    for (const TexelUpload& upload : u.land.uploads) land_coverage_->apply(upload);
     u.land_first = u.land.first_current;
     u.land_lowered = u.land.first_current > land_by_height;
   }
   if (water_) {
-    for (const TexelUpload& upload : u.water.uploads) sea_coverage_->apply(upload);
+    for (const TexelUpload& upload : u.water.uploads) water_coverage_->apply(upload);
     u.water_first = u.water.first_current;
     u.water_lowered = u.water.first_current > water_first;
   }
@@ -221,7 +223,9 @@ bool LevelSet::culled(Layer layer, const glm::dmat4& view_projection, const glm:
                                             : water_->cell_size_m(level);
   if (!b.any || outside_frustum(view_projection, region_box(laid_out, region, cell, camera_enu, b)))
     return true;
-  return layer == Layer::kWater && !sea_coverage_->any_water(level, laid_out.origin, region);
+  return layer == Layer::kLand
+             ? !land_coverage_->any_data(level - land_offset(), laid_out.origin, region)
+             : !water_coverage_->any_data(level, laid_out.origin, region);
 }
 
 }  // namespace littoral::clipmap

@@ -14,10 +14,10 @@
 
 #include "clipmap/culling.hpp"
 #include "clipmap/layout.hpp"
+#include "clipmap/level_coverage.hpp"
 #include "clipmap/level_drop.hpp"
 #include "clipmap/level_store.hpp"
 #include "clipmap/range_error.hpp"
-#include "clipmap/sea_coverage.hpp"
 #include "clipmap/streamer.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -137,9 +137,9 @@ class LevelSet {
   // One culling rule for every layer (culling.hpp): whether the region of a level (unified
   // index `level`, as `laid_out` places it) is outside the camera-relative frustum, with the
   // layer's delta bounds on the level and the coarser one it blends into (the water's widened
-  // by its reach); a level where the layer has no data at all is culled whole, and a water
-  // region with nothing to draw (sea_coverage.hpp: land only) is culled too. Always false with
-  // culling off.
+  // by its reach); a level where the layer has no data at all is culled whole, and a region
+  // with nothing to draw (level_coverage.hpp: no land data, or a water region over land) is
+  // culled too. Always false with culling off.
   enum class Layer { kLand, kWater };
   bool culled(Layer layer, const glm::dmat4& view_projection, const glm::dvec3& camera_enu,
               int level, const LevelLayout& laid_out, const Region& region) const;
@@ -160,7 +160,7 @@ class LevelSet {
   ClipmapLayout land_layout_;
   std::unique_ptr<LevelStore> land_;
   std::unique_ptr<LevelStore> water_;
-  std::unique_ptr<SeaCoverage> sea_coverage_;  // the water levels' texels, as uploaded
+  std::unique_ptr<LevelCoverage> land_coverage_, water_coverage_;  // their texels, as uploaded
   std::unique_ptr<LevelStreamer> streamer_;  // its layers: the land's (if any), then the water's
   LandErrorModel land_errors_;
   // The ground's memo: coarsest-level nodes already read (a handful a flight: the viewer's and

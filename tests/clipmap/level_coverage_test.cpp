@@ -1,7 +1,7 @@
-// Which regions of a water level hold anything to draw, against a brute-force reading of the
-// level's wrapped texels.
+// Which regions of a clipmap level hold anything to draw (a land texel with data, a water texel
+// that is sea), against a brute-force reading of the level's wrapped texels.
 
-#include "clipmap/sea_coverage.hpp"
+#include "clipmap/level_coverage.hpp"
 
 #include "clipmap/toroidal.hpp"
 
@@ -31,8 +31,8 @@ TexelUpload whole_level(int level, int n, const Wet& wet) {
 
 // What the water shader reads: any texel of the region's vertices widened by one (clamped to
 // the level) that is not NaN, at texel (origin + local) mod n.
-bool brute_any_water(const std::vector<std::vector<bool>>& wet, int n, Int2 origin,
-                     const Region& r) {
+bool brute_any_data(const std::vector<std::vector<bool>>& wet, int n, Int2 origin,
+                    const Region& r) {
   for (int y = std::max(r.y - 1, 0); y <= std::min(r.y + r.height + 1, n - 1); ++y) {
     for (int x = std::max(r.x - 1, 0); x <= std::min(r.x + r.width + 1, n - 1); ++x) {
       if (wet[static_cast<std::size_t>(wrap(origin.y + y, n))]
@@ -44,30 +44,30 @@ bool brute_any_water(const std::vector<std::vector<bool>>& wet, int n, Int2 orig
   return false;
 }
 
-TEST(SeaCoverageTest, ARegionOverLandHasNothingToDrawAndOneBesideTheSeaHas) {
+TEST(LevelCoverageTest, ARegionOverLandHasNothingToDrawAndOneBesideTheSeaHas) {
   const int n = 63;
-  SeaCoverage coverage(n, 2);
+  LevelCoverage coverage(n, 2);
   // Level 1: sea in texel columns x >= 40 only.
   coverage.apply(whole_level(1, n, [](int x, int) { return x >= 40; }));
   const Region land{RegionKind::kBlock, 0, 0, 16, 16};
-  EXPECT_FALSE(coverage.any_water(1, Int2{0, 0}, land));
-  EXPECT_FALSE(coverage.any_water(0, Int2{0, 0}, land)) << "a level nothing was uploaded to";
-  EXPECT_TRUE(coverage.any_water(1, Int2{0, 0}, Region{RegionKind::kBlock, 38, 0, 16, 16}));
+  EXPECT_FALSE(coverage.any_data(1, Int2{0, 0}, land));
+  EXPECT_FALSE(coverage.any_data(0, Int2{0, 0}, land)) << "a level nothing was uploaded to";
+  EXPECT_TRUE(coverage.any_data(1, Int2{0, 0}, Region{RegionKind::kBlock, 38, 0, 16, 16}));
   // The same region moved by the level's origin onto the sea's texels, and across the wrap.
-  EXPECT_TRUE(coverage.any_water(1, Int2{40, 5}, land));
-  EXPECT_TRUE(coverage.any_water(1, Int2{-20, 0}, land)) << "texels 43 .. 62 and 0 .. -4";
-  EXPECT_FALSE(coverage.any_water(1, Int2{63 * 5 + 1, -63 * 7}, land));
+  EXPECT_TRUE(coverage.any_data(1, Int2{40, 5}, land));
+  EXPECT_TRUE(coverage.any_data(1, Int2{-20, 0}, land)) << "texels 43 .. 62 and 0 .. -4";
+  EXPECT_FALSE(coverage.any_data(1, Int2{63 * 5 + 1, -63 * 7}, land));
   // A strip of land uploaded over the sea takes it away again.
   TexelUpload strip;
   strip.level = 1;
   strip.rect = TexelRect{40, 0, n - 40, n, 0, 0};
   strip.texels.assign(static_cast<std::size_t>(n - 40) * n, {0.0f, 0.0f, 0.0f, kNaN});
   coverage.apply(strip);
-  EXPECT_FALSE(coverage.any_water(1, Int2{40, 5}, land));
-  EXPECT_FALSE(coverage.any_water(1, Int2{0, 0}, Region{RegionKind::kBlock, 0, 0, n - 1, n - 1}));
+  EXPECT_FALSE(coverage.any_data(1, Int2{40, 5}, land));
+  EXPECT_FALSE(coverage.any_data(1, Int2{0, 0}, Region{RegionKind::kBlock, 0, 0, n - 1, n - 1}));
 }
 
-TEST(SeaCoverageTest, NeverMissesWaterAndFindsTheLandAwayFromIt) {
+TEST(LevelCoverageTest, NeverMissesWaterAndFindsTheLandAwayFromIt) {
   const int n = 127;
   std::mt19937 random(7);
   std::vector<std::vector<bool>> wet(n, std::vector<bool>(n, false));
@@ -80,7 +80,7 @@ TEST(SeaCoverageTest, NeverMissesWaterAndFindsTheLandAwayFromIt) {
             true;
     }
   }
-  SeaCoverage coverage(n, 1);
+  LevelCoverage coverage(n, 1);
   coverage.apply(whole_level(0, n, [&](int x, int y) {
     return wet[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
   }));
@@ -91,8 +91,8 @@ TEST(SeaCoverageTest, NeverMissesWaterAndFindsTheLandAwayFromIt) {
     const int w = 1 + static_cast<int>(random() % 32), h = 1 + static_cast<int>(random() % 32);
     const Region r{RegionKind::kBlock, static_cast<int>(random() % (n - w)),
                    static_cast<int>(random() % (n - h)), w, h};
-    const bool truth = brute_any_water(wet, n, origin, r);
-    const bool said = coverage.any_water(0, origin, r);
+    const bool truth = brute_any_data(wet, n, origin, r);
+    const bool said = coverage.any_data(0, origin, r);
     if (truth) {
       ++wet_regions;
       EXPECT_TRUE(said) << "water missed at origin " << origin.x << ", " << origin.y;

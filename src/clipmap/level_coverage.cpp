@@ -1,4 +1,4 @@
-#include "clipmap/sea_coverage.hpp"
+#include "clipmap/level_coverage.hpp"
 
 #include "clipmap/toroidal.hpp"
 #include "core/check.hpp"
@@ -33,29 +33,29 @@ Ranges wrapped(int first, int count, int n) {
 
 }  // namespace
 
-SeaCoverage::SeaCoverage(int n, int levels)
+LevelCoverage::LevelCoverage(int n, int levels)
     : n_(n),
       tiles_((n + kTile - 1) / kTile),
-      wet_(static_cast<std::size_t>(levels),
-           std::vector<std::uint8_t>(static_cast<std::size_t>(n) * n, 0)),
+      valid_(static_cast<std::size_t>(levels),
+             std::vector<std::uint8_t>(static_cast<std::size_t>(n) * n, 0)),
       count_(static_cast<std::size_t>(levels),
              std::vector<std::uint16_t>(static_cast<std::size_t>(tiles_) * tiles_, 0)) {
   LITTORAL_CHECK(n >= 1 && levels >= 1, "a level of at least one texel");
 }
 
-void SeaCoverage::apply(const TexelUpload& upload) {
+void LevelCoverage::apply(const TexelUpload& upload) {
   const TexelRect& r = upload.rect;
   LITTORAL_CHECK(r.x >= 0 && r.y >= 0 && r.x + r.width <= n_ && r.y + r.height <= n_ &&
                      upload.texels.size() == static_cast<std::size_t>(r.width) * r.height,
                  "an upload within its level's texture");
-  std::vector<std::uint8_t>& wet = wet_.at(static_cast<std::size_t>(upload.level));
+  std::vector<std::uint8_t>& valid = valid_.at(static_cast<std::size_t>(upload.level));
   std::vector<std::uint16_t>& count = count_.at(static_cast<std::size_t>(upload.level));
   for (int j = 0; j < r.height; ++j) {
     for (int i = 0; i < r.width; ++i) {
       const int x = r.x + i, y = r.y + j;
       const std::uint8_t now =
           std::isnan(upload.texels[static_cast<std::size_t>(j) * r.width + i][3]) ? 0 : 1;
-      std::uint8_t& was = wet[static_cast<std::size_t>(y) * n_ + x];
+      std::uint8_t& was = valid[static_cast<std::size_t>(y) * n_ + x];
       if (now == was) continue;
       std::uint16_t& tile = count[static_cast<std::size_t>(y / kTile) * tiles_ + x / kTile];
       tile = now ? tile + 1 : tile - 1;
@@ -64,7 +64,7 @@ void SeaCoverage::apply(const TexelUpload& upload) {
   }
 }
 
-bool SeaCoverage::any_water(int level, Int2 origin, const Region& region) const {
+bool LevelCoverage::any_data(int level, Int2 origin, const Region& region) const {
   const std::vector<std::uint16_t>& count = count_.at(static_cast<std::size_t>(level));
   // The region's vertices (x .. x + width) widened by one, within the level (the shader clamps).
   const int x0 = std::max(region.x - 1, 0), x1 = std::min(region.x + region.width + 1, n_ - 1);
