@@ -270,7 +270,7 @@ void render_command(const RenderRequest& request, std::ostream& out) {
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (stop.received()) break;
       const int k = frames[i];
-      // The sea of the next frame is evaluated while this one draws (World::advance_to).
+      // The sea of the next frame is evaluated while this one draws (World::evaluate_ahead).
       session.renderer().set_next_frame(i + 1 < frames.size() ? std::optional<int>(frames[i + 1])
                                                               : std::nullopt);
       queue.submit(writing.job(k, render_frame(session, k, writing.timings(), warned_oblique)));

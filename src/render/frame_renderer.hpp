@@ -50,7 +50,6 @@ struct SensorFrame {
   double fleet_ms = 0.0;   // the world's physics steps up to the frame's time
   double ocean_ms = 0.0;   // the world's ocean evaluated at it (0: already was; in timings.cpu_ms)
   double ocean_ahead_ms = 0.0;  // its evaluation on a thread of its own while the last frame drew
-
   std::optional<ladar::LadarSummary> ladar;  // a flash ladar's parameters and statistics
   ladar::LadarTimings ladar_timings;
 };
