@@ -206,7 +206,9 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
   EXPECT_EQ(ahead.last_ocean_ahead_ms(), 0.0);
   EXPECT_TRUE(sea_of(ahead) == sea_of(in_place));
 
-  World with_boats(scene(), make_plan(scene(), probe_package(*s.terrain.package)));
+  const Scene boats = scene();  // the world keeps the scene and the plan it is given
+  const Plan boats_plan = make_plan(boats, probe_package(*boats.terrain.package));
+  World with_boats(boats, boats_plan);
   with_boats.advance_to(0.0);
   with_boats.evaluate_ahead(0.1);
   with_boats.advance_to(0.1);
