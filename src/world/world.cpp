@@ -211,7 +211,7 @@ void World::advance_to(double t_s) {
 }
 
 void World::evaluate_ahead(double t_s) {
-  if (!ocean_ || fleet_ || ahead_.valid() || (ocean_->complete() && ocean_->time() == t_s)) return;
+  if (!ocean_ || ahead_.valid() || (ocean_->complete() && ocean_->time() == t_s)) return;
   ahead_s_ = t_s;
   ahead_ = std::async(std::launch::async, [this, t_s, config = ocean_->config()] {
     const auto start = std::chrono::steady_clock::now();

@@ -78,13 +78,15 @@ class World {
   // (restarting from the start when t goes back), then the ocean's every band at t_s (or the
   // evaluation ahead at t_s swapped in, below).
   void advance_to(double t_s);
-  // The time the next advance_to() will most likely ask for (a scenario's next frame): without
-  // boats (which step the ocean between frames), the ocean's evaluation at t_s starts at once
-  // on a thread of its own, into a second OceanSurface that advance_to(t_s) swaps in when done,
-  // so that the sea's update overlaps the current frame's drawing instead of preceding the next
-  // frame's. The fields and the foam are a function of time alone (ocean_surface.hpp, foam.hpp):
-  // the bytes are those of the update in place. An advance_to() to another time waits for it
-  // and discards it; a second call while one runs does nothing.
+  // The time the next advance_to() will most likely ask for (a scenario's next frame): the
+  // ocean's evaluation at t_s starts at once on a thread of its own, into a second OceanSurface
+  // that advance_to(t_s) swaps in when done, so that the sea's update overlaps the current
+  // frame's drawing instead of preceding the next frame's. The fields and the foam are a
+  // function of time alone (ocean_surface.hpp, foam.hpp): the bytes are those of the update in
+  // place. The fleet's steps between the frames go on evaluating the bands under the boats in
+  // the first surface (the swap exchanges the surfaces' contents, not the fleet's pointer). An
+  // advance_to() to another time waits for it and discards it; a second call while one runs
+  // does nothing.
   void evaluate_ahead(double t_s);
   double time_s() const { return time_s_; }
   // What the last advance_to() cost: the fleet's physics steps and the ocean's evaluation

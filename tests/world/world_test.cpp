@@ -182,8 +182,7 @@ std::vector<std::vector<float>> sea_of(const World& world) {
 }
 
 // The next frame's sea evaluated on its own thread while this one draws is the sea evaluated in
-// place, to the byte; a frame other than the one expected, and a sea that boats step, are
-// evaluated in place.
+// place, to the byte; a frame other than the one expected is evaluated in place.
 TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
   Scene s = scene();
   s.boats.clear();
@@ -205,14 +204,33 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
   in_place.advance_to(1.5);
   EXPECT_EQ(ahead.last_ocean_ahead_ms(), 0.0);
   EXPECT_TRUE(sea_of(ahead) == sea_of(in_place));
+}
 
-  const Scene boats = scene();  // the world keeps the scene and the plan it is given
-  const Plan boats_plan = make_plan(boats, probe_package(*boats.terrain.package));
-  World with_boats(boats, boats_plan);
-  with_boats.advance_to(0.0);
-  with_boats.evaluate_ahead(0.1);
-  with_boats.advance_to(0.1);
-  EXPECT_EQ(with_boats.last_ocean_ahead_ms(), 0.0) << "the fleet steps the sea between frames";
+// With boats, which step the bands under them between the frames, the sea evaluated ahead and
+// swapped in is the sea in place, and the boats feel the same sea: their states to the bit.
+TEST_F(WorldTest, TheSeaEvaluatedAheadUnderBoatsIsTheSeaInPlace) {
+  const Scene s = scene();  // the worlds keep the scene and the plan they are given
+  const Plan plan = make_plan(s, probe_package(*s.terrain.package));
+  World ahead(s, plan), in_place(s, plan);
+  const std::vector<double> times = {0.0, 0.1, 0.2, 0.5, 0.6};
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    ahead.advance_to(times[k]);
+    in_place.advance_to(times[k]);
+    EXPECT_EQ(ahead.last_ocean_ahead_ms() > 0.0, k > 0) << "frame " << k;
+    EXPECT_TRUE(ahead.ocean()->complete());
+    EXPECT_TRUE(sea_of(ahead) == sea_of(in_place)) << "frame " << k;
+    const GroundTruth a = ahead.ground_truth(), b = in_place.ground_truth();
+    ASSERT_EQ(a.boats.size(), 2u);
+    for (std::size_t i = 0; i < a.boats.size(); ++i) {
+      EXPECT_EQ(a.boats[i].local_m, b.boats[i].local_m) << "frame " << k << ", boat " << i;
+      EXPECT_EQ(a.boats[i].velocity_mps, b.boats[i].velocity_mps)
+          << "frame " << k << ", boat " << i;
+      EXPECT_EQ(a.boats[i].roll_deg, b.boats[i].roll_deg) << "frame " << k << ", boat " << i;
+      EXPECT_EQ(a.boats[i].swept_volume_m3, b.boats[i].swept_volume_m3)
+          << "frame " << k << ", boat " << i;
+    }
+    if (k + 1 < times.size()) ahead.evaluate_ahead(times[k + 1]);
+  }
 }
 
 TEST_F(WorldTest, BuildsOnlyWhatThePlanAsks) {
