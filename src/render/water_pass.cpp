@@ -23,7 +23,7 @@ namespace littoral::render {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kMaxCascades = 4;  // shaders/clipmap_water.vert
+constexpr int kMaxCascades = 4;  // shaders/sea_waves.glsl
 constexpr int kMaxBands = 7;
 
 gl::Texture field_array(GLenum format, int n, int layers, int mips) {
