@@ -30,6 +30,7 @@ SplatOptions splat_options(const Scene& scene) {
   SplatOptions options;
   options.regions = {scene.land_cover.region_px, scene.land_cover.tile_m, scene.seed + 1};
   options.boundary_noise_cells = scene.land_cover.boundary_noise_cells;
+  options.anisotropy = scene.land_cover.anisotropy;
   for (const LandCoverRegion& region : scene.land_cover.regions) {
     options.images[*lcc::material_from_name(region.material)] = region.image;
   }

@@ -1,5 +1,7 @@
 #include "render/land_cover_splat.hpp"
 
+#include "core/log.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -13,15 +15,31 @@ int mip_count(int size) {
   return count;
 }
 
-void set_repeating_trilinear(GLuint texture) {
+// The anisotropy the driver gives for `wanted` (the scene's land_cover.anisotropy): its own
+// limit, or 1 without the extension; told once when that is less.
+float driver_anisotropy(int wanted) {
+  if (wanted <= 1) return 1.0f;
+  float limit = 1.0f;
+  if (epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") ||
+      epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic")) {
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &limit);
+  }
+  const float given = std::min(static_cast<float>(wanted), limit);
+  static bool told = false;
+  if (given < static_cast<float>(wanted) && !told) {
+    told = true;
+    log::warn("land_cover.anisotropy = {}: this GL driver filters with at most {}", wanted, given);
+  }
+  return given;
+}
+
+// Repeating, trilinear, and anisotropic up to `anisotropy` (grazing views stay sharp).
+void set_repeating_trilinear(GLuint texture, float anisotropy) {
   glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
   glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") ||
-      epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic")) {
-    glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, 8.0f);  // grazing views stay sharp
-  }
+  if (anisotropy > 1.0f) glTextureParameterf(texture, GL_TEXTURE_MAX_ANISOTROPY, anisotropy);
 }
 
 }  // namespace
@@ -51,7 +69,8 @@ LandCoverSplat::LandCoverSplat(const lcc::MaterialTable& table, const SplatOptio
                         GL_FLOAT, layer.data());
   }
   glGenerateTextureMipmap(regions_.name());
-  set_repeating_trilinear(regions_.name());
+  const float anisotropy = driver_anisotropy(options.anisotropy);
+  set_repeating_trilinear(regions_.name(), anisotropy);
   bytes_ = texels * kLayers * static_cast<std::size_t>(channels) * 2 * 4 / 3;
 
   // Boundary noise: two independent periodic fields over kNoiseCells cells, 2 texels a cell,
@@ -80,7 +99,7 @@ LandCoverSplat::LandCoverSplat(const lcc::MaterialTable& table, const SplatOptio
   glTextureStorage2D(noise_.name(), mip_count(noise_px), GL_RG16F, noise_px, noise_px);
   glTextureSubImage2D(noise_.name(), 0, 0, 0, noise_px, noise_px, GL_RG, GL_FLOAT, noise.data());
   glGenerateTextureMipmap(noise_.name());
-  set_repeating_trilinear(noise_.name());
+  set_repeating_trilinear(noise_.name(), anisotropy);
   bytes_ += noise.size() * 2 * 4 / 3;
 }
 

@@ -21,6 +21,7 @@ struct SplatOptions {
   lcc::RegionOptions regions;
   std::map<lcc::Material, std::filesystem::path> images;  // user regions by class
   double boundary_noise_cells = 0.75;  // the largest displacement of a boundary
+  int anisotropy = 8;                  // the largest of the textures' filtering (1: trilinear)
 };
 
 class LandCoverSplat {

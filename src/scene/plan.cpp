@@ -223,9 +223,14 @@ void plan_land(const Scene& scene, const std::optional<PackageFacts>& package, P
     plan.splat = {false, "land_cover.splat = false: hard class edges, class means"};
   } else if (maybe) {
     const bool visual = scene.output.wants(ImageKind::kVisual);
-    plan.splat = {true, std::string("tileable regions per class, splatted across boundaries: ") +
-                            (visual ? "visual albedo and variation" : "variation only (no visual set)") +
-                            (classes ? "" : "; if the package has land cover")};
+    const int anisotropy = scene.land_cover.anisotropy;
+    const std::string filtering =
+        anisotropy > 1 ? ", filtered with up to " + std::to_string(anisotropy) + "x anisotropy"
+                       : ", filtered trilinearly";
+    plan.splat = {true,
+                  std::string("tileable regions per class, splatted across boundaries: ") +
+                      (visual ? "visual albedo and variation" : "variation only (no visual set)") +
+                      filtering + (classes ? "" : "; if the package has land cover")};
   } else {
     plan.splat = {false, "no land cover to splat"};
   }

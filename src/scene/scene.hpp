@@ -106,6 +106,9 @@ struct LandCoverConfig {
   double tile_m = 64.0;
   int region_px = 128;
   double boundary_noise_cells = 0.75;
+  // The largest anisotropy of the regions' and the boundary noise's filtering (1: trilinear).
+  // On a GPU nearly free; on llvmpipe the largest cost of a grazing land view.
+  int anisotropy = 8;
   std::vector<LandCoverRegion> regions;
 };
 

@@ -329,6 +329,7 @@ LandCoverConfig read_land_cover(TomlTableReader& table, const std::filesystem::p
   if ((px & (px - 1)) != 0) table.fail_value("region_px", "a power of two in [8, 1024]");
   c.region_px = static_cast<int>(px);
   c.boundary_noise_cells = table.number_or("boundary_noise_cells", 0.75, {0.0, 2.0, "cells"});
+  c.anisotropy = static_cast<int>(table.integer_or("anisotropy", 8, 1, 16));
   if (!table.has("region")) {
     table.finish();
     return c;

@@ -1,8 +1,10 @@
 // Land-cover splatting on the real Lanjaron DTM with its CORINE classes:
 // class edges are blended and displaced by the boundary noise (only near boundaries), the
 // regions vary near the sensor and filter to the class mean far from it, without shimmer under
-// sub-pixel motion; the IR and visual images follow each region's variation; user region
-// images are used, and a region for an unknown class is refused naming the file and line.
+// sub-pixel motion; with land_cover.anisotropy = 1 (trilinear) the geometry and classes are
+// the same and grazing pixels filter more of their tile; the IR and visual images follow each
+// region's variation; user region images are used, and a region for an unknown class is
+// refused naming the file and line.
 
 #include "core/error.hpp"
 #include "scene/scene_reader.hpp"
@@ -13,11 +15,13 @@
 #include "support/test_paths.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <epoxy/gl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <numbers>
 
@@ -178,6 +182,50 @@ TEST_F(LandCoverGLTest, RegionsVaryNearAndFilterToTheClassMeanFarWithoutShimmer)
   EXPECT_LT(far.stddev(), 0.05);
   EXPECT_LT(std::abs(far.mean()), 0.02);
   EXPECT_LT(far_change.mean(), 0.02);
+}
+
+// Trilinear filtering chooses its mip level by a pixel's longer footprint axis, so at grazing
+// incidence it averages more of the region than anisotropic filtering does: the variation
+// there spreads less. Range does not depend on the filtering at all, and the classes only
+// where the boundary noise, filtered too, moves a boundary across a pixel.
+TEST_F(LandCoverGLTest, TrilinearFilteringKeepsTheGeometryAndBlursGrazingPixels) {
+  float limit = 1.0f;
+  if (epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic"))
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &limit);
+  if (limit < 2.0f) GTEST_SKIP() << "this GL driver has no anisotropic filtering";
+  Scene s = scene(true);
+  ASSERT_EQ(s.land_cover.anisotropy, 8);
+  const SensorFrame sharp = render(s);
+  s.land_cover.anisotropy = 1;
+  const SensorFrame trilinear = render(s);
+  ASSERT_EQ(sharp.images.pixel_count(), trilinear.images.pixel_count());
+  const double pixel_rad =
+      s.sensors[0].fov_x_deg * std::numbers::pi / 180.0 / s.sensors[0].width_px;
+  const double tile = s.land_cover.tile_m;
+  Stats grazing_sharp, grazing_trilinear;
+  int same_range = 0, other_class = 0, changed = 0;
+  for (std::size_t p = 0; p < sharp.images.pixel_count(); ++p) {
+    const float range = sharp.images.range_m[p];
+    same_range += std::memcmp(&range, &trilinear.images.range_m[p], sizeof range) == 0 ? 1 : 0;
+    other_class += class_of(sharp.images, p) != class_of(trilinear.images, p) ? 1 : 0;
+    if (std::isnan(range) || class_of(sharp.images, p) == 255) continue;
+    const double v = sharp.images.blend[4 * p + 2], w = trilinear.images.blend[4 * p + 2];
+    if (std::abs(v - w) > 1e-3) ++changed;
+    // Grazing: the pixel's footprint along the ground a few times its width, both within a tile.
+    const double footprint = range * pixel_rad;
+    if (footprint > tile / 32 && footprint < tile / 4)
+      grazing_sharp.add(v), grazing_trilinear.add(w);
+  }
+  std::printf(
+      "region variation at grazing pixels (%d): sd %.3f anisotropic (8), %.3f trilinear; "
+      "%d pixels changed by more than 0.001, %d another class\n",
+      grazing_sharp.count, grazing_sharp.stddev(), grazing_trilinear.stddev(), changed,
+      other_class);
+  EXPECT_EQ(same_range, static_cast<int>(sharp.images.pixel_count()));
+  EXPECT_LT(other_class, static_cast<int>(sharp.images.pixel_count()) / 100);
+  ASSERT_GT(grazing_sharp.count, 100);
+  EXPECT_GT(changed, 100);
+  EXPECT_LT(grazing_trilinear.stddev(), 0.9 * grazing_sharp.stddev());
 }
 
 TEST_F(LandCoverGLTest, InfraredAndVisualFollowTheRegionVariation) {

@@ -180,6 +180,8 @@ const BadCase kBadCases[] = {
      "output.ir_fixed_range_k", "ir_fixed_range_k", {"two rising temperatures"}},
     {"land_cover_region_px", "[[sensor]]", "[land_cover]\nregion_px = 100\n\n[[sensor]]",
      "land_cover.region_px", "region_px", {"= 100", "a power of two in [8, 1024]"}},
+    {"land_cover_anisotropy", "[[sensor]]", "[land_cover]\nanisotropy = 32\n\n[[sensor]]",
+     "land_cover.anisotropy", "anisotropy", {"= 32", "an integer in [1, 16]"}},
     {"land_cover_missing_image", "[[sensor]]",
      "[[land_cover.region]]\nclass = \"grassland\"\nimage = \"grass.png\"\n\n[[sensor]]",
      "land_cover.region[0].image", "image", {"no such file", "grass.png"}},
@@ -343,6 +345,7 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(scene.land_cover.tile_m, 32.0);
   EXPECT_EQ(scene.land_cover.region_px, 64);
   EXPECT_DOUBLE_EQ(scene.land_cover.boundary_noise_cells, 0.7);
+  EXPECT_EQ(scene.land_cover.anisotropy, 2);
   ASSERT_EQ(scene.land_cover.regions.size(), 1u);
   EXPECT_EQ(scene.land_cover.regions[0].material, "broadleaf_forest");
   EXPECT_TRUE(std::filesystem::path(scene.land_cover.regions[0].image).is_absolute());
@@ -464,6 +467,7 @@ TEST(SceneReaderTest, DefaultsWhereKeysAreAbsent) {
   EXPECT_TRUE(scene.output.wants(ImageKind::kVisual));
   EXPECT_DOUBLE_EQ(scene.sensors[0].attitude.pitch_deg, 0.0);
   EXPECT_TRUE(scene.land_cover.splat);
+  EXPECT_EQ(scene.land_cover.anisotropy, 8);
   EXPECT_TRUE(scene.land_cover.regions.empty());
   // A [land_cover] table without regions.
   const std::filesystem::path path =
