@@ -3,8 +3,9 @@
 # off the critical path"): BASELINE (a littoral binary built from the tree SOURCE, whose shaders
 # it reads) renders the Lanjaron flight and its 128 x 128 and 256 x 256 ladar scenes
 # (scripts/bench_output_scenes.py) with its own output defaults, then this tree's release binary
-# renders them with its defaults (one writer thread) and with the lean outputs (EXR `none`, no
-# PNG), in turn, RUNS times (default 3). Frames/s are the frames over the progress bar's time
+# renders them with its defaults (one writer thread), with the lean outputs (EXR `none`, no
+# PNG) and with the lean outputs and the land cover filtered trilinearly
+# (land_cover.anisotropy = 1), in turn, RUNS times (default 3). Frames/s are the frames over the progress bar's time
 # (first frame to the last file; printed to 0.1 s by both binaries). Each binary keeps its own
 # package cache. CSV to out/bench/output_baseline.csv.
 # Usage: scripts/bench-output-baseline.sh BASELINE SOURCE [RUNS]
@@ -38,12 +39,13 @@ run_new "$work/scenes/flight_writer.toml" > /dev/null
 mkdir -p out/bench
 out=out/bench/output_baseline.csv
 echo "# $(date -u +%F) $(nproc) cores; $("$littoral" info 2>/dev/null | grep -m1 'GL renderer' | tr -s ' '); baseline $("$baseline" --version 2>&1 | head -1)" > "$out"
-echo "scene,run,baseline_frames_per_s,default_frames_per_s,lean_frames_per_s" >> "$out"
+echo "scene,run,baseline_frames_per_s,default_frames_per_s,lean_frames_per_s,trilinear_lean_frames_per_s" >> "$out"
 for run in $(seq "$runs"); do
   for s in flight ladar128 ladar256; do
     old=$(run_baseline "$work/${s}_baseline.toml")
     default=$(run_new "$work/scenes/${s}_writer.toml")
     lean=$(run_new "$work/scenes/${s}_writer_lean.toml")
-    echo "$s,$run,$old,$default,$lean" | tee -a "$out"
+    trilinear=$(run_new "$work/scenes/${s}_trilinear_lean.toml")
+    echo "$s,$run,$old,$default,$lean,$trilinear" | tee -a "$out"
   done
 done

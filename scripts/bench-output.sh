@@ -4,7 +4,8 @@
 # 128 x 128 and 256 x 256 (one sample a detector, 30 frames a second for 4 s): nothing written
 # (--no-write), frames written on the render thread (writer_threads = 0, as before the frame
 # queue), by one writer thread (the default), and by one writer with the lean outputs
-# (exr_compression = "none", no PNG previews); the ladar with LAS point clouds; and each EXR
+# (exr_compression = "none", no PNG previews), the last two also with the land cover filtered
+# trilinearly (land_cover.anisotropy = 1); the ladar with LAS point clouds; and each EXR
 # compression's bytes per frame and writing time. Three interleaved runs per case, medians.
 # CSV to out/bench/output.csv.
 #   scripts/bench-output.sh [RUNS [CASES]]   CASES: a regular expression of the cases to run

@@ -15,6 +15,9 @@ OUTPUTS = {  # case suffix: [output] keys (besides images)
     "render_thread": "writer_threads = 0\n",
     "writer": "writer_threads = 1\n",
     "writer_lean": 'writer_threads = 1\nexr_compression = "none"\npng = false\n',
+    # The land cover filtered trilinearly (land_cover.anisotropy = 1), nothing written or lean.
+    "trilinear_nothing": "\n[land_cover]\nanisotropy = 1\n",
+    "trilinear_lean": 'writer_threads = 1\nexr_compression = "none"\npng = false\n\n[land_cover]\nanisotropy = 1\n',
 }
 COMPRESSIONS = ["none", "rle", "zips", "zip", "piz"]
 
