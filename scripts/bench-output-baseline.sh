@@ -5,8 +5,8 @@
 # (scripts/bench_output_scenes.py) with its own output defaults, then this tree's release binary
 # renders them with its defaults (one writer thread), with the lean outputs (EXR `none`, no
 # PNG) and with the lean outputs and the land cover filtered trilinearly
-# (land_cover.anisotropy = 1), in turn, RUNS times (default 3). Frames/s are the frames over the progress bar's time
-# (first frame to the last file; printed to 0.1 s by both binaries). Each binary keeps its own
+# (land_cover.anisotropy = 1), in turn, RUNS times (default 3). Frames/s are the frames over
+# the progress bar's time (first frame to the last file; printed to 0.1 s by both binaries). Each binary keeps its own
 # package cache. CSV to out/bench/output_baseline.csv.
 # Usage: scripts/bench-output-baseline.sh BASELINE SOURCE [RUNS]
 set -euo pipefail

@@ -1,9 +1,9 @@
 // Land-cover splatting on the real Lanjaron DTM with its CORINE classes:
 // class edges are blended and displaced by the boundary noise (only near boundaries), the
 // regions vary near the sensor and filter to the class mean far from it, without shimmer under
-// sub-pixel motion; with land_cover.anisotropy = 1 (trilinear) the geometry and classes are
-// the same and grazing pixels filter more of their tile; the IR and visual images follow each
-// region's variation; user region images are used, and a region for an unknown class is
+// sub-pixel motion; with land_cover.anisotropy = 1 (trilinear) the range is the same, the
+// classes nearly, and grazing pixels filter more of their tile; the IR and visual images follow
+// each region's variation; user region images are used, and a region for an unknown class is
 // refused naming the file and line.
 
 #include "core/error.hpp"
