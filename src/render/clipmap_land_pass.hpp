@@ -38,6 +38,7 @@ class ClipmapLandPass final : public Pass {
   // class edges are hard and each class is its mean. Without a class layer: no change.
   void enable_splatting(const SplatOptions& options);
   bool splatting() const { return splat_ != nullptr; }
+  const LandCoverSplat* splat() const { return splat_.get(); }
 
   PassKind kind() const override { return PassKind::kLand; }
   void prepare(const SensorView& view) override;

@@ -150,6 +150,8 @@ void FrameRenderer::build_land() {
   if (plan.terrain.renderer == TerrainRenderer::kClipmap) {
     clipmap_land_ = std::make_unique<ClipmapLandPass>(*levels_, *geometry_, with_visual_);
     if (plan.splat.in) clipmap_land_->enable_splatting(splat_options(world_->scene()));
+    if (const LandCoverSplat* splat = clipmap_land_->splat())
+      record_.land_cover_anisotropy = splat->anisotropy();
     passes_[PassKind::kLand] = clipmap_land_.get();
     record_.renderer = "clipmap n=" + std::to_string(plan.levels.n) +
                        " levels=" + std::to_string(levels_->land_layout().level_count());

@@ -69,8 +69,8 @@ LandCoverSplat::LandCoverSplat(const lcc::MaterialTable& table, const SplatOptio
                         GL_FLOAT, layer.data());
   }
   glGenerateTextureMipmap(regions_.name());
-  const float anisotropy = driver_anisotropy(options.anisotropy);
-  set_repeating_trilinear(regions_.name(), anisotropy);
+  anisotropy_ = driver_anisotropy(options.anisotropy);
+  set_repeating_trilinear(regions_.name(), anisotropy_);
   bytes_ = texels * kLayers * static_cast<std::size_t>(channels) * 2 * 4 / 3;
 
   // Boundary noise: two independent periodic fields over kNoiseCells cells, 2 texels a cell,
@@ -99,7 +99,7 @@ LandCoverSplat::LandCoverSplat(const lcc::MaterialTable& table, const SplatOptio
   glTextureStorage2D(noise_.name(), mip_count(noise_px), GL_RG16F, noise_px, noise_px);
   glTextureSubImage2D(noise_.name(), 0, 0, 0, noise_px, noise_px, GL_RG, GL_FLOAT, noise.data());
   glGenerateTextureMipmap(noise_.name());
-  set_repeating_trilinear(noise_.name(), anisotropy);
+  set_repeating_trilinear(noise_.name(), anisotropy_);
   bytes_ += noise.size() * 2 * 4 / 3;
 }
 

@@ -37,9 +37,13 @@ class LandCoverSplat {
   void bind(GLuint program, const glm::dvec3& camera_enu) const;
   std::size_t gpu_bytes() const { return bytes_; }
   const SplatOptions& options() const { return options_; }
+  // The largest anisotropy the textures are filtered with: options().anisotropy, or the GL
+  // driver's limit where that is lower (1: trilinear).
+  float anisotropy() const { return anisotropy_; }
 
  private:
   SplatOptions options_;
+  float anisotropy_ = 1.0f;
   gl::Texture regions_;
   gl::Texture noise_;
   std::size_t bytes_ = 0;

@@ -307,6 +307,8 @@ json frame_sidecar(const World& world, const FrameRecord& record) {
         {"gl_version", render.gl_version}}},
       {"channels", channels},
   };
+  if (render.land_cover_anisotropy)
+    document["render"]["land_cover_anisotropy"] = *render.land_cover_anisotropy;
   if (record.levels) {
     const LevelsRecord& l = *record.levels;
     document["render"]["land_levels"] = {{"finest_level", l.finest_land_level},

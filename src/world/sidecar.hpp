@@ -26,6 +26,7 @@ struct RenderRecord {
   std::string gl_vendor;
   std::string gl_renderer;
   std::string gl_version;
+  std::optional<double> land_cover_anisotropy;  // splatted land: its filtering (1: trilinear)
 };
 
 // The clipmap's land levels for the frame (clipmap/level_set.hpp, clipmap/range_error.hpp).

@@ -76,12 +76,14 @@ class LandCoverGLTest : public ::testing::Test {
     return s;
   }
 
-  SensorFrame render(const Scene& s) const {
+  // The frame, and what the renderer records of it (`record`, if given).
+  SensorFrame render(const Scene& s, world::RenderRecord* record = nullptr) const {
     const geo::SceneFrame frame(s.anchor);
     const Plan plan = plan_of(s);
     world::World world(s, plan);
     FrameRenderer renderer(world);
     renderer.keep_surface(true);
+    if (record) *record = renderer.record();
     return renderer.render(s.sensors.front());
   }
 
@@ -195,9 +197,13 @@ TEST_F(LandCoverGLTest, TrilinearFilteringKeepsTheGeometryAndBlursGrazingPixels)
   if (limit < 2.0f) GTEST_SKIP() << "this GL driver has no anisotropic filtering";
   Scene s = scene(true);
   ASSERT_EQ(s.land_cover.anisotropy, 8);
-  const SensorFrame sharp = render(s);
+  world::RenderRecord sharp_record, trilinear_record;
+  const SensorFrame sharp = render(s, &sharp_record);
   s.land_cover.anisotropy = 1;
-  const SensorFrame trilinear = render(s);
+  const SensorFrame trilinear = render(s, &trilinear_record);
+  // The sidecars say how each was filtered.
+  EXPECT_EQ(sharp_record.land_cover_anisotropy, std::min(8.0, static_cast<double>(limit)));
+  EXPECT_EQ(trilinear_record.land_cover_anisotropy, 1.0);
   ASSERT_EQ(sharp.images.pixel_count(), trilinear.images.pixel_count());
   const double pixel_rad =
       s.sensors[0].fov_x_deg * std::numbers::pi / 180.0 / s.sensors[0].width_px;
