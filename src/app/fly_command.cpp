@@ -147,7 +147,11 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
   auto last = std::chrono::steady_clock::now();
   const auto flight_start = last;
   int frames = 0;
-  double clock_s = scene.time_s;  // the scene's time runs with the flight (the sea's waves)
+  // The scene's time runs with the flight (the sea's waves), one frame behind the controls: each
+  // frame's clock steps by the last frame's interval, so that the next frame's time is known
+  // while this one draws and its sea is evaluated meanwhile (FrameRenderer::set_next_time).
+  double clock_s = scene.time_s;
+  double step_s = script ? 1.0 / 30.0 : 0.0;
   geo::SensorPose pose;
   for (bool flying = true; flying && !window->should_close() && !stop.received(); ++frames) {
     window->poll_events();
@@ -166,7 +170,9 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
     const double dt = script ? 1.0 / 30.0
                              : std::min(0.1, std::chrono::duration<double>(now - last).count());
     last = now;
-    clock_s += dt;
+    clock_s += step_s;
+    step_s = dt;
+    renderer.set_next_time(clock_s + step_s);
     controls.advance(held_input(*window, script ? &scripted : nullptr, drag), dt);
 
     SensorConfig posed = sensor;
@@ -191,12 +197,13 @@ void fly_command(const FlyRequest& request, std::ostream& out) {
       out << (dir / name).string() << '\n';
     }
     const auto frame_end = std::chrono::steady_clock::now();
-    flight_log.add(frames, {std::chrono::duration<double>(frame_end - flight_start).count(),
-                     std::chrono::duration<double, std::milli>(frame_end - frame_start).count(),
-                     f.clipmap.update_ms, f.clipmap.first_level,
-                     f.clipmap.detail_lowered || f.clipmap.water.detail_lowered, resident_mb(), heap_mb(),
-                     gdal_cache_mb(),
-                     renderer.stream_counters().value_or(clipmap::StreamCounters{})});
+    flight_log.add(
+        frames,
+        {std::chrono::duration<double>(frame_end - flight_start).count(),
+         std::chrono::duration<double, std::milli>(frame_end - frame_start).count(),
+         f.clipmap.update_ms, f.ocean_ms, f.clipmap.first_level,
+         f.clipmap.detail_lowered || f.clipmap.water.detail_lowered, resident_mb(), heap_mb(),
+         gdal_cache_mb(), renderer.stream_counters().value_or(clipmap::StreamCounters{})});
   }
   if (const int signal = stop.received()) log::info("fly: {} received: the flight ends here", signal_name(signal));
   out << "flew " << frames << " frames; last pose " << pose.geodetic.lat_deg << " N "

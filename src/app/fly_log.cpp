@@ -42,8 +42,9 @@ FlyLog::FlyLog(const std::optional<std::filesystem::path>& csv) : path_(csv) {
   if (!csv) return;
   csv_.open(*csv);
   if (!csv_) throw InputError(csv->string() + ": cannot be created (--timings)");
-  csv_ << "frame,wall_s,frame_ms,update_ms,first_level,lowered,rss_mb,heap_mb,gdal_cache_mb,strips_served,bytes_read,"
-          "blocking_fills,levels_waiting,levels_deferred,read_failures,outages,latency_ms_max\n";
+  csv_ << "frame,wall_s,frame_ms,update_ms,first_level,lowered,rss_mb,heap_mb,gdal_cache_mb,"
+          "strips_served,bytes_read,blocking_fills,levels_waiting,levels_deferred,read_failures,"
+          "outages,latency_ms_max,ocean_ms\n";
 }
 
 void FlyLog::add(int frame, const FlyFrameRecord& r) {
@@ -56,13 +57,17 @@ void FlyLog::add(int frame, const FlyFrameRecord& r) {
   if (!csv_.is_open()) return;
   const clipmap::StreamCounters& c = r.stream;
   char row[320];
-  std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%.3f,%d,%d,%.1f,%.1f,%.1f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.1f\n", frame,
-                r.wall_s, r.frame_ms, r.update_ms, r.first_level, r.lowered ? 1 : 0, r.rss_mb, r.heap_mb,
-                r.gdal_cache_mb,
-                static_cast<unsigned long long>(c.strips_served), static_cast<unsigned long long>(c.bytes_read),
-                static_cast<unsigned long long>(c.blocking_fills), static_cast<unsigned long long>(c.levels_waiting),
-                static_cast<unsigned long long>(c.levels_deferred), static_cast<unsigned long long>(c.read_failures),
-                static_cast<unsigned long long>(c.outages), c.latency_ms_max);
+  std::snprintf(
+      row, sizeof row,
+      "%d,%.3f,%.3f,%.3f,%d,%d,%.1f,%.1f,%.1f,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.1f,%.3f\n",
+      frame, r.wall_s, r.frame_ms, r.update_ms, r.first_level, r.lowered ? 1 : 0, r.rss_mb,
+      r.heap_mb, r.gdal_cache_mb, static_cast<unsigned long long>(c.strips_served),
+      static_cast<unsigned long long>(c.bytes_read),
+      static_cast<unsigned long long>(c.blocking_fills),
+      static_cast<unsigned long long>(c.levels_waiting),
+      static_cast<unsigned long long>(c.levels_deferred),
+      static_cast<unsigned long long>(c.read_failures), static_cast<unsigned long long>(c.outages),
+      c.latency_ms_max, r.ocean_ms);
   csv_ << row << std::flush;  // a row a frame as it is flown (a soak is watched with tail -f)
   if (!csv_) throw RuntimeFailure(path_->string() + ": cannot be written (--timings)");
 }

@@ -20,6 +20,7 @@ struct FlyFrameRecord {
   double wall_s = 0.0;       // since the flight began
   double frame_ms = 0.0;     // render, display and swap
   double update_ms = 0.0;    // the clipmap's level update (land and water) and upload
+  double ocean_ms = 0.0;     // the sea's evaluation on the render thread (0.01 when done ahead)
   int first_level = 0;
   bool lowered = false;      // streaming drew fewer levels than the height asks for
   double rss_mb = 0.0;

@@ -349,7 +349,11 @@ SensorFrame FrameRenderer::render(const SensorConfig& sensor, int frame_index, s
   const double t = time_s.value_or(scene.frames.time_of(scene.time_s, frame_index));
   world_->advance_to(t);
   next_time_s_.reset();
-  if (next_frame_ && !time_s) next_time_s_ = scene.frames.time_of(scene.time_s, *next_frame_);
+  if (time_s) {
+    next_time_s_ = next_clock_s_;
+  } else if (next_frame_) {
+    next_time_s_ = scene.frames.time_of(scene.time_s, *next_frame_);
+  }
   SensorFrame frame;
   frame.sensor = &sensor;
   frame.frame = frame_index;

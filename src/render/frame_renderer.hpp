@@ -70,6 +70,9 @@ class FrameRenderer {
   // The scenario frame the caller renders after this one (none: unknown): the world then
   // evaluates the sea for it while this one draws (world::World::evaluate_ahead).
   void set_next_frame(std::optional<int> frame_index) { next_frame_ = frame_index; }
+  // The time the caller's next render with an explicit time_s will ask for (the fly window's
+  // clock; none: unknown): likewise, the sea for it is evaluated while this frame draws.
+  void set_next_time(std::optional<double> time_s) { next_clock_s_ = time_s; }
 
   // Switches the infrared images on or off in the running renderer (the terrain stays loaded):
   // each band newly switched to converts the class table to in-band radiance once. Returns the
@@ -147,6 +150,7 @@ class FrameRenderer {
   std::vector<std::pair<ImageKind, lcc::InfraredBand>> infrared_;
   std::map<ImageKind, lcc::InfraredConditions> ir_conditions_;  // read once (tables) per band
   std::optional<int> next_frame_;                               // set_next_frame
+  std::optional<double> next_clock_s_;                          // set_next_time
   std::optional<double> next_time_s_;  // its time, for the frame being rendered
   bool keep_surface_ = false;
 };

@@ -46,6 +46,7 @@ TEST(FlyLogTest, RowsAndSummary) {
   std::getline(file, line);
   EXPECT_THAT(line, HasSubstr("frame,wall_s,frame_ms,update_ms"));
   EXPECT_THAT(line, HasSubstr("rss_mb,heap_mb,gdal_cache_mb"));
+  EXPECT_THAT(line, HasSubstr("latency_ms_max,ocean_ms"));
   while (std::getline(file, line)) ++rows;
   EXPECT_EQ(rows, 101);
   EXPECT_GT(resident_mb(), 1.0);

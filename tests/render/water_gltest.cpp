@@ -206,6 +206,38 @@ TEST_F(WaterGLTest, SameSeedSameBytesAndTimeMovesTheWaves) {
   EXPECT_GT(moved, 0.05);  // a 9 m/s sea moves by more than 5 cm in one second
 }
 
+bool same_bytes(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+// The fly window's clock: each frame names the next one's time (FrameRenderer::set_next_time),
+// whose sea is then evaluated while this frame draws. The frames are those of the sea evaluated
+// in place, to the bit, at uneven steps; a time other than the one named is evaluated in place.
+TEST_F(WaterGLTest, TheSeaEvaluatedAheadOfAnExplicitClockIsTheSeaInPlace) {
+  const Scene s = scene(9500.0, -5200.0, 60.0, -90.0, 32, 20.0);
+  const Plan plan = plan_of(s);
+  const std::vector<double> times{0.0, 0.04, 0.1, 0.13, 0.5};
+  world::World ahead_world(s, plan), in_place_world(s, plan);
+  FrameRenderer ahead(ahead_world), in_place(in_place_world);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    // The last frame names a time it is not rendered at: that sea is discarded.
+    ahead.set_next_time(k + 1 < times.size() ? times[k + 1] : 0.6);
+    const SensorFrame got = ahead.render(s.sensors.front(), static_cast<int>(k), times[k]);
+    const SensorFrame expected = in_place.render(s.sensors.front(), static_cast<int>(k), times[k]);
+    EXPECT_TRUE(same_bytes(got.images.range_m, expected.images.range_m)) << "frame " << k;
+    EXPECT_TRUE(same_bytes(got.images.visual_rgb, expected.images.visual_rgb)) << "frame " << k;
+    EXPECT_EQ(expected.ocean_ahead_ms, 0.0) << "frame " << k;
+    if (k > 0) {
+      EXPECT_GT(got.ocean_ahead_ms, 0.0) << "frame " << k << ": the sea evaluated ahead swapped in";
+    }
+  }
+  ahead.set_next_time(std::nullopt);
+  const SensorFrame later = ahead.render(s.sensors.front(), 5, 0.7);
+  EXPECT_EQ(later.ocean_ahead_ms, 0.0) << "0.6 was named, 0.7 rendered: the sea evaluated in place";
+  EXPECT_TRUE(
+      same_bytes(later.images.range_m, in_place.render(s.sensors.front(), 5, 0.7).images.range_m));
+}
+
 // Looking along the coast from 300 m: every ray that points below the horizon meets land or sea.
 TEST_F(WaterGLTest, LandAndSeaMeetWithoutAGap) {
   Scene s = scene(9000.0, -1500.0, 300.0, -8.0, 160, 50.0);
