@@ -43,9 +43,12 @@ float water_culling_reach_m(const ocean::OceanSurface& ocean) {
   return static_cast<float>((1.0 + 2.0 * ocean.config().choppiness) * hs + 1.0);
 }
 
-WaterPass::WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, const world::World& world,
+WaterPass::WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, world::World& world,
                      bool with_visual)
-    : levels_(&levels), geometry_(&geometry), world_(&world), ocean_(world.ocean()),
+    : levels_(&levels),
+      geometry_(&geometry),
+      world_(&world),
+      ocean_(world.ocean()),
       with_visual_(with_visual) {
   LITTORAL_CHECK(levels.has_water() && ocean_ != nullptr, "a level set with a water layer, an ocean");
   const ocean::OceanConfig& ocean = ocean_->config();
@@ -117,15 +120,13 @@ void WaterPass::upload_fields() {
   const int cascades = ocean_->config().cascades;
   const auto layers =
       static_cast<std::size_t>(ocean_->bands().size()) * static_cast<std::size_t>(cascades);
-  // Every layer's texels and mip chain on the threads (ocean/field_texels.hpp), then uploaded.
-  field_texels_.resize(layers);
-  parallel_for(layers, [&](std::size_t layer) {
-    const int b = static_cast<int>(layer) / cascades, c = static_cast<int>(layer) % cascades;
-    const float* foam = b == 0 ? world_->foam(c).data() : nullptr;
-    ocean::field_texels(ocean_->cascade(b, c), foam, field_texels_[layer]);
-  });
+  // Every layer's texels and mip chain (ocean/field_texels.hpp): the world's, built while the
+  // last frame drew when the sea was evaluated ahead, else now on the threads.
+  const std::vector<ocean::FieldTexels>& texels = world_->field_texels();
+  LITTORAL_CHECK(texels.size() == layers,
+                 "the world's field texels, a plane set per band and cascade");
   for (std::size_t layer = 0; layer < layers; ++layer) {
-    const ocean::FieldTexels& t = field_texels_[layer];
+    const ocean::FieldTexels& t = texels[layer];
     LITTORAL_CHECK(t.levels == field_mip_levels_, "a field's mip chain as long as its texture's");
     for (int level = 0; level < t.levels; ++level) {
       const int side = t.n >> level;

@@ -5,7 +5,7 @@
 // [ocean] finest_cell_m — to the horizon (levels without sea are culled whole). prepare()
 // uploads the water levels' texels the level set's update brought and, once per ocean time, the
 // cascades' fields into texture arrays with the mip chains ocean/field_texels.hpp builds on the
-// CPU; draw() draws the displaced sea surface after
+// CPU (the world's: World::field_texels); draw() draws the displaced sea surface after
 // the land, into the same targets (range, visual, and the G-buffer's normal and sea-water class
 // that the ladar and infrared passes read). It draws the same sea whatever draws the land (the
 // clipmap or the reference mesh). With wakes (world::World's fleet, wake/wave_particles.hpp), each
@@ -34,7 +34,7 @@ namespace littoral::render {
 
 struct WaterTimings {
   double levels_ms = 0.0;   // the water levels' texels uploaded
-  double fields_ms = 0.0;   // the ocean's fields uploaded, mipmaps built
+  double fields_ms = 0.0;   // the ocean's fields uploaded (their mip chains built, unless ahead)
   double draw_ms = 0.0;     // issuing the draws (the GPU time is in the frame's draw time)
   double wakes_ms = 0.0;    // the wakes evaluated at the levels' vertices and uploaded
   std::uint64_t wake_vertices = 0;  // vertices the wakes were evaluated at
@@ -51,7 +51,7 @@ float water_culling_reach_m(const ocean::OceanSurface& ocean);
 class WaterPass final : public Pass {
  public:
   // `levels` (with a water layer), `geometry` and `world` (with an ocean) must outlive the pass.
-  WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, const world::World& world,
+  WaterPass(clipmap::LevelSet& levels, ClipmapGeometry& geometry, world::World& world,
             bool with_visual);
 
   PassKind kind() const override { return PassKind::kWater; }
@@ -76,7 +76,7 @@ class WaterPass final : public Pass {
 
   clipmap::LevelSet* levels_;
   ClipmapGeometry* geometry_;
-  const world::World* world_;
+  world::World* world_;  // its ocean's field texels (World::field_texels)
   const ocean::OceanSurface* ocean_;
   bool with_visual_;
   std::optional<double> fields_time_;  // the ocean time whose fields are on the GPU
@@ -89,7 +89,6 @@ class WaterPass final : public Pass {
   std::uint32_t wake_level_mask_ = 0;  // the levels whose layer holds this frame's wakes
   std::vector<float> wake_staging_;
   gl::Program program_;
-  std::vector<ocean::FieldTexels> field_texels_;  // per layer, this frame's
   WaterTimings timings_;
 };
 

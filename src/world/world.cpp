@@ -27,6 +27,19 @@ double yaw_of(const vessel::VesselState& s) {
   return std::atan2(bow.y, bow.x);
 }
 
+// Every band's cascades' fields, deep water's with its foam, as the water pass uploads them.
+void build_field_texels(const ocean::OceanSurface& ocean,
+                        const std::vector<std::vector<float>>& foam,
+                        std::vector<ocean::FieldTexels>& out) {
+  const auto cascades = ocean.specs().size();
+  out.resize(ocean.bands().size() * cascades);
+  parallel_for(out.size(), [&](std::size_t layer) {
+    const auto b = static_cast<int>(layer / cascades), c = static_cast<int>(layer % cascades);
+    ocean::field_texels(ocean.cascade(b, c),
+                        b == 0 ? foam.at(static_cast<std::size_t>(c)).data() : nullptr, out[layer]);
+  });
+}
+
 }  // namespace
 
 terrain::DemSource package_as_dem(const package::TerrainPackage& package) {
@@ -197,6 +210,8 @@ void World::advance_to(double t_s) {
       if (ahead_s_ == t_s) {
         std::swap(*ocean_, *ocean_ahead_);
         std::swap(foam_, foam_ahead_);
+        if (texels_ahead_built_) std::swap(texels_, texels_ahead_);
+        texels_s_ = texels_ahead_built_ ? std::optional<double>(t_s) : std::nullopt;
         ocean_ahead_ms_ = ahead_ms;
       }
     }
@@ -204,6 +219,7 @@ void World::advance_to(double t_s) {
       // Each deep cascade's foam beside the transforms, into the planes of the last frame.
       foam_.resize(ocean_->specs().size());
       ocean_->update(t_s, foam_);
+      texels_s_.reset();
     }
     ocean_ms_ = milliseconds_since(start);
   }
@@ -213,6 +229,7 @@ void World::advance_to(double t_s) {
 void World::evaluate_ahead(double t_s) {
   if (!ocean_ || ahead_.valid() || (ocean_->complete() && ocean_->time() == t_s)) return;
   ahead_s_ = t_s;
+  texels_ahead_built_ = texels_wanted_;
   ahead_ = std::async(std::launch::async, [this, t_s, config = ocean_->config()] {
     const auto start = std::chrono::steady_clock::now();
     // One thread: the frame it runs beside has the cores' other work (the rasteriser's threads).
@@ -220,8 +237,19 @@ void World::evaluate_ahead(double t_s) {
     if (!ocean_ahead_) ocean_ahead_ = std::make_unique<ocean::OceanSurface>(config);
     foam_ahead_.resize(ocean_ahead_->specs().size());
     ocean_ahead_->update(t_s, foam_ahead_);
+    if (texels_ahead_built_) build_field_texels(*ocean_ahead_, foam_ahead_, texels_ahead_);
     return milliseconds_since(start);
   });
+}
+
+const std::vector<ocean::FieldTexels>& World::field_texels() {
+  LITTORAL_CHECK(ocean_ != nullptr, "a world with an ocean");
+  texels_wanted_ = true;
+  if (!(ocean_->complete() && texels_s_ == ocean_->time())) {
+    build_field_texels(*ocean_, foam_, texels_);
+    texels_s_ = ocean_->time();
+  }
+  return texels_;
 }
 
 SensorConfig World::posed(const SensorConfig& sensor) const {

@@ -9,13 +9,14 @@
 
 #include "geo/scene_frame.hpp"
 #include "geo/sensor_pose.hpp"
+#include "ocean/field_texels.hpp"
 #include "ocean/ocean_surface.hpp"
 #include "package/package_reader.hpp"
+#include "points/ladar_points.hpp"
 #include "scene/plan.hpp"
 #include "scene/scene.hpp"
 #include "terrain/dem_reader.hpp"
 #include "terrain/terrain_mesh.hpp"
-#include "points/ladar_points.hpp"
 #include "vessel/appearance.hpp"
 #include "vessel/fleet.hpp"
 #include "vessel/fleet_puffs.hpp"
@@ -62,6 +63,11 @@ class World {
   // Foam coverage of deep-water cascade `index` at time_s(), N x N in [0, 1] (the ocean's foam
   // off: none).
   const std::vector<float>& foam(int index) const { return foam_.at(static_cast<std::size_t>(index)); }
+  // The ocean's fields at its time as the water pass's textures hold them, with their mip chains
+  // (ocean/field_texels.hpp): one per band and cascade, band-major, deep water's with its foam.
+  // Built by the first call at each time on the caller's threads; once a caller has asked, the
+  // evaluation ahead (below) builds them too, on its thread. Needs the ocean.
+  const std::vector<ocean::FieldTexels>& field_texels();
   // The boats; null without [[boat]] tables.
   const vessel::Fleet* fleet() const { return fleet_.get(); }
   // The spray, plumes and emitters' puffs; null when the plan has no puffs pass.
@@ -135,6 +141,11 @@ class World {
   // before what it writes is destroyed.
   std::unique_ptr<ocean::OceanSurface> ocean_ahead_;
   std::vector<std::vector<float>> foam_ahead_;
+  // field_texels(): those of the ocean's time (texels_s_), and whether the evaluation ahead
+  // builds them (a caller has asked for them) into texels_ahead_.
+  std::vector<ocean::FieldTexels> texels_, texels_ahead_;
+  std::optional<double> texels_s_;
+  bool texels_wanted_ = false, texels_ahead_built_ = false;
   double ahead_s_ = 0.0;
   std::future<double> ahead_;
 };

@@ -161,8 +161,6 @@ TEST_F(WorldTest, StillWaterFromThePackage) {
   EXPECT_NEAR(*world.ground_truth().boats.front().water_depth_m, depth, 50.0);
 }
 
-// Only what the plan asks for: no [ocean] table, no ocean; no boats, no fleet; the reference
-// renderer's mesh only for it.
 // Every field of every cascade and band, and the foam planes, of the world's sea at its time.
 std::vector<std::vector<float>> sea_of(const World& world) {
   std::vector<std::vector<float>> planes;
@@ -178,6 +176,16 @@ std::vector<std::vector<float>> sea_of(const World& world) {
     }
   }
   for (int c = 0; c < sea.config().cascades; ++c) planes.push_back(world.foam(c));
+  return planes;
+}
+
+// The world's field texels (what the water pass uploads), every plane of every layer.
+std::vector<std::vector<float>> texels_of(World& world) {
+  std::vector<std::vector<float>> planes;
+  for (const ocean::FieldTexels& t : world.field_texels()) {
+    planes.push_back(t.displacement);
+    planes.push_back(t.slopes);
+  }
   return planes;
 }
 
@@ -197,6 +205,10 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
     EXPECT_TRUE(ahead.ocean()->complete());
     EXPECT_EQ(ahead.ocean()->time(), times[k]);
     EXPECT_TRUE(sea_of(ahead) == sea_of(in_place)) << "frame " << k;
+    // The texels too (built ahead once asked for: from frame 1 on), and their mip chains.
+    const std::vector<std::vector<float>> texels = texels_of(ahead);
+    ASSERT_EQ(texels.size(), 2 * ahead.ocean()->bands().size() * ahead.ocean()->specs().size());
+    EXPECT_TRUE(texels == texels_of(in_place)) << "frame " << k;
     if (k + 1 < times.size()) ahead.evaluate_ahead(times[k + 1]);
   }
   ahead.evaluate_ahead(9.0);  // expected, but another frame comes
@@ -204,6 +216,7 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
   in_place.advance_to(1.5);
   EXPECT_EQ(ahead.last_ocean_ahead_ms(), 0.0);
   EXPECT_TRUE(sea_of(ahead) == sea_of(in_place));
+  EXPECT_TRUE(texels_of(ahead) == texels_of(in_place));
 }
 
 // With boats, which step the bands under them between the frames, the sea evaluated ahead and
@@ -229,10 +242,13 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadUnderBoatsIsTheSeaInPlace) {
       EXPECT_EQ(a.boats[i].swept_volume_m3, b.boats[i].swept_volume_m3)
           << "frame " << k << ", boat " << i;
     }
+    EXPECT_TRUE(texels_of(ahead) == texels_of(in_place)) << "frame " << k;
     if (k + 1 < times.size()) ahead.evaluate_ahead(times[k + 1]);
   }
 }
 
+// Only what the plan asks for: no [ocean] table, no ocean; no boats, no fleet; the reference
+// renderer's mesh only for it.
 TEST_F(WorldTest, BuildsOnlyWhatThePlanAsks) {
   Scene s = scene();
   s.ocean.reset();
