@@ -245,7 +245,7 @@ void World::evaluate_ahead(double t_s) {
 const std::vector<ocean::FieldTexels>& World::field_texels() {
   LITTORAL_CHECK(ocean_ != nullptr, "a world with an ocean");
   texels_wanted_ = true;
-  if (!(ocean_->complete() && texels_s_ == ocean_->time())) {
+  if (!field_texels_current()) {
     build_field_texels(*ocean_, foam_, texels_);
     texels_s_ = ocean_->time();
   }

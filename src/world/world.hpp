@@ -68,6 +68,10 @@ class World {
   // Built by the first call at each time on the caller's threads; once a caller has asked, the
   // evaluation ahead (below) builds them too, on its thread. Needs the ocean.
   const std::vector<ocean::FieldTexels>& field_texels();
+  // Whether field_texels() holds the ocean's time already (built ahead, or asked for before).
+  bool field_texels_current() const {
+    return ocean_ && ocean_->complete() && texels_s_ == ocean_->time();
+  }
   // The boats; null without [[boat]] tables.
   const vessel::Fleet* fleet() const { return fleet_.get(); }
   // The spray, plumes and emitters' puffs; null when the plan has no puffs pass.

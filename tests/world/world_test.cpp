@@ -206,6 +206,8 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
     EXPECT_EQ(ahead.ocean()->time(), times[k]);
     EXPECT_TRUE(sea_of(ahead) == sea_of(in_place)) << "frame " << k;
     // The texels too (built ahead once asked for: from frame 1 on), and their mip chains.
+    EXPECT_EQ(ahead.field_texels_current(), k > 0) << "frame " << k;
+    EXPECT_FALSE(in_place.field_texels_current()) << "frame " << k;
     const std::vector<std::vector<float>> texels = texels_of(ahead);
     ASSERT_EQ(texels.size(), 2 * ahead.ocean()->bands().size() * ahead.ocean()->specs().size());
     EXPECT_TRUE(texels == texels_of(in_place)) << "frame " << k;
@@ -215,6 +217,7 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadIsTheSeaEvaluatedInPlace) {
   ahead.advance_to(1.5);
   in_place.advance_to(1.5);
   EXPECT_EQ(ahead.last_ocean_ahead_ms(), 0.0);
+  EXPECT_FALSE(ahead.field_texels_current());
   EXPECT_TRUE(sea_of(ahead) == sea_of(in_place));
   EXPECT_TRUE(texels_of(ahead) == texels_of(in_place));
 }
@@ -242,6 +245,7 @@ TEST_F(WorldTest, TheSeaEvaluatedAheadUnderBoatsIsTheSeaInPlace) {
       EXPECT_EQ(a.boats[i].swept_volume_m3, b.boats[i].swept_volume_m3)
           << "frame " << k << ", boat " << i;
     }
+    EXPECT_EQ(ahead.field_texels_current(), k > 0) << "frame " << k;
     EXPECT_TRUE(texels_of(ahead) == texels_of(in_place)) << "frame " << k;
     if (k + 1 < times.size()) ahead.evaluate_ahead(times[k + 1]);
   }
