@@ -7,6 +7,9 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cstdint>
+#include <vector>
+
 namespace littoral::image_files {
 namespace {
 
@@ -58,17 +61,27 @@ class OiioCodec final : public ImageCodec {
   }
 
   bool write_8bit(const std::string& path, int width, int height, int channels, const float* pixels,
-                  std::string& error) const override {
-    const OIIO::ImageBuf buffer(OIIO::ImageSpec(width, height, channels, OIIO::TypeDesc::FLOAT),
-                                const_cast<float*>(pixels));
-    return save(buffer, path, error);
+                  int png_compression, std::string& error) const override {
+    std::vector<std::uint8_t> encoded(static_cast<std::size_t>(width) * height * channels);
+    to_8bit(pixels, width, height, channels, encoded.data());
+    return write_8bit(path, width, height, channels, encoded.data(), png_compression, error);
   }
 
-  bool write_8bit(const std::string& path, int width, int height, int channels, const std::uint8_t* pixels,
+  // Through ImageOutput rather than ImageBuf::write, which took 3 to 3.5 ms more an image for
+  // the same bytes (a 432 x 240 preview: 5.9 against 2.4 ms).
+  bool write_8bit(const std::string& path, int width, int height, int channels,
+                  const std::uint8_t* pixels, int png_compression,
                   std::string& error) const override {
-    const OIIO::ImageBuf buffer(OIIO::ImageSpec(width, height, channels, OIIO::TypeDesc::UINT8),
-                                const_cast<std::uint8_t*>(pixels));
-    return save(buffer, path, error);
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("png:compressionLevel", png_compression);
+    spec.attribute("png:filter", kPngFilterSub);
+    auto writer = OIIO::ImageOutput::create(path);
+    if (!writer || !writer->open(path, spec) ||
+        !writer->write_image(OIIO::TypeDesc::UINT8, pixels) || !writer->close()) {
+      error = writer ? writer->geterror() : OIIO::geterror();
+      return false;
+    }
+    return true;
   }
 
   bool render_text(float* pixels, int width, int height, int channels, int x, int y, const std::string& text,
@@ -91,11 +104,9 @@ class OiioCodec final : public ImageCodec {
   std::string library_version() const override { return OIIO_VERSION_STRING; }
 
  private:
-  static bool save(const OIIO::ImageBuf& buffer, const std::string& path, std::string& error) {
-    if (buffer.write(path, OIIO::TypeDesc::UINT8)) return true;
-    error = buffer.geterror();
-    return false;
-  }
+  // libpng's PNG_FILTER_SUB: on the previews as small as its adaptive choice within a few per
+  // cent, and deflated in half the time (docs/outputs.md, "PNG compression").
+  static constexpr int kPngFilterSub = 0x10;
 };
 
 }  // namespace

@@ -41,11 +41,14 @@ class ImageCodec {
   virtual ReadImage read(const std::string& path) const = 0;
   virtual bool write_exr(const std::string& path, const ExrImage& image, std::string& error) const = 0;
   // Writes 8 bits a channel in the format the file name asks for (PNG); float pixels are
-  // clamped to [0, 1] and rounded as OpenImageIO converts them.
+  // clamped to [0, 1] and rounded as OpenImageIO converts them. A PNG's rows are filtered by
+  // their left neighbour (PNG's Sub filter) and deflated at zlib level `png_compression`
+  // (0: stored, 9: smallest; docs/outputs.md, "PNG compression").
   virtual bool write_8bit(const std::string& path, int width, int height, int channels,
-                          const float* pixels, std::string& error) const = 0;
+                          const float* pixels, int png_compression, std::string& error) const = 0;
   virtual bool write_8bit(const std::string& path, int width, int height, int channels,
-                          const std::uint8_t* pixels, std::string& error) const = 0;
+                          const std::uint8_t* pixels, int png_compression,
+                          std::string& error) const = 0;
   // Draws `text` into interleaved float pixels, its baseline starting at (x, y).
   virtual bool render_text(float* pixels, int width, int height, int channels, int x, int y,
                            const std::string& text, int font_px, const std::string& font,

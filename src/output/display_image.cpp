@@ -5,6 +5,7 @@
 #include "core/image_files.hpp"
 #include "core/log.hpp"
 #include "output/colormap.hpp"
+#include "output/output_config.hpp"
 #include "output/range_statistics.hpp"
 
 #include <algorithm>
@@ -124,7 +125,8 @@ Rgb8Image display_image(const FrameImages& images, DisplayKind kind, int width, 
 
 void write_png(const std::filesystem::path& path, const Rgb8Image& image) {
   std::string error;
-  if (!image_files::codec().write_8bit(path.string(), image.width, image.height, 3, image.rgb.data(), error)) {
+  if (!image_files::codec().write_8bit(path.string(), image.width, image.height, 3,
+                                       image.rgb.data(), kDefaultPngCompression, error)) {
     throw RuntimeFailure("cannot write " + path.string() + ": " + error);
   }
 }

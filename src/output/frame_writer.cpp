@@ -37,9 +37,10 @@ class Canvas {
     return image_files::codec().render_text(pixels_.data(), width_, height_, channels_, x, y, text, font_px,
                                             kLegendFont, colour, error);
   }
-  void save(const std::filesystem::path& path) const {
+  void save(const std::filesystem::path& path, int png_compression) const {
     std::string error;
-    if (!image_files::codec().write_8bit(path.string(), width_, height_, channels_, pixels_.data(), error)) {
+    if (!image_files::codec().write_8bit(path.string(), width_, height_, channels_, pixels_.data(),
+                                         png_compression, error)) {
       throw RuntimeFailure("cannot write " + path.string() + ": " + error);
     }
   }
@@ -159,7 +160,8 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
 }
 
 void write_range_png(const std::filesystem::path& path, int width, int height,
-                     std::span<const float> range_m, double min_m, double max_m) {
+                     std::span<const float> range_m, double min_m, double max_m,
+                     int png_compression) {
   LITTORAL_CHECK(range_m.size() == static_cast<std::size_t>(width) * height, "a range image");
   constexpr int kLegendWidth = 112;
   Canvas canvas(width + kLegendWidth, height, 3);
@@ -175,17 +177,17 @@ void write_range_png(const std::filesystem::path& path, int width, int height,
     }
   }
   draw_legend(canvas, width, height, min_m, max_m);
-  canvas.save(path);
+  canvas.save(path, png_compression);
 }
 
 void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
-                     double max_m) {
+                     double max_m, int png_compression) {
   LITTORAL_CHECK(images.has_range(), "no range image");
-  write_range_png(path, images.width, images.height, images.range_m, min_m, max_m);
+  write_range_png(path, images.width, images.height, images.range_m, min_m, max_m, png_compression);
 }
 
 void write_intensity_png(const std::filesystem::path& path, int width, int height,
-                         std::span<const float> intensity) {
+                         std::span<const float> intensity, int png_compression) {
   LITTORAL_CHECK(intensity.size() == static_cast<std::size_t>(width) * height,
                  "an intensity image");
   const auto [log_lo, log_hi] = intensity_scale(intensity);
@@ -200,12 +202,12 @@ void write_intensity_png(const std::filesystem::path& path, int width, int heigh
       *canvas.at(x, y) = grey;
     }
   }
-  canvas.save(path);
+  canvas.save(path, png_compression);
 }
 
 void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
                         std::span<const float> radiance, const radiometry::SpectralBand& band,
-                        const InfraredDisplay& display) {
+                        const InfraredDisplay& display, int png_compression) {
   LITTORAL_CHECK(radiance.size() == static_cast<std::size_t>(images.width) * images.height,
                  "a radiance image");
   const InfraredTone tone = InfraredTone::make(radiance, band, display);
@@ -219,12 +221,14 @@ void write_radiance_png(const std::filesystem::path& path, const FrameImages& im
   }
   draw_infrared_legend(canvas, width, images.height, 1, images.width, tone);
   std::string error;
-  if (!image_files::codec().write_8bit(path.string(), width, images.height, 1, canvas.data(), error)) {
+  if (!image_files::codec().write_8bit(path.string(), width, images.height, 1, canvas.data(),
+                                       png_compression, error)) {
     throw RuntimeFailure("cannot write " + path.string() + ": " + error);
   }
 }
 
-void write_visual_png(const std::filesystem::path& path, const FrameImages& images) {
+void write_visual_png(const std::filesystem::path& path, const FrameImages& images,
+                      int png_compression) {
   LITTORAL_CHECK(images.has_visual(), "no visual image");
   Canvas canvas(images.width, images.height, 3);
   for (int y = 0; y < images.height; ++y) {
@@ -234,7 +238,7 @@ void write_visual_png(const std::filesystem::path& path, const FrameImages& imag
       for (int c = 0; c < 3; ++c) encoded[c] = srgb_encode(linear[c]);
     }
   }
-  canvas.save(path);
+  canvas.save(path, png_compression);
 }
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& document) {
@@ -267,24 +271,26 @@ std::vector<std::filesystem::path> write_frame(AtomicFileSet& files,
   }
   if (output.png && images.has_range()) {
     const auto [min_m, max_m] = range_preview_scale(output, range_statistics(images));
-    write_range_png(stage(kRangePngSuffix), images, min_m, max_m);
+    write_range_png(stage(kRangePngSuffix), images, min_m, max_m, output.png_compression);
   }
-  if (output.png && images.has_visual()) write_visual_png(stage(kVisualPngSuffix), images);
+  if (output.png && images.has_visual()) {
+    write_visual_png(stage(kVisualPngSuffix), images, output.png_compression);
+  }
   if (output.png && images.has_mwir()) {
     write_radiance_png(stage(kMwirPngSuffix), images, images.mwir, radiometry::mwir_band(),
-                       output.infrared_display);
+                       output.infrared_display, output.png_compression);
   }
   if (output.png && images.has_lwir()) {
     write_radiance_png(stage(kLwirPngSuffix), images, images.lwir, radiometry::lwir_band(),
-                       output.infrared_display);
+                       output.infrared_display, output.png_compression);
   }
   if (output.png && images.has_ladar()) {
     const ladar::LadarImages& ladar = images.ladar;
     const auto [min_m, max_m] = range_preview_scale(output, range_statistics(ladar.range_m));
-    write_range_png(stage(kLadarRangePngSuffix), images.width, images.height, ladar.range_m,
-                    min_m, max_m);
+    write_range_png(stage(kLadarRangePngSuffix), images.width, images.height, ladar.range_m, min_m,
+                    max_m, output.png_compression);
     write_intensity_png(stage(kLadarIntensityPngSuffix), images.width, images.height,
-                        ladar.intensity);
+                        ladar.intensity, output.png_compression);
   }
   return written;
 }

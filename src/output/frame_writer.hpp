@@ -37,23 +37,28 @@ void write_exr(const std::filesystem::path& path, const FrameImages& images,
 
 // Colour-coded range from min_m (blue) to max_m (red), black where there is no return, with a
 // legend bar labelled in metres to the right of the image.
+// Every preview is deflated at zlib level `png_compression` (OutputConfig::png_compression).
 void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
-                     double max_m);
+                     double max_m, int png_compression = kDefaultPngCompression);
 void write_range_png(const std::filesystem::path& path, int width, int height,
-                     std::span<const float> range_m, double min_m, double max_m);
+                     std::span<const float> range_m, double min_m, double max_m,
+                     int png_compression = kDefaultPngCompression);
 
 // Grey, logarithmic in the intensity between its 1st and 99.5th percentiles over the pixels
 // with a positive value; zero or negative (noise) is black.
 void write_intensity_png(const std::filesystem::path& path, int width, int height,
-                         std::span<const float> intensity);
+                         std::span<const float> intensity,
+                         int png_compression = kDefaultPngCompression);
 
 // Grey through the frame's tone curve for `band` (infrared_tone.hpp), with a legend bar in
 // radiance and apparent temperature to the right of the image (an IR image).
 void write_radiance_png(const std::filesystem::path& path, const FrameImages& images,
                         std::span<const float> radiance, const radiometry::SpectralBand& band,
-                        const InfraredDisplay& display = {});
+                        const InfraredDisplay& display = {},
+                        int png_compression = kDefaultPngCompression);
 
-void write_visual_png(const std::filesystem::path& path, const FrameImages& images);
+void write_visual_png(const std::filesystem::path& path, const FrameImages& images,
+                      int png_compression = kDefaultPngCompression);
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& document);
 

@@ -23,6 +23,10 @@ enum class ExrCompression { kNone, kRle, kZips, kZip, kPiz };
 inline constexpr std::array<std::string_view, 5> kExrCompressionNames{"none", "rle", "zips", "zip", "piz"};
 inline const char* to_string(ExrCompression c) { return kExrCompressionNames[static_cast<std::size_t>(c)].data(); }
 
+// The PNG previews' zlib level (docs/outputs.md, "PNG compression": 1 deflates a frame's
+// previews in a fifth of level 6's time for about a fifth more bytes; the EXR holds the data).
+inline constexpr int kDefaultPngCompression = 1;
+
 struct OutputConfig {
   std::vector<ImageKind> images{ImageKind::kRange, ImageKind::kVisual};
   bool exr = true;
@@ -32,6 +36,7 @@ struct OutputConfig {
   std::optional<double> range_png_max_m;
   InfraredDisplay infrared_display;  // how IR previews turn radiance to grey (infrared_tone.hpp)
   ExrCompression exr_compression = ExrCompression::kZip;
+  int png_compression = kDefaultPngCompression;  // 0 (stored) to 9 (smallest)
   // Frames written off the render thread (frame_queue.hpp): writer threads (0: on the render
   // thread) and the frames at most waiting or being written.
   int writer_threads = 1;

@@ -438,6 +438,8 @@ OutputConfig read_output(TomlTableReader& root, points::PointsConfig& points) {
   }
   output.exr_compression = static_cast<output::ExrCompression>(
       table->choice("exr_compression", output::kExrCompressionNames, static_cast<std::size_t>(output.exr_compression)));
+  output.png_compression =
+      static_cast<int>(table->integer_or("png_compression", output.png_compression, 0, 9));
   output.writer_threads = static_cast<int>(table->integer_or("writer_threads", output.writer_threads, 0, 16));
   output.queue_frames = static_cast<int>(table->integer_or("queue_frames", std::max(output.queue_frames, output.writer_threads), 1, 64));
   if (output.queue_frames < output.writer_threads) {

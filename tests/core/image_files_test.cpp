@@ -7,7 +7,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 namespace littoral::image_files {
@@ -43,7 +46,7 @@ TEST(ImageFilesTest, ExrAndPngRoundTrip) {
   EXPECT_EQ(back.pixels, pixels);
 
   const std::vector<float> grey{0.0f, 0.5f, 1.0f, 2.0f};  // 4 x 1, 1 channel
-  ASSERT_TRUE(codec.write_8bit((dir / "g.png").string(), 4, 1, 1, grey.data(), error)) << error;
+  ASSERT_TRUE(codec.write_8bit((dir / "g.png").string(), 4, 1, 1, grey.data(), 6, error)) << error;
   std::vector<std::uint8_t> bytes(4);
   codec.to_8bit(grey.data(), 4, 1, 1, bytes.data());
   EXPECT_EQ(bytes, (std::vector<std::uint8_t>{0, 128, 255, 255}));
@@ -56,6 +59,43 @@ TEST(ImageFilesTest, ExrAndPngRoundTrip) {
   const ReadImage missing = codec.read((dir / "none.exr").string());
   EXPECT_FALSE(missing.opened);
   EXPECT_FALSE(missing.error.empty());
+}
+
+// The zlib level changes the bytes, never the pixels: stored (0) is larger than the raw pixels,
+// and each stronger level is no larger than a weaker one.
+TEST(ImageFilesTest, APngsCompressionLevelChangesItsSizeAndNotItsPixels) {
+  const ImageCodec& codec = image_files::codec();
+  const auto dir = test::fresh_output_dir("image_files_png_levels");
+  constexpr int kSide = 96;
+  std::vector<std::uint8_t> rgb(kSide * kSide * 3);
+  for (int y = 0; y < kSide; ++y) {
+    for (int x = 0; x < kSide; ++x) {
+      std::uint8_t* p = &rgb[(static_cast<std::size_t>(y) * kSide + x) * 3];
+      p[0] = static_cast<std::uint8_t>(x * 2);                           // a ramp
+      p[1] = static_cast<std::uint8_t>((x / 8 + y / 8) % 2 ? 200 : 40);  // a checkerboard
+      p[2] = static_cast<std::uint8_t>((x * 37 + y * 101) % 251);        // a busy pattern
+    }
+  }
+  std::vector<std::uintmax_t> sizes;
+  for (const int level : {0, 1, 6, 9}) {
+    const auto path = dir / ("level" + std::to_string(level) + ".png");
+    std::string error;
+    ASSERT_TRUE(codec.write_8bit(path.string(), kSide, kSide, 3, rgb.data(), level, error))
+        << error;
+    const ReadImage back = codec.read(path.string());
+    ASSERT_TRUE(back.read) << back.error;
+    ASSERT_EQ(back.pixels.size(), rgb.size());
+    for (std::size_t i = 0; i < rgb.size(); ++i) {
+      ASSERT_EQ(std::lround(back.pixels[i] * 255.0f), rgb[i])
+          << "level " << level << ", byte " << i;
+    }
+    sizes.push_back(std::filesystem::file_size(path));
+  }
+  EXPECT_GT(sizes[0], rgb.size());
+  EXPECT_LT(sizes[1], sizes[0] / 2);
+  EXPECT_LE(sizes[2], sizes[1]);
+  EXPECT_LE(sizes[3], sizes[2]);
+  EXPECT_LT(sizes[3], sizes[1]);
 }
 
 TEST(ImageFilesTest, TextIsDrawnIntoTheCallersPixels) {

@@ -101,6 +101,48 @@ TEST(FrameWriterTest, WriteFrameWritesWhatTheSceneAsks) {
   EXPECT_EQ(sidecar["files"][1]["bytes"].get<std::uintmax_t>(), std::filesystem::file_size(written[1]));
 }
 
+// Every preview the frame writes is deflated at the scene's level: the same pixels, other bytes.
+TEST(FrameWriterTest, PreviewsFollowTheScenesPngCompression) {
+  FrameImages images;
+  images.width = 64;
+  images.height = 48;
+  for (std::size_t i = 0; i < images.pixel_count(); ++i) {
+    const float x = static_cast<float>(i % 64), y = static_cast<float>(i / 64);
+    images.range_m.push_back(500.0f + 3.0f * x + 0.5f * y);
+    for (int c = 0; c < 3; ++c)
+      images.visual_rgb.push_back(0.004f * (x + y) * static_cast<float>(c + 1) / 3.0f);
+  }
+  OutputConfig output;
+  output.exr = false;
+  output.sidecar = false;
+  std::vector<std::vector<std::uintmax_t>> sizes;
+  std::vector<std::vector<std::vector<float>>> pixels;
+  for (const int level : {0, 9}) {
+    output.png_compression = level;
+    const auto directory = test::fresh_output_dir("frame_writer_png_level" + std::to_string(level));
+    AtomicFileSet files;
+    const auto written = write_frame(files, directory, "cam", 0, images, output);
+    files.commit();
+    ASSERT_EQ(written.size(), 2u);  // range and visual previews
+    sizes.emplace_back();
+    pixels.emplace_back();
+    for (const auto& path : written) {
+      sizes.back().push_back(std::filesystem::file_size(path));
+      auto input = OIIO::ImageInput::open(path.string());
+      ASSERT_TRUE(input);
+      std::vector<float> read(static_cast<std::size_t>(input->spec().image_pixels()) *
+                              input->spec().nchannels);
+      ASSERT_TRUE(
+          input->read_image(0, 0, 0, input->spec().nchannels, OIIO::TypeDesc::FLOAT, read.data()));
+      pixels.back().push_back(std::move(read));
+    }
+  }
+  for (std::size_t f = 0; f < 2; ++f) {
+    EXPECT_EQ(pixels[0][f], pixels[1][f]) << "preview " << f;
+    EXPECT_GT(sizes[0][f], 2 * sizes[1][f]) << "preview " << f;
+  }
+}
+
 TEST(FrameWriterTest, StagedNamesInMessagesBecomeFinalNames) {
   AtomicFileSet files;
   const auto temporary = files.stage("/out/cam_000003.exr");

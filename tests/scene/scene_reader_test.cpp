@@ -81,6 +81,8 @@ const BadCase kBadCases[] = {
      "output.points_crs", "points_crs", {"EPSG:999999", "in PROJ's EPSG registry"}},
     {"exr_compression_lossy", "[[sensor]]", "[output]\nexr_compression = \"pxr24\"\n\n[[sensor]]",
      "output.exr_compression", "exr_compression", {"pxr24", "none", "zips", "piz"}},
+    {"png_compression_out_of_range", "[[sensor]]", "[output]\npng_compression = 10\n\n[[sensor]]",
+     "output.png_compression", "png_compression", {"10", "9"}},
     {"queue_shallower_than_writers", "[[sensor]]", "[output]\nwriter_threads = 4\nqueue_frames = 2\n\n[[sensor]]",
      "output.queue_frames", "queue_frames", {"= 2", "at least writer_threads (4)"}},
     {"epoch_not_utc", "name = \"minimal\"\n", "name = \"minimal\"\nepoch_utc = \"2026-06-21 10:00\"\n",
@@ -304,6 +306,7 @@ TEST(SceneReaderTest, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(scene.output.infrared_display.fixed_min_k, 275.0);
   EXPECT_DOUBLE_EQ(scene.output.infrared_display.fixed_max_k, 315.0);
   EXPECT_EQ(scene.output.exr_compression, output::ExrCompression::kPiz);
+  EXPECT_EQ(scene.output.png_compression, 6);
   EXPECT_EQ(scene.output.writer_threads, 2);
   EXPECT_EQ(scene.output.queue_frames, 3);
   EXPECT_EQ(scene.render.terrain, TerrainRenderer::kReference);
