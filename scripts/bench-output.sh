@@ -6,7 +6,8 @@
 # queue), by one writer thread (the default), and by one writer with the lean outputs
 # (exr_compression = "none", no PNG previews), the last two also with the land cover filtered
 # trilinearly (land_cover.anisotropy = 1); the ladar with LAS point clouds; and each EXR
-# compression's bytes per frame and writing time. Three interleaved runs per case, medians.
+# compression's bytes per frame and writing time, and each PNG level's (output.png_compression:
+# the flight's previews alone, on the render thread). Three interleaved runs per case, medians.
 # CSV to out/bench/output.csv.
 #   scripts/bench-output.sh [RUNS [CASES]]   CASES: a regular expression of the cases to run
 set -euo pipefail
@@ -27,9 +28,12 @@ for run in $(seq "$runs"); do
     [[ "$case" == *_nothing ]] && args=(--no-write)
     rm -rf "$work/out_$case"
     line=$("$littoral" render "$scene" "${args[@]}" --timings "$work/timings_$case.csv" 2>&1 >/dev/null | grep 'frames/s')
-    exr_bytes=0
-    [ -d "$work/out_$case" ] && exr_bytes=$(find "$work/out_$case" -name '*.exr' -printf '%s\n' | awk '{ s += $1 } END { print s + 0 }')
-    echo "$case,$run,$line,$exr_bytes" >> "$work/runs.csv"
+    exr_bytes=0 png_bytes=0
+    if [ -d "$work/out_$case" ]; then
+      exr_bytes=$(find "$work/out_$case" -name '*.exr' -printf '%s\n' | awk '{ s += $1 } END { print s + 0 }')
+      png_bytes=$(find "$work/out_$case" -name '*.png' -printf '%s\n' | awk '{ s += $1 } END { print s + 0 }')
+    fi
+    echo "$case,$run,$line,$exr_bytes,$png_bytes" >> "$work/runs.csv"
   done
 done
 {

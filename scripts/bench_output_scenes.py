@@ -20,6 +20,7 @@ OUTPUTS = {  # case suffix: [output] keys (besides images)
     "trilinear_lean": 'writer_threads = 1\nexr_compression = "none"\npng = false\n\n[land_cover]\nanisotropy = 1\n',
 }
 COMPRESSIONS = ["none", "rle", "zips", "zip", "piz"]
+PNG_LEVELS = [0, 1, 3, 6, 9]  # output.png_compression, previews alone on the render thread
 
 
 def write_scenes(flight_path, out_dir):
@@ -40,6 +41,9 @@ def write_scenes(flight_path, out_dir):
         scenes["ladar256_las_" + suffix] = sized + '[output]\nimages = ["range"]\npoints = ["las"]\n' + OUTPUTS[suffix]
     for c in COMPRESSIONS:
         scenes["ladar256_exr_%s" % c] = sized + '[output]\nimages = ["range"]\npng = false\nwriter_threads = 0\nexr_compression = "%s"\n' % c
+    for level in PNG_LEVELS:
+        keys = "exr = false\npng = true\nwriter_threads = 0\npng_compression = %d\n" % level
+        scenes["flight_png_%d" % level] = head + "[output]\n" + output + keys
     for name, scene in scenes.items():
         with open(os.path.join(out_dir, name + ".toml"), "w") as f:
             f.write(scene)
@@ -47,10 +51,11 @@ def write_scenes(flight_path, out_dir):
 
 def summary(runs_path, work):
     rows = {}
-    for case, run, line, exr_bytes in csv.reader(open(runs_path)):
+    for case, run, line, exr_bytes, png_bytes in csv.reader(open(runs_path)):
         m = re.search(r"(\d+) frames in ([\d.]+) s: ([\d.]+) frames/s", line)
-        rows.setdefault(case, []).append((int(m.group(1)), float(m.group(2)), float(m.group(3)), int(exr_bytes)))
-    print("case,frames,runs,fps_median,fps_min,fps_max,exr_bytes_per_frame,write_ms_median")
+        rows.setdefault(case, []).append((int(m.group(1)), float(m.group(2)), float(m.group(3)), int(exr_bytes),
+                                          int(png_bytes)))
+    print("case,frames,runs,fps_median,fps_min,fps_max,exr_bytes_per_frame,write_ms_median,png_bytes_per_frame")
     for case in sorted(rows):
         r = rows[case]
         fps = [x[2] for x in r]
@@ -59,8 +64,10 @@ def summary(runs_path, work):
         timings = os.path.join(work, "timings_%s.csv" % case)
         if os.path.exists(timings):
             write_ms = [float(t["write_ms"]) for t in csv.DictReader(open(timings)) if int(t["frame"]) > 0]
-        print("%s,%d,%d,%.2f,%.2f,%.2f,%d,%.2f" % (case, frames, len(r), statistics.median(fps), min(fps), max(fps),
-                                                  r[0][3] // frames, statistics.median(write_ms) if write_ms else 0.0))
+        print("%s,%d,%d,%.2f,%.2f,%.2f,%d,%.2f,%d" % (case, frames, len(r), statistics.median(fps), min(fps),
+                                                     max(fps), r[0][3] // frames,
+                                                     statistics.median(write_ms) if write_ms else 0.0,
+                                                     r[0][4] // frames))
 
 
 if __name__ == "__main__":
