@@ -104,8 +104,8 @@ class OiioCodec final : public ImageCodec {
   std::string library_version() const override { return OIIO_VERSION_STRING; }
 
  private:
-  // libpng's PNG_FILTER_SUB: on the previews as small as its adaptive choice within a few per
-  // cent, and deflated in half the time (docs/outputs.md, "PNG compression").
+  // libpng's PNG_FILTER_SUB: on the previews within 4 % of the size its adaptive choice gives,
+  // in 52-59 % of its time (docs/outputs.md, "PNG compression").
   static constexpr int kPngFilterSub = 0x10;
 };
 

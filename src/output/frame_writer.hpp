@@ -35,9 +35,10 @@ std::vector<LadarChannel> ladar_channels(const ladar::LadarImages& ladar);
 void write_exr(const std::filesystem::path& path, const FrameImages& images,
                const std::string& description, ExrCompression compression = ExrCompression::kZip);
 
+// The previews below are deflated at zlib level `png_compression` (OutputConfig::png_compression).
+
 // Colour-coded range from min_m (blue) to max_m (red), black where there is no return, with a
 // legend bar labelled in metres to the right of the image.
-// Every preview is deflated at zlib level `png_compression` (OutputConfig::png_compression).
 void write_range_png(const std::filesystem::path& path, const FrameImages& images, double min_m,
                      double max_m, int png_compression = kDefaultPngCompression);
 void write_range_png(const std::filesystem::path& path, int width, int height,

@@ -23,8 +23,9 @@ enum class ExrCompression { kNone, kRle, kZips, kZip, kPiz };
 inline constexpr std::array<std::string_view, 5> kExrCompressionNames{"none", "rle", "zips", "zip", "piz"};
 inline const char* to_string(ExrCompression c) { return kExrCompressionNames[static_cast<std::size_t>(c)].data(); }
 
-// The PNG previews' zlib level (docs/outputs.md, "PNG compression": 1 deflates a frame's
-// previews in a fifth of level 6's time for about a fifth more bytes; the EXR holds the data).
+// The PNG previews' zlib level (docs/outputs.md, "PNG compression": level 1 with the Sub filter
+// took a fifth to a quarter of level 6's time, for a fifth to a third more bytes; the EXR holds
+// the data).
 inline constexpr int kDefaultPngCompression = 1;
 
 struct OutputConfig {
