@@ -337,8 +337,13 @@ void plan_sensors(const Scene& scene, Plan& plan) {
                               : Decision{true, "flash ladar (" + ladars +
                                                    "): G-buffer of normal and class, signal model, "
                                                    "noise and detection"};
-  plan.exr = {output.exr, output.exr ? "float32 channels per image" : "output.exr = false"};
-  plan.png = {output.png, output.png ? "previews" : "output.png = false"};
+  plan.exr = {output.exr, output.exr
+                              ? std::string("float32 channels per image, ") +
+                                    output::to_string(output.exr_compression) + " compression"
+                              : "output.exr = false"};
+  plan.png = {output.png, output.png
+                              ? "previews at zlib level " + std::to_string(output.png_compression)
+                              : "output.png = false"};
   plan.sidecar = {output.sidecar, output.sidecar ? "JSON per frame" : "output.sidecar = false"};
   const points::PointsConfig& points = scene.points;
   const std::string formats = std::string(points.las ? "LAS 1.4" : "") + (points.las && points.ply ? " and " : "") +

@@ -30,6 +30,8 @@ TEST(PlanTest, DemoBuildsRangeAndVisualWithGeoidThroughTheClipmap) {
     EXPECT_TRUE(plan.has_subsystem(name)) << name;
   }
   EXPECT_FALSE(plan.has_subsystem("render.reference-mesh"));
+  EXPECT_EQ(plan.subsystem("output.exr"), "float32 channels per image, zip compression");
+  EXPECT_EQ(plan.subsystem("output.png"), "previews at zlib level 1");
   ASSERT_EQ(plan.sensors.size(), 3u);
   EXPECT_EQ(plan.sensors[0].name, "oblique");
   EXPECT_FALSE(plan.sensors[0].ladar);
