@@ -74,6 +74,8 @@ TEST_P(SceneValidationTest, NamesFileLineKeyValueAndExpectation) {
   std::filesystem::remove(path);
 }
 
+// One case a line or two, as the table reads best.
+// clang-format off
 const BadCase kBadCases[] = {
     {"point_format", "[[sensor]]", "[output]\npoints = [\"laz\"]\n\n[[sensor]]", "output.points", "points =",
      {"a list drawn from \"las\", \"ply\""}},
@@ -241,6 +243,7 @@ const BadCase kBadCases[] = {
     {"terrain_missing_bathymetry", "[terrain]\n", "[terrain]\nbathymetry = \"gebco.nc\"\n",
      "terrain.bathymetry", "bathymetry", {"no such file", "gebco.nc"}},
 };
+// clang-format on
 
 INSTANTIATE_TEST_SUITE_P(BadInput, SceneValidationTest, ::testing::ValuesIn(kBadCases),
                          [](const auto& test_info) { return std::string(test_info.param.name); });
