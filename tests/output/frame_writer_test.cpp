@@ -109,8 +109,9 @@ TEST(FrameWriterTest, PreviewsFollowTheScenesPngCompression) {
   for (std::size_t i = 0; i < images.pixel_count(); ++i) {
     const float x = static_cast<float>(i % 64), y = static_cast<float>(i / 64);
     images.range_m.push_back(500.0f + 3.0f * x + 0.5f * y);
-    for (int c = 0; c < 3; ++c)
-      images.visual_rgb.push_back(0.004f * (x + y) * static_cast<float>(c + 1) / 3.0f);
+    for (int c = 1; c <= 3; ++c) {
+      images.visual_rgb.push_back(0.004f * (x + y) * static_cast<float>(c) / 3.0f);
+    }
   }
   OutputConfig output;
   output.exr = false;
